@@ -1,0 +1,55 @@
+#pragma once
+// The R of B2: caption in, ranked clauses out. BM25 alone by default; with an Embedder
+// and an EmbeddingIndex it fuses BM25 and dense rankings by reciprocal rank ("hybrid").
+// Keeps references to corpus, index and embedder, which must outlive it. retrieve() is
+// const but calls the Embedder in hybrid mode (blocking): use it on the AI worker.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ai/retrieval/bm25_index.hpp"
+#include "ai/retrieval/embedding_index.hpp"
+#include "core/store/records.hpp"
+
+namespace sitewalk::ai::retrieval {
+
+struct RetrieverConfig {
+    int k = 5;
+    int candidates = 40;   // depth of each ranking fed to the fusion
+    double rrf_k = 60.0;
+};
+
+struct RetrievalHit {
+    const Clause* clause = nullptr;
+    double score = 0;      // BM25 score in bm25 mode, fused RRF score in hybrid mode
+    int bm25_rank = 0;     // 1-based, 0 if absent from that ranking
+    int dense_rank = 0;
+};
+
+class Retriever {
+public:
+    // BM25 only.
+    Retriever(const Bm25Index& bm25, RetrieverConfig config = {});
+    // Hybrid; falls back to BM25 alone for a query whose embedding fails (see lastError()).
+    Retriever(const Bm25Index& bm25, const EmbeddingIndex& dense, Embedder& embedder,
+              RetrieverConfig config = {});
+
+    // Top `k` (config.k when k <= 0), best first.
+    std::vector<RetrievalHit> retrieve(std::string_view query, int k = 0) const;
+
+    std::string mode() const { return dense_ ? "hybrid" : "bm25"; }
+    const Corpus& corpus() const { return bm25_.corpus(); }
+    const std::string& lastError() const { return last_error_; }
+
+    // A store record of one retrieval (frame and caption ids left for the caller).
+    core::RetrievalRecord toRecord(std::string_view query, const std::vector<RetrievalHit>& hits) const;
+
+private:
+    const Bm25Index& bm25_;
+    const EmbeddingIndex* dense_ = nullptr;
+    Embedder* embedder_ = nullptr;
+    RetrieverConfig config_;
+    mutable std::string last_error_;
+};
+
+}  // namespace sitewalk::ai::retrieval
