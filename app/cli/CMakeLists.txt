@@ -1,0 +1,11 @@
+# Each subcommand is one file, listed in commands.cpp.
+add_executable(sitewalk-cli
+  main.cpp
+  commands.cpp
+  cmd_info.cpp
+  bench.cpp
+)
+target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version
+                      Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
+sitewalk_target_options(sitewalk-cli)
+install(TARGETS sitewalk-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

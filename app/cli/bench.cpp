@@ -1,0 +1,37 @@
+// sitewalk-cli bench <name>: dispatches to the benchmark of that name.
+#include "app/cli/bench.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <span>
+
+#include "app/cli/command.hpp"
+
+namespace sitewalk::cli {
+
+static std::span<const Bench> benches() {
+    static const Bench table[] = {
+        {"none", "(placeholder until the first benchmark lands)", nullptr},
+    };
+    return table;
+}
+
+int runBench(const QStringList& args) {
+    auto list = [] {
+        std::printf("Usage: sitewalk-cli bench <name> [--json]\n\nBenchmarks:\n");
+        for (const auto& b : benches())
+            if (b.run) std::printf("  %-10s %s\n", b.name, b.summary);
+    };
+    if (args.isEmpty() || args[0] == "--help" || args[0] == "-h") {
+        list();
+        return args.isEmpty() ? 2 : 0;
+    }
+    const QByteArray name = args[0].toUtf8();
+    for (const auto& b : benches())
+        if (b.run && std::strcmp(b.name, name.constData()) == 0) return b.run(args.mid(1));
+    std::fprintf(stderr, "sitewalk-cli bench: no benchmark named '%s'.\n", name.constData());
+    list();
+    return 2;
+}
+
+}  // namespace sitewalk::cli

@@ -1,0 +1,16 @@
+#pragma once
+// `sitewalk-cli bench <name> [--json]`: benchmarks that print their figures. Each one is a
+// function in its own bench_<name>.cpp, listed in bench.cpp.
+#include <QStringList>
+
+namespace sitewalk::cli {
+
+struct Bench {
+    const char* name;
+    const char* summary;
+    int (*run)(const QStringList& args);
+};
+
+// Benchmarks (keep in the order of bench.cpp).
+
+}  // namespace sitewalk::cli

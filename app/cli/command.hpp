@@ -1,0 +1,22 @@
+#pragma once
+// The CLI's subcommands. Each one is a function in its own cmd_<name>.cpp, listed in
+// commands.cpp. `args` holds what follows the subcommand name. Returns the exit code:
+// 0 success, 1 the work failed, 2 bad usage.
+#include <QStringList>
+#include <span>
+
+namespace sitewalk::cli {
+
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(const QStringList& args);
+};
+
+std::span<const Command> commands();
+
+// Subcommands (keep in the order of commands.cpp).
+int runInfo(const QStringList& args);
+int runBench(const QStringList& args);
+
+}  // namespace sitewalk::cli

@@ -1,0 +1,13 @@
+#include "app/cli/command.hpp"
+
+namespace sitewalk::cli {
+
+std::span<const Command> commands() {
+    static const Command table[] = {
+        {"info", "Show an inspection's summary and check its database", runInfo},
+        {"bench", "Run a benchmark and print its figures (--json)", runBench},
+    };
+    return table;
+}
+
+}  // namespace sitewalk::cli

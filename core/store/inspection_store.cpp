@@ -1,0 +1,337 @@
+// Opening, creating and migrating an inspection folder; the inspection row and frames.
+#include "core/store/inspection_store.hpp"
+
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "core/store/schema.hpp"
+#include "core/store/sqlite_util.hpp"
+#include "core/store/store_rows.hpp"
+
+namespace sitewalk::core {
+
+namespace fs = std::filesystem;
+using K = StoreError::Kind;
+
+namespace {
+
+std::string newUuid() {
+    std::random_device rd;
+    std::mt19937_64 gen((static_cast<std::uint64_t>(rd()) << 32) ^ rd());
+    const std::uint64_t a = gen(), b = gen();
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%08x-%04x-4%03x-%04x-%012llx", static_cast<unsigned>(a >> 32),
+                  static_cast<unsigned>((a >> 16) & 0xffff), static_cast<unsigned>(a & 0x0fff),
+                  static_cast<unsigned>(((b >> 48) & 0x3fff) | 0x8000),
+                  static_cast<unsigned long long>(b & 0xffffffffffffULL));
+    return buf;
+}
+
+sqlite3* openDatabase(const fs::path& file, int flags, const std::string& what) {
+    sqlite3* db = nullptr;
+    const int rc = sqlite3_open_v2(file.c_str(), &db, flags | SQLITE_OPEN_URI, nullptr);
+    if (rc != SQLITE_OK) {
+        std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+        sqlite3_close(db);
+        throw StoreError(K::Io, "Could not open " + file.string() + " while " + what + ": " + msg);
+    }
+    sqlite3_extended_result_codes(db, 1);
+    sqlite3_busy_timeout(db, 5000);
+    return db;
+}
+
+void configureWritable(sqlite3* db) {
+    sql::Stmt wal(db, "PRAGMA journal_mode=WAL");
+    wal.step();
+    if (wal.text(0) != "wal") throw StoreError(K::Io, "The inspection folder does not support SQLite's WAL journal.");
+    sql::exec(db, "PRAGMA synchronous=NORMAL");  // durable against a killed process in WAL mode
+    sql::exec(db, "PRAGMA foreign_keys=ON");
+}
+
+int pragmaInt(sqlite3* db, const char* pragma) {
+    sql::Stmt q(db, std::string("PRAGMA ") + pragma);
+    return q.step() ? static_cast<int>(q.i64(0)) : 0;
+}
+
+bool writableDir(const fs::path& dir) { return ::access(dir.c_str(), W_OK) == 0; }
+
+}  // namespace
+
+InspectionStore::InspectionStore(fs::path dir, sqlite3* db, Mode mode)
+    : dir_(std::move(dir)), db_(db), mode_(mode) {}
+
+InspectionStore::~InspectionStore() { sqlite3_close_v2(db_); }
+
+bool InspectionStore::isInspection(const fs::path& dir) {
+    std::error_code ec;
+    return fs::is_regular_file(dir / kDatabaseName, ec);
+}
+
+std::unique_ptr<InspectionStore> InspectionStore::create(const fs::path& dir, InspectionInfo info) {
+    std::error_code ec;
+    if (fs::exists(dir, ec)) {
+        if (!fs::is_directory(dir, ec))
+            throw StoreError(K::Invalid, dir.string() + " is a file, not a folder. Choose a new folder for the inspection.");
+        if (!fs::is_empty(dir, ec))
+            throw StoreError(K::Invalid, dir.string() + " is not empty. Choose a new or empty folder: "
+                                                        "SiteWalk never writes into a folder that holds other files.");
+    }
+    fs::create_directories(dir, ec);
+    if (ec || !writableDir(dir))
+        throw StoreError(K::ReadOnly, "Cannot create an inspection in " + dir.string() + " (" +
+                                          (ec ? ec.message() : std::string("read-only")) +
+                                          "). Choose a folder you can write to.");
+    for (const char* sub : {"frames", "maps", "exports"}) {
+        fs::create_directory(dir / sub, ec);
+        if (ec) throw StoreError(K::Io, "Cannot create " + (dir / sub).string() + ": " + ec.message());
+    }
+    sqlite3* db = openDatabase(dir / kDatabaseName, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+                               "creating the inspection");
+    std::unique_ptr<InspectionStore> store(new InspectionStore(dir, db, Mode::ReadWrite));
+    configureWritable(db);
+    schema::migrate(db, schema::latestVersion());
+    if (info.uuid.empty()) info.uuid = newUuid();
+    if (info.started_at.ns == 0) info.started_at = wallNow();
+    sql::Stmt ins(db, "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, inspector, "
+                      "started_at_ns, ended_at_ns, settings_json) VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    ins.bind(1, info.uuid).bind(2, info.site).bind(3, info.source_kind).bind(4, info.source).bind(5, info.robot);
+    ins.bind(6, info.inspector).bind(7, info.started_at.ns);
+    if (info.ended_at) ins.bind(8, info.ended_at->ns); else ins.bindNull(8);
+    ins.bind(9, info.settings_json).run();
+    return store;
+}
+
+std::unique_ptr<InspectionStore> InspectionStore::open(const fs::path& dir, Mode mode) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw StoreError(K::NotAnInspection, dir.string() + " is not a folder. Open an inspection folder "
+                                                            "(it contains " + kDatabaseName + ").");
+    const fs::path file = dir / kDatabaseName;
+    if (!fs::is_regular_file(file, ec))
+        throw StoreError(K::NotAnInspection, dir.string() + " is not a SiteWalk inspection (no " + kDatabaseName +
+                                                 " in it). Pick the folder a mission or an import created.");
+    if (mode == Mode::ReadWrite && (!writableDir(dir) || ::access(file.c_str(), W_OK) != 0))
+        throw StoreError(K::ReadOnly, "The inspection in " + dir.string() + " is read-only. Open it read-only "
+                                      "to look at it, or copy the folder somewhere writable to continue it.");
+
+    sqlite3* db = nullptr;
+    if (mode == Mode::ReadWrite) {
+        db = openDatabase(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX, "opening the inspection");
+    } else {
+        // A read-only folder cannot hold WAL's shared-memory file: fall back to immutable.
+        const std::string uri = "file:" + file.string() + (writableDir(dir) ? "?mode=ro" : "?immutable=1");
+        db = openDatabase(uri, SQLITE_OPEN_READONLY | SQLITE_OPEN_FULLMUTEX, "opening the inspection");
+    }
+    std::unique_ptr<InspectionStore> store(new InspectionStore(dir, db, mode));
+
+    int app_id = 0, version = 0;
+    try {
+        app_id = pragmaInt(db, "application_id");
+        version = pragmaInt(db, "user_version");
+    } catch (const StoreError&) {
+        throw StoreError(K::NotAnInspection, file.string() + " is not a SiteWalk inspection database (it is not "
+                                                             "SQLite or is damaged). Nothing was changed.");
+    }
+    if (app_id != schema::kApplicationId)
+        throw StoreError(K::NotAnInspection, file.string() + " is a database of another program, not a SiteWalk "
+                                                             "inspection. Nothing was changed.");
+    if (version > schema::latestVersion())
+        throw StoreError(K::NewerSchema, "This inspection was written by a newer SiteWalk (schema " +
+                                             std::to_string(version) + "; this version reads up to " +
+                                             std::to_string(schema::latestVersion()) +
+                                             "). Update SiteWalk to open it. Nothing was changed.");
+    if (mode == Mode::ReadOnly) {
+        if (version < schema::latestVersion())
+            throw StoreError(K::ReadOnly, "This inspection uses an older format (schema " + std::to_string(version) +
+                                              "). Open it once for writing to upgrade it.");
+        sql::exec(db, "PRAGMA foreign_keys=ON");
+        return store;
+    }
+    configureWritable(db);
+    if (version < schema::latestVersion()) {
+        // Keep a copy of the old database beside the new one before upgrading it.
+        const fs::path backup = dir / (std::string(kDatabaseName) + ".v" + std::to_string(version) + ".bak");
+        if (!fs::exists(backup, ec)) {
+            sql::Stmt vac(db, "VACUUM INTO ?");
+            vac.bind(1, backup.string()).run();
+        }
+        schema::migrate(db, schema::latestVersion());
+    }
+    return store;
+}
+
+int InspectionStore::schemaVersion() const { return pragmaInt(db_, "user_version"); }
+
+std::string InspectionStore::integrityCheck() const {
+    sql::Stmt q(db_, "PRAGMA integrity_check");
+    std::string out;
+    while (q.step()) out += (out.empty() ? "" : "; ") + q.text(0);
+    return out;
+}
+
+void InspectionStore::begin() {
+    if (tx_depth_++ == 0) sql::exec(db_, "BEGIN IMMEDIATE");
+}
+void InspectionStore::commit() {
+    if (--tx_depth_ == 0) sql::exec(db_, "COMMIT");
+}
+void InspectionStore::rollback() {
+    if (--tx_depth_ == 0) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+InspectionInfo InspectionStore::info() const {
+    sql::Stmt q(db_, "SELECT uuid, site, source_kind, source, robot, inspector, started_at_ns, ended_at_ns, "
+                     "settings_json FROM inspection WHERE id = 1");
+    if (!q.step()) throw StoreError(K::Corrupt, "The inspection record is missing from " + dir_.string() + ".");
+    InspectionInfo i;
+    i.uuid = q.text(0); i.site = q.text(1); i.source_kind = q.text(2); i.source = q.text(3);
+    i.robot = q.text(4); i.inspector = q.text(5); i.started_at = {q.i64(6)};
+    if (!q.isNull(7)) i.ended_at = Timestamp{q.i64(7)};
+    i.settings_json = q.text(8);
+    return i;
+}
+
+void InspectionStore::setEnded(Timestamp ended_at) {
+    sql::Stmt(db_, "UPDATE inspection SET ended_at_ns = ? WHERE id = 1").bind(1, ended_at.ns).run();
+}
+
+void InspectionStore::setSettings(const std::string& settings_json) {
+    sql::Stmt(db_, "UPDATE inspection SET settings_json = ? WHERE id = 1").bind(1, settings_json).run();
+}
+
+// ---- frames ---------------------------------------------------------------------------
+
+int InspectionStore::frameCount() const {
+    sql::Stmt q(db_, "SELECT COUNT(*) FROM frames");
+    q.step();
+    return static_cast<int>(q.i64(0));
+}
+
+int InspectionStore::nextFrameIndex() const {
+    sql::Stmt q(db_, "SELECT COALESCE(MAX(idx) + 1, 0) FROM frames");
+    q.step();
+    return static_cast<int>(q.i64(0));
+}
+
+Id InspectionStore::addFrame(FrameRecord frame, std::span<const std::uint8_t> image_bytes,
+                             const std::string& extension) {
+    if (frame.index < 0) frame.index = nextFrameIndex();
+    char name[96];
+    std::snprintf(name, sizeof name, "frame_%06d_t%010.3fs.%s", frame.index, frame.stamp.seconds(),
+                  extension.c_str());
+    frame.image_path = std::string("frames/") + name;
+    const fs::path final_path = dir_ / frame.image_path;
+    const fs::path tmp_path = dir_ / "frames" / (std::string(".partial-") + name);
+
+    // Write the image beside its final name, then rename: a reader never sees half a file.
+    std::FILE* f = std::fopen(tmp_path.c_str(), "wb");
+    if (!f) throw StoreError(errno == EROFS || errno == EACCES ? K::ReadOnly : K::Io,
+                             "Cannot save frame " + std::to_string(frame.index) + ": " + std::strerror(errno));
+    const std::size_t written = std::fwrite(image_bytes.data(), 1, image_bytes.size(), f);
+    const int write_errno = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (written != image_bytes.size() || !closed) {
+        std::remove(tmp_path.c_str());
+        const bool full = write_errno == ENOSPC || write_errno == EFBIG || write_errno == EDQUOT;
+        throw StoreError(full ? K::DiskFull : K::Io,
+                         std::string(full ? "The disk is full" : "Could not write") + " while saving frame " +
+                             std::to_string(frame.index) + " (" + std::strerror(write_errno) +
+                             "). Free some space and continue: every frame saved before it is kept.");
+    }
+    std::error_code ec;
+    fs::rename(tmp_path, final_path, ec);
+    if (ec) {
+        std::remove(tmp_path.c_str());
+        throw StoreError(K::Io, "Could not save frame " + std::to_string(frame.index) + ": " + ec.message());
+    }
+    try {
+        return addFrameRecord(frame);
+    } catch (...) {
+        std::remove(final_path.c_str());
+        throw;
+    }
+}
+
+Id InspectionStore::addFrameRecord(const FrameRecord& in) {
+    FrameRecord frame = in;
+    if (frame.index < 0) frame.index = nextFrameIndex();
+    sql::Stmt ins(db_, "INSERT INTO frames (idx, stamp_ns, image_path, width, height, has_pose, px, py, pz, "
+                       "qw, qx, qy, qz, source, gt_label, gt_hazards) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    ins.bind(1, frame.index).bind(2, frame.stamp.ns).bind(3, frame.image_path).bind(4, frame.width);
+    ins.bind(5, frame.height).bind(6, frame.pose ? 1 : 0);
+    if (frame.pose) {
+        const Eigen::Vector3d t = frame.pose->translation();
+        const Eigen::Quaterniond q(frame.pose->rotation());
+        ins.bind(7, t.x()).bind(8, t.y()).bind(9, t.z()).bind(10, q.w()).bind(11, q.x()).bind(12, q.y()).bind(13, q.z());
+    } else {
+        for (int i = 7; i <= 13; ++i) ins.bindNull(i);
+    }
+    ins.bind(14, frame.source).bind(15, frame.gt_label).bind(16, nlohmann::json(frame.gt_hazards).dump());
+    ins.run();
+    return sqlite3_last_insert_rowid(db_);
+}
+
+static constexpr const char* kFrameColumns =
+    "SELECT id, idx, stamp_ns, image_path, width, height, has_pose, px, py, pz, qw, qx, qy, qz, source, "
+    "gt_label, gt_hazards FROM frames ";
+
+FrameRecord rows::frame(const sql::Stmt& q) {
+    FrameRecord f;
+    f.id = q.i64(0); f.index = static_cast<int>(q.i64(1)); f.stamp = {q.i64(2)}; f.image_path = q.text(3);
+    f.width = static_cast<int>(q.i64(4)); f.height = static_cast<int>(q.i64(5));
+    if (q.i64(6)) {
+        Pose3 p = Pose3::Identity();
+        p.linear() = Eigen::Quaterniond(q.f64(10), q.f64(11), q.f64(12), q.f64(13)).normalized().toRotationMatrix();
+        p.translation() = Eigen::Vector3d(q.f64(7), q.f64(8), q.f64(9));
+        f.pose = p;
+    }
+    f.source = q.text(14);
+    if (!q.isNull(15)) f.gt_label = q.text(15);
+    const auto hz = nlohmann::json::parse(q.text(16), nullptr, false);
+    if (hz.is_array())
+        for (const auto& h : hz)
+            if (h.is_string()) f.gt_hazards.push_back(h.get<std::string>());
+    return f;
+}
+
+std::optional<FrameRecord> InspectionStore::frame(Id id) const {
+    sql::Stmt q(db_, std::string(kFrameColumns) + "WHERE id = ?");
+    q.bind(1, id);
+    if (!q.step()) return std::nullopt;
+    return rows::frame(q);
+}
+
+std::optional<FrameRecord> InspectionStore::frameByIndex(int index) const {
+    sql::Stmt q(db_, std::string(kFrameColumns) + "WHERE idx = ?");
+    q.bind(1, index);
+    if (!q.step()) return std::nullopt;
+    return rows::frame(q);
+}
+
+std::vector<FrameRecord> InspectionStore::frames() const {
+    sql::Stmt q(db_, std::string(kFrameColumns) + "ORDER BY idx");
+    std::vector<FrameRecord> out;
+    while (q.step()) out.push_back(rows::frame(q));
+    return out;
+}
+
+Id InspectionStore::addMapFile(const MapFileRecord& map) {
+    sql::Stmt(db_, "INSERT INTO map_files (kind, path, created_at_ns) VALUES (?, ?, ?)")
+        .bind(1, map.kind).bind(2, map.path).bind(3, map.created_at.ns ? map.created_at.ns : wallNow().ns).run();
+    return sqlite3_last_insert_rowid(db_);
+}
+
+std::vector<MapFileRecord> InspectionStore::mapFiles() const {
+    sql::Stmt q(db_, "SELECT id, kind, path, created_at_ns FROM map_files ORDER BY id");
+    std::vector<MapFileRecord> out;
+    while (q.step()) out.push_back({q.i64(0), q.text(1), q.text(2), {q.i64(3)}});
+    return out;
+}
+
+}  // namespace sitewalk::core

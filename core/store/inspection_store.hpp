@@ -1,0 +1,134 @@
+#pragma once
+// One inspection = one folder: inspection.sqlite (WAL, foreign keys, versioned schema),
+// frames/ with the images, maps/ and exports/. The database, not memory, is the truth.
+//
+// Threads: an InspectionStore is used by one thread at a time. Other threads open their
+// own InspectionStore on the same folder (WAL lets readers run beside the writer).
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/store/records.hpp"
+#include "core/store/store_error.hpp"
+
+struct sqlite3;
+
+namespace sitewalk::core {
+
+class InspectionStore {
+public:
+    enum class Mode { ReadWrite, ReadOnly };
+    static constexpr int kSchemaVersion = 2;
+    static constexpr const char* kDatabaseName = "inspection.sqlite";
+
+    // Creates a new inspection in `dir` (made if missing; must be empty or absent).
+    static std::unique_ptr<InspectionStore> create(const std::filesystem::path& dir,
+                                                   InspectionInfo info);
+    // Opens an existing inspection, migrating an older schema forward (ReadWrite only).
+    static std::unique_ptr<InspectionStore> open(const std::filesystem::path& dir,
+                                                 Mode mode = Mode::ReadWrite);
+    static bool isInspection(const std::filesystem::path& dir);
+
+    ~InspectionStore();
+    InspectionStore(const InspectionStore&) = delete;
+    InspectionStore& operator=(const InspectionStore&) = delete;
+
+    const std::filesystem::path& dir() const { return dir_; }
+    std::filesystem::path absolute(const std::string& relative) const { return dir_ / relative; }
+    bool readOnly() const { return mode_ == Mode::ReadOnly; }
+    int schemaVersion() const;
+
+    // Inspection
+    InspectionInfo info() const;
+    void setEnded(Timestamp ended_at);
+    void setSettings(const std::string& settings_json);
+
+    // Frames: the image is written to frames/ first (atomically), then the row committed.
+    Id addFrame(FrameRecord frame, std::span<const std::uint8_t> image_bytes,
+                const std::string& extension = "jpg");
+    // Adds a frame whose image already sits inside the inspection folder.
+    Id addFrameRecord(const FrameRecord& frame);
+    std::optional<FrameRecord> frame(Id id) const;
+    std::optional<FrameRecord> frameByIndex(int index) const;
+    std::vector<FrameRecord> frames() const;
+    int frameCount() const;
+    int nextFrameIndex() const;
+
+    // Stage artifacts
+    void upsertClause(const ClauseRecord& clause);
+    std::optional<ClauseRecord> clause(const std::string& clause_id) const;
+    Id addModelCall(const ModelCallRecord& call);
+    std::optional<ModelCallRecord> modelCall(Id id) const;
+    std::vector<ModelCallRecord> modelCalls(std::optional<Id> frame_id = std::nullopt) const;
+    Id addCaption(const CaptionRecord& caption);
+    Id addRetrieval(const RetrievalRecord& retrieval);   // clauses must be upserted first
+    Id addRuleSet(const RuleSetRecord& rules);           // fills rule ids in the store only
+    Id addAssessment(const AssessmentRecord& assessment);
+    // The newest artifact of each kind for a frame (re-runs add, never overwrite).
+    std::optional<CaptionRecord> latestCaption(Id frame_id) const;
+    std::optional<RetrievalRecord> latestRetrieval(Id frame_id) const;
+    std::optional<RuleSetRecord> latestRuleSet(Id frame_id) const;
+    std::optional<AssessmentRecord> latestAssessment(Id frame_id) const;
+    std::vector<AssessmentRecord> latestAssessments() const;   // one per frame, frame order
+    std::optional<RuleRecord> rule(Id rule_id) const;
+
+    // Human overrides of a frame's verdict (kept beside the model's verdict).
+    void setOverride(const FrameOverride& o);
+    void clearOverride(Id frame_id, const std::string& who);
+    std::optional<FrameOverride> override_(Id frame_id) const;
+
+    // Report and findings
+    Id addReport(const ReportRecord& report);
+    std::optional<ReportRecord> latestReport() const;
+    Id addFinding(const FindingRecord& finding);
+    // Writes every field of `finding` and logs each changed field to the audit log.
+    void updateFinding(const FindingRecord& finding, const std::string& who);
+    void deleteFinding(Id finding_id, const std::string& who);
+    std::optional<FindingRecord> finding(Id id) const;
+    std::vector<FindingRecord> findings(std::optional<Id> report_id = std::nullopt) const;
+
+    // Audit log of human edits.
+    Id logEdit(const AuditEntry& entry);
+    std::vector<AuditEntry> auditLog() const;
+
+    // Map files kept in maps/.
+    Id addMapFile(const MapFileRecord& map);
+    std::vector<MapFileRecord> mapFiles() const;
+
+    // Trace queries.
+    FrameTrace traceFrame(Id frame_id) const;
+    FindingTrace traceFinding(Id finding_id) const;
+
+    // Runs `fn` inside one transaction (commit on return, rollback on exception).
+    template <class Fn>
+    void transaction(Fn&& fn) {
+        begin();
+        try {
+            fn();
+        } catch (...) {
+            rollback();
+            throw;
+        }
+        commit();
+    }
+
+    std::string integrityCheck() const;  // "ok" when the database is sound
+
+    sqlite3* handle() const { return db_; }  // for tests and migrations only
+
+private:
+    InspectionStore(std::filesystem::path dir, sqlite3* db, Mode mode);
+    void begin();
+    void commit();
+    void rollback();
+
+    std::filesystem::path dir_;
+    sqlite3* db_ = nullptr;
+    Mode mode_;
+    int tx_depth_ = 0;
+};
+
+}  // namespace sitewalk::core

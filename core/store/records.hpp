@@ -1,0 +1,188 @@
+#pragma once
+// The records of one inspection, as stored. Ids are the database's row ids: stable for
+// the life of the inspection. Every derived record names the records it came from.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types/pose.hpp"
+#include "core/types/time.hpp"
+
+namespace sitewalk::core {
+
+using Id = std::int64_t;
+
+struct InspectionInfo {
+    std::string uuid;           // set by the store on create
+    std::string site;           // e.g. "Scene A (simulated)"
+    std::string source_kind;    // "simulator" | "go2" | "video" | "camera" | "import"
+    std::string source;         // scene id, video path, robot address ...
+    std::string robot;          // "Unitree Go2 EDU (simulated)"
+    std::string inspector;
+    Timestamp started_at;       // wall clock
+    std::optional<Timestamp> ended_at;
+    std::string settings_json = "{}";  // a snapshot of the settings used
+};
+
+struct FrameRecord {
+    Id id = 0;
+    int index = -1;             // 0-based capture order; -1 = the next free index
+    Timestamp stamp;            // capture time on the source's clock
+    std::string image_path;     // relative to the inspection folder
+    int width = 0, height = 0;
+    std::optional<Pose3> pose;  // robot (base) pose in the map frame at capture
+    std::string source;         // "sim:A", "video:site.mp4", "go2:front"
+    std::optional<std::string> gt_label;        // "safe" | "unsafe" (ground truth)
+    std::vector<std::string> gt_hazards;        // visible hazard ids (ground truth)
+};
+
+struct ClauseRecord {
+    std::string clause_id;      // citation, e.g. "1926.1053(b)(1)"
+    std::string section;        // "1926.1053"
+    std::string title;          // section title
+    std::string text;
+};
+
+struct ModelCallRecord {
+    Id id = 0;
+    std::optional<Id> frame_id;
+    std::string stage;          // "B1" .. "B4", "embed"
+    std::string model;
+    std::string model_digest;
+    std::string template_id;
+    int template_version = 0;
+    std::string prompt_hash;    // sha256 of the full request body
+    std::string options_json = "{}";
+    Timestamp started_at;
+    double duration_ms = 0, load_ms = 0;
+    int prompt_tokens = 0, eval_tokens = 0;
+    std::string raw_reply;
+    std::string thinking;       // reasoning text stripped from the reply (deepseek-r1)
+    std::string error;          // empty when the call succeeded
+};
+
+struct CaptionRecord {
+    Id id = 0;
+    Id frame_id = 0;
+    std::string text;
+    std::optional<Id> model_call_id;
+};
+
+struct RetrievedClause {
+    std::string clause_id;
+    double score = 0;
+};
+
+struct RetrievalRecord {
+    Id id = 0;
+    Id frame_id = 0;
+    std::optional<Id> caption_id;
+    std::string query;
+    std::string mode;           // "bm25" | "hybrid"
+    std::vector<RetrievedClause> clauses;  // best first
+};
+
+struct RuleRecord {
+    Id id = 0;
+    std::string kind;           // "safe" | "unsafe"
+    int position = 0;
+    std::string principle;      // abstract principle
+    std::string criterion;      // measurable check
+    std::vector<std::string> clause_ids;
+    std::string flags;          // e.g. "dropped citation 1926.999(a)"
+};
+
+struct RuleSetRecord {
+    Id id = 0;
+    Id frame_id = 0;
+    std::optional<Id> caption_id;
+    std::optional<Id> retrieval_id;
+    std::optional<Id> model_call_id;
+    std::vector<RuleRecord> rules;
+};
+
+struct AssessmentRecord {
+    Id id = 0;
+    Id frame_id = 0;
+    std::optional<Id> rule_set_id;
+    std::string status = "ok";  // "ok" | "failed" | "held" (held for review)
+    int severity = 0;           // 1..5 when status is ok or held
+    std::string label;          // "safe" | "unsafe" ("" when failed)
+    std::string reason;         // one sentence
+    std::optional<Id> cited_rule_id;
+    std::optional<Id> model_call_id;
+};
+
+struct FrameOverride {
+    Id frame_id = 0;
+    std::string label;          // "safe" | "unsafe"
+    std::string reason;
+    std::string who;
+    Timestamp at;
+};
+
+struct FindingRecord {
+    Id id = 0;
+    std::optional<Id> report_id;
+    std::string status = "open";  // open | confirmed | false_alarm | resolved
+    std::string title;
+    std::string text;
+    int severity = 0;
+    std::string category;         // falls | housekeeping | ppe | electrical | struck_by | other
+    std::string corrective_action;
+    std::string responsible;
+    std::string due_date;         // ISO date or ""
+    std::string origin = "model"; // "model" | "human"
+    std::vector<Id> frame_ids;
+    std::vector<std::string> clause_ids;
+    std::string flags;            // e.g. "dropped invented frame 999"
+    bool locked = false;          // set by an inspector: kept when the report is regenerated
+};
+
+struct ReportRecord {
+    Id id = 0;
+    std::string format;           // "formal" | "checklist" | "log"
+    std::string rendered_text;
+    std::optional<Id> model_call_id;
+    Timestamp created_at;
+};
+
+struct AuditEntry {
+    Id id = 0;
+    std::string entity;           // "finding", "frame", "report" ...
+    Id entity_id = 0;
+    std::string field;
+    std::string old_value;
+    std::string new_value;
+    std::string who;
+    Timestamp at;
+};
+
+struct MapFileRecord {
+    Id id = 0;
+    std::string kind;             // "points_pcd" | "octomap_bt" | "pose_graph_json" | "grid_png"
+    std::string path;             // relative to the inspection folder
+    Timestamp created_at;
+};
+
+// Everything derived from one frame, for the trace view.
+struct FrameTrace {
+    FrameRecord frame;
+    std::optional<CaptionRecord> caption;
+    std::optional<RetrievalRecord> retrieval;
+    std::optional<RuleSetRecord> rules;
+    std::optional<AssessmentRecord> assessment;
+    std::optional<FrameOverride> override_;
+    std::vector<ClauseRecord> clauses;      // full text of every clause the chain cites
+    std::vector<ModelCallRecord> calls;     // the model calls behind the artifacts
+    std::vector<Id> finding_ids;            // findings that cite this frame
+};
+
+struct FindingTrace {
+    FindingRecord finding;
+    std::vector<ClauseRecord> clauses;
+    std::vector<FrameTrace> frames;
+};
+
+}  // namespace sitewalk::core

@@ -1,0 +1,147 @@
+#include "core/store/schema.hpp"
+
+#include <string>
+
+#include "core/store/sqlite_util.hpp"
+
+namespace sitewalk::core::schema {
+
+namespace {
+
+// Version 1: the inspection, its frames, every stage's artifacts, report, audit log.
+constexpr const char* kV1 = R"SQL(
+CREATE TABLE inspection (
+  id INTEGER PRIMARY KEY CHECK (id = 1),
+  uuid TEXT NOT NULL, site TEXT NOT NULL, source_kind TEXT NOT NULL, source TEXT NOT NULL,
+  robot TEXT NOT NULL, inspector TEXT NOT NULL DEFAULT '',
+  started_at_ns INTEGER NOT NULL, ended_at_ns INTEGER, settings_json TEXT NOT NULL DEFAULT '{}');
+
+CREATE TABLE frames (
+  id INTEGER PRIMARY KEY, idx INTEGER NOT NULL UNIQUE, stamp_ns INTEGER NOT NULL,
+  image_path TEXT NOT NULL, width INTEGER NOT NULL DEFAULT 0, height INTEGER NOT NULL DEFAULT 0,
+  has_pose INTEGER NOT NULL DEFAULT 0,
+  px REAL, py REAL, pz REAL, qw REAL, qx REAL, qy REAL, qz REAL,
+  source TEXT NOT NULL DEFAULT '', gt_label TEXT CHECK (gt_label IN ('safe', 'unsafe')),
+  gt_hazards TEXT NOT NULL DEFAULT '[]');
+
+CREATE TABLE clauses (
+  clause_id TEXT PRIMARY KEY, section TEXT NOT NULL, title TEXT NOT NULL, text TEXT NOT NULL);
+
+CREATE TABLE model_calls (
+  id INTEGER PRIMARY KEY, frame_id INTEGER REFERENCES frames(id),
+  stage TEXT NOT NULL, model TEXT NOT NULL, model_digest TEXT NOT NULL DEFAULT '',
+  template_id TEXT NOT NULL DEFAULT '', template_version INTEGER NOT NULL DEFAULT 0,
+  prompt_hash TEXT NOT NULL DEFAULT '', options_json TEXT NOT NULL DEFAULT '{}',
+  started_at_ns INTEGER NOT NULL, duration_ms REAL NOT NULL DEFAULT 0, load_ms REAL NOT NULL DEFAULT 0,
+  prompt_tokens INTEGER NOT NULL DEFAULT 0, eval_tokens INTEGER NOT NULL DEFAULT 0,
+  raw_reply TEXT NOT NULL DEFAULT '', thinking TEXT NOT NULL DEFAULT '', error TEXT NOT NULL DEFAULT '');
+CREATE INDEX model_calls_by_hash ON model_calls(prompt_hash);
+CREATE INDEX model_calls_by_frame ON model_calls(frame_id);
+
+CREATE TABLE captions (
+  id INTEGER PRIMARY KEY, frame_id INTEGER NOT NULL REFERENCES frames(id),
+  text TEXT NOT NULL, model_call_id INTEGER REFERENCES model_calls(id));
+CREATE INDEX captions_by_frame ON captions(frame_id);
+
+CREATE TABLE retrievals (
+  id INTEGER PRIMARY KEY, frame_id INTEGER NOT NULL REFERENCES frames(id),
+  caption_id INTEGER REFERENCES captions(id), query TEXT NOT NULL, mode TEXT NOT NULL);
+CREATE INDEX retrievals_by_frame ON retrievals(frame_id);
+CREATE TABLE retrieved_clauses (
+  retrieval_id INTEGER NOT NULL REFERENCES retrievals(id), rank INTEGER NOT NULL,
+  clause_id TEXT NOT NULL REFERENCES clauses(clause_id), score REAL NOT NULL,
+  PRIMARY KEY (retrieval_id, rank));
+
+CREATE TABLE rule_sets (
+  id INTEGER PRIMARY KEY, frame_id INTEGER NOT NULL REFERENCES frames(id),
+  caption_id INTEGER REFERENCES captions(id), retrieval_id INTEGER REFERENCES retrievals(id),
+  model_call_id INTEGER REFERENCES model_calls(id));
+CREATE INDEX rule_sets_by_frame ON rule_sets(frame_id);
+CREATE TABLE rules (
+  id INTEGER PRIMARY KEY, rule_set_id INTEGER NOT NULL REFERENCES rule_sets(id),
+  kind TEXT NOT NULL CHECK (kind IN ('safe', 'unsafe')), position INTEGER NOT NULL,
+  principle TEXT NOT NULL, criterion TEXT NOT NULL, flags TEXT NOT NULL DEFAULT '');
+CREATE TABLE rule_clauses (
+  rule_id INTEGER NOT NULL REFERENCES rules(id), clause_id TEXT NOT NULL REFERENCES clauses(clause_id),
+  PRIMARY KEY (rule_id, clause_id));
+
+CREATE TABLE assessments (
+  id INTEGER PRIMARY KEY, frame_id INTEGER NOT NULL REFERENCES frames(id),
+  rule_set_id INTEGER REFERENCES rule_sets(id),
+  status TEXT NOT NULL CHECK (status IN ('ok', 'failed', 'held')),
+  severity INTEGER NOT NULL CHECK (severity BETWEEN 0 AND 5),
+  label TEXT NOT NULL CHECK (label IN ('safe', 'unsafe', '')),
+  reason TEXT NOT NULL DEFAULT '', cited_rule_id INTEGER REFERENCES rules(id),
+  model_call_id INTEGER REFERENCES model_calls(id),
+  CHECK (status = 'failed' OR (severity BETWEEN 1 AND 5 AND label <> '')));
+CREATE INDEX assessments_by_frame ON assessments(frame_id);
+
+CREATE TABLE frame_overrides (
+  frame_id INTEGER PRIMARY KEY REFERENCES frames(id),
+  label TEXT NOT NULL CHECK (label IN ('safe', 'unsafe')), reason TEXT NOT NULL DEFAULT '',
+  who TEXT NOT NULL, at_ns INTEGER NOT NULL);
+
+CREATE TABLE reports (
+  id INTEGER PRIMARY KEY, format TEXT NOT NULL, rendered_text TEXT NOT NULL,
+  model_call_id INTEGER REFERENCES model_calls(id), created_at_ns INTEGER NOT NULL);
+
+CREATE TABLE findings (
+  id INTEGER PRIMARY KEY, report_id INTEGER REFERENCES reports(id),
+  status TEXT NOT NULL CHECK (status IN ('open', 'confirmed', 'false_alarm', 'resolved')),
+  title TEXT NOT NULL, text TEXT NOT NULL DEFAULT '',
+  severity INTEGER NOT NULL DEFAULT 0 CHECK (severity BETWEEN 0 AND 5),
+  category TEXT NOT NULL DEFAULT '', corrective_action TEXT NOT NULL DEFAULT '',
+  responsible TEXT NOT NULL DEFAULT '', due_date TEXT NOT NULL DEFAULT '',
+  origin TEXT NOT NULL DEFAULT 'model' CHECK (origin IN ('model', 'human')),
+  flags TEXT NOT NULL DEFAULT '');
+CREATE TABLE finding_frames (
+  finding_id INTEGER NOT NULL REFERENCES findings(id) ON DELETE CASCADE,
+  frame_id INTEGER NOT NULL REFERENCES frames(id), PRIMARY KEY (finding_id, frame_id));
+CREATE INDEX finding_frames_by_frame ON finding_frames(frame_id);
+CREATE TABLE finding_clauses (
+  finding_id INTEGER NOT NULL REFERENCES findings(id) ON DELETE CASCADE,
+  clause_id TEXT NOT NULL REFERENCES clauses(clause_id), PRIMARY KEY (finding_id, clause_id));
+
+CREATE TABLE audit_log (
+  id INTEGER PRIMARY KEY, entity TEXT NOT NULL, entity_id INTEGER NOT NULL, field TEXT NOT NULL,
+  old_value TEXT NOT NULL, new_value TEXT NOT NULL, who TEXT NOT NULL, at_ns INTEGER NOT NULL);
+
+CREATE TABLE map_files (
+  id INTEGER PRIMARY KEY, kind TEXT NOT NULL, path TEXT NOT NULL, created_at_ns INTEGER NOT NULL);
+)SQL";
+
+// Version 2: findings an inspector has locked survive a regenerated report.
+constexpr const char* kV2 = R"SQL(
+ALTER TABLE findings ADD COLUMN locked INTEGER NOT NULL DEFAULT 0;
+CREATE INDEX audit_by_entity ON audit_log(entity, entity_id);
+)SQL";
+
+constexpr const char* const kMigrations[] = {kV1, kV2};
+
+int userVersion(sqlite3* db) {
+    sql::Stmt q(db, "PRAGMA user_version");
+    q.step();
+    return static_cast<int>(q.i64(0));
+}
+
+}  // namespace
+
+std::span<const char* const> migrations() { return kMigrations; }
+int latestVersion() { return static_cast<int>(std::size(kMigrations)); }
+
+void migrate(sqlite3* db, int target) {
+    int version = userVersion(db);
+    if (version >= target) return;
+    sql::exec(db, "BEGIN IMMEDIATE");
+    try {
+        for (; version < target; ++version) sql::exec(db, kMigrations[version]);
+        sql::exec(db, ("PRAGMA user_version = " + std::to_string(target)).c_str());
+        sql::exec(db, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
+        sql::exec(db, "COMMIT");
+    } catch (...) {
+        sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+        throw;
+    }
+}
+
+}  // namespace sitewalk::core::schema

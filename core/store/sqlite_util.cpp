@@ -1,0 +1,95 @@
+#include "core/store/sqlite_util.hpp"
+
+namespace sitewalk::core::sql {
+
+void fail(sqlite3* db, int rc, const std::string& what) {
+    const int primary = rc & 0xff;
+    const std::string detail = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    using K = StoreError::Kind;
+    switch (primary) {
+        case SQLITE_FULL:
+            throw StoreError(K::DiskFull, "The disk is full while " + what +
+                                              ". Free some space and continue: everything saved so far is kept.");
+        case SQLITE_READONLY:
+        case SQLITE_PERM:
+            throw StoreError(K::ReadOnly, "The inspection cannot be written while " + what +
+                                              " (read-only). Copy it to a writable folder or open it read-only.");
+        case SQLITE_CORRUPT:
+        case SQLITE_NOTADB:
+            throw StoreError(K::Corrupt, "The inspection database is damaged (" + detail + ") while " +
+                                             what + ". Restore it from a backup or export what can be read.");
+        case SQLITE_BUSY:
+        case SQLITE_LOCKED:
+            throw StoreError(K::Busy, "The inspection is busy in another program while " + what +
+                                          ". Close the other program and try again.");
+        case SQLITE_IOERR:
+        case SQLITE_CANTOPEN:
+            throw StoreError(K::Io, "Could not read or write the inspection while " + what + ": " + detail);
+        case SQLITE_CONSTRAINT:
+            throw StoreError(K::Invalid, "Refused to store inconsistent data while " + what + ": " + detail);
+        default:
+            throw StoreError(K::Io, "Database error while " + what + ": " + detail);
+    }
+}
+
+void exec(sqlite3* db, const char* sql) {
+    char* err = nullptr;
+    const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &err);
+    if (err) sqlite3_free(err);
+    if (rc != SQLITE_OK) fail(db, rc, "updating the database");
+}
+
+Stmt::Stmt(sqlite3* db, std::string_view sql) : db_(db), sql_(sql) {
+    const int rc = sqlite3_prepare_v2(db_, sql_.c_str(), static_cast<int>(sql_.size()), &stmt_, nullptr);
+    if (rc != SQLITE_OK) fail(db_, rc, "preparing a query");
+}
+
+Stmt::~Stmt() { sqlite3_finalize(stmt_); }
+
+Stmt& Stmt::bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+}
+Stmt& Stmt::bind(int i, double v) {
+    sqlite3_bind_double(stmt_, i, v);
+    return *this;
+}
+Stmt& Stmt::bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+}
+Stmt& Stmt::bindNull(int i) {
+    sqlite3_bind_null(stmt_, i);
+    return *this;
+}
+
+bool Stmt::step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    fail(db_, rc, "saving to the inspection");
+}
+
+void Stmt::run() {
+    step();
+    sqlite3_reset(stmt_);
+}
+
+void Stmt::reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+}
+
+std::int64_t Stmt::i64(int col) const { return sqlite3_column_int64(stmt_, col); }
+double Stmt::f64(int col) const { return sqlite3_column_double(stmt_, col); }
+std::string Stmt::text(int col) const {
+    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, col));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col))) : std::string();
+}
+bool Stmt::isNull(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
+std::optional<std::int64_t> Stmt::optI64(int col) const {
+    if (isNull(col)) return std::nullopt;
+    return i64(col);
+}
+
+}  // namespace sitewalk::core::sql

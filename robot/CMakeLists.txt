@@ -1,0 +1,10 @@
+# sitewalk_robot: the RobotLink interface, the simulated Go2 (sim/) and the real one (go2/).
+add_library(sitewalk_robot STATIC link/robot_link.cpp)
+target_link_libraries(sitewalk_robot PUBLIC sitewalk_core)
+sitewalk_target_options(sitewalk_robot)
+foreach(part sim go2)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+    target_link_libraries(sitewalk_robot PUBLIC sitewalk_robot_${part})
+  endif()
+endforeach()

@@ -1,0 +1,275 @@
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <fstream>
+
+#include "core/store/inspection_store.hpp"
+#include "core/store/schema.hpp"
+#include "tests/core/store/test_util.hpp"
+
+using namespace sitewalk::core;
+using sitewalk::core::test::TempDir;
+
+namespace {
+
+struct Pipeline {
+    Id frame, caption, retrieval, rules, assessment, finding;
+};
+
+// One frame through all four stages, as the AI pipeline writes it.
+Pipeline writeFullChain(InspectionStore& s, double t) {
+    Pipeline p{};
+    auto f = test::sampleFrame(t);
+    f.gt_label = "unsafe";
+    f.gt_hazards = {"A1", "A4"};
+    p.frame = s.addFrame(f, test::fakeJpeg(100));
+    s.upsertClause({"1926.1053(b)(1)", "1926.1053", "Ladders.", "Ladders shall extend at least 3 feet ..."});
+    s.upsertClause({"1926.25(a)", "1926.25", "Housekeeping.", "Form and scrap lumber ... shall be kept cleared"});
+    ModelCallRecord call;
+    call.frame_id = p.frame;
+    call.stage = "B1";
+    call.model = "gemma3:12b";
+    call.template_id = "caption";
+    call.template_version = 1;
+    call.prompt_hash = "abc";
+    call.started_at = wallNow();
+    call.raw_reply = "{\"caption\": \"a ladder\"}";
+    const Id c1 = s.addModelCall(call);
+    p.caption = s.addCaption({0, p.frame, "A ladder leans on a machine next to bricks.", c1});
+    p.retrieval = s.addRetrieval({0, p.frame, p.caption, "ladder machine bricks", "bm25",
+                                  {{"1926.1053(b)(1)", 7.5}, {"1926.25(a)", 3.25}}});
+    call.stage = "B2";
+    const Id c2 = s.addModelCall(call);
+    RuleSetRecord rs{0, p.frame, p.caption, p.retrieval, c2, {}};
+    rs.rules.push_back({0, "unsafe", 1, "Ladders need stable support", "ladder rests on a machine", {"1926.1053(b)(1)"}, ""});
+    rs.rules.push_back({0, "safe", 1, "Walkways are clear", "no material in the aisle", {"1926.25(a)"}, ""});
+    p.rules = s.addRuleSet(rs);
+    const auto stored = s.latestRuleSet(p.frame);
+    call.stage = "B3";
+    const Id c3 = s.addModelCall(call);
+    p.assessment = s.addAssessment({0, p.frame, p.rules, "ok", 5, "unsafe", "The ladder is not secured.",
+                                    stored->rules.front().id, c3});
+    FindingRecord fi;
+    fi.title = "Unsecured ladder";
+    fi.severity = 5;
+    fi.category = "falls";
+    fi.frame_ids = {p.frame};
+    fi.clause_ids = {"1926.1053(b)(1)"};
+    p.finding = s.addFinding(fi);
+    return p;
+}
+
+}  // namespace
+
+TEST(InspectionStore, CreateMakesFolderWithDatabaseInWalModeAndForeignKeys) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "insp", test::sampleInfo());
+    EXPECT_TRUE(std::filesystem::is_regular_file(tmp.path() / "insp" / "inspection.sqlite"));
+    EXPECT_TRUE(std::filesystem::is_directory(tmp.path() / "insp" / "frames"));
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(s->handle(), "PRAGMA journal_mode", -1, &st, nullptr);
+    ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+    EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), "wal");
+    sqlite3_finalize(st);
+    sqlite3_prepare_v2(s->handle(), "PRAGMA foreign_keys", -1, &st, nullptr);
+    ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+    EXPECT_EQ(sqlite3_column_int(st, 0), 1);
+    sqlite3_finalize(st);
+    EXPECT_EQ(s->schemaVersion(), InspectionStore::kSchemaVersion);
+}
+
+TEST(InspectionStore, InspectionInfoRoundTripsWithSettingsSnapshot) {
+    TempDir tmp;
+    auto info = test::sampleInfo();
+    info.settings_json = R"({"fps":1})";
+    {
+        auto s = InspectionStore::create(tmp.path() / "i", info);
+        s->setEnded(Timestamp{123456789});
+    }
+    auto s = InspectionStore::open(tmp.path() / "i");
+    const auto back = s->info();
+    EXPECT_EQ(back.site, "Test site");
+    EXPECT_EQ(back.settings_json, R"({"fps":1})");
+    EXPECT_EQ(back.uuid.size(), 36u);
+    ASSERT_TRUE(back.ended_at);
+    EXPECT_EQ(back.ended_at->ns, 123456789);
+}
+
+TEST(InspectionStore, FramesKeepPoseGroundTruthAndImageFile) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    auto f = test::sampleFrame(1.5);
+    f.gt_label = "unsafe";
+    f.gt_hazards = {"A2"};
+    const auto bytes = test::fakeJpeg(50);
+    const Id id = s->addFrame(f, bytes);
+    const auto back = s->frame(id);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->index, 0);
+    EXPECT_EQ(back->stamp.ns, f.stamp.ns);
+    ASSERT_TRUE(back->pose);
+    EXPECT_TRUE(back->pose->isApprox(*f.pose, 1e-9));
+    EXPECT_EQ(back->gt_label, "unsafe");
+    EXPECT_EQ(back->gt_hazards, std::vector<std::string>{"A2"});
+    EXPECT_NE(back->image_path.find("t0000001.500s"), std::string::npos);  // time stamp in the name
+    std::ifstream in(s->absolute(back->image_path), std::ios::binary);
+    std::vector<std::uint8_t> read((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_EQ(read, bytes);
+    EXPECT_EQ(s->addFrame(test::sampleFrame(2.0), bytes), id + 1);
+    EXPECT_EQ(s->nextFrameIndex(), 2);
+}
+
+TEST(InspectionStore, DuplicateFrameIndexIsRefusedAndLeavesNoImage) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    auto f = test::sampleFrame(1.0);
+    f.index = 3;
+    s->addFrame(f, test::fakeJpeg(10));
+    f.stamp = Timestamp::fromSeconds(9.0);
+    EXPECT_THROW(s->addFrame(f, test::fakeJpeg(10)), StoreError);
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(tmp.path() / "i" / "frames")) files += e.is_regular_file();
+    EXPECT_EQ(files, 1);
+}
+
+TEST(InspectionStore, TraceFromFindingReachesFramesRulesClausesCaptionAndImage) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    const auto p = writeFullChain(*s, 1.0);
+    const auto t = s->traceFinding(p.finding);
+    EXPECT_EQ(t.finding.title, "Unsecured ladder");
+    ASSERT_EQ(t.clauses.size(), 1u);
+    EXPECT_EQ(t.clauses[0].title, "Ladders.");
+    ASSERT_EQ(t.frames.size(), 1u);
+    const auto& fr = t.frames[0];
+    EXPECT_EQ(fr.frame.id, p.frame);
+    ASSERT_TRUE(fr.caption);
+    EXPECT_EQ(fr.caption->text, "A ladder leans on a machine next to bricks.");
+    ASSERT_TRUE(fr.retrieval);
+    EXPECT_EQ(fr.retrieval->clauses.size(), 2u);
+    EXPECT_EQ(fr.retrieval->clauses[0].clause_id, "1926.1053(b)(1)");
+    EXPECT_DOUBLE_EQ(fr.retrieval->clauses[0].score, 7.5);
+    ASSERT_TRUE(fr.rules);
+    EXPECT_EQ(fr.rules->rules.size(), 2u);
+    EXPECT_EQ(fr.rules->caption_id, p.caption);
+    EXPECT_EQ(fr.rules->retrieval_id, p.retrieval);
+    ASSERT_TRUE(fr.assessment);
+    EXPECT_EQ(fr.assessment->severity, 5);
+    EXPECT_EQ(fr.assessment->rule_set_id, p.rules);
+    ASSERT_TRUE(fr.assessment->cited_rule_id);
+    EXPECT_EQ(s->rule(*fr.assessment->cited_rule_id)->principle, "Ladders need stable support");
+    EXPECT_EQ(fr.clauses.size(), 2u);
+    EXPECT_EQ(fr.calls.size(), 3u);
+    EXPECT_EQ(fr.finding_ids, std::vector<Id>{p.finding});
+    EXPECT_TRUE(std::filesystem::exists(s->absolute(fr.frame.image_path)));
+}
+
+TEST(InspectionStore, RerunAddsArtifactsAndLatestWins) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    const auto p = writeFullChain(*s, 1.0);
+    s->addAssessment({0, p.frame, p.rules, "ok", 2, "safe", "Second look: fine.", std::nullopt, std::nullopt});
+    EXPECT_EQ(s->latestAssessment(p.frame)->label, "safe");
+    const auto all = s->latestAssessments();
+    ASSERT_EQ(all.size(), 1u);
+    EXPECT_EQ(all[0].reason, "Second look: fine.");
+}
+
+TEST(InspectionStore, AssessmentOutsideSeverityRangeIsRefused) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    const Id f = s->addFrame(test::sampleFrame(1), test::fakeJpeg(5));
+    EXPECT_THROW(s->addAssessment({0, f, std::nullopt, "ok", 7, "unsafe", "x", std::nullopt, std::nullopt}), StoreError);
+    EXPECT_NO_THROW(s->addAssessment({0, f, std::nullopt, "failed", 0, "", "", std::nullopt, std::nullopt}));
+}
+
+TEST(InspectionStore, ArtifactForUnknownFrameIsRefusedByForeignKey) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    EXPECT_THROW(s->addCaption({0, 999, "ghost", std::nullopt}), StoreError);
+}
+
+TEST(InspectionStore, FindingEditsAreLoggedFieldByField) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    const auto p = writeFullChain(*s, 1.0);
+    auto f = *s->finding(p.finding);
+    f.status = "confirmed";
+    f.corrective_action = "Tie off the ladder";
+    f.clause_ids.push_back("1926.25(a)");
+    s->updateFinding(f, "ana");
+    const auto log = s->auditLog();
+    ASSERT_EQ(log.size(), 3u);
+    EXPECT_EQ(log[0].field, "status");
+    EXPECT_EQ(log[0].old_value, "open");
+    EXPECT_EQ(log[0].new_value, "confirmed");
+    EXPECT_EQ(log[0].who, "ana");
+    EXPECT_EQ(log[1].field, "corrective_action");
+    EXPECT_EQ(log[2].field, "clauses");
+    EXPECT_EQ(s->finding(p.finding)->clause_ids.size(), 2u);
+}
+
+TEST(InspectionStore, OverrideIsKeptBesideTheModelVerdictAndAudited) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    const auto p = writeFullChain(*s, 1.0);
+    s->setOverride({p.frame, "safe", "It is a water container", "ana", {}});
+    EXPECT_EQ(s->latestAssessment(p.frame)->label, "unsafe");
+    EXPECT_EQ(s->override_(p.frame)->label, "safe");
+    EXPECT_EQ(s->traceFrame(p.frame).override_->reason, "It is a water container");
+    s->clearOverride(p.frame, "ana");
+    EXPECT_FALSE(s->override_(p.frame));
+    const auto log = s->auditLog();
+    ASSERT_EQ(log.size(), 2u);
+    EXPECT_EQ(log[1].old_value, "safe");
+}
+
+TEST(InspectionStore, TransactionRollsBackEverythingOnError) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    EXPECT_THROW(s->transaction([&] {
+        s->addFrameRecord(test::sampleFrame(1));
+        throw std::runtime_error("boom");
+    }), std::runtime_error);
+    EXPECT_EQ(s->frameCount(), 0);
+}
+
+TEST(InspectionStore, OlderSchemaIsMigratedForwardKeepingDataAndABackup) {
+    TempDir tmp;
+    const auto dir = tmp.path() / "old";
+    std::filesystem::create_directories(dir / "frames");
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open((dir / "inspection.sqlite").c_str(), &db), SQLITE_OK);
+        ASSERT_EQ(sqlite3_exec(db, schema::migrations()[0], nullptr, nullptr, nullptr), SQLITE_OK);
+        const std::string setup =
+            "PRAGMA user_version = 1; PRAGMA application_id = " + std::to_string(schema::kApplicationId) + ";"
+            "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, started_at_ns) "
+            "VALUES (1, 'u', 'old site', 'simulator', 'A', 'go2', 5);"
+            "INSERT INTO findings (status, title) VALUES ('open', 'Old finding');";
+        ASSERT_EQ(sqlite3_exec(db, setup.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(db);
+    }
+    auto s = InspectionStore::open(dir);
+    EXPECT_EQ(s->schemaVersion(), 2);
+    EXPECT_EQ(s->info().site, "old site");
+    const auto fs = s->findings();
+    ASSERT_EQ(fs.size(), 1u);
+    EXPECT_EQ(fs[0].title, "Old finding");
+    EXPECT_FALSE(fs[0].locked);
+    EXPECT_TRUE(std::filesystem::exists(dir / "inspection.sqlite.v1.bak"));
+}
+
+TEST(InspectionStore, ReadOnlyOpenReadsButRefusesWrites) {
+    TempDir tmp;
+    { writeFullChain(*InspectionStore::create(tmp.path() / "i", test::sampleInfo()), 1.0); }
+    auto s = InspectionStore::open(tmp.path() / "i", InspectionStore::Mode::ReadOnly);
+    EXPECT_EQ(s->frameCount(), 1);
+    EXPECT_EQ(s->findings().size(), 1u);
+    try {
+        s->addFrameRecord(test::sampleFrame(3));
+        FAIL() << "write on a read-only store must throw";
+    } catch (const StoreError& e) {
+        EXPECT_EQ(e.kind(), StoreError::Kind::ReadOnly);
+    }
+}
