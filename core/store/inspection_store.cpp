@@ -223,7 +223,7 @@ Id InspectionStore::addFrame(FrameRecord frame, std::span<const std::uint8_t> im
                              const std::string& extension) {
     if (frame.index < 0) frame.index = nextFrameIndex();
     char name[96];
-    std::snprintf(name, sizeof name, "frame_%06d_t%010.3fs.%s", frame.index, frame.stamp.seconds(),
+    std::snprintf(name, sizeof name, "frame_%06d_t%011.3fs.%s", frame.index, frame.stamp.seconds(),
                   extension.c_str());
     frame.image_path = std::string("frames/") + name;
     const fs::path final_path = dir_ / frame.image_path;

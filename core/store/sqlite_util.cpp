@@ -1,14 +1,19 @@
 #include "core/store/sqlite_util.hpp"
 
+
 namespace sitewalk::core::sql {
 
 void fail(sqlite3* db, int rc, const std::string& what) {
     const int primary = rc & 0xff;
     const std::string detail = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
     using K = StoreError::Kind;
-    switch (primary) {
+    // A write refused for lack of space (or a file-size quota) surfaces as IOERR_WRITE: SQLite
+    // reports SQLITE_FULL only for short writes, and its saved errno is not reliable here.
+    const bool refused_write = rc == SQLITE_IOERR_WRITE || rc == SQLITE_IOERR_TRUNCATE || rc == SQLITE_IOERR_SHMSIZE;
+    const int effective = refused_write ? SQLITE_FULL : primary;
+    switch (effective) {
         case SQLITE_FULL:
-            throw StoreError(K::DiskFull, "The disk is full while " + what +
+            throw StoreError(K::DiskFull, "The disk is full (or refused the write) while " + what +
                                               ". Free some space and continue: everything saved so far is kept.");
         case SQLITE_READONLY:
         case SQLITE_PERM:
