@@ -3,6 +3,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.
 add_library(sitewalk_app_version INTERFACE)
 target_include_directories(sitewalk_app_version INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
+add_subdirectory(common)
 add_subdirectory(cli)
 if(SITEWALK_BUILD_GUI)
   add_subdirectory(gui)

@@ -21,7 +21,7 @@ function(sitewalk_add_gtest name)
     ENVIRONMENT "SITEWALK_DATA_DIR=${PROJECT_SOURCE_DIR};SITEWALK_BINARY_DIR=${PROJECT_BINARY_DIR}")
 endfunction()
 
-foreach(part core robot ai app)
+foreach(part core robot ai app packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

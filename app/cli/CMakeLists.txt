@@ -4,8 +4,9 @@ add_executable(sitewalk-cli
   commands.cpp
   cmd_info.cpp
   bench.cpp
+  cmd_paths.cpp
 )
-target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version
+target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
 sitewalk_target_options(sitewalk-cli)
 install(TARGETS sitewalk-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -18,5 +18,6 @@ std::span<const Command> commands();
 // Subcommands (keep in the order of commands.cpp).
 int runInfo(const QStringList& args);
 int runBench(const QStringList& args);
+int runPaths(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -1,0 +1,25 @@
+#include "app/common/user_paths.hpp"
+
+#include <QDateTime>
+#include <QRegularExpression>
+#include <QDir>
+#include <QSettings>
+#include <QStandardPaths>
+
+namespace sitewalk::app {
+
+QString defaultInspectionsDir() {
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/inspections";
+    QDir().mkpath(dir);
+    return dir;
+}
+
+QString newInspectionDir(const QString& label) {
+    QString safe = label;
+    safe.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "-");
+    return defaultInspectionsDir() + "/" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + "-" + safe;
+}
+
+QString settingsFile() { return QSettings().fileName(); }
+
+}  // namespace sitewalk::app

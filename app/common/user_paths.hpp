@@ -1,0 +1,15 @@
+#pragma once
+// Where a user's SiteWalk data lives (QStandardPaths), shared by both programs.
+// Read-only program data (resources, regulations) is core::dataDir() instead.
+#include <QString>
+
+namespace sitewalk::app {
+
+// ~/.local/share/SiteWalk/sitewalk/inspections (made on first use).
+QString defaultInspectionsDir();
+// A fresh folder name for a new inspection: <inspections>/<yyyyMMdd-hhmmss>-<label>.
+QString newInspectionDir(const QString& label);
+// The settings file QSettings uses (~/.config/SiteWalk/sitewalk.conf).
+QString settingsFile();
+
+}  // namespace sitewalk::app
