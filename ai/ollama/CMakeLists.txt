@@ -1,0 +1,12 @@
+# sitewalk_ai_ollama: an asynchronous client for a local Ollama server (Qt Network).
+add_library(sitewalk_ai_ollama STATIC
+  ollama_config.cpp
+  ollama_json.cpp
+  ndjson_splitter.cpp
+  ollama_client.cpp
+  ollama_sync.cpp
+)
+target_include_directories(sitewalk_ai_ollama PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sitewalk_ai_ollama PUBLIC Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
+set_target_properties(sitewalk_ai_ollama PROPERTIES AUTOMOC ON)
+sitewalk_target_options(sitewalk_ai_ollama)

@@ -1,0 +1,396 @@
+#include "ai/ollama/ollama_client.hpp"
+
+#include <QElapsedTimer>
+#include <QHostAddress>
+#include <QLoggingCategory>
+#include <QNetworkAccessManager>
+#include <QNetworkProxy>
+#include <QNetworkReply>
+#include <QNetworkRequest>
+#include <QTimer>
+#include <algorithm>
+
+#include "ai/ollama/ndjson_splitter.hpp"
+#include "ai/ollama/ollama_json.hpp"
+
+Q_LOGGING_CATEGORY(lcOllama, "sitewalk.ai.ollama")
+
+namespace sitewalk::ai::ollama {
+
+using nlohmann::json;
+
+struct OllamaClient::Job {
+    RequestId id = 0;
+    bool post = true;
+    QByteArray path;
+    QByteArray body;
+    bool streaming = false;
+    std::string model;
+    std::function<CallStatus(const json&)> on_line;   // streaming: each object in order
+    std::function<void()> on_restart;                 // before a retry: forget partial state
+    std::function<void(const CallStatus&, const json&)> on_done;
+
+    QNetworkReply* reply = nullptr;
+    QTimer* timer = nullptr;
+    NdjsonSplitter splitter;
+    QByteArray buffer;
+    bool got_bytes = false;
+    bool saw_done = false;
+    bool cancelled = false;
+    ErrorKind abort_kind = ErrorKind::None;
+    CallStatus line_status;
+    QElapsedTimer total_clock;
+    QElapsedTimer attempt_clock;
+    double first_byte_ms = 0;
+    int attempts = 0;
+};
+
+static std::string pullMessage(const std::string& model) {
+    return "The model " + model + " is not installed in Ollama; run: ollama pull " + model;
+}
+
+OllamaClient::OllamaClient(OllamaConfig config, QObject* parent)
+    : QObject(parent), config_(std::move(config)), net_(new QNetworkAccessManager(this)) {
+    config_.max_in_flight = std::max(1, config_.max_in_flight);
+    QHostAddress host;
+    const bool loopback = config_.endpoint.host() == QLatin1String("localhost") ||
+                          (host.setAddress(config_.endpoint.host()) && host.isLoopback());
+    if (loopback) net_->setProxy(QNetworkProxy::NoProxy);  // a local server is never behind a proxy
+    if (const auto warning = endpointWarning(config_.endpoint)) qCWarning(lcOllama) << *warning;
+}
+
+OllamaClient::~OllamaClient() {
+    for (auto& [id, job] : active_) {
+        if (job->reply) {
+            job->reply->disconnect(this);
+            job->reply->abort();
+            delete job->reply;
+        }
+    }
+}
+
+RequestId OllamaClient::submit(std::unique_ptr<Job> job) {
+    job->id = next_id_++;
+    const RequestId id = job->id;
+    pending_.push_back(std::move(job));
+    pump();
+    return id;
+}
+
+void OllamaClient::pump() {
+    while (!pending_.empty() && static_cast<int>(active_.size()) < config_.max_in_flight) {
+        std::unique_ptr<Job> job = std::move(pending_.front());
+        pending_.pop_front();
+        Job& ref = *job;
+        ref.timer = new QTimer(this);
+        ref.timer->setSingleShot(true);
+        const RequestId id = ref.id;
+        connect(ref.timer, &QTimer::timeout, this, [this, id] { onTimer(id); });
+        ref.total_clock.start();
+        active_.emplace(id, std::move(job));
+        startAttempt(ref);
+    }
+}
+
+void OllamaClient::startAttempt(Job& job) {
+    ++job.attempts;
+    job.got_bytes = false;
+    job.saw_done = false;
+    job.abort_kind = ErrorKind::None;
+    job.line_status = {};
+    job.buffer.clear();
+    job.splitter = NdjsonSplitter{};
+    if (job.attempts > 1 && job.on_restart) job.on_restart();
+
+    QUrl url = config_.endpoint;
+    url.setPath(url.path().chopped(url.path().endsWith('/') ? 1 : 0) + QString::fromLatin1(job.path));
+    QNetworkRequest request(url);
+    request.setHeader(QNetworkRequest::ContentTypeHeader, QByteArrayLiteral("application/json"));
+    request.setRawHeader("Accept", job.streaming ? "application/x-ndjson" : "application/json");
+    request.setAttribute(QNetworkRequest::Http2AllowedAttribute, false);
+    job.attempt_clock.start();
+    job.reply = job.post ? net_->post(request, job.body) : net_->get(request);
+    const RequestId id = job.id;
+    connect(job.reply, &QNetworkReply::readyRead, this, [this, id] { onReadyRead(id); });
+    connect(job.reply, &QNetworkReply::finished, this, [this, id] { onFinished(id); });
+    job.timer->start(config_.first_token_timeout_ms);
+}
+
+void OllamaClient::onReadyRead(RequestId id) {
+    const auto it = active_.find(id);
+    if (it == active_.end() || !it->second->reply) return;
+    Job& job = *it->second;
+    if (!job.got_bytes) {
+        job.got_bytes = true;
+        job.first_byte_ms = static_cast<double>(job.attempt_clock.nsecsElapsed()) / 1e6;
+    }
+    job.timer->start(config_.idle_timeout_ms);
+    const QByteArray bytes = job.reply->readAll();
+    const int http = job.reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt();
+    if (!job.streaming || http >= 400) {
+        job.buffer.append(bytes);
+        return;
+    }
+    for (const auto& line : job.splitter.feed(bytes)) {
+        CallStatus st;
+        if (!line.valid) {
+            st.kind = ErrorKind::Malformed;
+            st.error = "Ollama sent a reply line that is not JSON: " + line.text.left(200).toStdString();
+        } else {
+            st = job.on_line(line.value);
+            if (st.ok() && line.value.value("done", false)) job.saw_done = true;
+        }
+        if (!st.ok()) {
+            job.line_status = st;
+            job.reply->abort();  // may finish the job synchronously: touch nothing after this
+            return;
+        }
+    }
+}
+
+void OllamaClient::onTimer(RequestId id) {
+    const auto it = active_.find(id);
+    if (it == active_.end() || !it->second->reply) return;
+    Job& job = *it->second;
+    job.abort_kind = job.got_bytes ? ErrorKind::Stalled : ErrorKind::Timeout;
+    job.reply->abort();
+}
+
+bool OllamaClient::retryable(const CallStatus& s) const {
+    return s.kind == ErrorKind::Connection || s.kind == ErrorKind::Stalled ||
+           (s.kind == ErrorKind::Http && s.http_status >= 500);
+}
+
+void OllamaClient::onFinished(RequestId id) {
+    const auto it = active_.find(id);
+    if (it == active_.end() || !it->second->reply) return;
+    Job& job = *it->second;
+    QNetworkReply* reply = job.reply;
+    job.reply = nullptr;
+    job.timer->stop();
+    reply->disconnect(this);
+    reply->deleteLater();
+
+    CallStatus st;
+    st.http_status = reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt();
+    const QNetworkReply::NetworkError net_error = reply->error();
+    const QString net_text = reply->errorString();
+    json body;
+    if (job.abort_kind == ErrorKind::Timeout) {
+        st.kind = ErrorKind::Timeout;
+        st.error = "Ollama sent nothing for " + std::to_string(config_.first_token_timeout_ms / 1000) +
+                   " s. A first model load can take that long on a slow machine: try again, or "
+                   "raise the first-token time-out.";
+    } else if (job.abort_kind == ErrorKind::Stalled) {
+        st.kind = ErrorKind::Stalled;
+        st.error = "Ollama's reply stalled (nothing for " + std::to_string(config_.idle_timeout_ms / 1000) + " s).";
+    } else if (job.cancelled) {
+        st.kind = ErrorKind::Cancelled;
+        st.error = "cancelled";
+    } else if (!job.line_status.ok()) {
+        st = job.line_status;
+        st.http_status = reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt();
+    } else if (st.http_status >= 400) {
+        job.buffer.append(reply->readAll());
+        const json err = json::parse(job.buffer.constBegin(), job.buffer.constEnd(), nullptr, false);
+        std::string text = err.is_object() && err.contains("error") && err["error"].is_string()
+                               ? err["error"].get<std::string>()
+                               : job.buffer.left(200).toStdString();
+        const bool missing = !job.model.empty() &&
+                             (st.http_status == 404 || text.find("not found") != std::string::npos);
+        st.kind = missing ? ErrorKind::ModelMissing : ErrorKind::Http;
+        st.error = missing ? pullMessage(job.model)
+                           : "Ollama answered HTTP " + std::to_string(st.http_status) + ": " + text;
+    } else if (net_error != QNetworkReply::NoError) {
+        st.kind = ErrorKind::Connection;
+        st.error = "Cannot talk to Ollama at " + config_.endpoint.toString().toStdString() + " (" +
+                   net_text.toStdString() + "). Is it running? Start it with: ollama serve";
+    } else if (job.streaming) {
+        const QByteArray rest = reply->readAll();
+        auto lines = job.splitter.feed(rest);
+        for (auto& l : job.splitter.finish()) lines.push_back(std::move(l));
+        for (const auto& line : lines) {
+            if (!line.valid) {
+                st.kind = ErrorKind::Malformed;
+                st.error = "Ollama sent a reply line that is not JSON: " + line.text.left(200).toStdString();
+                break;
+            }
+            st = job.on_line(line.value);
+            if (!st.ok()) break;
+            if (line.value.value("done", false)) job.saw_done = true;
+        }
+        if (st.ok() && !job.saw_done) {
+            st.kind = ErrorKind::Connection;
+            st.error = "Ollama's reply ended before it was complete.";
+        }
+    } else {
+        job.buffer.append(reply->readAll());
+        body = json::parse(job.buffer.constBegin(), job.buffer.constEnd(), nullptr, false);
+        if (body.is_discarded()) {
+            st.kind = ErrorKind::Malformed;
+            st.error = "Ollama's reply was not JSON: " + job.buffer.left(200).toStdString();
+            body = nullptr;
+        } else if (body.is_object() && body.contains("error")) {
+            const std::string text = body["error"].is_string() ? body["error"].get<std::string>() : body["error"].dump();
+            const bool missing = !job.model.empty() && text.find("not found") != std::string::npos;
+            st.kind = missing ? ErrorKind::ModelMissing : ErrorKind::ModelError;
+            st.error = missing ? pullMessage(job.model) : "Ollama reported: " + text;
+        }
+    }
+    st.attempts = job.attempts;
+    st.first_byte_ms = job.first_byte_ms;
+
+    if (retryable(st) && job.attempts <= config_.max_retries && !job.cancelled) {
+        const int backoff = std::min(config_.backoff_max_ms, config_.backoff_initial_ms << std::min(job.attempts - 1, 16));
+        qCInfo(lcOllama) << "retrying request" << id << "in" << backoff << "ms:" << st.error.c_str();
+        emit retrying(id, job.attempts + 1, QString::fromStdString(st.error));
+        QTimer::singleShot(backoff, this, [this, id] {
+            const auto again = active_.find(id);
+            if (again != active_.end() && !again->second->cancelled) startAttempt(*again->second);
+        });
+        return;
+    }
+    complete(id, st);
+    (void)body;
+}
+
+void OllamaClient::complete(RequestId id, CallStatus status) {
+    const auto it = active_.find(id);
+    if (it == active_.end()) return;
+    std::unique_ptr<Job> job = std::move(it->second);
+    active_.erase(it);
+    job->timer->deleteLater();
+    status.total_ms = static_cast<double>(job->total_clock.nsecsElapsed()) / 1e6;
+    if (!status.ok() && status.kind != ErrorKind::Cancelled)
+        qCWarning(lcOllama) << "request" << id << "failed:" << status.error.c_str();
+    const json body = job->streaming ? json{} :
+        json::parse(job->buffer.constBegin(), job->buffer.constEnd(), nullptr, false);
+    pump();
+    job->on_done(status, body.is_discarded() ? json{} : body);
+}
+
+void OllamaClient::cancel(RequestId id) {
+    const auto queued = std::find_if(pending_.begin(), pending_.end(), [id](const auto& j) { return j->id == id; });
+    if (queued != pending_.end()) {
+        std::shared_ptr<Job> job = std::move(*queued);
+        pending_.erase(queued);
+        QTimer::singleShot(0, this, [job] {
+            CallStatus st;
+            st.kind = ErrorKind::Cancelled;
+            st.error = "cancelled";
+            job->on_done(st, json{});
+        });
+        return;
+    }
+    const auto it = active_.find(id);
+    if (it == active_.end()) return;
+    Job& job = *it->second;
+    job.cancelled = true;
+    if (job.reply) {
+        job.reply->abort();
+    } else {  // waiting for a retry
+        CallStatus st;
+        st.kind = ErrorKind::Cancelled;
+        st.error = "cancelled";
+        complete(id, st);
+    }
+}
+
+void OllamaClient::cancelAll() {
+    std::vector<RequestId> ids;
+    for (const auto& j : pending_) ids.push_back(j->id);
+    for (const auto& [id, j] : active_) ids.push_back(id);
+    for (RequestId id : ids) cancel(id);
+}
+
+std::string OllamaClient::digestOf(const std::string& model) const {
+    for (const auto& m : known_models_)
+        if (modelNameMatches(model, m.name)) return m.digest;
+    return {};
+}
+
+RequestId OllamaClient::chat(const ChatRequest& request, std::function<void(const ChatResult&)> done,
+                             std::function<void(const std::string&)> on_token) {
+    auto job = std::make_unique<Job>();
+    job->path = "/api/chat";
+    job->body = QByteArray::fromStdString(chatBody(request, config_.keep_alive.toStdString()));
+    job->streaming = request.stream;
+    job->model = request.model;
+    auto result = std::make_shared<ChatResult>();
+    job->on_line = [result, on_token](const json& chunk) {
+        const std::size_t before = result->content.size();
+        if (!foldChatChunk(chunk, *result)) return result->status;
+        if (on_token && result->content.size() > before) on_token(result->content.substr(before));
+        return CallStatus{};
+    };
+    job->on_restart = [result] { *result = ChatResult{}; };
+    job->on_done = [result, done = std::move(done), streaming = request.stream](const CallStatus& st, const json& body) {
+        if (st.ok() && !streaming) foldChatChunk(body, *result);
+        const ErrorKind folded = result->status.kind;
+        const std::string folded_error = result->status.error;
+        result->status = st;
+        if (st.ok() && folded != ErrorKind::None) {
+            result->status.kind = folded;
+            result->status.error = folded_error;
+        }
+        done(*result);
+    };
+    return submit(std::move(job));
+}
+
+RequestId OllamaClient::tags(std::function<void(const TagsResult&)> done) {
+    auto job = std::make_unique<Job>();
+    job->post = false;
+    job->path = "/api/tags";
+    job->on_done = [this, done = std::move(done)](const CallStatus& st, const json& body) {
+        TagsResult r = st.ok() ? parseTags(body) : TagsResult{};
+        if (!st.ok() || !r.status.ok()) {
+            const ErrorKind kind = st.ok() ? r.status.kind : st.kind;
+            const std::string error = st.ok() ? r.status.error : st.error;
+            r.status = st;
+            r.status.kind = kind;
+            r.status.error = error;
+        } else {
+            r.status = st;
+            known_models_ = r.models;
+        }
+        done(r);
+    };
+    return submit(std::move(job));
+}
+
+RequestId OllamaClient::show(const std::string& model, std::function<void(const ShowResult&)> done) {
+    auto job = std::make_unique<Job>();
+    job->path = "/api/show";
+    job->model = model;
+    job->body = QByteArray::fromStdString(json{{"model", model}}.dump());
+    job->on_done = [done = std::move(done)](const CallStatus& st, const json& body) {
+        ShowResult r = st.ok() ? parseShow(body) : ShowResult{};
+        if (!st.ok()) r.status = st;
+        else { const auto k = r.status; r.status = st; r.status.kind = k.kind; r.status.error = k.error; }
+        done(r);
+    };
+    return submit(std::move(job));
+}
+
+RequestId OllamaClient::embed(const std::string& model, const std::vector<std::string>& input,
+                              std::function<void(const EmbedResult&)> done) {
+    auto job = std::make_unique<Job>();
+    job->path = "/api/embed";
+    job->model = model;
+    job->body = QByteArray::fromStdString(json{{"model", model}, {"input", input}}.dump());
+    job->on_done = [done = std::move(done)](const CallStatus& st, const json& body) {
+        EmbedResult r = st.ok() ? parseEmbed(body) : EmbedResult{};
+        if (!st.ok()) r.status = st;
+        else { const auto k = r.status; r.status = st; r.status.kind = k.kind; r.status.error = k.error; }
+        done(r);
+    };
+    return submit(std::move(job));
+}
+
+RequestId OllamaClient::checkModels(const std::vector<std::string>& models,
+                                    std::function<void(const ModelCheck&)> done) {
+    return tags([models, done = std::move(done)](const TagsResult& t) { done(checkInstalled(models, t)); });
+}
+
+}  // namespace sitewalk::ai::ollama

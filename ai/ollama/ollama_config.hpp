@@ -1,0 +1,31 @@
+#pragma once
+// Where the Ollama server is and how patient we are with it. A plain value; the client
+// copies it on construction.
+#include <QString>
+#include <QUrl>
+#include <optional>
+
+namespace sitewalk::ai::ollama {
+
+struct OllamaConfig {
+    QUrl endpoint{QStringLiteral("http://127.0.0.1:11434")};
+    // No byte of the reply within this time: give up. Long enough for a first model load.
+    int first_token_timeout_ms = 60'000;
+    // Once the reply has started, this long without a byte means the stream has stalled.
+    int idle_timeout_ms = 20'000;
+    // Retries after a connection error, a stalled stream or an HTTP 5xx (not after 4xx).
+    int max_retries = 3;
+    int backoff_initial_ms = 500;   // doubled on every retry
+    int backoff_max_ms = 8'000;
+    int max_in_flight = 2;          // HTTP requests at once; the rest wait in order
+    QString keep_alive = QStringLiteral("10m");  // "-1" keeps the model loaded
+};
+
+// A warning to show when frames would travel over the network in clear text (plain HTTP
+// to a host that is not this machine). Empty when the endpoint is loopback or HTTPS.
+std::optional<QString> endpointWarning(const QUrl& endpoint);
+
+// Checks that an endpoint looks usable (http/https with a host). Empty when fine.
+std::optional<QString> endpointProblem(const QUrl& endpoint);
+
+}  // namespace sitewalk::ai::ollama

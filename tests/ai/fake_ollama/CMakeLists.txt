@@ -1,0 +1,14 @@
+# A test-only stand-in for Ollama: the same HTTP protocol over a real TCP socket, with
+# scripted replies (streaming, errors, stalls) and plausible default answers per stage.
+add_library(sitewalk_test_fake_ollama STATIC fake_ollama_server.cpp fake_script.cpp fake_replies.cpp)
+target_include_directories(sitewalk_test_fake_ollama PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sitewalk_test_fake_ollama PUBLIC Qt6::Core Qt6::Network nlohmann_json::nlohmann_json
+                      PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(sitewalk_test_fake_ollama PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(sitewalk_test_fake_ollama PROPERTIES AUTOMOC ON)
+sitewalk_target_options(sitewalk_test_fake_ollama)
+
+# fake-ollama --port P [--script FILE]: for end-to-end CLI and GUI tests.
+add_executable(fake-ollama fake_ollama_main.cpp)
+target_link_libraries(fake-ollama PRIVATE sitewalk_test_fake_ollama)
+sitewalk_target_options(fake-ollama)
