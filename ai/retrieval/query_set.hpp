@@ -4,6 +4,7 @@
 // when it equals or lies under one of them. Used by the bench and the tests.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ai/retrieval/retriever.hpp"
@@ -13,8 +14,12 @@ namespace sitewalk::ai::retrieval {
 struct LabelledQuery {
     std::string id;                      // "A1", "own-12" ...
     std::string text;
-    std::vector<std::string> relevant;   // citations, e.g. "1926.25(a)", "1926.1053(b)"
+    std::vector<std::string> relevant;   // references, e.g. "1926.25(a)"; "A|B" = either
+    std::string source;                  // "table1" (the paper's Table 1) | "own"
 };
+
+// True when `citation` equals or lies under the reference (or one of its '|' alternatives).
+bool satisfies(std::string_view citation, std::string_view reference);
 
 // Throws CorpusError on a malformed file.
 std::vector<LabelledQuery> loadQuerySet(const std::filesystem::path& json_file);

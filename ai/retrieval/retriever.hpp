@@ -17,6 +17,12 @@ struct RetrieverConfig {
     int k = 5;
     int candidates = 40;   // depth of each ranking fed to the fusion
     double rrf_k = 60.0;
+    // At most this many hits from one section while others are left (0 = no limit):
+    // B2 gets clauses from several sections rather than five paragraphs of one.
+    int max_per_section = 0;
+    // At most this many site-policy clauses (source "site-policies") while OSHA clauses are
+    // left (0 = no limit): site rules add to the regulation, they do not replace it.
+    int max_site_policies = 2;
 };
 
 struct RetrievalHit {
@@ -45,6 +51,8 @@ public:
     core::RetrievalRecord toRecord(std::string_view query, const std::vector<RetrievalHit>& hits) const;
 
 private:
+    std::vector<RetrievalHit> diversify(std::vector<RetrievalHit> ranked, int k) const;
+
     const Bm25Index& bm25_;
     const EmbeddingIndex* dense_ = nullptr;
     Embedder* embedder_ = nullptr;

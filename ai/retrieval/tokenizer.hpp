@@ -12,6 +12,12 @@ struct TokenizerConfig {
     bool stem = true;
     bool synonyms = true;       // expand construction phrases to their regulation wording
     bool drop_stop_words = true;
+    double synonym_weight = 0.6;  // weight of a term that only a synonym brought in
+};
+
+struct WeightedTerm {
+    std::string term;
+    double weight = 1.0;
 };
 
 class Tokenizer {
@@ -20,8 +26,9 @@ public:
 
     // Terms of a document (a clause): stemmed words, no synonym expansion.
     std::vector<std::string> documentTerms(std::string_view text) const;
-    // Terms of a query: stemmed words plus the terms of every synonym phrase it contains.
-    std::vector<std::string> queryTerms(std::string_view text) const;
+    // Terms of a query, each once: its stemmed words (weight 1 per occurrence) plus the
+    // terms of the regulation wording of every synonym phrase it contains.
+    std::vector<WeightedTerm> queryTerms(std::string_view text) const;
 
     // The light stemmer on one lower-case word ("ladders" -> "ladder", "secured" -> "secur").
     static std::string stem(std::string_view word);
