@@ -5,6 +5,7 @@ add_executable(sitewalk-cli
   cmd_info.cpp
   bench.cpp
   cmd_paths.cpp
+  cmd_export.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)

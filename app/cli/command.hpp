@@ -19,5 +19,7 @@ std::span<const Command> commands();
 int runInfo(const QStringList& args);
 int runBench(const QStringList& args);
 int runPaths(const QStringList& args);
+int runExport(const QStringList& args);
+int runImport(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -76,7 +76,8 @@ public:
     std::optional<RuleRecord> rule(Id rule_id) const;
 
     // Human overrides of a frame's verdict (kept beside the model's verdict).
-    void setOverride(const FrameOverride& o);
+    // log_edit = false only when restoring a saved audit log (JSON import) that already has it.
+    void setOverride(const FrameOverride& o, bool log_edit = true);
     void clearOverride(Id frame_id, const std::string& who);
     std::optional<FrameOverride> override_(Id frame_id) const;
 

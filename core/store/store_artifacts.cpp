@@ -203,7 +203,7 @@ std::vector<AssessmentRecord> InspectionStore::latestAssessments() const {
 
 // ---- overrides ------------------------------------------------------------------------
 
-void InspectionStore::setOverride(const FrameOverride& o) {
+void InspectionStore::setOverride(const FrameOverride& o, bool log_edit) {
     transaction([&] {
         const auto old = override_(o.frame_id);
         const Timestamp at = o.at.ns ? o.at : wallNow();
@@ -211,7 +211,7 @@ void InspectionStore::setOverride(const FrameOverride& o) {
                        "ON CONFLICT(frame_id) DO UPDATE SET label = excluded.label, reason = excluded.reason, "
                        "who = excluded.who, at_ns = excluded.at_ns")
             .bind(1, o.frame_id).bind(2, o.label).bind(3, o.reason).bind(4, o.who).bind(5, at.ns).run();
-        logEdit({0, "frame", o.frame_id, "verdict_override", old ? old->label : "", o.label, o.who, at});
+        if (log_edit) logEdit({0, "frame", o.frame_id, "verdict_override", old ? old->label : "", o.label, o.who, at});
     });
 }
 

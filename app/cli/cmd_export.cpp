@@ -1,0 +1,101 @@
+// sitewalk-cli export DIR --format pdf|html|md|json|csv --out FILE
+// sitewalk-cli import FILE.json --out DIR
+#include <QCommandLineParser>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "app/cli/command.hpp"
+#include "core/review/exporter.hpp"
+#include "core/review/json_import.hpp"
+
+namespace sitewalk::cli {
+namespace {
+
+// "Exporting  42%" on one line of stderr, redrawn in place on a terminal.
+core::review::ProgressFn progressPrinter(const char* verb, bool quiet) {
+    if (quiet) return {};
+    return [verb, last = -1](int done, int total) mutable {
+        const int pct = total > 0 ? 100 * done / total : 100;
+        if (pct != last) {
+            std::fprintf(stderr, "\r%s %3d%%", verb, pct);
+            if (pct >= 100) std::fprintf(stderr, "\n");
+            last = pct;
+        }
+        return true;
+    };
+}
+
+}  // namespace
+
+int runExport(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription("Export an inspection as a report (pdf, html, md), a checklist (csv) or "
+                                "its full trace (json).");
+    p.addHelpOption();
+    p.addPositionalArgument("DIR", "The inspection folder.");
+    p.addOption({"format", "pdf, html, md, json or csv (default: from the --out extension).", "FORMAT"});
+    p.addOption({"out", "The file to write.", "FILE"});
+    p.addOption({"no-images", "JSON only: leave the frame images out (the file can't restore frames)."});
+    p.addOption({"quiet", "No progress on stderr."});
+    p.process(QStringList{"sitewalk-cli export"} + args);
+    if (p.positionalArguments().size() != 1 || !p.isSet("out")) {
+        std::fprintf(stderr, "sitewalk-cli export: give one inspection folder and --out FILE. See --help.\n");
+        return 2;
+    }
+    std::string fmt = p.value("format").toStdString();
+    const std::filesystem::path out = p.value("out").toStdString();
+    if (fmt.empty() && out.has_extension()) fmt = out.extension().string().substr(1);
+    const auto format = core::review::parseExportFormat(fmt);
+    if (!format) {
+        std::fprintf(stderr, "sitewalk-cli export: unknown format '%s'. Use pdf, html, md, json or csv.\n", fmt.c_str());
+        return 2;
+    }
+    try {
+        core::review::ExportOptions options;
+        options.embed_images = !p.isSet("no-images");
+        core::review::exportInspection(p.positionalArguments()[0].toStdString(), *format, out,
+                                       progressPrinter("Exporting", p.isSet("quiet")), options);
+        if (!p.isSet("quiet"))
+            std::fprintf(stderr, "Wrote %s (%ju bytes)\n", out.c_str(),
+                         static_cast<std::uintmax_t>(std::filesystem::file_size(out)));
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "\nsitewalk-cli export: %s\n", e.what());
+        return 1;
+    }
+}
+
+int runImport(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription("Restore an inspection from its JSON export into a new folder.");
+    p.addHelpOption();
+    p.addPositionalArgument("FILE", "The JSON export (sitewalk-cli export --format json).");
+    p.addOption({"out", "The new inspection folder (absent or empty).", "DIR"});
+    p.addOption({"quiet", "No progress on stderr."});
+    p.process(QStringList{"sitewalk-cli import"} + args);
+    if (p.positionalArguments().size() != 1 || !p.isSet("out")) {
+        std::fprintf(stderr, "sitewalk-cli import: give one JSON file and --out DIR. See --help.\n");
+        return 2;
+    }
+    const std::string file = p.positionalArguments()[0].toStdString();
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        std::fprintf(stderr, "sitewalk-cli import: cannot read %s.\n", file.c_str());
+        return 1;
+    }
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    try {
+        auto store = core::review::importJson(text, p.value("out").toStdString(),
+                                              progressPrinter("Importing", p.isSet("quiet")));
+        if (!p.isSet("quiet"))
+            std::fprintf(stderr, "Imported %d frames and %zu findings into %s\n", store->frameCount(),
+                         store->findings().size(), store->dir().c_str());
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "\nsitewalk-cli import: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace sitewalk::cli

@@ -1,0 +1,45 @@
+#pragma once
+// Exports an inspection to a file in one of the formats. Opens its own read-only store,
+// so it may run on any thread (the GUI runs it through QtConcurrent).
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "core/review/inspection_snapshot.hpp"
+
+namespace sitewalk::core::review {
+
+enum class ExportFormat { Pdf, Html, Markdown, Json, Csv };
+
+// "pdf" | "html" | "md" (or "markdown") | "json" | "csv"; nullopt for anything else.
+std::optional<ExportFormat> parseExportFormat(std::string_view name);
+const char* formatName(ExportFormat f);       // "pdf", "html", "md", "json", "csv"
+const char* formatExtension(ExportFormat f);  // ".pdf" ...
+
+struct ExportOptions {
+    bool embed_images = true;  // JSON only: frame images as base64
+};
+
+class ExportError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+class ExportCancelled : public ExportError {
+public:
+    ExportCancelled() : ExportError("The export was cancelled.") {}
+};
+
+// The file's bytes. `progress` goes from 0 to 100; returning false cancels (throws
+// ExportCancelled).
+std::string renderExport(const InspectionSnapshot& s, ExportFormat format, const ProgressFn& progress = {},
+                         const ExportOptions& options = {});
+
+// Reads the inspection in `inspection_dir` and writes `out` whole or not at all
+// (a temporary file renamed into place). Throws StoreError or ExportError.
+void exportInspection(const std::filesystem::path& inspection_dir, ExportFormat format,
+                      const std::filesystem::path& out, const ProgressFn& progress = {},
+                      const ExportOptions& options = {});
+
+}  // namespace sitewalk::core::review

@@ -1,0 +1,235 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "core/review/map_plan.hpp"
+#include "core/review/report_exporters.hpp"
+#include "core/review/text_codec.hpp"
+
+namespace sitewalk::core::review {
+
+std::vector<FindingView> findingViews(const InspectionSnapshot& s) {
+    std::vector<FindingView> views;
+    int number = 0;
+    for (const auto& f : s.findings) {
+        FindingView v;
+        v.number = ++number;
+        v.finding = &f;
+        for (Id id : f.frame_ids)
+            if (const auto* t = s.frameById(id)) v.frames.push_back(t);
+        std::sort(v.frames.begin(), v.frames.end(),
+                  [](const FrameTrace* a, const FrameTrace* b) { return a->frame.index < b->frame.index; });
+        for (const auto& c : f.clause_ids) {
+            auto it = s.clauses.find(c);
+            if (it != s.clauses.end()) v.clauses.push_back(&it->second);
+            else v.missing_clauses.push_back(c);
+        }
+        views.push_back(std::move(v));
+    }
+    return views;
+}
+
+std::string timeSpan(const InspectionSnapshot& s, const FindingView& v) {
+    if (v.frames.empty()) return "";
+    const double a = frameOffset(s, v.frames.front()->frame), b = frameOffset(s, v.frames.back()->frame);
+    return v.frames.size() == 1 ? offsetText(a) : offsetText(a) + " - " + offsetText(b);
+}
+
+namespace {
+
+std::string fmt(const char* format, double v) {
+    return std::string(format) == "%g" ? fixed(v, v < 1 ? 1 : 0) : fixed(v, 1);
+}
+
+// The walk as an SVG plan: grid, trajectory, and numbered markers for the findings.
+std::string mapSvg(const InspectionSnapshot& s, const std::vector<FindingView>& views) {
+    std::vector<FrameRecord> frames;
+    for (const auto& t : s.frames) frames.push_back(t.frame);
+    const MapPlan plan(frames);
+    if (plan.empty()) return "<p class=\"muted\">No frame poses were recorded, so there is no map.</p>";
+    const PlanBox box{10, 10, 620, 380, true};
+    std::string svg = "<svg class=\"map\" viewBox=\"0 0 640 400\" xmlns=\"http://www.w3.org/2000/svg\" role=\"img\" "
+                      "aria-label=\"Plan of the walk\"><rect x=\"0\" y=\"0\" width=\"640\" height=\"400\" fill=\"#fafafa\" stroke=\"#999\"/>";
+    const double step = plan.gridStep();
+    for (double x = std::ceil(plan.minCorner().x / step) * step; x <= plan.maxCorner().x; x += step) {
+        const auto a = plan.toBox({x, plan.minCorner().y}, box), b = plan.toBox({x, plan.maxCorner().y}, box);
+        svg += "<line x1=\"" + fmt("%.1f", a.x) + "\" y1=\"" + fmt("%.1f", a.y) + "\" x2=\"" + fmt("%.1f", b.x) +
+               "\" y2=\"" + fmt("%.1f", b.y) + "\" stroke=\"#e2e2e2\"/>";
+    }
+    for (double y = std::ceil(plan.minCorner().y / step) * step; y <= plan.maxCorner().y; y += step) {
+        const auto a = plan.toBox({plan.minCorner().x, y}, box), b = plan.toBox({plan.maxCorner().x, y}, box);
+        svg += "<line x1=\"" + fmt("%.1f", a.x) + "\" y1=\"" + fmt("%.1f", a.y) + "\" x2=\"" + fmt("%.1f", b.x) +
+               "\" y2=\"" + fmt("%.1f", b.y) + "\" stroke=\"#e2e2e2\"/>";
+    }
+    svg += "<polyline fill=\"none\" stroke=\"#1565c0\" stroke-width=\"2\" points=\"";
+    for (const auto& p : plan.trajectory()) {
+        const auto q = plan.toBox(p, box);
+        svg += fmt("%.1f", q.x) + "," + fmt("%.1f", q.y) + " ";
+    }
+    svg += "\"/>";
+    const auto start = plan.toBox(plan.trajectory().front(), box);
+    svg += "<circle cx=\"" + fmt("%.1f", start.x) + "\" cy=\"" + fmt("%.1f", start.y) +
+           "\" r=\"5\" fill=\"#2e7d32\"><title>Start</title></circle>";
+    for (const auto& v : views) {
+        if (v.finding->status == "false_alarm") continue;
+        for (const auto* t : v.frames) {
+            const auto p = plan.framePosition(t->frame.id);
+            if (!p) continue;
+            const auto q = plan.toBox(*p, box);
+            svg += "<g><circle cx=\"" + fmt("%.1f", q.x) + "\" cy=\"" + fmt("%.1f", q.y) +
+                   "\" r=\"8\" fill=\"#c62828\" fill-opacity=\"0.85\"/><text x=\"" + fmt("%.1f", q.x) + "\" y=\"" +
+                   fmt("%.1f", q.y + 3.5) + "\" font-size=\"9\" text-anchor=\"middle\" fill=\"#fff\">" +
+                   std::to_string(v.number) + "</text></g>";
+            break;  // one marker per finding: where it was first seen
+        }
+    }
+    svg += "<text x=\"14\" y=\"392\" font-size=\"10\" fill=\"#555\">grid " + fmt("%g", step) + " m</text></svg>";
+    return svg;
+}
+
+std::string row(std::initializer_list<std::string> cells, const char* tag = "td") {
+    std::string r = "<tr>";
+    for (const auto& c : cells) r += std::string("<") + tag + ">" + c + "</" + tag + ">";
+    return r + "</tr>\n";
+}
+
+constexpr const char* kStyle = R"(
+body{font-family:Helvetica,Arial,sans-serif;color:#222;max-width:60em;margin:2em auto;padding:0 1em;line-height:1.4}
+h1{font-size:1.8em;margin-bottom:.2em}h2{border-bottom:2px solid #333;padding-bottom:.2em;margin-top:2em}
+table{border-collapse:collapse;width:100%;margin:.5em 0}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:left;vertical-align:top;font-size:.9em}
+th{background:#eee}.muted{color:#777}.finding{border:1px solid #ccc;border-radius:4px;padding:.5em 1em;margin:1em 0;page-break-inside:avoid}
+.tag{display:inline-block;padding:0 .4em;border-radius:3px;background:#eee;margin-right:.4em;font-size:.85em}
+.sev4,.sev5{background:#ffcdd2}.status-false_alarm{background:#e0e0e0}.status-confirmed{background:#ffe0b2}.status-resolved{background:#c8e6c9}
+.thumbs{display:flex;flex-wrap:wrap;gap:.5em}.thumbs figure{margin:0;width:200px}.thumbs img{width:200px;border:1px solid #999}
+figcaption{font-size:.8em;color:#555}blockquote{margin:.3em 0 .3em 1em;padding-left:.6em;border-left:3px solid #ccc;color:#444;font-size:.9em;white-space:pre-wrap}
+.map{width:100%;max-width:640px;border:1px solid #ccc}.caption{white-space:pre-wrap}.sign{margin-top:3em}
+@media print{body{margin:0;max-width:none}h2{page-break-after:avoid}.appendix{page-break-before:always}a{color:inherit}}
+@page{size:A4;margin:18mm}
+)";
+
+}  // namespace
+
+std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) {
+    const auto views = findingViews(s);
+    const auto summary = summarize(s.findings);
+    const std::string date = isoDate(s.info.started_at);
+    std::string h;
+    h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
+    // Nothing in this page may run or load from outside, whatever the text says.
+    h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'\">\n";
+    h += "<title>Safety inspection " + htmlEscape(s.info.site) + " " + date + "</title>\n<style>" + kStyle +
+         "</style></head><body>\n";
+
+    h += "<h1>Construction site safety inspection</h1>\n<table class=\"cover\">\n";
+    h += row({"Site", htmlEscape(s.info.site)});
+    h += row({"Date", htmlEscape(isoTime(s.info.started_at))});
+    h += row({"Robot", htmlEscape(s.info.robot)});
+    h += row({"Inspector", htmlEscape(s.info.inspector)});
+    h += row({"Source", htmlEscape(s.info.source_kind + ": " + s.info.source)});
+    h += row({"Inspection id", htmlEscape(s.info.uuid)});
+    h += row({"Frames", std::to_string(s.frames.size())});
+    h += row({"Findings", std::to_string(s.findings.size()) + " (" + std::to_string(summary.false_alarms) +
+                              " marked false alarm)"});
+    h += "</table>\n";
+
+    h += "<h2>Summary by category and severity</h2>\n<table><tr><th>Category</th>";
+    for (int sev = 1; sev <= 5; ++sev) h += "<th>Severity " + std::to_string(sev) + "</th>";
+    h += "<th>Total</th></tr>\n";
+    for (const auto& [cat, counts] : summary.by_category) {
+        int total = 0;
+        h += "<tr><td>" + htmlEscape(categoryText(cat)) + "</td>";
+        for (int sev = 1; sev <= 5; ++sev) {
+            h += "<td>" + std::to_string(counts[static_cast<std::size_t>(sev)]) + "</td>";
+            total += counts[static_cast<std::size_t>(sev)];
+        }
+        total += counts[0];
+        h += "<td>" + std::to_string(total) + "</td></tr>\n";
+    }
+    h += "</table>\n<p>" + std::to_string(summary.total) + " findings; " + std::to_string(summary.false_alarms) +
+         " false alarms are left out of the table.</p>\n";
+
+    h += "<h2>Map of the walk</h2>\n" + mapSvg(s, views) + "\n";
+
+    h += "<h2>Findings</h2>\n";
+    if (views.empty()) h += "<p>No findings.</p>\n";
+    int done = 0;
+    for (const auto& v : views) {
+        const auto& f = *v.finding;
+        h += "<section class=\"finding\" id=\"finding-" + std::to_string(v.number) + "\">\n<h3>" +
+             findingLabel(v.number) + " " + htmlEscape(f.title) + "</h3>\n<p>";
+        h += "<span class=\"tag status-" + htmlEscape(f.status) + "\">" + htmlEscape(statusText(f.status)) + "</span>";
+        h += "<span class=\"tag sev" + std::to_string(f.severity) + "\">Severity " + std::to_string(f.severity) + "</span>";
+        h += "<span class=\"tag\">" + htmlEscape(categoryText(f.category)) + "</span>";
+        if (f.origin == "human") h += "<span class=\"tag\">Added by the inspector</span>";
+        if (!timeSpan(s, v).empty()) h += "<span class=\"tag\">" + htmlEscape(timeSpan(s, v)) + "</span>";
+        h += "</p>\n<p class=\"caption\">" + htmlEscape(f.text) + "</p>\n";
+        if (!v.frames.empty()) {
+            h += "<div class=\"thumbs\">";
+            for (const auto* t : v.frames) {
+                h += "<figure>";
+                const auto bytes = s.readImage(t->frame);
+                if (!bytes.empty())
+                    h += "<img alt=\"Frame " + std::to_string(t->frame.index) + "\" src=\"data:image/jpeg;base64," +
+                         base64Encode(bytes) + "\">";
+                h += "<figcaption>Frame " + std::to_string(t->frame.index) + ", t = " +
+                     htmlEscape(offsetText(frameOffset(s, t->frame))) + " &middot; " +
+                     htmlEscape(traceLabel(*t, 1)) + ", " + htmlEscape(traceLabel(*t, 2)) + ", " +
+                     htmlEscape(traceLabel(*t, 3)) + "</figcaption></figure>";
+            }
+            h += "</div>\n";
+        }
+        if (!v.clauses.empty() || !v.missing_clauses.empty()) {
+            h += "<h4>OSHA citations</h4>\n";
+            for (const auto* c : v.clauses)
+                h += "<p><strong>29 CFR " + htmlEscape(c->clause_id) + "</strong> " + htmlEscape(c->title) +
+                     "</p><blockquote>" + htmlEscape(c->text) + "</blockquote>\n";
+            for (const auto& c : v.missing_clauses)
+                h += "<p><strong>29 CFR " + htmlEscape(c) + "</strong> <span class=\"muted\">(text not in this inspection)</span></p>\n";
+        }
+        if (!v.frames.empty()) {
+            h += "<h4>Reasoning trace</h4>\n<table><tr><th>Label</th><th>Model verdict</th><th>Reason</th><th>Inspector</th></tr>\n";
+            for (const auto* t : v.frames) {
+                const std::string verdict = t->assessment ? t->assessment->label + " (" + std::to_string(t->assessment->severity) + ")" : "-";
+                const std::string over = t->override_ ? t->override_->label + ": " + t->override_->reason : "";
+                h += row({htmlEscape(traceLabel(*t, 3)), htmlEscape(verdict),
+                          htmlEscape(t->assessment ? t->assessment->reason : ""), htmlEscape(over)});
+            }
+            h += "</table>\n";
+        }
+        h += "<table>" + row({"Corrective action", htmlEscape(f.corrective_action)}) +
+             row({"Responsible", htmlEscape(f.responsible)}) + row({"Due", htmlEscape(f.due_date)}) + "</table>\n";
+        h += "</section>\n";
+        if (progress && !progress(++done, static_cast<int>(views.size()))) return {};
+    }
+
+    h += "<div class=\"appendix\"><h2>Appendix A: frames</h2>\n<table><tr><th>Frame</th><th>Time</th><th>Position (m)</th>"
+         "<th>Caption</th><th>Model</th><th>Override</th><th>Verdict</th><th>Trace</th></tr>\n";
+    for (const auto& t : s.frames) {
+        std::string pos = "-";
+        if (t.frame.pose)
+            pos = fmt("%.1f", t.frame.pose->translation().x()) + ", " + fmt("%.1f", t.frame.pose->translation().y());
+        const std::string model = t.assessment ? (t.assessment->status == "failed" ? "failed" :
+                                  t.assessment->label + " (" + std::to_string(t.assessment->severity) + ")") : "-";
+        h += row({std::to_string(t.frame.index), htmlEscape(offsetText(frameOffset(s, t.frame))), pos,
+                  "<span class=\"caption\">" + htmlEscape(t.caption ? t.caption->text : "") + "</span>",
+                  htmlEscape(model), htmlEscape(t.override_ ? t.override_->label : ""), htmlEscape(effectiveLabel(t)),
+                  htmlEscape(traceLabel(t, 3))});
+    }
+    h += "</table>\n";
+    h += "<h2>Appendix B: edit history</h2>\n";
+    if (s.audit.empty()) {
+        h += "<p>No edits.</p>\n";
+    } else {
+        h += "<table><tr><th>When</th><th>Who</th><th>What</th><th>Field</th><th>Old</th><th>New</th></tr>\n";
+        for (const auto& e : s.audit)
+            h += row({htmlEscape(isoTime(e.at)), htmlEscape(e.who), htmlEscape(e.entity + " " + std::to_string(e.entity_id)),
+                      htmlEscape(e.field), htmlEscape(e.old_value), htmlEscape(e.new_value)});
+        h += "</table>\n";
+    }
+    h += "<p class=\"sign\">Inspector: ______________________________ &nbsp; Signature: ______________________ &nbsp; Date: __________</p>\n";
+    h += "</div></body></html>\n";
+    return h;
+}
+
+}  // namespace sitewalk::core::review

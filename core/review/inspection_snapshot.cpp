@@ -1,0 +1,114 @@
+#include "core/review/inspection_snapshot.hpp"
+
+#include <array>
+#include <fstream>
+#include <iterator>
+
+namespace sitewalk::core::review {
+
+const FrameTrace* InspectionSnapshot::frameById(Id id) const {
+    for (const auto& t : frames)
+        if (t.frame.id == id) return &t;
+    return nullptr;
+}
+
+std::vector<std::uint8_t> InspectionSnapshot::readImage(const FrameRecord& f) const {
+    if (f.image_path.empty()) return {};
+    std::ifstream in(dir / f.image_path, std::ios::binary);
+    if (!in) return {};
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+InspectionSnapshot loadSnapshot(const InspectionStore& store, const ProgressFn& progress) {
+    InspectionSnapshot s;
+    s.dir = store.dir();
+    s.info = store.info();
+    s.schema_version = store.schemaVersion();
+    const auto frames = store.frames();
+    const int total = static_cast<int>(frames.size());
+    int done = 0;
+    for (const auto& f : frames) {
+        auto t = store.traceFrame(f.id);
+        for (const auto& c : t.clauses) s.clauses.emplace(c.clause_id, c);
+        for (const auto& c : t.calls) s.calls.emplace(c.id, c);
+        s.frames.push_back(std::move(t));
+        if (progress && !progress(++done, total)) break;
+    }
+    s.report = store.latestReport();
+    if (s.report && s.report->model_call_id) {
+        if (auto call = store.modelCall(*s.report->model_call_id)) s.calls.emplace(call->id, *call);
+    }
+    s.findings = store.findings();
+    for (const auto& f : s.findings) {
+        for (const auto& id : f.clause_ids) {
+            if (s.clauses.count(id)) continue;
+            if (auto c = store.clause(id)) s.clauses.emplace(id, *c);
+        }
+    }
+    s.audit = store.auditLog();
+    s.map_files = store.mapFiles();
+    return s;
+}
+
+std::string effectiveLabel(const FrameTrace& t) {
+    if (t.override_) return t.override_->label;
+    if (t.assessment) return t.assessment->label;
+    return "";
+}
+
+double frameOffset(const InspectionSnapshot& s, const FrameRecord& f) {
+    if (s.frames.empty()) return 0;
+    return f.stamp - s.frames.front().frame.stamp;
+}
+
+std::string traceLabel(const FrameTrace& t, int stage) {
+    // Same letters as the trace panel: A caption, B rule set, C assessment.
+    std::string label = "B" + std::to_string(t.frame.index) + "-" + std::to_string(stage);
+    if (stage == 2 && t.rules && t.caption &&
+        (!t.rules->caption_id || *t.rules->caption_id == t.caption->id))
+        label += 'A';
+    if (stage == 3) {
+        if (t.caption) label += 'A';
+        if (t.rules && t.assessment &&
+            (!t.assessment->rule_set_id || *t.assessment->rule_set_id == t.rules->id))
+            label += 'B';
+    }
+    return label;
+}
+
+std::string findingLabel(int number) { return "4." + std::to_string(number); }
+
+SeveritySummary summarize(const std::vector<FindingRecord>& findings) {
+    SeveritySummary s;
+    for (const auto& f : findings) {
+        if (f.status == "false_alarm") {
+            ++s.false_alarms;
+            continue;
+        }
+        auto& row = s.by_category.try_emplace(f.category.empty() ? "other" : f.category,
+                                              std::array<int, 6>{}).first->second;
+        ++row[(f.severity >= 1 && f.severity <= 5) ? static_cast<std::size_t>(f.severity) : 0];
+        ++s.total;
+    }
+    return s;
+}
+
+std::string statusText(const std::string& status) {
+    if (status == "open") return "Open";
+    if (status == "confirmed") return "Confirmed";
+    if (status == "false_alarm") return "False alarm";
+    if (status == "resolved") return "Resolved";
+    return status;
+}
+
+std::string categoryText(const std::string& category) {
+    if (category == "falls") return "Falls";
+    if (category == "housekeeping") return "Housekeeping";
+    if (category == "ppe") return "PPE";
+    if (category == "electrical") return "Electrical";
+    if (category == "struck_by") return "Struck-by";
+    if (category == "other" || category.empty()) return "Other";
+    return category;
+}
+
+}  // namespace sitewalk::core::review

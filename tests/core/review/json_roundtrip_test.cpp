@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/review/exporter.hpp"
+#include "core/review/json_export.hpp"
+#include "core/review/json_import.hpp"
+#include "core/review/review_session.hpp"
+#include "review_fixture.hpp"
+
+using namespace sitewalk::core;
+using namespace sitewalk::core::review;
+using namespace sitewalk::core::review::test;
+
+namespace {
+
+std::string exportOf(const InspectionStore& store) { return exportJson(loadSnapshot(store)); }
+
+// The sample after a review: edits, a deletion, a merge, overrides, a hand-made finding.
+void reviewSample(Sample& s) {
+    ReviewSession r(*s.store, "ana");
+    auto f = *r.finding(s.findings[0]);
+    f.title = "Ladder (reviewed) \"quoted\" \xC3\xA9";
+    f.corrective_action = "Use a longer ladder; secure it.";
+    f.responsible = "Foreman";
+    f.due_date = "2026-12-20";
+    r.editFinding(f);
+    r.setStatus(s.findings[2], "false_alarm");
+    r.overrideVerdict(s.frames[1], "safe", "a container");
+    r.overrideVerdict(s.frames[1], "unsafe", "no, a ladder");
+    r.overrideVerdict(s.frames[4], "unsafe", "open edge");
+    r.addFindingFromFrame(s.frames[4], "Open edge without guardrail");
+    r.merge({s.findings[0], s.findings[1]});
+}
+
+}  // namespace
+
+TEST(JsonRoundTrip, export_import_export_gives_identical_bytes) {
+    TempDir a("rt-a"), b("rt-b"), c("rt-c");
+    auto s = makeSample(a.path(), " Caption with <script>alert(1)</script> and \"quotes\".");
+    reviewSample(s);
+    const std::string first = exportOf(*s.store);
+
+    auto imported = importJson(first, b.path());
+    EXPECT_EQ(imported->integrityCheck(), "ok");
+    const std::string second = exportOf(*imported);
+    EXPECT_EQ(first.size(), second.size());
+    EXPECT_TRUE(first == second) << "the second export differs from the first";
+
+    // And once more, from the copy of the copy.
+    auto again = importJson(second, c.path());
+    EXPECT_TRUE(exportOf(*again) == first);
+}
+
+TEST(JsonRoundTrip, the_export_holds_the_whole_trace) {
+    TempDir a("rt-trace");
+    auto s = makeSample(a.path());
+    reviewSample(s);
+    const auto j = nlohmann::json::parse(exportOf(*s.store));
+    EXPECT_EQ(j["schema"], "sitewalk.inspection");
+    EXPECT_EQ(j["schema_version"], 1);
+    EXPECT_EQ(j["inspection"]["inspector"], "Ana Ruiz");
+    EXPECT_EQ(j["inspection"]["settings"]["b1_model"], "gemma3:12b");
+    ASSERT_EQ(j["frames"].size(), 6u);
+    const auto& f1 = j["frames"][1];
+    EXPECT_EQ(f1["index"], 1);
+    EXPECT_TRUE(f1["image"]["base64"].is_string());
+    EXPECT_EQ(f1["caption"]["text"].get<std::string>().rfind("Frame 1:", 0), 0u);
+    EXPECT_EQ(f1["retrieval"]["clauses"][0]["clause_id"], "1926.1053(b)(1)");
+    EXPECT_EQ(f1["rules"]["rules"].size(), 2u);
+    EXPECT_EQ(f1["assessment"]["cited_rule"], 0);
+    EXPECT_EQ(f1["assessment"]["label"], "unsafe");
+    EXPECT_EQ(f1["override"]["label"], "unsafe");
+    EXPECT_EQ(f1["labels"]["assessment"], "B1-3AB");
+    EXPECT_TRUE(f1["assessment"]["model_call"].is_number());
+    EXPECT_EQ(j["clauses"].size(), 3u);
+    ASSERT_EQ(j["findings"].size(), 3u);  // merged: 3 + 1 added - 1 merged away
+    EXPECT_EQ(j["findings"][0]["frames"], nlohmann::json::array({1, 2, 3}));
+    EXPECT_FALSE(j["audit_log"].empty());
+    EXPECT_EQ(j["model_calls"].back()["stage"], "B4");
+}
+
+TEST(JsonImport, refuses_a_newer_schema_and_leaves_nothing_behind) {
+    TempDir a("imp-new");
+    nlohmann::json j{{"schema", "sitewalk.inspection"}, {"schema_version", 99}, {"inspection", nlohmann::json::object()}};
+    try {
+        importJson(j.dump(), a.path());
+        FAIL() << "imported a file from the future";
+    } catch (const ImportError& e) {
+        EXPECT_NE(std::string(e.what()).find("newer SiteWalk"), std::string::npos);
+    }
+    EXPECT_FALSE(std::filesystem::exists(a.path()));
+}
+
+TEST(JsonImport, a_broken_reference_fails_cleanly) {
+    TempDir a("imp-src"), b("imp-bad");
+    auto s = makeSample(a.path());
+    auto j = nlohmann::json::parse(exportOf(*s.store));
+    j["findings"][0]["frames"] = nlohmann::json::array({42});
+    EXPECT_THROW(importJson(j.dump(), b.path()), ImportError);
+    EXPECT_FALSE(std::filesystem::exists(b.path()));
+    EXPECT_THROW(importJson("not json", b.path()), ImportError);
+}
+
+TEST(Exporter, writes_each_format_to_a_file_with_progress) {
+    TempDir a("exp");
+    auto s = makeSample(a.path());
+    s.store.reset();
+    for (auto fmt : {ExportFormat::Pdf, ExportFormat::Html, ExportFormat::Markdown, ExportFormat::Json, ExportFormat::Csv}) {
+        const auto out = a.path() / (std::string("report") + formatExtension(fmt));
+        int last = -1;
+        bool monotonic = true;
+        exportInspection(a.path(), fmt, out, [&](int done, int total) {
+            EXPECT_EQ(total, 100);
+            monotonic = monotonic && done >= last;
+            last = done;
+            return true;
+        });
+        EXPECT_TRUE(monotonic) << formatName(fmt);
+        EXPECT_EQ(last, 100) << formatName(fmt);
+        EXPECT_GT(std::filesystem::file_size(out), 100u) << formatName(fmt);
+        EXPECT_FALSE(std::filesystem::exists(out.string() + ".partial"));
+    }
+    EXPECT_EQ(parseExportFormat("markdown"), ExportFormat::Markdown);
+    EXPECT_FALSE(parseExportFormat("docx"));
+}
+
+TEST(Exporter, cancelling_leaves_no_file) {
+    TempDir a("exp-cancel");
+    { auto s = makeSample(a.path()); }
+    const auto out = a.path() / "report.pdf";
+    EXPECT_THROW(exportInspection(a.path(), ExportFormat::Pdf, out, [](int done, int) { return done < 40; }),
+                 ExportCancelled);
+    EXPECT_FALSE(std::filesystem::exists(out));
+}

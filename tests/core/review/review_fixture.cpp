@@ -1,0 +1,159 @@
+#include "review_fixture.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <iterator>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace sitewalk::core::review::test {
+
+TempDir::TempDir(const std::string& name) {
+    static std::atomic<int> counter{0};
+    path_ = std::filesystem::temp_directory_path() /
+            ("sitewalk-review-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::remove_all(path_);
+}
+
+TempDir::~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+}
+
+std::vector<std::uint8_t> makeJpeg(int width, int height, int seed) {
+    cv::Mat img(height, width, CV_8UC3, cv::Scalar(40 + seed * 30 % 200, 120, 200 - seed * 20 % 150));
+    cv::rectangle(img, {width / 4, height / 4}, {width / 2 + seed % 10, height * 3 / 4}, cv::Scalar(0, 200, 255), -1);
+    std::vector<std::uint8_t> out;
+    cv::imencode(".jpg", img, out, {cv::IMWRITE_JPEG_QUALITY, 80});
+    return out;
+}
+
+Sample makeSample(const std::filesystem::path& dir, const std::string& caption_extra) {
+    Sample s;
+    InspectionInfo info;
+    info.site = "Scene A (simulated)";
+    info.source_kind = "simulator";
+    info.source = "scene_a";
+    info.robot = "Unitree Go2 EDU (simulated)";
+    info.inspector = "Ana Ruiz";
+    info.started_at = Timestamp::fromSeconds(1.7e9);
+    info.settings_json = R"({"b1_model":"gemma3:12b","threshold":4})";
+    s.store = InspectionStore::create(dir, info);
+    auto& st = *s.store;
+
+    st.upsertClause({"1926.1053(b)(1)", "1926.1053", "Ladders",
+                     "When portable ladders are used for access to an upper landing surface, the ladder side "
+                     "rails shall extend at least 3 feet (.9 m) above the upper landing surface."});
+    st.upsertClause({"1926.100(a)", "1926.100", "Head protection",
+                     "Employees working in areas where there is a possible danger of head injury from impact, "
+                     "or from falling or flying objects, shall be protected by protective helmets."});
+    st.upsertClause({"1926.25(a)", "1926.25", "Housekeeping",
+                     "During the course of construction, form and scrap lumber shall be kept cleared from work areas."});
+
+    for (int i = 0; i < 6; ++i) {
+        FrameRecord f;
+        f.index = i;
+        f.stamp = Timestamp::fromSeconds(10.0 + 2.5 * i);
+        f.width = 160;
+        f.height = 120;
+        Pose3 p = Pose3::Identity();
+        p.translation() = Eigen::Vector3d(1.5 * i, 0.8 * i * (i % 2 ? 1 : -1), 0.3);
+        p.linear() = Eigen::AngleAxisd(0.3 * i - 0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        f.pose = p;
+        f.source = "sim:A";
+        f.gt_label = i % 2 ? "unsafe" : "safe";
+        f.gt_hazards = i % 2 ? std::vector<std::string>{"ladder_1"} : std::vector<std::string>{};
+        s.frames.push_back(st.addFrame(f, makeJpeg(160, 120, i)));
+    }
+    for (int i = 0; i < 6; ++i) {
+        const Id fid = s.frames[static_cast<std::size_t>(i)];
+        ModelCallRecord call;
+        call.frame_id = fid;
+        call.stage = "B1";
+        call.model = "gemma3:12b";
+        call.template_id = "b1_caption";
+        call.template_version = 1;
+        call.prompt_hash = "abc" + std::to_string(i);
+        call.options_json = R"({"temperature":0.1})";
+        call.started_at = Timestamp::fromSeconds(1.7e9 + i);
+        call.duration_ms = 812.5 + i;
+        call.raw_reply = "A worker on a ladder near a forklift.";
+        const Id c1 = st.addModelCall(call);
+        std::string caption = "Frame " + std::to_string(i) + ": a worker on an extension ladder, a hard hat on the floor.";
+        if (i == 1) caption += caption_extra;
+        const Id cap = st.addCaption({0, fid, caption, c1});
+        const Id ret = st.addRetrieval({0, fid, cap, "ladder hard hat", "bm25",
+                                        {{"1926.1053(b)(1)", 7.25}, {"1926.100(a)", 3.5}}});
+        call.stage = "B2";
+        call.model = "llama3.3";
+        const Id c2 = st.addModelCall(call);
+        RuleSetRecord rs;
+        rs.frame_id = fid;
+        rs.caption_id = cap;
+        rs.retrieval_id = ret;
+        rs.model_call_id = c2;
+        rs.rules.push_back({0, "unsafe", 0, "Ladders must reach above the landing",
+                            "side rails extend >= 0.9 m above landing", {"1926.1053(b)(1)"}, ""});
+        rs.rules.push_back({0, "unsafe", 1, "Heads are protected", "hard hat worn", {"1926.100(a)"}, ""});
+        const Id rsid = st.addRuleSet(rs);
+        const auto stored = st.latestRuleSet(fid);
+        call.stage = "B3";
+        call.model = "gemma3:12b";
+        const Id c3 = st.addModelCall(call);
+        AssessmentRecord a;
+        a.frame_id = fid;
+        a.rule_set_id = rsid;
+        a.severity = i % 2 ? 4 : 2;
+        a.label = i % 2 ? "unsafe" : "safe";
+        a.reason = i % 2 ? "The ladder does not extend above the landing." : "No hazard seen.";
+        a.cited_rule_id = stored->rules[i % 2 ? 0 : 1].id;
+        a.model_call_id = c3;
+        st.addAssessment(a);
+    }
+    ModelCallRecord b4;
+    b4.stage = "B4";
+    b4.model = "deepseek-r1";
+    b4.raw_reply = "{\"findings\": []}";
+    b4.thinking = "Frames 1 and 2 show the same ladder.";
+    b4.started_at = Timestamp::fromSeconds(1.7e9 + 100);
+    const Id c4 = st.addModelCall(b4);
+    s.report = st.addReport({0, "formal", "Report text", c4, Timestamp::fromSeconds(1.7e9 + 101)});
+
+    FindingRecord ladder;
+    ladder.report_id = s.report;
+    ladder.title = "Ladder side rails too short (B1)";
+    ladder.text = "The extension ladder does not reach 3 ft above the landing.";
+    ladder.severity = 4;
+    ladder.category = "falls";
+    ladder.frame_ids = {s.frames[1], s.frames[2]};
+    ladder.clause_ids = {"1926.1053(b)(1)"};
+    s.findings.push_back(st.addFinding(ladder));
+    FindingRecord ppe;
+    ppe.report_id = s.report;
+    ppe.title = "Hard hat not worn";
+    ppe.text = "A hard hat lies on the floor; the worker on the ladder wears none.";
+    ppe.severity = 3;
+    ppe.category = "ppe";
+    ppe.frame_ids = {s.frames[3]};
+    ppe.clause_ids = {"1926.100(a)"};
+    s.findings.push_back(st.addFinding(ppe));
+    FindingRecord house;
+    house.report_id = s.report;
+    house.title = "Scrap lumber in the walkway";
+    house.severity = 2;
+    house.category = "housekeeping";
+    house.frame_ids = {s.frames[5]};
+    house.clause_ids = {"1926.25(a)"};
+    s.findings.push_back(st.addFinding(house));
+    return s;
+}
+
+std::string readFile(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace sitewalk::core::review::test

@@ -1,0 +1,39 @@
+#pragma once
+// A small inspection built directly with the store, for the review and export tests:
+// frames with real JPEGs and poses, captions, rules, assessments, a report, findings.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/store/inspection_store.hpp"
+
+namespace sitewalk::core::review::test {
+
+// A fresh, empty folder under the system temp dir, removed with the object.
+class TempDir {
+public:
+    explicit TempDir(const std::string& name);
+    ~TempDir();
+    const std::filesystem::path& path() const { return path_; }
+    std::filesystem::path operator/(const std::string& s) const { return path_ / s; }
+
+private:
+    std::filesystem::path path_;
+};
+
+std::vector<std::uint8_t> makeJpeg(int width, int height, int seed);
+
+struct Sample {
+    std::unique_ptr<InspectionStore> store;
+    std::vector<Id> frames;     // 6 frames
+    std::vector<Id> findings;   // 3 findings: ladder (frames 1-2), ppe (frame 3), housekeeping (frame 5)
+    Id report = 0;
+};
+
+// Builds the sample inspection in `dir`. `caption_extra` is appended to frame 1's caption.
+Sample makeSample(const std::filesystem::path& dir, const std::string& caption_extra = "");
+
+std::string readFile(const std::filesystem::path& p);
+
+}  // namespace sitewalk::core::review::test
