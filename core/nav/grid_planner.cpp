@@ -1,0 +1,250 @@
+#include "core/nav/grid_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+namespace sitewalk::core::nav {
+
+namespace {
+
+constexpr int kFreeMultiplier = 16;
+constexpr int kEscapeMultiplier = 255;
+// Direction d moves by (kDx[d], kDy[d]); 0-3 straight, 4-7 diagonal.
+constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
+constexpr int kDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
+
+}  // namespace
+
+const char* toString(PlannerAlgorithm a) { return a == PlannerAlgorithm::AStar ? "astar" : "dijkstra"; }
+
+GridPlanner::GridPlanner(PlannerConfig config) : config_(config) { buildMultipliers(); }
+
+void GridPlanner::setConfig(const PlannerConfig& config) {
+    config_ = config;
+    buildMultipliers();
+}
+
+void GridPlanner::buildMultipliers() {
+    int max_mult = kFreeMultiplier;
+    for (int c = 0; c < 256; ++c) {
+        int m = 0;
+        const bool unknown = c == kUnknownCost;
+        const int cost = unknown ? config_.unknown_cost : c;
+        const bool passable = unknown ? config_.allow_unknown : (c < config_.blocked_cost && c != kLethalCost);
+        if (passable && cost < kLethalCost) {
+            const double scaled = kFreeMultiplier * config_.cost_weight * std::min(cost, 252) / 252.0;
+            m = std::clamp(kFreeMultiplier + static_cast<int>(std::lround(scaled)), kFreeMultiplier, 200);
+        }
+        multiplier_[c] = static_cast<std::uint8_t>(m);
+        max_mult = std::max(max_mult, m);
+    }
+    // Room for the largest step plus the largest heuristic drop (A* keys), as a power of two.
+    const int span = kDiagonalUnits * (kEscapeMultiplier + kFreeMultiplier) + 1;
+    std::size_t n = 1;
+    while (n < static_cast<std::size_t>(span)) n <<= 1;
+    buckets_.assign(n, {});
+}
+
+void GridPlanner::prepare(const Costmap2D& map, CellIndex start) {
+    pw_ = map.width() + 2;
+    ph_ = map.height() + 2;
+    const std::size_t n = static_cast<std::size_t>(pw_) * static_cast<std::size_t>(ph_);
+    weight_.assign(n, 0);
+    dist_.assign(n, std::numeric_limits<std::uint32_t>::max());
+    if (config_.algorithm == PlannerAlgorithm::AStar) state_.assign(n, 0);
+    const std::uint8_t* cells = map.data();
+    for (int y = 0; y < map.height(); ++y) {
+        const std::uint8_t* src = cells + map.index(0, y);
+        std::uint8_t* dst = weight_.data() + static_cast<std::size_t>(y + 1) * pw_ + 1;
+        for (int x = 0; x < map.width(); ++x) dst[x] = multiplier_[src[x]];
+    }
+    // A start inside the inflated zone (not in an obstacle) may walk out of it, expensively.
+    const std::size_t s = static_cast<std::size_t>(start.y + 1) * pw_ + start.x + 1;
+    if (weight_[s] != 0) return;
+    const int r = static_cast<int>(std::ceil(config_.start_escape_radius / map.resolution()));
+    for (int y = std::max(0, start.y - r); y <= std::min(map.height() - 1, start.y + r); ++y) {
+        for (int x = std::max(0, start.x - r); x <= std::min(map.width() - 1, start.x + r); ++x) {
+            const std::uint8_t c = map.at(x, y);
+            const int dx = x - start.x, dy = y - start.y;
+            if (dx * dx + dy * dy > r * r || c == kLethalCost || c == kUnknownCost) continue;
+            std::uint8_t& w = weight_[static_cast<std::size_t>(y + 1) * pw_ + x + 1];
+            if (w == 0) w = kEscapeMultiplier;
+        }
+    }
+}
+
+bool GridPlanner::findGoalNear(const Costmap2D& map, CellIndex& goal) const {
+    const int r = static_cast<int>(std::floor(config_.goal_tolerance / map.resolution()));
+    int best_d2 = std::numeric_limits<int>::max();
+    CellIndex best = goal;
+    for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+            const int d2 = dx * dx + dy * dy, x = goal.x + dx, y = goal.y + dy;
+            if (d2 > r * r || d2 >= best_d2 || !map.contains(x, y)) continue;
+            if (weight_[static_cast<std::size_t>(y + 1) * pw_ + x + 1] == 0) continue;
+            best_d2 = d2;
+            best = {x, y};
+        }
+    }
+    if (best_d2 == std::numeric_limits<int>::max()) return false;
+    goal = best;
+    return true;
+}
+
+PlanResult GridPlanner::plan(const Costmap2D& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+    const auto s = map.worldToCell(start.x(), start.y());
+    const auto g = map.worldToCell(goal.x(), goal.y());
+    PlanResult r;
+    if (!s) {
+        r.error = "the robot is outside the map";
+        return r;
+    }
+    if (!g) {
+        r.error = "the goal is outside the map";
+        return r;
+    }
+    r = planCells(map, *s, *g);
+    if (r.ok && !r.path.points.empty()) {
+        r.path.points.front() = start;  // start exactly where the robot is
+        if (r.cells.back() == *g) r.path.points.back() = goal;
+    }
+    return r;
+}
+
+template <bool kAStar>
+bool GridPlanner::search(std::uint32_t s, std::uint32_t gi, CellIndex goal, std::size_t& expanded) {
+    const int pw = pw_;
+    const std::uint32_t upw = static_cast<std::uint32_t>(pw);
+    const int gx = goal.x + 1, gy = goal.y + 1;
+    auto heuristic = [gx, gy](int x, int y) -> std::uint32_t {
+        const int ax = std::abs(x - gx), ay = std::abs(y - gy);
+        const int lo = std::min(ax, ay), hi = std::max(ax, ay);
+        return static_cast<std::uint32_t>(kFreeMultiplier * (kStraightUnits * hi + (kDiagonalUnits - kStraightUnits) * lo));
+    };
+    const std::uint32_t mask = static_cast<std::uint32_t>(buckets_.size() - 1);
+    const std::uint8_t* weight = weight_.data();
+    std::uint32_t* dist = dist_.data();
+    std::uint8_t* closed = state_.data();
+    std::vector<std::uint32_t>* buckets = buckets_.data();
+
+    dist[s] = 0;
+    std::uint32_t cur = 0;
+    if constexpr (kAStar) cur = heuristic(static_cast<int>(s % upw), static_cast<int>(s / upw));
+    buckets[cur & mask].push_back(s);
+    std::size_t pending = 1;
+    bool found = false;
+    int cx = 0, cy = 0;
+    // Relaxes the step from the cell being expanded to n with weight w (units per step u).
+    auto relax = [&](std::uint32_t n, std::uint32_t w, std::uint32_t units, std::uint32_t base, int dx, int dy) {
+        const std::uint32_t nd = base + units * w;
+        if (nd >= dist[n]) return;  // also rejects expanded cells: their distance is final
+        dist[n] = nd;
+        std::uint32_t key = nd;
+        if constexpr (kAStar) key += heuristic(cx + dx, cy + dy);
+        buckets[key & mask].push_back(n);
+        ++pending;
+    };
+    while (pending > 0 && !found) {
+        std::vector<std::uint32_t>& bucket = buckets[cur & mask];
+        while (!bucket.empty()) {
+            const std::uint32_t idx = bucket.back();
+            bucket.pop_back();
+            --pending;
+            const std::uint32_t base = dist[idx];
+            if constexpr (kAStar) {
+                if (closed[idx]) continue;  // a stale duplicate
+                closed[idx] = 1;
+                cy = static_cast<int>(idx / upw);
+                cx = static_cast<int>(idx - static_cast<std::uint32_t>(cy) * upw);
+            } else {
+                if (base != cur) continue;  // a stale duplicate: its cell was reached cheaper
+            }
+            ++expanded;
+            if (idx == gi) {
+                found = true;
+                break;
+            }
+            // Straight steps first; a diagonal needs both straight cells beside it open.
+            const std::uint32_t e = weight[idx + 1], n = weight[idx + upw], w = weight[idx - 1], so = weight[idx - upw];
+            if (e) relax(idx + 1, e, kStraightUnits, base, 1, 0);
+            if (n) relax(idx + upw, n, kStraightUnits, base, 0, 1);
+            if (w) relax(idx - 1, w, kStraightUnits, base, -1, 0);
+            if (so) relax(idx - upw, so, kStraightUnits, base, 0, -1);
+            if (e && n) {
+                if (const std::uint32_t c = weight[idx + upw + 1]) relax(idx + upw + 1, c, kDiagonalUnits, base, 1, 1);
+            }
+            if (w && n) {
+                if (const std::uint32_t c = weight[idx + upw - 1]) relax(idx + upw - 1, c, kDiagonalUnits, base, -1, 1);
+            }
+            if (w && so) {
+                if (const std::uint32_t c = weight[idx - upw - 1]) relax(idx - upw - 1, c, kDiagonalUnits, base, -1, -1);
+            }
+            if (e && so) {
+                if (const std::uint32_t c = weight[idx - upw + 1]) relax(idx - upw + 1, c, kDiagonalUnits, base, 1, -1);
+            }
+        }
+        ++cur;
+    }
+    for (auto& b : buckets_) b.clear();
+    return found;
+}
+
+PlanResult GridPlanner::planCells(const Costmap2D& map, CellIndex start, CellIndex goal) {
+    PlanResult r;
+    if (!map.contains(start.x, start.y) || !map.contains(goal.x, goal.y)) {
+        r.error = "start or goal is outside the map";
+        return r;
+    }
+    prepare(map, start);
+    const int pw = pw_;
+    auto pidx = [pw](CellIndex c) { return static_cast<std::uint32_t>((c.y + 1) * pw + c.x + 1); };
+    if (weight_[pidx(goal)] == 0 && !(goal == start)) {
+        const std::uint8_t c = map.at(goal.x, goal.y);
+        if (config_.goal_tolerance <= 0 || !findGoalNear(map, goal)) {
+            r.error = c == kUnknownCost ? "the goal is in unexplored space" : "the goal is inside an obstacle";
+            return r;
+        }
+    }
+
+    const std::uint32_t s = pidx(start), gi = pidx(goal);
+    const bool found = config_.algorithm == PlannerAlgorithm::AStar ? search<true>(s, gi, goal, r.expanded)
+                                                                     : search<false>(s, gi, goal, r.expanded);
+    if (!found) {
+        r.error = "no path: the goal is cut off from the robot";
+        return r;
+    }
+
+    // Walk back from the goal along steps whose cost explains the difference in distance:
+    // every dist value is the cost of a real walk, and expanded cells never change.
+    r.ok = true;
+    r.cost = dist_[gi];
+    std::uint32_t idx = gi;
+    while (true) {
+        const int y = static_cast<int>(idx) / pw;
+        r.cells.push_back({static_cast<int>(idx) - y * pw - 1, y - 1});
+        if (idx == s) break;
+        const std::uint32_t w = weight_[idx], here = dist_[idx];
+        std::uint32_t prev = idx;
+        for (int d = 0; d < 8 && prev == idx; ++d) {
+            const std::uint32_t n = idx - kDx[d] - kDy[d] * pw;  // the step d that would arrive here
+            if (dist_[n] == std::numeric_limits<std::uint32_t>::max()) continue;
+            if (d >= 4 && (weight_[n + kDx[d]] == 0 || weight_[n + kDy[d] * pw] == 0)) continue;
+            const std::uint32_t step = (d < 4 ? kStraightUnits : kDiagonalUnits) * w;
+            if (dist_[n] + step == here) prev = n;
+        }
+        if (prev == idx) {  // cannot happen; guard against an endless loop all the same
+            r = {};
+            r.error = "internal planner error: broken path";
+            return r;
+        }
+        idx = prev;
+    }
+    std::reverse(r.cells.begin(), r.cells.end());
+    r.path.points.reserve(r.cells.size());
+    for (const CellIndex& c : r.cells) r.path.points.push_back(map.cellCenter(c.x, c.y));
+    return r;
+}
+
+}  // namespace sitewalk::core::nav
