@@ -1,0 +1,10 @@
+find_package(tsl-robin-map REQUIRED)
+add_library(sitewalk_core_slam STATIC
+  adaptive_threshold.cpp lidar_odometry.cpp preprocessing.cpp registration.cpp voxel_hash_map.cpp
+  trajectory.cpp pose_graph.cpp place_recognition.cpp point_map.cpp
+  occupancy_grid_builder.cpp octomap_builder.cpp map_io.cpp slam_system.cpp
+)
+target_link_libraries(sitewalk_core_slam PUBLIC sitewalk_core_types tsl::robin_map ${OCTOMAP_LIBRARIES}
+                      PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(sitewalk_core_slam SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+sitewalk_target_options(sitewalk_core_slam)

@@ -1,0 +1,171 @@
+#include "core/slam/lidar_odometry.hpp"
+
+#include <cstring>
+#include <functional>
+
+namespace sitewalk::core::slam {
+
+const char* toString(TrackingState state) {
+    switch (state) {
+    case TrackingState::Initializing: return "initializing";
+    case TrackingState::Ok: return "ok";
+    case TrackingState::Degraded: return "degraded";
+    case TrackingState::Lost: return "lost";
+    }
+    return "unknown";
+}
+
+static Points transformed(const Points& points, const Pose3& T) {
+    Points out(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = T * points[i];
+    return out;
+}
+
+static VoxelMapConfig mapConfig(const OdometryConfig& c) {
+    return {c.voxel_size, c.max_points_per_voxel, c.preprocess.max_range};
+}
+
+LidarOdometry::LidarOdometry(const OdometryConfig& config)
+    : config_(config), map_(mapConfig(config)), threshold_(config.threshold) {}
+
+void LidarOdometry::setStaticMap(const Points& map_points) {
+    map_.clear();
+    map_.addPoints(map_points);
+    static_map_ = !map_points.empty();
+}
+
+void LidarOdometry::resetTo(const Pose3& pose, bool clear_local_map) {
+    pose_ = pose;
+    velocity_.setZero();
+    bad_in_row_ = 0;
+    state_ = TrackingState::Initializing;
+    if (clear_local_map && !static_map_) {
+        map_.clear();
+        started_ = false;
+    }
+}
+
+std::size_t LidarOdometry::fingerprint(const PointCloud& sweep) const {
+    std::size_t h = std::hash<std::size_t>{}(sweep.size());
+    const std::size_t n = sweep.size();
+    for (std::size_t k = 0; k < 16 && n > 0; ++k) {
+        const Eigen::Vector3f& p = sweep.points[(k * 7919u) % n];
+        std::uint32_t bits[3];
+        std::memcpy(bits, p.data(), sizeof(bits));
+        for (auto b : bits) h = h * 1000003u ^ b;
+    }
+    return h;
+}
+
+OdometryResult LidarOdometry::skip(std::string why, TrackingState state) {
+    OdometryResult r;
+    r.accepted = false;
+    r.state = state;
+    r.stamp = last_stamp_;
+    r.pose = pose_;
+    r.velocity = velocity_;
+    r.note = std::move(why);
+    return r;
+}
+
+OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const std::optional<Pose3>& prior_motion) {
+    // Reject what cannot be used without touching the state
+    if (started_ && sweep.stamp <= newest_stamp_) return skip("sweep older than the previous one", state_);
+    const std::size_t fp = fingerprint(sweep);
+    const bool frozen = started_ && !sweep.empty() && fp == last_fingerprint_;
+    last_fingerprint_ = fp;
+    if (started_) newest_stamp_ = sweep.stamp;
+    if (frozen) return skip("the sensor sent the same sweep again (frozen?)", TrackingState::Degraded);
+    const FilteredSweep filtered = filterSweep(sweep, config_.preprocess);
+    if (static_cast<int>(filtered.points.size()) < config_.min_points)
+        return skip("too few valid points in the sweep", started_ ? TrackingState::Degraded : state_);
+
+    // Motion guess: external odometry when given, else constant velocity
+    const Timestamp stamp = sweep.stamp + midTime(filtered);
+    double dt = started_ ? stamp - last_stamp_ : 0.0;
+    if (dt > config_.max_gap) velocity_.setZero();
+    Pose3 motion = exp(velocity_ * dt);
+    if (prior_motion && prior_motion->matrix().allFinite()) motion = *prior_motion;
+    const Pose3 predicted = pose_ * motion;
+    Vector6d deskew_velocity = velocity_;
+    if (prior_motion && dt > 1e-3) deskew_velocity = log(motion) / dt;
+    const Points deskewed = config_.deskew ? deskew(filtered, deskew_velocity, midTime(filtered)) : filtered.points;
+
+    OdometryResult r;
+    r.stamp = stamp;
+    r.valid_points = filtered.points.size();
+    r.frame = voxelDownsample(deskewed, config_.voxel_size * config_.map_voxel_factor);
+    const Points source = voxelDownsample(r.frame, config_.voxel_size * config_.source_voxel_factor);
+    last_stamp_ = stamp;
+    newest_stamp_ = sweep.stamp;
+
+    // The first sweep starts the map
+    if (!started_ && !static_map_) {
+        started_ = true;
+        map_.addPoints(transformed(r.frame, pose_));
+        state_ = TrackingState::Ok;
+        r.accepted = true;
+        r.state = state_;
+        r.pose = pose_;
+        r.fitness = 1.0;
+        return r;
+    }
+    started_ = true;
+
+    // Register; if the guess was poor, retry wide from "no motion" and from the guess
+    const double sigma = threshold_.sigma();
+    const double max_corr = 3.0 * sigma;
+    const double kernel = sigma / 3.0;
+    IcpResult icp = alignToMap(source, map_, predicted, max_corr, kernel, max_corr > 0.5 * config_.voxel_size,
+                               config_.icp);
+    if (icp.fitness < config_.ok_fitness) {
+        const double wide = std::max(1.0, max_corr);
+        for (const Pose3& guess : {predicted, pose_}) {
+            IcpResult alt = alignToMap(source, map_, guess, wide, wide / 3.0, true, config_.icp);
+            alt = alignToMap(source, map_, alt.pose, max_corr, kernel, max_corr > 0.5 * config_.voxel_size, config_.icp);
+            if (alt.fitness > icp.fitness) icp = alt;
+        }
+    }
+    const Pose3 step = pose_.inverse() * icp.pose;
+    if (dt > 1e-3 && step.translation().norm() / dt > config_.max_speed) icp.fitness = 0;
+    r.fitness = icp.fitness;
+    r.rmse = icp.rmse;
+    r.iterations = icp.iterations;
+
+    // Tracking state
+    if (icp.fitness >= config_.ok_fitness) {
+        state_ = TrackingState::Ok;
+        bad_in_row_ = 0;
+    } else if (icp.fitness >= config_.lost_fitness) {
+        state_ = TrackingState::Degraded;
+        bad_in_row_ = 0;
+        r.note = "few points match the map";
+    } else {
+        ++bad_in_row_;
+        state_ = bad_in_row_ >= config_.lost_after ? TrackingState::Lost : TrackingState::Degraded;
+        r.note = "the sweep does not match the map";
+    }
+    r.state = state_;
+
+    if (icp.fitness < config_.lost_fitness) {
+        // Not believed: coast on the prediction, then stop
+        pose_ = predicted;
+        if (state_ == TrackingState::Lost) velocity_.setZero();
+        r.pose = pose_;
+        r.velocity = velocity_;
+        return r;
+    }
+    if (icp.fitness >= config_.ok_fitness) threshold_.update(predicted.inverse() * icp.pose, step);
+    if (dt > 1e-3) velocity_ = log(step) / dt;
+    pose_ = icp.pose;
+    r.accepted = true;
+    r.pose = pose_;
+    r.velocity = velocity_;
+    if (!static_map_ && icp.fitness >= config_.grow_fitness) {
+        map_.addPoints(transformed(r.frame, pose_));
+        map_.removeFarFrom(pose_.translation());
+    }
+    return r;
+}
+
+}  // namespace sitewalk::core::slam

@@ -1,0 +1,91 @@
+#pragma once
+// LiDAR odometry from sweeps: filter, deskew, downsample, register against a bounded local
+// map with a constant-velocity (or external odometry) guess, then grow the map.
+// Poses are of the sensor, in the odometry frame. One owner, one thread at a time.
+#include <optional>
+#include <string>
+
+#include "core/slam/adaptive_threshold.hpp"
+#include "core/slam/preprocessing.hpp"
+#include "core/slam/registration.hpp"
+#include "core/slam/voxel_hash_map.hpp"
+#include "core/types/point_cloud.hpp"
+#include "core/types/pose.hpp"
+
+namespace sitewalk::core::slam {
+
+enum class TrackingState { Initializing, Ok, Degraded, Lost };
+const char* toString(TrackingState state);
+
+struct OdometryConfig {
+    PreprocessConfig preprocess;
+    double voxel_size = 0.2;         // m, local map voxel
+    int max_points_per_voxel = 20;
+    double map_voxel_factor = 0.5;   // frame inserted into the map at voxel_size * this
+    double source_voxel_factor = 1.5;  // frame registered at voxel_size * this
+    bool deskew = true;
+    IcpConfig icp;
+    ThresholdConfig threshold;
+    double ok_fitness = 0.45;        // below: degraded (map not grown)
+    double lost_fitness = 0.15;      // below for lost_after sweeps in a row: lost
+    int lost_after = 3;
+    double grow_fitness = 0.3;       // below: the sweep is not added to the local map
+    int min_points = 100;            // fewer valid points: the sweep is skipped
+    double max_gap = 1.0;            // s: a longer gap forgets the velocity
+    double max_speed = 4.0;          // m/s: faster estimated motion is not believed
+};
+
+struct OdometryResult {
+    bool accepted = false;           // false: sweep skipped (see note), pose is the prediction
+    TrackingState state = TrackingState::Initializing;
+    Timestamp stamp;                 // the time `pose` refers to: the middle of the sweep
+    Pose3 pose = Pose3::Identity();  // sensor pose at `stamp`, odometry frame
+    Vector6d velocity = Vector6d::Zero();  // body twist per second
+    double fitness = 0;
+    double rmse = 0;
+    int iterations = 0;
+    std::size_t valid_points = 0;
+    Points frame;                    // deskewed, map-resolution points, sensor frame at `stamp`
+    std::string note;                // why skipped or degraded, for the log / UI
+};
+
+class LidarOdometry {
+public:
+    explicit LidarOdometry(const OdometryConfig& config = {});
+
+    // `prior_motion`: sensor motion since the previous sweep from another source (leg
+    // odometry / IMU), used instead of the constant-velocity guess when given.
+    OdometryResult registerSweep(const PointCloud& sweep, const std::optional<Pose3>& prior_motion = std::nullopt);
+
+    // Localization mode: register against a fixed map (odometry frame = map frame) that is
+    // never changed. An empty map returns to mapping behaviour.
+    void setStaticMap(const Points& map_points);
+    bool hasStaticMap() const { return static_map_; }
+    // Start over at `pose`, forgetting velocity (relocalization, kidnap). Keeps a static map.
+    void resetTo(const Pose3& pose, bool clear_local_map);
+
+    const VoxelHashMap& map() const { return map_; }
+    const Pose3& pose() const { return pose_; }
+    TrackingState state() const { return state_; }
+    const OdometryConfig& config() const { return config_; }
+    double sigma() const { return threshold_.sigma(); }
+
+private:
+    OdometryResult skip(std::string why, TrackingState state);
+    std::size_t fingerprint(const PointCloud& sweep) const;
+
+    OdometryConfig config_;
+    VoxelHashMap map_;
+    AdaptiveThreshold threshold_;
+    bool static_map_ = false;
+    bool started_ = false;
+    Pose3 pose_ = Pose3::Identity();
+    Vector6d velocity_ = Vector6d::Zero();
+    Timestamp last_stamp_;    // last registered sweep
+    Timestamp newest_stamp_;  // newest sweep seen
+    std::size_t last_fingerprint_ = 0;
+    TrackingState state_ = TrackingState::Initializing;
+    int bad_in_row_ = 0;
+};
+
+}  // namespace sitewalk::core::slam

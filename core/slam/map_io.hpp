@@ -1,0 +1,26 @@
+#pragma once
+// Map files: points as PCD (binary, x y z float), the keyframe graph as JSON. Explicit
+// load/save functions; errors come back as plain sentences saying what to do.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/slam/pose_graph.hpp"
+#include "core/types/time.hpp"
+
+namespace sitewalk::core::slam {
+
+bool writePcd(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points, std::string* error);
+// Reads x y z from ASCII or binary PCD (other fields skipped). Non-finite points are dropped.
+bool readPcd(const std::filesystem::path& path, std::vector<Eigen::Vector3f>& points, std::string* error);
+
+struct SavedGraph {
+    std::vector<Timestamp> stamps;  // per node
+    PoseGraph graph;                // node poses are map-frame sensor poses
+    Pose3 lidar_extrinsic = Pose3::Identity();
+};
+bool writeGraphJson(const std::filesystem::path& path, const SavedGraph& graph, std::string* error);
+bool readGraphJson(const std::filesystem::path& path, SavedGraph& graph, std::string* error);
+
+}  // namespace sitewalk::core::slam

@@ -1,0 +1,125 @@
+#include "core/slam/voxel_hash_map.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <tsl/robin_set.h>
+
+namespace sitewalk::core::slam {
+
+VoxelHashMap::VoxelHashMap(const VoxelMapConfig& config)
+    : config_(config),
+      inv_size_(1.0 / config.voxel_size),
+      min_spacing2_(config.voxel_size * config.voxel_size / std::max(1, config.max_points_per_voxel)) {}
+
+std::size_t VoxelHashMap::pointCount() const {
+    std::size_t n = 0;
+    for (const auto& [v, bucket] : voxels_) n += bucket.points.size();
+    return n;
+}
+
+void VoxelHashMap::fitPlane(Bucket& b) {
+    b.planar = false;
+    if (b.points.size() < 5) return;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : b.points) mean += p;
+    mean /= static_cast<double>(b.points.size());
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (const auto& p : b.points) C += (p - mean) * (p - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    const Eigen::Vector3d ev = es.eigenvalues();  // ascending
+    // Planar: thin in one direction, spread in the two others
+    if (ev(1) <= 0 || ev(0) > 0.1 * ev(1)) return;
+    b.normal = es.eigenvectors().col(0);
+    b.planar = true;
+}
+
+void VoxelHashMap::addPoints(const Points& points) {
+    const auto cap = static_cast<std::size_t>(std::max(1, config_.max_points_per_voxel));
+    tsl::robin_set<Voxel, VoxelHash> changed;
+    for (const auto& p : points) {
+        const Voxel v = toVoxel(p, inv_size_);
+        auto it = voxels_.find(v);
+        if (it == voxels_.end()) {
+            Bucket b;
+            b.points.reserve(cap);
+            b.points.push_back(p);
+            voxels_.emplace(v, std::move(b));
+            changed.insert(v);
+            continue;
+        }
+        Bucket& b = it.value();
+        if (b.points.size() >= cap) continue;
+        bool crowded = false;
+        for (const auto& q : b.points)
+            if ((q - p).squaredNorm() < min_spacing2_) {
+                crowded = true;
+                break;
+            }
+        if (!crowded) {
+            b.points.push_back(p);
+            changed.insert(v);
+        }
+    }
+    for (const Voxel& v : changed) fitPlane(voxels_.find(v).value());
+}
+
+void VoxelHashMap::removeFarFrom(const Eigen::Vector3d& origin) {
+    const double max2 = config_.max_distance * config_.max_distance;
+    for (auto it = voxels_.begin(); it != voxels_.end();) {
+        if ((it->second.points.front() - origin).squaredNorm() > max2)
+            it = voxels_.erase(it);
+        else
+            ++it;
+    }
+}
+
+void VoxelHashMap::scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket,
+                              const Eigen::Vector3d*& best, double& best2) const {
+    const auto it = voxels_.find(v);
+    if (it == voxels_.end()) return;
+    for (const auto& p : it->second.points) {
+        const double d2 = (p - q).squaredNorm();
+        if (d2 < best2) {
+            best2 = d2;
+            best = &p;
+            best_bucket = &it->second;
+        }
+    }
+}
+
+bool VoxelHashMap::nearest(const Eigen::Vector3d& q, bool wide, Neighbor& out) const {
+    const Eigen::Vector3d s = q * inv_size_;
+    const Voxel c(static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
+                  static_cast<int>(std::floor(s.z())));
+    const Eigen::Vector3d* best = nullptr;
+    const Bucket* bucket = nullptr;
+    double best2 = std::numeric_limits<double>::max();
+    if (wide) {
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dz = -1; dz <= 1; ++dz) scanBucket(c + Voxel(dx, dy, dz), q, bucket, best, best2);
+    } else {
+        // The neighbour on the side of the voxel the query sits closer to, per axis.
+        const Voxel side((s.x() - c.x() < 0.5) ? -1 : 1, (s.y() - c.y() < 0.5) ? -1 : 1,
+                         (s.z() - c.z() < 0.5) ? -1 : 1);
+        for (int m = 0; m < 8; ++m)
+            scanBucket(c + Voxel((m & 1) ? side.x() : 0, (m & 2) ? side.y() : 0, (m & 4) ? side.z() : 0), q,
+                       bucket, best, best2);
+    }
+    if (!best) return false;
+    out.point = *best;
+    out.normal = bucket->normal;
+    out.planar = bucket->planar;
+    out.dist2 = best2;
+    return true;
+}
+
+Points VoxelHashMap::points() const {
+    Points out;
+    out.reserve(pointCount());
+    for (const auto& [v, bucket] : voxels_) out.insert(out.end(), bucket.points.begin(), bucket.points.end());
+    return out;
+}
+
+}  // namespace sitewalk::core::slam

@@ -1,0 +1,61 @@
+#pragma once
+// The local map ICP registers against: a few points per voxel in a hash table, kept
+// bounded by dropping voxels far from the sensor. Not thread-safe; one owner.
+#include <Eigen/Core>
+#include <tsl/robin_map.h>
+#include <vector>
+
+#include "core/slam/preprocessing.hpp"
+#include "core/slam/voxel.hpp"
+
+namespace sitewalk::core::slam {
+
+struct VoxelMapConfig {
+    double voxel_size = 0.2;       // m
+    int max_points_per_voxel = 20;
+    double max_distance = 30.0;    // m from the sensor; farther voxels are dropped
+};
+
+class VoxelHashMap {
+public:
+    explicit VoxelHashMap(const VoxelMapConfig& config = {});
+
+    void clear() { voxels_.clear(); }
+    bool empty() const { return voxels_.empty(); }
+    std::size_t voxelCount() const { return voxels_.size(); }
+    std::size_t pointCount() const;
+    const VoxelMapConfig& config() const { return config_; }
+
+    // Points in the map frame; a voxel takes a point while it has room and the point is not
+    // too close to one it already holds.
+    void addPoints(const Points& points);
+    void removeFarFrom(const Eigen::Vector3d& origin);
+
+    struct Neighbor {
+        Eigen::Vector3d point;
+        Eigen::Vector3d normal;  // of the voxel's points, when they are planar
+        bool planar = false;
+        double dist2 = 0;
+    };
+    // Nearest map point to `q`. The narrow search looks at the 2x2x2 voxels nearest q (exact
+    // within half a voxel); the wide one at all 27 around it.
+    bool nearest(const Eigen::Vector3d& q, bool wide, Neighbor& out) const;
+    Points points() const;
+
+private:
+    struct Bucket {
+        std::vector<Eigen::Vector3d> points;
+        Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+        bool planar = false;
+    };
+    void scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket, const Eigen::Vector3d*& best,
+                    double& best2) const;
+    static void fitPlane(Bucket& b);
+
+    VoxelMapConfig config_;
+    double inv_size_;
+    double min_spacing2_;
+    tsl::robin_map<Voxel, Bucket, VoxelHash> voxels_;
+};
+
+}  // namespace sitewalk::core::slam

@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/slam/lidar_odometry.hpp"
+#include "synthetic_scene.hpp"
+
+namespace sitewalk::core::slam {
+namespace {
+
+using test::ScanPattern;
+using test::SyntheticScene;
+
+struct WalkResult {
+    double worst = 0;
+    TrackingState state = TrackingState::Initializing;
+};
+
+WalkResult walkRoom(int sweeps, const OdometryConfig& cfg) {
+    const SyntheticScene scene = SyntheticScene::room();
+    std::mt19937 rng(1);
+    LidarOdometry odom(cfg);
+    WalkResult run;
+    double t0 = -1;
+    for (int k = 0; k < sweeps; ++k) {
+        const auto r = odom.registerSweep(test::simulateSweep(scene, test::roomTrajectory, 0.1 * k, ScanPattern{}, rng));
+        EXPECT_TRUE(r.accepted) << k << " " << r.note;
+        if (t0 < 0) t0 = r.stamp.seconds();
+        const Pose3 truth = test::roomTrajectory(t0).inverse() * test::roomTrajectory(r.stamp.seconds());
+        run.worst = std::max(run.worst, (r.pose.translation() - truth.translation()).norm());
+    }
+    run.state = odom.state();
+    return run;
+}
+
+TEST(LidarOdometry, tracks_a_walk_through_a_room_within_six_centimetres) {
+    const WalkResult run = walkRoom(60, {});
+    EXPECT_LT(run.worst, 0.06);
+    EXPECT_EQ(run.state, TrackingState::Ok);
+}
+
+class OdometryBadInput : public ::testing::Test {
+protected:
+    PointCloud sweepAt(double t) { return test::simulateSweep(scene, still, t, ScanPattern{}, rng); }
+    static Pose3 still(double) {
+        Pose3 T = Pose3::Identity();
+        T.translation() = Eigen::Vector3d(0.5, 0.2, 0.45);
+        return T;
+    }
+    SyntheticScene scene = SyntheticScene::room();
+    std::mt19937 rng{7};
+    LidarOdometry odom;
+};
+
+TEST_F(OdometryBadInput, empty_and_non_finite_sweeps_are_skipped_as_degraded) {
+    ASSERT_TRUE(odom.registerSweep(sweepAt(0.0)).accepted);
+    PointCloud empty;
+    empty.stamp = Timestamp::fromSeconds(0.1);
+    const auto r1 = odom.registerSweep(empty);
+    EXPECT_FALSE(r1.accepted);
+    EXPECT_EQ(r1.state, TrackingState::Degraded);
+    PointCloud bad = sweepAt(0.2);
+    for (std::size_t i = 0; i < bad.size(); ++i)
+        bad.points[i] = Eigen::Vector3f::Constant(i % 2 ? std::numeric_limits<float>::quiet_NaN()
+                                                        : std::numeric_limits<float>::infinity());
+    EXPECT_FALSE(odom.registerSweep(bad).accepted);
+    // Half the points broken: the rest still tracks
+    PointCloud half = sweepAt(0.3);
+    for (std::size_t i = 0; i < half.size(); i += 2) half.points[i].x() = std::numeric_limits<float>::quiet_NaN();
+    const auto r3 = odom.registerSweep(half);
+    EXPECT_TRUE(r3.accepted);
+    EXPECT_TRUE(r3.pose.translation().allFinite());
+    EXPECT_LT(r3.pose.translation().norm(), 0.05);
+}
+
+TEST_F(OdometryBadInput, an_older_sweep_is_ignored_and_changes_nothing) {
+    ASSERT_TRUE(odom.registerSweep(sweepAt(1.0)).accepted);
+    ASSERT_TRUE(odom.registerSweep(sweepAt(1.1)).accepted);
+    const Pose3 before = odom.pose();
+    const auto r = odom.registerSweep(sweepAt(0.5));
+    EXPECT_FALSE(r.accepted);
+    EXPECT_FALSE(r.note.empty());
+    EXPECT_TRUE(odom.pose().isApprox(before));
+    EXPECT_TRUE(odom.registerSweep(sweepAt(1.2)).accepted);
+}
+
+TEST_F(OdometryBadInput, a_frozen_sensor_repeating_its_sweep_is_reported) {
+    PointCloud s = sweepAt(0.0);
+    ASSERT_TRUE(odom.registerSweep(s).accepted);
+    s.stamp = Timestamp::fromSeconds(0.1);
+    const auto r = odom.registerSweep(s);
+    EXPECT_FALSE(r.accepted);
+    EXPECT_EQ(r.state, TrackingState::Degraded);
+}
+
+TEST_F(OdometryBadInput, a_sweep_from_elsewhere_is_reported_as_not_ok_without_crashing) {
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(odom.registerSweep(sweepAt(0.1 * k)).accepted);
+    // A different world entirely: nothing matches
+    const SyntheticScene corridor = SyntheticScene::corridorLoop();
+    TrackingState last = TrackingState::Ok;
+    for (int k = 3; k < 8; ++k) {
+        const auto r = odom.registerSweep(
+            test::simulateSweep(corridor, test::corridorTrajectory, 0.1 * k + 30, ScanPattern{}, rng));
+        EXPECT_TRUE(r.pose.matrix().allFinite());
+        last = r.state;
+    }
+    EXPECT_NE(last, TrackingState::Ok);
+}
+
+}  // namespace
+}  // namespace sitewalk::core::slam
