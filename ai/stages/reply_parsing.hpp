@@ -1,0 +1,97 @@
+#pragma once
+// Turning model replies into checked values. Pure functions: a reply is data, never an
+// instruction. Each parse returns either a value or the problem to send back in a repair
+// request; flags record what was accepted but corrected (e.g. a dropped citation).
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace sitewalk::ai::stages {
+
+// Splits "<think>...</think>" (deepseek-r1 style) from the visible reply.
+struct SplitReply {
+    std::string visible;
+    std::string thinking;
+};
+SplitReply stripThinking(const std::string& content);
+
+// The single JSON object in a reply (code fences and surrounding prose tolerated).
+// Null with `problem` set when there is none.
+nlohmann::json extractJsonObject(const std::string& reply, std::string* problem);
+
+// "§ 1926.1053(b)(1)", "29 CFR 1926.1053(b)(1)" -> "1926.1053(b)(1)".
+std::string normalizeClauseId(std::string id);
+
+struct CaptionParse {
+    std::optional<std::string> caption;
+    std::string problem;
+};
+CaptionParse parseCaption(const std::string& reply);
+
+struct ParsedRule {
+    std::string kind;       // "safe" | "unsafe"
+    int position = 0;       // 1 or 2 within its kind
+    std::string principle;
+    std::string criterion;
+    std::vector<std::string> clause_ids;
+    std::string flags;
+    std::string label() const { return (kind == "safe" ? "S" : "U") + std::to_string(position); }
+};
+struct RulesParse {
+    std::optional<std::vector<ParsedRule>> rules;   // S1, S2, U1, U2 in that order
+    std::string problem;
+    std::vector<std::string> flags;                 // e.g. "dropped citation 1926.999(a) from U1"
+};
+// Citations outside `allowed` (the retrieved clause ids) are dropped and flagged.
+RulesParse parseRules(const std::string& reply, const std::set<std::string>& allowed);
+
+const std::vector<std::string>& hazardCategories();   // falls, housekeeping, ppe, electrical, struck_by, other
+
+struct SeverityPolicy {
+    int default_threshold = 4;                 // unsafe at severity >= threshold
+    std::map<std::string, int> per_category;   // e.g. {"electrical", 3}
+    int threshold(const std::string& category) const;
+    std::string label(int severity, const std::string& category) const;
+};
+
+struct ParsedAssessment {
+    int severity = 0;
+    std::string category;
+    std::string rule_label;   // "S1".."U2"
+    std::string reason;
+    std::string label;        // from the policy, never from the model
+    std::string flags;
+};
+struct AssessmentParse {
+    std::optional<ParsedAssessment> assessment;
+    std::string problem;
+};
+AssessmentParse parseAssessment(const std::string& reply, const std::set<std::string>& rule_labels,
+                                const SeverityPolicy& policy);
+
+struct ParsedFinding {
+    std::string title, description, category, recommendation;
+    int severity = 0;
+    std::vector<long long> frame_ids;
+    std::vector<std::string> clause_ids;
+    std::string flags;
+};
+struct ReportParse {
+    std::optional<std::string> summary;
+    std::vector<ParsedFinding> findings;
+    std::string problem;
+    std::string thinking;
+};
+ReportParse parseReport(const std::string& reply);
+
+// Drops frame ids for which `frame_ok` is false and clause ids for which `clause_ok` is
+// false, flagging each; a finding left with no frame is removed (and reported in `dropped`).
+void validateFindings(std::vector<ParsedFinding>& findings, const std::function<bool(long long)>& frame_ok,
+                      const std::function<bool(const std::string&)>& clause_ok,
+                      std::vector<std::string>* dropped);
+
+}  // namespace sitewalk::ai::stages

@@ -1,0 +1,42 @@
+#pragma once
+// Temporal fusion (beyond the paper, its section 7.3): unsafe verdicts on consecutive
+// analysed frames with the same hazard category form one episode (one finding); an
+// isolated unsafe frame between safe ones can be held for review instead. Plain functions.
+#include <string>
+#include <vector>
+
+#include "core/store/records.hpp"
+
+namespace sitewalk::ai::stages {
+
+struct FrameVerdict {
+    core::Id frame_id = 0;
+    double t_s = 0;
+    std::string status;     // "ok" | "failed" | "held"
+    std::string label;      // "safe" | "unsafe" | ""
+    int severity = 0;
+    std::string category;
+};
+
+struct HazardEpisode {
+    std::string category;
+    std::vector<core::Id> frame_ids;
+    double t_begin = 0, t_end = 0;
+    int max_severity = 0;
+};
+
+struct FusionConfig {
+    bool hold_isolated = false;   // hold a lone unsafe frame between two safe ones for review
+    int hold_max_severity = 4;    // ... unless its severity is above this (5 is always reported)
+    double max_gap_s = 10.0;      // consecutive verdicts further apart than this do not join
+};
+
+struct FusionResult {
+    std::vector<HazardEpisode> episodes;   // in time order; held frames are in none
+    std::vector<core::Id> held;
+};
+
+// `verdicts` in capture order (failed frames break nothing: they are skipped).
+FusionResult fuseVerdicts(const std::vector<FrameVerdict>& verdicts, const FusionConfig& config);
+
+}  // namespace sitewalk::ai::stages

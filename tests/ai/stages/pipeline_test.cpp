@@ -1,0 +1,145 @@
+// End to end: a small inspection analysed through the fake Ollama server; the report's
+// findings trace to frames, rules, clauses and captions.
+#include <algorithm>
+
+#include "tests/ai/stages/pipeline_fixture.hpp"
+
+using namespace sitewalk;
+using namespace sitewalk::test;
+
+TEST_F(PipelineTest, a_small_inspection_yields_findings_that_trace_to_frames_rules_clauses_and_captions) {
+    addFrame(Scene::Clear, 0.0, 1);
+    const core::Id d1 = addFrame(Scene::Debris, 1.0, 2);
+    const core::Id d2 = addFrame(Scene::Debris, 2.0, 3);
+    addFrame(Scene::Clear, 3.0, 4);
+    const core::Id c1 = addFrame(Scene::Cord, 4.0, 5);
+
+    const RunOutcome r = run();
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_EQ(server_->chatCount("[template b1_caption"), 5);
+    EXPECT_EQ(server_->chatCount("[template b4_report_formal"), 1);
+
+    const auto findings = store_->findings();
+    ASSERT_EQ(findings.size(), 2u);
+    const auto debris = std::find_if(findings.begin(), findings.end(), [](auto& f) { return f.category == "housekeeping"; });
+    ASSERT_NE(debris, findings.end());
+    EXPECT_EQ(debris->frame_ids, (std::vector<core::Id>{d1, d2}));   // two consecutive frames, one finding
+    ASSERT_FALSE(debris->clause_ids.empty());
+
+    const core::FindingTrace trace = store_->traceFinding(debris->id);
+    ASSERT_EQ(trace.frames.size(), 2u);
+    EXPECT_FALSE(trace.clauses.empty());
+    for (const auto& ft : trace.frames) {
+        ASSERT_TRUE(ft.caption);
+        EXPECT_NE(ft.caption->text.find("bricks"), std::string::npos);
+        ASSERT_TRUE(ft.rules);
+        EXPECT_EQ(ft.rules->rules.size(), 4u);
+        ASSERT_TRUE(ft.assessment);
+        EXPECT_EQ(ft.assessment->label, "unsafe");
+        ASSERT_TRUE(ft.assessment->cited_rule_id);
+        EXPECT_TRUE(store_->rule(*ft.assessment->cited_rule_id));
+        ASSERT_TRUE(ft.retrieval);
+        EXPECT_FALSE(ft.retrieval->clauses.empty());
+        EXPECT_FALSE(ft.clauses.empty());
+        EXPECT_GE(ft.calls.size(), 3u);
+    }
+    for (const auto& cid : debris->clause_ids) EXPECT_TRUE(store_->clause(cid)) << cid;
+
+    const auto cord = store_->traceFrame(c1);
+    ASSERT_TRUE(cord.assessment);
+    EXPECT_EQ(cord.assessment->label, "unsafe");
+
+    // Every call recorded with stage, model, digest, template and a sha256 prompt hash.
+    const auto calls = store_->modelCalls();
+    EXPECT_EQ(calls.size(), 16u);  // 5 x (B1, B2, B3) + B4
+    for (const auto& m : calls) {
+        EXPECT_EQ(m.prompt_hash.size(), 64u);
+        EXPECT_FALSE(m.model_digest.empty()) << m.model;
+        EXPECT_GT(m.template_version, 0);
+        EXPECT_TRUE(m.error.empty()) << m.error;
+        EXPECT_FALSE(m.raw_reply.empty());
+    }
+}
+
+TEST_F(PipelineTest, the_report_hides_the_reasoning_model_thinking_but_the_call_record_keeps_it) {
+    addFrame(Scene::Debris, 0.0, 1);
+    const RunOutcome r = run();
+    ASSERT_TRUE(r.ok) << r.message;
+    const auto report = store_->latestReport();
+    ASSERT_TRUE(report);
+    EXPECT_EQ(report->rendered_text.find("<think>"), std::string::npos);
+    EXPECT_EQ(report->rendered_text.find("I group the unsafe frames"), std::string::npos);
+    ASSERT_TRUE(report->model_call_id);
+    const auto call = store_->modelCall(*report->model_call_id);
+    ASSERT_TRUE(call);
+    EXPECT_EQ(call->stage, "B4");
+    EXPECT_NE(call->thinking.find("I group the unsafe frames"), std::string::npos);
+    EXPECT_NE(call->raw_reply.find("<think>"), std::string::npos);
+}
+
+TEST_F(PipelineTest, running_again_with_nothing_changed_reuses_every_result) {
+    addFrame(Scene::Clear, 0.0, 1);
+    addFrame(Scene::Ladder, 1.0, 2);
+    ASSERT_TRUE(run().ok);
+    const int calls_before = static_cast<int>(store_->modelCalls().size());
+    const auto report_before = store_->latestReport();
+    const int requests_before = server_->count("/api/chat");
+
+    const RunOutcome again = run();
+    ASSERT_TRUE(again.ok) << again.message;
+    EXPECT_EQ(server_->count("/api/chat"), requests_before);
+    EXPECT_EQ(static_cast<int>(store_->modelCalls().size()), calls_before);
+    EXPECT_EQ(store_->latestReport()->id, report_before->id);
+    EXPECT_EQ(last_stats_.cached_artifacts, 2 * 3 + 1);
+
+    // A changed setting that enters the prompt (the seed) invalidates the cache.
+    ai::stages::StageSettings s;
+    s.seed = 7;
+    ASSERT_TRUE(run(s).ok);
+    EXPECT_EQ(server_->count("/api/chat"), requests_before + 7);
+}
+
+TEST_F(PipelineTest, an_isolated_unsafe_frame_can_be_held_for_review_instead_of_reported) {
+    addFrame(Scene::Clear, 0.0, 1);
+    const core::Id lone = addFrame(Scene::Ladder, 1.0, 2);
+    addFrame(Scene::Clear, 2.0, 3);
+    ai::stages::StageSettings s;
+    s.fusion.hold_isolated = true;
+    ASSERT_TRUE(run(s).ok);
+    const auto a = store_->latestAssessment(lone);
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->status, "held");
+    EXPECT_TRUE(store_->findings().empty());
+    EXPECT_NE(store_->latestReport()->rendered_text.find("Held for review"), std::string::npos);
+}
+
+namespace {
+class EveryOther : public ai::stages::FrameFilter {
+public:
+    bool keep(const core::FrameRecord& f, const std::vector<std::uint8_t>&, std::string* reason) override {
+        *reason = f.index % 2 ? "duplicate" : "first";
+        return f.index % 2 == 0;
+    }
+};
+}  // namespace
+
+TEST_F(PipelineTest, frames_the_filter_rejects_are_not_sent_to_the_model) {
+    for (int i = 0; i < 4; ++i) addFrame(Scene::Clear, i, i);
+    EveryOther filter;
+    ASSERT_TRUE(run(&filter).ok);
+    EXPECT_EQ(server_->chatCount("[template b1_caption"), 2);
+    EXPECT_EQ(last_stats_.frames_skipped, 2);
+    EXPECT_EQ(store_->latestAssessments().size(), 2u);
+}
+
+TEST_F(PipelineTest, the_checklist_and_log_formats_use_their_own_templates) {
+    addFrame(Scene::Cord, 0.0, 1);
+    ai::stages::StageSettings s;
+    s.report_format = "checklist";
+    ASSERT_TRUE(run(s).ok);
+    EXPECT_EQ(server_->chatCount("[template b4_report_checklist"), 1);
+    EXPECT_NE(store_->latestReport()->rendered_text.find("- [ ]"), std::string::npos);
+    s.report_format = "log";
+    ASSERT_TRUE(run(s).ok);
+    EXPECT_EQ(store_->latestReport()->format, "log");
+}
