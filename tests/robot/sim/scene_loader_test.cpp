@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "robot/sim/scene_error.hpp"
+#include "robot/sim/scene_loader.hpp"
+#include "test_scenes.hpp"
+
+using namespace sitewalk::robot::sim;
+
+namespace {
+
+// Parses and returns the SceneError, failing the test when parsing succeeds.
+SceneError errorOf(const std::string& json, const std::string& file = "bad.json") {
+    try {
+        parseScene(json, file);
+    } catch (const SceneError& e) {
+        return e;
+    }
+    ADD_FAILURE() << "expected a SceneError";
+    return SceneError("", "", "");
+}
+
+const std::string kHazard =
+    R"({"id": "H1", "category": "falls", "osha": "1926.1053", "description": "ladder"})";
+
+}  // namespace
+
+TEST(SceneLoader, shipped_scenes_A_B_C_have_their_table1_hazards) {
+    const std::pair<const char*, int> expected[] = {{"A", 5}, {"B", 7}, {"C", 8}};
+    for (const auto& [id, n] : expected) {
+        const Scene s = loadSceneByName(id);
+        ASSERT_EQ(static_cast<int>(s.hazards.size()), n) << id;
+        for (int i = 1; i <= n; ++i) {
+            const std::string hid = std::string(id) + std::to_string(i);
+            const Hazard* h = s.hazard(hid);
+            ASSERT_NE(h, nullptr) << hid;
+            EXPECT_FALSE(h->osha.empty()) << hid;
+            EXPECT_TRUE(h->osha.starts_with("1926.")) << hid;
+        }
+        EXPECT_GT(s.triangleCount(), 5000u) << id;
+        EXPECT_GE(s.route.size(), 4u) << id;
+        EXPECT_LE(s.extent.sizes().x(), 25.0);
+        // Safe look-alikes are part of every scenario.
+        EXPECT_TRUE(std::any_of(s.objects.begin(), s.objects.end(),
+                                [](const SceneObject& o) { return !o.lookalike_of.empty(); })) << id;
+    }
+}
+
+TEST(SceneLoader, scene_A_has_its_three_signs_and_B_C_only_the_vest_sign) {
+    auto signs = [](const Scene& s) {
+        int n = 0;
+        for (const auto& o : s.objects) n += static_cast<int>(o.faces.size());
+        return n;
+    };
+    EXPECT_EQ(signs(loadSceneByName("A")), 3);
+    EXPECT_EQ(signs(loadSceneByName("B")), 1);
+    EXPECT_EQ(signs(loadSceneByName("C")), 1);
+}
+
+TEST(SceneLoader, scene_C_has_no_ppe_violation) {
+    const Scene s = loadSceneByName("C");
+    for (const auto& h : s.hazards) EXPECT_NE(h.category, HazardCategory::Ppe) << h.id;
+}
+
+TEST(SceneLoader, corridor_scene_reads_the_octomap_voxels_and_loops) {
+    const Scene s = loadSceneByName("corridor");
+    EXPECT_GT(s.voxels.size(), 50000u);
+    EXPECT_TRUE(s.route_loops);
+    const auto& last = s.route.back().pose;
+    EXPECT_LT(std::hypot(last.x - s.start.x, last.y - s.start.y), 1.0);
+}
+
+TEST(SceneLoader, a_missing_required_field_names_the_field) {
+    const auto e = errorOf(test::roomScene(R"({"id": "crate", "kind": "box", "position": [2, 2]})"));
+    EXPECT_EQ(e.file(), "bad.json");
+    EXPECT_NE(e.field().find("objects[4] (crate).size"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("missing"), std::string::npos) << e.what();
+}
+
+TEST(SceneLoader, an_unknown_category_is_refused_with_the_known_ones) {
+    const auto e = errorOf(test::roomScene(
+        R"({"id": "l", "kind": "ladder", "position": [2, 2], "hazards": ["H1"]})",
+        R"({"id": "H1", "category": "gravity", "osha": "1926.1053", "description": "x"})"));
+    EXPECT_NE(e.field().find("hazards[0] (H1).category"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("unknown category \"gravity\""), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("electrical"), std::string::npos);
+}
+
+TEST(SceneLoader, a_missing_mesh_file_is_named) {
+    const auto e = errorOf(test::roomScene(R"({"id": "m", "kind": "mesh", "position": [2, 2], "file": "nope.ply"})"),
+                           "/tmp/scenes/bad.json");
+    EXPECT_NE(e.field().find("(m).file"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("nope.ply"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("not found"), std::string::npos) << e.what();
+}
+
+TEST(SceneLoader, absurd_sizes_are_refused) {
+    const auto e = errorOf(test::roomScene(R"({"id": "huge", "kind": "box", "position": [2, 2], "size": [1, 1, 900]})"));
+    EXPECT_NE(e.field().find("(huge).size"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("900"), std::string::npos) << e.what();
+    const auto e2 = errorOf(test::roomScene(R"({"id": "tall", "kind": "ladder", "position": [2, 2], "length": -3})"));
+    EXPECT_NE(e2.field().find("(tall).length"), std::string::npos) << e2.what();
+}
+
+TEST(SceneLoader, an_unknown_kind_and_an_undefined_hazard_are_refused) {
+    const auto e = errorOf(test::roomScene(R"({"id": "x", "kind": "spaceship", "position": [2, 2]})"));
+    EXPECT_NE(e.problem().find("unknown kind \"spaceship\""), std::string::npos) << e.what();
+    const auto e2 = errorOf(test::roomScene(R"({"id": "x", "kind": "cone", "position": [2, 2], "hazards": ["Z9"]})"));
+    EXPECT_NE(e2.problem().find("Z9"), std::string::npos) << e2.what();
+    const auto e3 = errorOf(test::roomScene("", kHazard));
+    EXPECT_NE(e3.problem().find("not shown by any object"), std::string::npos) << e3.what();
+}
+
+TEST(SceneLoader, wrong_format_version_and_broken_json_are_refused) {
+    std::string s = test::roomScene();
+    s.replace(s.find("\"format_version\": 1"), 19, "\"format_version\": 7");
+    const auto e = errorOf(s);
+    EXPECT_EQ(e.field(), "format_version");
+    EXPECT_NE(e.problem().find("7"), std::string::npos);
+    const auto e2 = errorOf("{\"format_version\": 1, ");
+    EXPECT_NE(e2.problem().find("not valid JSON"), std::string::npos);
+}
+
+TEST(SceneLoader, missing_scene_file_says_so) {
+    try {
+        loadScene("/nonexistent/scene.json");
+        FAIL();
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.file(), "/nonexistent/scene.json");
+        EXPECT_NE(e.problem().find("cannot open"), std::string::npos);
+    }
+}
