@@ -6,6 +6,9 @@ add_executable(sitewalk-cli
   bench.cpp
   cmd_paths.cpp
   cmd_export.cpp
+  cmd_retrieve.cpp
+  cmd_eval.cpp
+  bench_retrieval.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)

@@ -12,6 +12,7 @@ namespace sitewalk::cli {
 static std::span<const Bench> benches() {
     static const Bench table[] = {
         {"none", "(placeholder until the first benchmark lands)", nullptr},
+        {"retrieval", "Recall@5 and latency of regulation retrieval (query set)", benchRetrieval},
     };
     return table;
 }

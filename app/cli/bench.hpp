@@ -12,5 +12,6 @@ struct Bench {
 };
 
 // Benchmarks (keep in the order of bench.cpp).
+int benchRetrieval(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -21,5 +21,7 @@ int runBench(const QStringList& args);
 int runPaths(const QStringList& args);
 int runExport(const QStringList& args);
 int runImport(const QStringList& args);
+int runRetrieve(const QStringList& args);
+int runEval(const QStringList& args);
 
 }  // namespace sitewalk::cli

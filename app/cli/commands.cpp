@@ -9,6 +9,8 @@ std::span<const Command> commands() {
         {"paths", "Show where SiteWalk keeps its data and yours", runPaths},
         {"export", "Export an inspection: pdf, html, md, csv or json", runExport},
         {"import", "Restore an inspection from its JSON export", runImport},
+        {"retrieve", "Show the regulation clauses a hazard description retrieves", runRetrieve},
+        {"eval", "Score frame verdicts: confusion matrix, recall, precision, F1", runEval},
     };
     return table;
 }

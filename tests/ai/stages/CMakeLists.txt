@@ -4,7 +4,18 @@ sitewalk_add_gtest(sitewalk_ai_stages_tests
   TIMEOUT 60)
 
 sitewalk_add_gtest(sitewalk_ai_pipeline_tests
-  SOURCES pipeline_fixture.cpp pipeline_test.cpp pipeline_failure_test.cpp
-  LIBS sitewalk_ai_stages sitewalk_ai_retrieval sitewalk_test_fake_ollama opencv_core opencv_imgcodecs
+  SOURCES pipeline_fixture.cpp pipeline_test.cpp pipeline_failure_test.cpp ollama_embedder_test.cpp
+  LIBS sitewalk_ai_stages sitewalk_test_fake_ollama opencv_core opencv_imgcodecs
   TIMEOUT 120)
 target_include_directories(sitewalk_ai_pipeline_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# sitewalk-cli analyze against the fake-ollama program (both as processes).
+if(TARGET sitewalk-cli)
+  sitewalk_add_gtest(sitewalk_ai_cli_tests
+    SOURCES cli_analyze_test.cpp
+    LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
+    LABELS integration
+    TIMEOUT 240)
+  target_include_directories(sitewalk_ai_cli_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+  add_dependencies(sitewalk_ai_cli_tests sitewalk-cli fake-ollama)
+endif()

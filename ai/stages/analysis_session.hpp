@@ -1,0 +1,76 @@
+#pragma once
+// Everything one analysis run needs, wired together: the Ollama client, the regulation
+// corpus with BM25 retrieval, the prompt library, frame selection and the pipeline.
+// Used by the CLI (analyze, mission) and the GUI's AI worker.
+//
+// Threads: construct, use and destroy it on one thread (the AI worker); the store given
+// must belong to that thread too.
+#include <QObject>
+#include <QString>
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+#include "ai/ollama/ollama_client.hpp"
+#include "ai/stages/analysis_pipeline.hpp"
+#include "ai/stages/stage_settings.hpp"
+
+namespace sitewalk::ai::retrieval {
+class Corpus;
+class Bm25Index;
+class Retriever;
+}  // namespace sitewalk::ai::retrieval
+
+namespace sitewalk::ai::stages {
+
+class RegulationRetriever;
+class SelectorFrameFilter;
+
+struct SessionOptions {
+    ollama::OllamaConfig ollama;
+    StageSettings settings;
+    std::filesystem::path regulations;   // empty: the installed regulations/
+    std::filesystem::path prompts;       // empty: the installed resources/prompts/
+};
+
+struct SessionOutcome {
+    bool ok = false;
+    QString message;
+    PipelineStats stats;
+    std::optional<core::Id> report_id;
+};
+
+class AnalysisSession {
+public:
+    // Throws std::runtime_error (CorpusError, PromptError) with a message a user can act on.
+    AnalysisSession(core::InspectionStore& store, SessionOptions options);
+    ~AnalysisSession();
+
+    AnalysisPipeline& pipeline() { return *pipeline_; }
+    ollama::OllamaClient& client() { return *client_; }
+
+    // Analyses every frame in the store, then writes the report, running a local event
+    // loop until done. `on_line` gets one line of progress per frame.
+    SessionOutcome runAll(const std::function<void(const QString&)>& on_line = {});
+
+    // For live runs (a mission): start(), then pipeline().enqueueFrame(id) for each frame
+    // as it is stored, then finishAndWait() once the last frame is in.
+    void start(const std::function<void(const QString&)>& on_line = {});
+    SessionOutcome finishAndWait();
+
+private:
+    std::unique_ptr<ollama::OllamaClient> client_;
+    std::unique_ptr<retrieval::Corpus> corpus_;
+    std::unique_ptr<retrieval::Bm25Index> bm25_;
+    std::unique_ptr<retrieval::Retriever> retriever_;
+    std::unique_ptr<RegulationRetriever> adapter_;
+    std::unique_ptr<PromptLibrary> prompts_;
+    std::unique_ptr<SelectorFrameFilter> filter_;
+    std::unique_ptr<AnalysisPipeline> pipeline_;
+    std::unique_ptr<QObject> context_;   // owns the progress connections
+    std::function<void(const QString&)> on_line_;
+    SessionOutcome outcome_;
+    bool done_ = false;
+};
+
+}  // namespace sitewalk::ai::stages

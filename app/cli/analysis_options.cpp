@@ -1,0 +1,68 @@
+#include "app/cli/analysis_options.hpp"
+
+#include <QCoreApplication>
+
+#include "ai/ollama/ollama_config.hpp"
+
+namespace sitewalk::cli {
+
+static QString tr(const char* s) { return QCoreApplication::translate("sitewalk-cli analysis", s); }
+
+void addAnalysisOptions(QCommandLineParser& p) {
+    p.addOption({"endpoint", tr("The Ollama server (default http://127.0.0.1:11434)."), "URL", "http://127.0.0.1:11434"});
+    p.addOption({"models", tr("Models for B1,B2,B3,B4, comma-separated, or caption=..,rules=..,assess=..,report=.. "
+                              "(default gemma3:12b,llama3.3,gemma3:12b,deepseek-r1)."), "LIST"});
+    p.addOption({"format", tr("Report format: formal, checklist or log (default formal)."), "FORMAT", "formal"});
+    p.addOption({"threshold", tr("Severity from which a frame is unsafe (1-5, default 4)."), "N", "4"});
+    p.addOption({"hold-isolated", tr("Hold a lone unsafe frame between safe ones for review instead of reporting it.")});
+    p.addOption({"all-frames", tr("Analyse every frame (no skipping of near-duplicate views).")});
+    p.addOption({"first-token-timeout", tr("Seconds to wait for a model's first token (default 60)."), "S", "60"});
+    p.addOption({"in-flight", tr("Requests to Ollama at once (default 2)."), "N", "2"});
+}
+
+std::optional<QString> readAnalysisOptions(const QCommandLineParser& p, ai::stages::SessionOptions& out) {
+    out.ollama.endpoint = QUrl(p.value("endpoint"));
+    if (const auto problem = ai::ollama::endpointProblem(out.ollama.endpoint)) return *problem;
+    if (p.isSet("models")) {
+        const QStringList parts = p.value("models").split(',', Qt::SkipEmptyParts);
+        auto& m = out.settings.models;
+        if (!parts.isEmpty() && parts[0].contains('=')) {
+            for (const QString& part : parts) {
+                const QString key = part.section('=', 0, 0).trimmed().toLower();
+                const std::string value = part.section('=', 1).trimmed().toStdString();
+                if (key == "caption" || key == "b1") m.caption = value;
+                else if (key == "rules" || key == "b2") m.rules = value;
+                else if (key == "assess" || key == "b3") m.assess = value;
+                else if (key == "report" || key == "b4") m.report = value;
+                else return tr("--models: unknown stage '%1' (use caption, rules, assess, report).").arg(key);
+            }
+        } else if (parts.size() == 4) {
+            m.caption = parts[0].trimmed().toStdString();
+            m.rules = parts[1].trimmed().toStdString();
+            m.assess = parts[2].trimmed().toStdString();
+            m.report = parts[3].trimmed().toStdString();
+        } else {
+            return tr("--models takes four models (B1,B2,B3,B4) or stage=model pairs.");
+        }
+    }
+    const QString format = p.value("format");
+    if (format != "formal" && format != "checklist" && format != "log")
+        return tr("--format must be formal, checklist or log.");
+    out.settings.report_format = format.toStdString();
+    bool ok = false;
+    const int threshold = p.value("threshold").toInt(&ok);
+    if (!ok || threshold < 1 || threshold > 5) return tr("--threshold takes a severity from 1 to 5.");
+    out.settings.severity.default_threshold = threshold;
+    out.settings.fusion.hold_isolated = p.isSet("hold-isolated");
+    out.settings.frame_selection = !p.isSet("all-frames");
+    const int timeout = p.value("first-token-timeout").toInt(&ok);
+    if (!ok || timeout < 1) return tr("--first-token-timeout takes a number of seconds.");
+    out.ollama.first_token_timeout_ms = timeout * 1000;
+    const int in_flight = p.value("in-flight").toInt(&ok);
+    if (!ok || in_flight < 1 || in_flight > 16) return tr("--in-flight takes a number from 1 to 16.");
+    out.ollama.max_in_flight = in_flight;
+    out.settings.max_frames_in_flight = in_flight;
+    return std::nullopt;
+}
+
+}  // namespace sitewalk::cli

@@ -1,0 +1,104 @@
+// sitewalk-cli analyze VIDEO --out DIR [--fps 1] [--endpoint URL] [--models ...]: frames
+// sampled from a video file, then the four AI stages on a local Ollama server, then the
+// report. Running it again on the same DIR reuses every unchanged result.
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <cstdio>
+#include <fstream>
+
+#include "ai/ollama/ollama_config.hpp"
+#include "ai/video/frame_extractor.hpp"
+#include "app/cli/analysis_options.hpp"
+#include "app/cli/command.hpp"
+#include "core/store/inspection_store.hpp"
+
+namespace sitewalk::cli {
+
+static QString tr(const char* s) { return QCoreApplication::translate("sitewalk-cli analyze", s); }
+
+static void say(const QString& line) {
+    std::printf("%s\n", qPrintable(line));
+    std::fflush(stdout);
+}
+
+int runAnalyze(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription(tr("Analyse a site video: frames, captions, rules, assessments and a report."));
+    p.addHelpOption();
+    p.addPositionalArgument("VIDEO", tr("The video file (any format OpenCV reads, e.g. MP4)."));
+    p.addOption({"out", tr("The inspection folder to create (or to continue)."), "DIR"});
+    p.addOption({"fps", tr("Frames per second of video to analyse (default 1)."), "FPS", "1"});
+    addAnalysisOptions(p);
+    p.process(QStringList{"sitewalk-cli analyze"} + args);
+
+    if (p.positionalArguments().size() != 1 || !p.isSet("out")) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli analyze: give one video and --out DIR. See --help.")));
+        return 2;
+    }
+    bool ok = false;
+    const double fps = p.value("fps").toDouble(&ok);
+    if (!ok || fps <= 0 || fps > 30) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli analyze: --fps takes a rate above 0 and up to 30.")));
+        return 2;
+    }
+    ai::stages::SessionOptions options;
+    if (const auto error = readAnalysisOptions(p, options)) {
+        std::fprintf(stderr, "sitewalk-cli analyze: %s\n", qPrintable(*error));
+        return 2;
+    }
+    if (const auto warning = ai::ollama::endpointWarning(options.ollama.endpoint))
+        std::fprintf(stderr, "%s %s\n", qPrintable(tr("Warning:")), qPrintable(*warning));
+
+    const std::filesystem::path video = p.positionalArguments()[0].toStdString();
+    const std::filesystem::path out = p.value("out").toStdString();
+    try {
+        std::unique_ptr<core::InspectionStore> store;
+        if (core::InspectionStore::isInspection(out)) {
+            store = core::InspectionStore::open(out);
+            say(tr("Continuing inspection %1 (%2 frames already there).")
+                    .arg(QString::fromStdString(out.string())).arg(store->frameCount()));
+        } else {
+            const ai::video::VideoInfo info = ai::video::probeVideo(video);
+            say(tr("Video: %1 x %2, %3 s at %4 fps.").arg(info.width).arg(info.height)
+                    .arg(info.duration_s, 0, 'f', 1).arg(info.fps, 0, 'f', 1));
+            core::InspectionInfo ii;
+            ii.site = "Video " + video.filename().string();
+            ii.source_kind = "video";
+            ii.source = video.string();
+            ii.started_at = core::wallNow();
+            ii.settings_json = options.settings.toJson().dump();
+            store = core::InspectionStore::create(out, ii);
+            ai::video::ExtractOptions ex;
+            ex.fps = fps;
+            const auto result = ai::video::importVideo(video, *store, ex, [](int done, int total) {
+                std::printf("\r%s", qPrintable(tr("Extracting frames: %1/%2").arg(done).arg(total)));
+                std::fflush(stdout);
+                return true;
+            });
+            std::printf("\n");
+            if (result.truncated)
+                say(tr("Warning: the video ends early (truncated or damaged); %1 frame(s) were read.")
+                        .arg(result.frames_written));
+        }
+        ai::stages::AnalysisSession session(*store, options);
+        const auto outcome = session.runAll(say);
+        say(outcome.message);
+        const auto s = outcome.stats;
+        say(tr("Frames: %1 analysed, %2 skipped as near-duplicates, %3 unsafe, %4 failed; %5 model calls, %6 reused.")
+                .arg(s.frames_done - s.frames_skipped).arg(s.frames_skipped).arg(s.frames_unsafe)
+                .arg(s.frames_failed).arg(s.model_calls).arg(s.cached_artifacts));
+        if (const auto report = store->latestReport()) {
+            const auto path = store->dir() / "exports" / ("report_" + report->format + ".md");
+            std::filesystem::create_directories(path.parent_path());
+            std::ofstream(path) << report->rendered_text;
+            say(tr("Report (%1 findings): %2").arg(store->findings(report->id).size())
+                    .arg(QString::fromStdString(path.string())));
+        }
+        return outcome.ok ? 0 : 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "sitewalk-cli analyze: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace sitewalk::cli

@@ -1,0 +1,104 @@
+// End to end through the programs: a video file analysed by `sitewalk-cli analyze` against
+// the fake-ollama program, both started as processes.
+#include <gtest/gtest.h>
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/store/inspection_store.hpp"
+#include "tests/ai/fake_ollama/qt_test_support.hpp"
+
+using namespace sitewalk;
+
+namespace {
+
+const QString kCli = QStringLiteral(SITEWALK_BINARY_DIR "/app/cli/sitewalk-cli");
+const QString kFake = QStringLiteral(SITEWALK_BINARY_DIR "/tests/ai/fake_ollama/fake-ollama");
+
+class CliAnalyze : public ::testing::Test {
+protected:
+    void SetUp() override {
+        test::ensureQtApp();
+        ASSERT_TRUE(tmp_.isValid());
+        fake_.start(kFake, {"--port", "0"});
+        ASSERT_TRUE(fake_.waitForStarted(5000));
+        ASSERT_TRUE(fake_.waitForReadyRead(5000));
+        url_ = QString::fromUtf8(fake_.readLine()).trimmed().section(' ', 2);
+        ASSERT_TRUE(url_.startsWith("http://127.0.0.1:")) << url_.toStdString();
+    }
+    void TearDown() override {
+        fake_.terminate();
+        fake_.waitForFinished(2000);
+    }
+    int cli(const QStringList& args, QString* out) {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("SITEWALK_DATA_DIR", SITEWALK_SOURCE_DIR);
+        p.setProcessEnvironment(env);
+        p.start(kCli, args);
+        p.waitForFinished(120000);
+        *out = QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
+        return p.exitCode();
+    }
+    std::string video() {
+        const std::string path = tmp_.filePath("walk.avi").toStdString();
+        cv::VideoWriter w(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 5, cv::Size(320, 240));
+        for (int i = 0; i < 30; ++i) {  // 6 s: clear, then bricks, then clear
+            cv::Mat img(240, 320, CV_8UC3, cv::Scalar(128, 128, 128));
+            cv::rectangle(img, {i * 8, 20}, {i * 8 + 30, 60}, cv::Scalar(90, 90, 90), cv::FILLED);
+            if (i >= 10 && i < 20) cv::rectangle(img, {100, 120}, {220, 220}, cv::Scalar(20, 40, 220), cv::FILLED);
+            w.write(img);
+        }
+        return path;
+    }
+    QTemporaryDir tmp_;
+    QProcess fake_;
+    QString url_;
+};
+
+}  // namespace
+
+TEST_F(CliAnalyze, a_video_becomes_an_inspection_whose_findings_trace_to_frames) {
+    const QString out_dir = tmp_.filePath("insp");
+    QString out;
+    const int rc = cli({"analyze", QString::fromStdString(video()), "--out", out_dir, "--endpoint", url_,
+                        "--all-frames"}, &out);
+    ASSERT_EQ(rc, 0) << out.toStdString();
+    EXPECT_TRUE(out.contains("unsafe")) << out.toStdString();
+    auto store = core::InspectionStore::open(out_dir.toStdString(), core::InspectionStore::Mode::ReadOnly);
+    EXPECT_EQ(store->frameCount(), 6);
+    const auto findings = store->findings();
+    ASSERT_FALSE(findings.empty()) << out.toStdString();
+    const auto trace = store->traceFinding(findings[0].id);
+    ASSERT_FALSE(trace.frames.empty());
+    EXPECT_TRUE(trace.frames[0].caption);
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out_dir.toStdString()) / "exports" / "report_formal.md"));
+
+    // Again on the same folder: everything is reused, nothing new is asked.
+    const int calls = static_cast<int>(store->modelCalls().size());
+    store.reset();
+    ASSERT_EQ(cli({"analyze", QString::fromStdString(video()), "--out", out_dir, "--endpoint", url_, "--all-frames"}, &out), 0)
+        << out.toStdString();
+    store = core::InspectionStore::open(out_dir.toStdString(), core::InspectionStore::Mode::ReadOnly);
+    EXPECT_EQ(static_cast<int>(store->modelCalls().size()), calls);
+}
+
+TEST_F(CliAnalyze, a_file_that_is_not_a_video_gets_a_clear_error) {
+    const std::string path = tmp_.filePath("notes.mp4").toStdString();
+    std::ofstream(path) << "these are my notes, not a video";
+    QString out;
+    EXPECT_EQ(cli({"analyze", QString::fromStdString(path), "--out", tmp_.filePath("x"), "--endpoint", url_}, &out), 1);
+    EXPECT_TRUE(out.contains("sitewalk-cli analyze:")) << out.toStdString();
+    EXPECT_FALSE(std::filesystem::exists(tmp_.filePath("x").toStdString() + "/inspection.sqlite"));
+}
+
+TEST_F(CliAnalyze, a_missing_model_says_which_pull_command_to_run) {
+    QString out;
+    EXPECT_EQ(cli({"analyze", QString::fromStdString(video()), "--out", tmp_.filePath("m"), "--endpoint", url_,
+                   "--models", "report=qwen3:32b"}, &out), 1);
+    EXPECT_TRUE(out.contains("ollama pull qwen3:32b")) << out.toStdString();
+}
