@@ -30,12 +30,20 @@ public:
     // Rebuilds the window around `robot` from `sweep` (sensor frame), placed in the map frame
     // by `map_from_sensor`. `floor_z` is the floor height in the map frame.
     void update(const PointCloud& sweep, const Pose3& map_from_sensor, const Pose2& robot, double floor_z = 0.0);
+    // Same for a sweep taken while moving: each point is placed with the sensor pose at its
+    // own time (per-point time offsets), interpolated between the sweep's first and last pose.
+    void update(const PointCloud& sweep, const Pose3& map_from_sensor_start, const Pose3& map_from_sensor_end,
+                const Pose2& robot, double floor_z = 0.0);
     // Forgets all obstacles (recovery "clear costmaps"); the next update brings them back.
     void clear();
     const Costmap2D& costmap() const { return map_; }
     int obstacleCells() const { return obstacle_cells_; }
 
 private:
+    // Poses for the points [first, last) of the sweep; `pose_of(i)` picks one per point.
+    template <class PoseOf>
+    void rebuild(const PointCloud& sweep, PoseOf&& pose_of, const Pose2& robot, double floor_z);
+
     LocalCostmapConfig config_;
     Inflator inflator_;
     Costmap2D map_;
