@@ -30,6 +30,17 @@ std::vector<FindingView> findingViews(const InspectionSnapshot& s) {
     return views;
 }
 
+std::string auditSubject(const InspectionSnapshot& s, const std::vector<FindingView>& views, const AuditEntry& e) {
+    if (e.entity == "finding") {
+        for (const auto& v : views)
+            if (v.finding->id == e.entity_id) return "finding " + findingLabel(v.number);
+        return "finding (removed)";
+    }
+    if (e.entity == "frame")
+        if (const auto* t = s.frameById(e.entity_id)) return "frame " + std::to_string(t->frame.index);
+    return e.entity + " " + std::to_string(e.entity_id);
+}
+
 std::string timeSpan(const InspectionSnapshot& s, const FindingView& v) {
     if (v.frames.empty()) return "";
     const double a = frameOffset(s, v.frames.front()->frame), b = frameOffset(s, v.frames.back()->frame);
@@ -223,7 +234,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
     } else {
         h += "<table><tr><th>When</th><th>Who</th><th>What</th><th>Field</th><th>Old</th><th>New</th></tr>\n";
         for (const auto& e : s.audit)
-            h += row({htmlEscape(isoTime(e.at)), htmlEscape(e.who), htmlEscape(e.entity + " " + std::to_string(e.entity_id)),
+            h += row({htmlEscape(isoTime(e.at)), htmlEscape(e.who), htmlEscape(auditSubject(s, views, e)),
                       htmlEscape(e.field), htmlEscape(e.old_value), htmlEscape(e.new_value)});
         h += "</table>\n";
     }

@@ -166,10 +166,10 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
     const auto& f = *v.finding;
     L.gap(8);
     L.heading(findingLabel(v.number) + "  " + f.title, 12);
-    std::string meta = "Status: " + statusText(f.status) + "    Severity: " + std::to_string(f.severity) +
-                       "    Category: " + categoryText(f.category);
-    if (!timeSpan(s, v).empty()) meta += "    Seen: " + timeSpan(s, v);
-    if (f.origin == "human") meta += "    Added by the inspector";
+    std::string meta = "Status: " + statusText(f.status) + "  |  Severity: " + std::to_string(f.severity) +
+                       "  |  Category: " + categoryText(f.category);
+    if (!timeSpan(s, v).empty()) meta += "  |  Seen: " + timeSpan(s, v);
+    if (f.origin == "human") meta += "  |  Added by the inspector";
     L.paragraph(meta, PdfFont::HelveticaBold, 8.5);
     L.paragraph(f.text);
 
@@ -289,8 +289,7 @@ std::string exportPdf(const InspectionSnapshot& s, const ProgressFn& progress) {
     } else {
         std::vector<std::vector<std::string>> edits;
         for (const auto& e : s.audit)
-            edits.push_back({isoTime(e.at), e.who, e.entity + " " + std::to_string(e.entity_id), e.field, e.old_value,
-                             e.new_value});
+            edits.push_back({isoTime(e.at), e.who, auditSubject(s, views, e), e.field, e.old_value, e.new_value});
         L.table({{"When", 80}, {"Who", 60}, {"What", 55}, {"Field", 70}, {"Old", 115}, {"New", 115}}, edits, 7, 3);
     }
     if (progress) progress(total, total);

@@ -26,6 +26,8 @@ struct FindingView {
 };
 std::vector<FindingView> findingViews(const InspectionSnapshot& s);
 
+// What an audit entry is about, as the report names it: "finding 4.2", "frame 16".
+std::string auditSubject(const InspectionSnapshot& s, const std::vector<FindingView>& views, const AuditEntry& e);
 // "12.0 s - 16.5 s" span of a finding's frames ("" when it has none).
 std::string timeSpan(const InspectionSnapshot& s, const FindingView& v);
 

@@ -47,6 +47,14 @@ ReviewSession::ReviewSession(InspectionStore& store, std::string who) : store_(s
     if (store_.readOnly()) throw ReviewError("This inspection is open read-only; open it for writing to review it.");
 }
 
+void ReviewSession::checkLinks(const FindingRecord& f) const {
+    for (Id frame : f.frame_ids)
+        if (!store_.frame(frame)) throw ReviewError("Frame " + std::to_string(frame) + " is not in this inspection.");
+    for (const auto& c : f.clause_ids)
+        if (!store_.clause(c))
+            throw ReviewError("Clause " + c + " is not among this inspection's regulations; cite one the rules used.");
+}
+
 FindingRecord ReviewSession::existing(Id id) const {
     auto f = store_.finding(id);
     if (!f) throw ReviewError("Finding " + std::to_string(id) + " no longer exists; reload the list.");
@@ -80,6 +88,7 @@ void ReviewSession::editFinding(const FindingRecord& updated) {
     const auto before = existing(updated.id);
     FindingRecord after = updated;
     checkFinding(after);
+    checkLinks(after);
     if (sameFields(before, after)) {
         if (before.locked == after.locked) return;  // nothing changed
     } else {
@@ -100,8 +109,7 @@ Id ReviewSession::addFinding(FindingRecord draft) {
     draft.locked = true;
     if (draft.status.empty()) draft.status = "open";
     checkFinding(draft);
-    for (Id frame : draft.frame_ids)
-        if (!store_.frame(frame)) throw ReviewError("Frame " + std::to_string(frame) + " is not in this inspection.");
+    checkLinks(draft);
     const Handle h = handles_.fresh();
     push(makeCreateFinding(h, draft, "Add finding " + titled(draft.title)));
     return handles_.row(h);

@@ -70,6 +70,7 @@ public:
 
 private:
     FindingRecord existing(Id id) const;
+    void checkLinks(const FindingRecord& f) const;
     void push(CommandPtr cmd);
     CommandContext context() { return {store_, handles_, who_}; }
 

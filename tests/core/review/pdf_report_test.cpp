@@ -55,6 +55,8 @@ TEST(PdfReport, renders_and_holds_every_findings_title_and_citation) {
         std::fclose(f);
         EXPECT_NE(bytes.find("/Filter /DCTDecode"), std::string::npos) << "frames embedded as JPEG";
     }
+    if (const char* keep = std::getenv("SITEWALK_REVIEW_KEEP")) std::filesystem::copy_file(
+        pdf_path, std::filesystem::path(keep) / "report.pdf", std::filesystem::copy_options::overwrite_existing);
     // pdftoppm renders every page without complaint.
     ASSERT_EQ(run("pdftoppm -r 30 -png '" + pdf_path.string() + "' '" + (dir / "page").string() + "' > '" +
                   (dir / "ppm.log").string() + "'"), 0);
