@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 #include <system_error>
 
 namespace sitewalk::ai::video {
@@ -28,8 +29,9 @@ cv::VideoCapture openOrThrow(const fs::path& video) {
         throw VideoError(video.string() + " is a folder, not a video file. Give the path of the video itself.");
     if (fs::file_size(video, ec) == 0)
         throw VideoError("The video file " + video.string() + " is empty (0 bytes)." + whatToDo());
-    cv::VideoCapture cap(video.string(), cv::CAP_FFMPEG);
-    if (!cap.isOpened()) cap.open(video.string(), cv::CAP_ANY);
+    // FFmpeg decodes every common format; other back-ends (GStreamer) only add noise on bad files.
+    const bool ffmpeg = cv::videoio_registry::hasBackend(cv::CAP_FFMPEG);
+    cv::VideoCapture cap(video.string(), ffmpeg ? cv::CAP_FFMPEG : cv::CAP_ANY);
     if (!cap.isOpened())
         throw VideoError("Cannot open " + video.string() + " as a video: it is not a format OpenCV can decode, or "
                          "it is corrupt." + whatToDo());
@@ -63,6 +65,16 @@ VideoInfo probeVideo(const fs::path& video) {
     return info;
 }
 
+std::unique_ptr<core::InspectionStore> createVideoInspection(const fs::path& dir, const fs::path& video,
+                                                             const std::string& site) {
+    core::InspectionInfo info;
+    info.site = site.empty() ? video.stem().string() : site;
+    info.source_kind = "video";
+    info.source = fs::absolute(video).string();
+    info.started_at = core::wallNow();
+    return core::InspectionStore::create(dir, info);
+}
+
 ExtractResult importVideo(const fs::path& video, core::InspectionStore& store, const ExtractOptions& options,
                           const ProgressFn& progress) {
     if (!(options.fps > 0) || options.fps > 1000)
@@ -72,7 +84,7 @@ ExtractResult importVideo(const fs::path& video, core::InspectionStore& store, c
     cv::VideoCapture cap = openOrThrow(video);
     const double native_fps = info.fps > 0 && info.fps < 1000 ? info.fps : 25.0;
     const double interval = 1.0 / options.fps;
-    const int expected = info.duration_s > 0 ? static_cast<int>(std::floor(info.duration_s / interval + 1e-9)) + 1 : 0;
+    const int expected = info.duration_s > 0 ? static_cast<int>(std::ceil(info.duration_s / interval - 1e-9)) : 0;
     const std::string source = "video:" + video.filename().string();
     const std::vector<int> jpeg{cv::IMWRITE_JPEG_QUALITY, std::clamp(options.jpeg_quality, 10, 100)};
 

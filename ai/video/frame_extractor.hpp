@@ -7,6 +7,7 @@
 // cancellation go through the callback, called on the calling thread.
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "ai/video/video_error.hpp"
@@ -44,6 +45,11 @@ VideoInfo probeVideo(const std::filesystem::path& video);
 
 // "frame_000012_t0012.000s.jpg"
 std::string frameFileName(int index, double t_seconds, const std::string& extension = "jpg");
+
+// A new inspection in `dir` for a video (source_kind "video", source = the video's path).
+std::unique_ptr<core::InspectionStore> createVideoInspection(const std::filesystem::path& dir,
+                                                             const std::filesystem::path& video,
+                                                             const std::string& site = "");
 
 // Samples `video` at options.fps into `store` (frames appended after any already there;
 // FrameRecord.source is "video:<file name>"). A video that stops decoding part way keeps

@@ -9,8 +9,6 @@ namespace sitewalk::ai::video {
 
 namespace {
 
-constexpr int kBins = 16;
-
 FrameSignature fromMat(const cv::Mat& image, int thumb_size) {
     FrameSignature sig;
     if (image.empty() || thumb_size <= 0) return sig;
@@ -26,9 +24,6 @@ FrameSignature fromMat(const cv::Mat& image, int thumb_size) {
     sig.width = w;
     sig.height = h;
     sig.thumb.assign(small.begin<std::uint8_t>(), small.end<std::uint8_t>());
-    sig.histogram.assign(kBins, 0.f);
-    for (std::uint8_t v : sig.thumb) sig.histogram[static_cast<std::size_t>(v * kBins / 256)] += 1.f;
-    for (float& b : sig.histogram) b /= static_cast<float>(sig.thumb.size());
     return sig;
 }
 
@@ -81,12 +76,7 @@ double frameDifference(const FrameSignature& a, const FrameSignature& b) {
     double mad = 0;
     for (std::size_t i = 0; i < n; ++i) mad += std::abs((a.thumb[i] - mean_a) - (b.thumb[i] - mean_b));
     mad /= static_cast<double>(n);
-    const double structure = std::min(1.0, mad / 64.0);
-    double hist = 0;
-    for (std::size_t i = 0; i < a.histogram.size() && i < b.histogram.size(); ++i)
-        hist += std::abs(a.histogram[i] - b.histogram[i]);
-    hist = std::min(1.0, hist / 2.0);
-    return 0.8 * structure + 0.2 * hist;
+    return std::min(1.0, mad / 64.0);
 }
 
 FrameSelector::FrameSelector(FrameSelectorConfig config) : config_(config) {}

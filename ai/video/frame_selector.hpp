@@ -13,11 +13,10 @@
 
 namespace sitewalk::ai::video {
 
-// A small grey-level thumbnail and an intensity histogram of a frame: what is compared.
+// A small grey-level thumbnail of a frame: what is compared.
 struct FrameSignature {
     int width = 0, height = 0;           // of the thumbnail
     std::vector<std::uint8_t> thumb;     // row-major grey
-    std::vector<float> histogram;        // normalised, sums to 1
     bool valid() const { return !thumb.empty(); }
 
     // From an encoded image (JPEG/PNG); invalid signature if it cannot be decoded.
@@ -28,8 +27,9 @@ struct FrameSignature {
                                      int stride_bytes, int thumb_size = 32);
 };
 
-// 0 = identical, 1 = completely different: a blend of mean absolute thumbnail
-// difference (after removing the brightness offset) and histogram distance.
+// 0 = identical, 1 = completely different: the mean absolute difference of the two
+// thumbnails once their mean brightness is removed (an exposure change alone is no new view),
+// 1 at an average of 64 grey levels.
 double frameDifference(const FrameSignature& a, const FrameSignature& b);
 
 struct FrameSelectorConfig {

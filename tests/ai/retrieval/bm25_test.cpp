@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include "ai/retrieval/bm25_index.hpp"
+#include "ai/retrieval/rank_fusion.hpp"
+#include "ai/retrieval/retriever.hpp"
+
+using namespace sitewalk::ai::retrieval;
+
+namespace {
+
+Corpus smallCorpus() {
+    Corpus c;
+    c.addMarkdown("##### § 1926.1 Ladders. #####\n\n"
+                  "(a) Portable ladders shall be secured against displacement.\n\n"
+                  "(b) The top step of a stepladder shall not be used as a step.\n\n"
+                  "##### § 1926.2 Housekeeping. #####\n\n"
+                  "(a) Debris shall be kept cleared from passageways and stairs.\n\n"
+                  "(b) Containers with covers shall be provided for oily rags.\n\n"
+                  "##### § 1926.3 Electrical. #####\n\n"
+                  "(a) Receptacle outlets shall have ground-fault circuit interrupters for personnel protection.\n",
+                  "osha-1926", "small.md");
+    return c;
+}
+
+}  // namespace
+
+TEST(Bm25Index, ranks_the_clause_that_shares_the_query_words_first) {
+    const Corpus c = smallCorpus();
+    const Bm25Index idx(c);
+    const auto hits = idx.search("debris left in the passageway", 3);
+    ASSERT_FALSE(hits.empty());
+    EXPECT_EQ(hits[0].clause->citation, "1926.2(a)");
+    for (std::size_t i = 1; i < hits.size(); ++i) EXPECT_LE(hits[i].score, hits[i - 1].score);
+}
+
+TEST(Bm25Index, uses_synonyms_to_bridge_caption_and_regulation_words) {
+    const Corpus c = smallCorpus();
+    const Bm25Index idx(c);
+    const auto hits = idx.search("no GFCI on the outlet", 1);
+    ASSERT_EQ(hits.size(), 1u);
+    EXPECT_EQ(hits[0].clause->citation, "1926.3(a)");
+}
+
+TEST(Bm25Index, section_title_words_count) {
+    const Corpus c = smallCorpus();
+    const Bm25Index idx(c);
+    const auto hits = idx.search("housekeeping", 5);
+    ASSERT_EQ(hits.size(), 2u);
+    EXPECT_EQ(hits[0].clause->section, "1926.2");
+    EXPECT_EQ(hits[1].clause->section, "1926.2");
+}
+
+TEST(Bm25Index, a_query_sharing_no_word_retrieves_nothing_and_k_limits_the_list) {
+    const Corpus c = smallCorpus();
+    const Bm25Index idx(c);
+    EXPECT_TRUE(idx.search("zebra xylophone", 5).empty());
+    EXPECT_TRUE(idx.search("", 5).empty());
+    EXPECT_TRUE(idx.search("shall be the", 5).empty());  // stop words only
+    EXPECT_EQ(idx.search("debris stepladder receptacle covers", 2).size(), 2u);
+    EXPECT_TRUE(idx.search("ladders", 0).empty());
+}
+
+TEST(Bm25Index, a_rare_word_outweighs_a_common_one) {
+    const Corpus c = smallCorpus();
+    const Bm25Index idx(c);
+    // "ladders" is in both clauses of 1926.1 (title and text of (a)), "stepladder" only in (b).
+    const auto hits = idx.search("ladders stepladder", 1);
+    ASSERT_EQ(hits.size(), 1u);
+    EXPECT_EQ(hits[0].clause->citation, "1926.1(b)");
+}
+
+TEST(RankFusion, scores_are_the_sum_of_reciprocal_ranks) {
+    const auto fused = reciprocalRankFusion({{"a", "b", "c"}, {"c", "a"}}, 60.0);
+    ASSERT_EQ(fused.size(), 3u);
+    EXPECT_EQ(fused[0].id, "a");
+    EXPECT_DOUBLE_EQ(fused[0].score, 1.0 / 61 + 1.0 / 62);
+    EXPECT_EQ(fused[1].id, "c");
+    EXPECT_DOUBLE_EQ(fused[1].score, 1.0 / 63 + 1.0 / 61);
+    EXPECT_EQ(fused[2].id, "b");
+    EXPECT_EQ(fused[2].ranks, (std::vector<int>{2, 0}));
+}
+
+TEST(RankFusion, an_item_in_both_lists_beats_one_that_tops_a_single_list) {
+    const auto fused = reciprocalRankFusion({{"x", "both"}, {"y", "both"}}, 60.0);
+    EXPECT_EQ(fused[0].id, "both");
+}
+
+TEST(Retriever, keeps_at_most_two_site_policy_clauses_while_osha_clauses_match) {
+    Corpus c = smallCorpus();
+    c.addMarkdown("##### § 1926.4 Stairs. #####\n\n(a) Stairs shall be free of debris.\n", "osha-1926", "stairs.md");
+    c.addMarkdown("##### § SITE-1 Site. #####\n\n(a) Debris on stairs is cleared daily.\n\n"
+                  "(b) Stairs debris goes in the skip.\n\n(c) Debris never blocks stairs.\n",
+                  "site-policies", "site.md");
+    Bm25Config plain;
+    plain.tokenizer.synonyms = false;
+    const Bm25Index idx(c, plain);
+    auto count = [](const std::vector<RetrievalHit>& hits) {
+        int site = 0;
+        for (const auto& h : hits) site += h.clause->source == "site-policies";
+        return site;
+    };
+    RetrieverConfig unlimited;
+    unlimited.max_site_policies = 0;
+    EXPECT_EQ(count(Retriever(idx, unlimited).retrieve("debris on the stairs", 4)), 3);
+    const auto hits = Retriever(idx).retrieve("debris on the stairs", 4);
+    ASSERT_EQ(hits.size(), 4u);
+    EXPECT_EQ(count(hits), 2);
+    for (std::size_t i = 1; i < hits.size(); ++i) EXPECT_LE(hits[i].score, hits[i - 1].score);
+}
+
+TEST(Retriever, record_holds_the_query_mode_and_ranked_citations) {
+    const Corpus c = smallCorpus();
+    const Bm25Index idx(c);
+    const Retriever r(idx);
+    const auto hits = r.retrieve("stepladder top step", 2);
+    const auto rec = r.toRecord("stepladder top step", hits);
+    EXPECT_EQ(rec.mode, "bm25");
+    EXPECT_EQ(rec.query, "stepladder top step");
+    ASSERT_EQ(rec.clauses.size(), hits.size());
+    EXPECT_EQ(rec.clauses[0].clause_id, "1926.1(b)");
+    EXPECT_DOUBLE_EQ(rec.clauses[0].score, hits[0].score);
+}
