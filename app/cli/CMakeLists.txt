@@ -9,6 +9,7 @@ add_executable(sitewalk-cli
   cmd_retrieve.cpp
   cmd_eval.cpp
   bench_retrieval.cpp
+  bench_sim.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@ static std::span<const Bench> benches() {
     static const Bench table[] = {
         {"none", "(placeholder until the first benchmark lands)", nullptr},
         {"retrieval", "Recall@5 and latency of regulation retrieval (query set)", benchRetrieval},
+        {"sim", "Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)", benchSim},
     };
     return table;
 }

@@ -13,5 +13,6 @@ struct Bench {
 
 // Benchmarks (keep in the order of bench.cpp).
 int benchRetrieval(const QStringList& args);
+int benchSim(const QStringList& args);
 
 }  // namespace sitewalk::cli
