@@ -10,8 +10,12 @@ add_executable(sitewalk-cli
   cmd_eval.cpp
   bench_retrieval.cpp
   bench_sim.cpp
+  cmd_analyze.cpp
+  analysis_options.cpp
+  bench_pipeline.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
+target_link_libraries(sitewalk-cli PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)  # bench pipeline frames
 sitewalk_target_options(sitewalk-cli)
 install(TARGETS sitewalk-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,6 +14,7 @@ static std::span<const Bench> benches() {
         {"none", "(placeholder until the first benchmark lands)", nullptr},
         {"retrieval", "Recall@5 and latency of regulation retrieval (query set)", benchRetrieval},
         {"sim", "Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)", benchSim},
+        {"pipeline", "AI pipeline overhead per frame and throughput (fake Ollama)", benchPipeline},
     };
     return table;
 }

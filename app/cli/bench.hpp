@@ -14,5 +14,6 @@ struct Bench {
 // Benchmarks (keep in the order of bench.cpp).
 int benchRetrieval(const QStringList& args);
 int benchSim(const QStringList& args);
+int benchPipeline(const QStringList& args);
 
 }  // namespace sitewalk::cli

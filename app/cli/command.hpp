@@ -23,5 +23,6 @@ int runExport(const QStringList& args);
 int runImport(const QStringList& args);
 int runRetrieve(const QStringList& args);
 int runEval(const QStringList& args);
+int runAnalyze(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -11,6 +11,7 @@ std::span<const Command> commands() {
         {"import", "Restore an inspection from its JSON export", runImport},
         {"retrieve", "Show the regulation clauses a hazard description retrieves", runRetrieve},
         {"eval", "Score frame verdicts: confusion matrix, recall, precision, F1", runEval},
+        {"analyze", "Analyse a video with the four AI stages on local Ollama", runAnalyze},
     };
     return table;
 }
