@@ -88,6 +88,7 @@ struct Go2DdsLink::Impl {
     std::mutex control_mutex;
     std::condition_variable control_cv;
     MotionKeeper motion;
+    bool motion_blocked = false;  // link lost: move() refused
 
     // Camera: one request in flight at a time.
     std::atomic<std::int64_t> camera_pending_id{0};
@@ -215,11 +216,8 @@ void Go2DdsLink::Impl::rxLoop() {
             std::lock_guard lock(state_mutex);
             applySportModeState(msg, state);
             last_state_rx = steadyNow();
-            if (state.health == LinkHealth::Connecting || state.health == LinkHealth::Lost ||
-                state.health == LinkHealth::Degraded) {
-                if (state.health == LinkHealth::Lost) qCInfo(lcGo2) << "link to the robot restored";
-                state.health = LinkHealth::Ok;
-            }
+            // Lost and degraded links recover in checkHealth(), which also unblocks motion.
+            if (state.health == LinkHealth::Connecting) state.health = LinkHealth::Ok;
             have_state = true;
             snapshot = state;
             fresh = true;
@@ -321,10 +319,19 @@ void Go2DdsLink::Impl::checkHealth(Timestamp now) {
         snapshot = state;
     }
     if (after == before) return;
-    if (after == LinkHealth::Lost) {
+    if (before == LinkHealth::Lost) {
         {
             std::lock_guard lock(control_mutex);
-            motion.clear();  // nothing more is sent for motion until state returns
+            motion_blocked = false;
+        }
+        qCInfo(lcGo2) << "link to the robot restored";
+    }
+    if (after == LinkHealth::Lost) {
+        {
+            // Nothing more is sent for motion until state returns.
+            std::lock_guard lock(control_mutex);
+            motion_blocked = true;
+            motion.clear();
         }
         const std::string alarm = "Lost the link to the robot: no state for " +
                                   std::to_string(int(settings.link_loss_s * 1000)) +
@@ -358,7 +365,6 @@ void Go2DdsLink::Impl::cameraTick(Timestamp now) {
 
 void Go2DdsLink::Impl::controlLoop() {
     while (running) {
-        MotionKeeper::Step step;
         {
             std::unique_lock lock(control_mutex);
             // Wake at the motion deadline, or every 10 ms for health and camera.
@@ -367,18 +373,20 @@ void Go2DdsLink::Impl::controlLoop() {
             const auto until = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(wake.ns));
             control_cv.wait_until(lock, until);
             if (!running) break;
-            step = motion.tick(steadyNow());
-        }
-        if (step.action == MotionKeeper::Action::SendMove) {
-            sendRequest(sport_req_writer, ids.next(), sport_api::kMove, moveParameter(step.cmd), true);
-            std::lock_guard lock(stats_mutex);
-            ++stats.moves_sent;
-        } else if (step.action == MotionKeeper::Action::SendStop) {
-            // No velocity command for the hold time: stop the robot rather than go silent.
-            sendRequest(sport_req_writer, ids.next(), sport_api::kStopMove, "", true);
-            qCDebug(lcGo2) << "no velocity command for" << settings.move_hold_s << "s: StopMove sent";
-            std::lock_guard lock(stats_mutex);
-            ++stats.stops_sent;
+            // Sent under the lock: once endMotion() returns (before Damp, StandDown, ...),
+            // no Move can follow the command on the wire.
+            const MotionKeeper::Step step = motion.tick(steadyNow());
+            if (step.action == MotionKeeper::Action::SendMove) {
+                sendRequest(sport_req_writer, ids.next(), sport_api::kMove, moveParameter(step.cmd), true);
+                std::lock_guard slock(stats_mutex);
+                ++stats.moves_sent;
+            } else if (step.action == MotionKeeper::Action::SendStop) {
+                // No velocity command for the hold time: stop the robot rather than go silent.
+                sendRequest(sport_req_writer, ids.next(), sport_api::kStopMove, "", true);
+                qCDebug(lcGo2) << "no velocity command for" << settings.move_hold_s << "s: StopMove sent";
+                std::lock_guard slock(stats_mutex);
+                ++stats.stops_sent;
+            }
         }
         const Timestamp now = steadyNow();
         checkHealth(now);
@@ -445,6 +453,7 @@ void Go2DdsLink::disconnect() {
         if (d.motion.holding() && d.health() != LinkHealth::Lost)
             d.sendRequest(d.sport_req_writer, d.ids.next(), sport_api::kStopMove, "", true);
         d.motion.clear();
+        d.motion_blocked = false;
         d.running = false;
     }
     d.control_cv.notify_all();
@@ -468,15 +477,17 @@ RobotState Go2DdsLink::latestState() const {
 CommandResult Go2DdsLink::move(const VelocityCommand& cmd) {
     auto& d = *impl_;
     if (!d.running) return CommandResult::failure("Move: not connected to the robot.");
-    if (d.health() == LinkHealth::Lost)
-        return CommandResult::failure("Move refused: the link to the robot is lost. Wait for it to come back.");
     VelocityCommand clamped;
     {
         std::lock_guard lock(d.state_mutex);
         clamped = clampToLimits(cmd, d.limits);
     }
     {
+        // Checked under the same lock the link-loss handler takes, so no command slips in
+        // after the loss.
         std::lock_guard lock(d.control_mutex);
+        if (d.motion_blocked)
+            return CommandResult::failure("Move refused: the link to the robot is lost. Wait for it to come back.");
         d.motion.command(clamped, steadyNow());
     }
     d.control_cv.notify_all();

@@ -28,8 +28,10 @@ protected:
             states_.push_back(s);
         };
         l.on_alarm = [this](const std::string& a) {
+            const auto moves = link_->stats().moves_sent;  // everything sent before the alarm
             std::lock_guard lock(mutex_);
             alarms_.push_back({a, core::steadyNow()});
+            moves_at_alarm_ = moves;
         };
         l.on_sweep = [this](const core::PointCloud& c) {
             std::lock_guard lock(mutex_);
@@ -56,6 +58,7 @@ protected:
     std::vector<std::pair<std::string, core::Timestamp>> alarms_;
     std::vector<core::PointCloud> sweeps_;
     std::vector<CameraFrame> frames_;
+    std::uint64_t moves_at_alarm_ = 0;
 };
 
 TEST_F(Go2LinkTest, state_arrives_with_mode_battery_and_health) {
@@ -185,7 +188,11 @@ TEST_F(Go2LinkTest, link_loss_is_detected_within_600_ms_and_stops_motion) {
     EXPECT_EQ(link_->latestState().health, LinkHealth::Lost);
     const auto refused = link_->move({0.1, 0, 0});
     EXPECT_FALSE(refused.ok);
-    for (const auto& m : twin_->requests(sport_api::kMove)) EXPECT_LT(m.received, alarm.second);
+    {
+        std::lock_guard lock(mutex_);
+        EXPECT_EQ(link_->stats().moves_sent, moves_at_alarm_) << "a Move was sent after the link was lost";
+        EXPECT_GT(moves_at_alarm_, 0u);
+    }
     // State back: health back.
     twin_->pauseState(false);
     ASSERT_TRUE(waitFor([&] { return link_->latestState().health == LinkHealth::Ok; }, 1.0));
