@@ -20,7 +20,10 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <chrono>
 #include <cmath>
+#include <mutex>
+#include <thread>
 #include <cstdlib>
 #include <numbers>
 #include <stdexcept>
@@ -139,11 +142,24 @@ std::optional<std::string> CameraRenderer::displayProblem() {
     if (!name || !*name)
         return std::string("the simulated camera needs an X display and DISPLAY is not set: run under Xvfb, "
                            "e.g. `xvfb-run -a -s \"-screen 0 1920x1080x24\" <command>`");
-    Display* d = XOpenDisplay(nullptr);
+    // One connection stays open for the life of the process: Xvfb resets itself when its
+    // last client leaves, and a renderer created during that reset could not connect.
+    static std::mutex mutex;
+    static Display* keep = nullptr;
+    static std::string kept_name;
+    std::lock_guard lock(mutex);
+    if (keep && kept_name == name) return std::nullopt;
+    Display* d = nullptr;
+    for (int attempt = 0; attempt < 20 && !d; ++attempt) {
+        d = XOpenDisplay(nullptr);
+        if (!d) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
     if (!d)
         return std::string("cannot open the X display \"") + name +
                "\" for the simulated camera: start Xvfb or run under `xvfb-run -a <command>`";
-    XCloseDisplay(d);
+    if (keep) XCloseDisplay(keep);
+    keep = d;
+    kept_name = name;
     return std::nullopt;
 }
 
