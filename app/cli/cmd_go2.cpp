@@ -1,0 +1,98 @@
+// sitewalk-cli go2 [--interface IF] [--domain N] [--seconds S] [--command C] [--json]:
+// connects to a Unitree Go2 over DDS (or to the go2_twin program on "lo"), prints its
+// state, LiDAR and camera rates, and optionally sends one command.
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "app/cli/command.hpp"
+#include "robot/go2/go2_dds_link.hpp"
+
+namespace sitewalk::cli {
+
+int runGo2(const QStringList& args) {
+    auto tr = [](const char* s) { return QCoreApplication::translate("sitewalk-cli go2", s); };
+    QCommandLineParser p;
+    p.setApplicationDescription(tr("Connect to a Unitree Go2 over DDS, show its state and send a command."));
+    p.addHelpOption();
+    p.addOption({"interface", tr("Network interface wired to the robot (e.g. enp3s0; lo for go2_twin)."), "IF"});
+    p.addOption({"domain", tr("DDS domain id (the robot uses 0)."), "N", "0"});
+    p.addOption({"seconds", tr("How long to watch the robot (default 3)."), "S", "3"});
+    p.addOption({"command", tr("Send one command: stand-up, stand-down, balance-stand, recovery-stand, stop, damp."), "C"});
+    p.addOption({"lidar-topic", tr("PointCloud2 topic of the LiDAR (default rt/utlidar/cloud)."), "TOPIC"});
+    p.addOption({"camera-hz", tr("Camera frames per second to request (default 1; 0 off)."), "HZ", "1"});
+    p.addOption({"json", tr("Print JSON.")});
+    p.process(QStringList{"sitewalk-cli go2"} + args);
+
+    robot::go2::Go2Settings s;
+    s.network_interface = p.value("interface").toStdString();
+    s.domain_id = p.value("domain").toInt();
+    s.camera_rate_hz = p.value("camera-hz").toDouble();
+    if (p.isSet("lidar-topic")) s.lidar_topic = p.value("lidar-topic").toStdString();
+    const double seconds = p.value("seconds").toDouble();
+    if (!(seconds >= 0) || seconds > 3600) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli go2: --seconds takes 0-3600.")));
+        return 2;
+    }
+
+    robot::go2::Go2DdsLink link(s);
+    std::atomic<int> sweeps{0}, frames{0}, points{0};
+    robot::RobotLink::Listener l;
+    l.on_sweep = [&](const core::PointCloud& c) { ++sweeps; points = static_cast<int>(c.size()); };
+    l.on_camera = [&](const robot::CameraFrame&) { ++frames; };
+    l.on_alarm = [](const std::string& a) { std::fprintf(stderr, "ALARM: %s\n", a.c_str()); };
+    link.setListener(l);
+    const auto connected = link.connect();
+    if (!connected.ok) {
+        std::fprintf(stderr, "%s\n", connected.message.c_str());
+        return 1;
+    }
+
+    nlohmann::json out{{"link", link.name()}};
+    if (p.isSet("command")) {
+        const QString c = p.value("command");
+        robot::CommandResult r = robot::CommandResult::failure(tr("unknown command").toStdString());
+        if (c == "stand-up") r = link.standUp();
+        else if (c == "stand-down") r = link.standDown();
+        else if (c == "balance-stand") r = link.balanceStand();
+        else if (c == "recovery-stand") r = link.recoveryStand();
+        else if (c == "stop") r = link.stopMove();
+        else if (c == "damp") r = link.damp();
+        out["command"] = {{"name", c.toStdString()}, {"ok", r.ok}, {"message", r.message}};
+        if (!p.isSet("json"))
+            std::printf("%s: %s\n", qPrintable(c), r.ok ? "done" : r.message.c_str());
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    const robot::RobotState st = link.latestState();
+    const auto stats = link.stats();
+    link.disconnect();
+
+    const auto t = st.odom_pose.translation();
+    out["state"] = {{"mode", robot::toString(st.mode)}, {"health", robot::toString(st.health)},
+                    {"battery_percent", st.battery_percent}, {"battery_voltage", st.battery_voltage},
+                    {"position", {t.x(), t.y(), t.z()}}, {"body_height", st.body_height},
+                    {"error_code", st.error_code}, {"latency_ms", st.latency_ms}};
+    const double w = seconds > 0 ? seconds : 1;
+    out["rates"] = {{"state_hz", double(stats.states) / w}, {"lidar_hz", sweeps / w}, {"points_per_sweep", points.load()},
+                    {"camera_fps", frames / w}, {"clouds_rejected", stats.clouds_rejected},
+                    {"last_cloud_error", stats.last_cloud_error}};
+    if (p.isSet("json")) {
+        std::printf("%s\n", out.dump(2).c_str());
+    } else {
+        std::printf("%s\nmode %s, link %s, battery %.0f %% (%.1f V), position %.2f %.2f %.2f m, body height %.2f m, "
+                    "error code %u, last round trip %.1f ms\n"
+                    "state %.0f Hz, LiDAR %.1f Hz (%d points), camera %.1f fps, %llu malformed clouds\n",
+                    link.name().c_str(), robot::toString(st.mode), robot::toString(st.health), st.battery_percent,
+                    st.battery_voltage, t.x(), t.y(), t.z(), st.body_height, st.error_code, st.latency_ms,
+                    double(stats.states) / w, sweeps / w, points.load(), frames / w,
+                    static_cast<unsigned long long>(stats.clouds_rejected));
+        if (!stats.last_cloud_error.empty()) std::printf("last malformed cloud: %s\n", stats.last_cloud_error.c_str());
+    }
+    return 0;
+}
+
+}  // namespace sitewalk::cli
