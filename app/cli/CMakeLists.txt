@@ -13,6 +13,9 @@ add_executable(sitewalk-cli
   cmd_analyze.cpp
   analysis_options.cpp
   bench_pipeline.cpp
+  bench_plan.cpp
+  nav_motion_driver.cpp
+  scene_occupancy.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)

@@ -15,5 +15,6 @@ struct Bench {
 int benchRetrieval(const QStringList& args);
 int benchSim(const QStringList& args);
 int benchPipeline(const QStringList& args);
+int benchPlan(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -1,9 +1,11 @@
-#include "tests/robot/nav_sim/scene_grid.hpp"
+#include "app/cli/scene_occupancy.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace sitewalk::robot::sim::test {
+namespace sitewalk::cli {
+
+using namespace robot::sim;
 
 namespace {
 
@@ -86,4 +88,4 @@ core::slam::OccupancyGrid sceneOccupancy(const Scene& scene, double resolution, 
     return g;
 }
 
-}  // namespace sitewalk::robot::sim::test
+}  // namespace sitewalk::cli

@@ -62,7 +62,7 @@ std::string MissionExecutor::where(const Eigen::Vector2d& p) const {
     return buf;
 }
 
-void MissionExecutor::emit(MissionEvent::Type type, std::string message, int waypoint) {
+void MissionExecutor::post(MissionEvent::Type type, std::string message, int waypoint) {
     pending_.push_back({type, waypoint == -2 ? waypoint_ : waypoint, std::move(message)});
 }
 
@@ -85,7 +85,7 @@ bool MissionExecutor::start(Mission mission) {
     lost_since_.reset();
     best_distance_ = 1e18;
     progress_mark_ = now_;
-    emit(MissionEvent::Type::Started, "mission '" + mission_.name + "' started: " +
+    post(MissionEvent::Type::Started, "mission '" + mission_.name + "' started: " +
                                           std::to_string(mission_.waypoints.size()) + " waypoints");
     return true;
 }
@@ -95,7 +95,7 @@ bool MissionExecutor::goTo(const Pose2& goal, bool use_yaw) { return start(Missi
 void MissionExecutor::pause() {
     if (state_ != MissionState::Running) return;
     state_ = MissionState::Paused;
-    emit(MissionEvent::Type::Paused, "paused");
+    post(MissionEvent::Type::Paused, "paused");
 }
 
 void MissionExecutor::resume() {
@@ -108,21 +108,21 @@ void MissionExecutor::resume() {
     blocked_since_.reset();
     progress_mark_ = now_;
     best_distance_ = 1e18;
-    emit(MissionEvent::Type::Resumed, "resumed");
+    post(MissionEvent::Type::Resumed, "resumed");
 }
 
 void MissionExecutor::abort() {
     if (state_ != MissionState::Running && state_ != MissionState::Paused) return;
     state_ = MissionState::Aborted;
     follower_.clear();
-    emit(MissionEvent::Type::Aborted, "aborted by the operator");
+    post(MissionEvent::Type::Aborted, "aborted by the operator");
 }
 
 void MissionExecutor::fail(std::string message) {
     state_ = MissionState::Failed;
     error_ = message;
     follower_.clear();
-    emit(MissionEvent::Type::Failed, std::move(message));
+    post(MissionEvent::Type::Failed, std::move(message));
 }
 
 MissionExecutor::PlanOutcome MissionExecutor::planToWaypoint(const ExecutorInput& in, const Pose2& pose) {
@@ -149,7 +149,7 @@ MissionExecutor::PlanOutcome MissionExecutor::planToWaypoint(const ExecutorInput
     last_plan_ = now_;
     char buf[96];
     std::snprintf(buf, sizeof buf, "path to waypoint %d: %.1f m", waypoint_ + 1, follower_.path().length());
-    emit(first ? MissionEvent::Type::PathPlanned : MissionEvent::Type::Replanned, buf);
+    post(first ? MissionEvent::Type::PathPlanned : MissionEvent::Type::Replanned, buf);
     r.ok = true;
     return r;
 }
@@ -166,7 +166,7 @@ ExecutorOutput MissionExecutor::tick(const ExecutorInput& in) {
                 phase_before_loss_ = phase_;
                 phase_ = MissionPhase::LocalizationLost;
                 lost_since_ = in.now;
-                emit(MissionEvent::Type::LocalizationLost, "localization lost: the robot stopped");
+                post(MissionEvent::Type::LocalizationLost, "localization lost: the robot stopped");
             } else if (in.now - *lost_since_ > config_.localization_timeout) {
                 fail("localization lost for " + std::to_string(static_cast<int>(config_.localization_timeout)) +
                      " s: the mission stopped; drive the robot back to a mapped area and restart");
@@ -174,7 +174,7 @@ ExecutorOutput MissionExecutor::tick(const ExecutorInput& in) {
         } else {
             const Pose2 pose = *in.pose;
             if (phase_ == MissionPhase::LocalizationLost) {
-                emit(MissionEvent::Type::LocalizationRestored, "localization back at " + where({pose.x, pose.y}));
+                post(MissionEvent::Type::LocalizationRestored, "localization back at " + where({pose.x, pose.y}));
                 phase_ = phase_before_loss_ == MissionPhase::Acting ? MissionPhase::Acting : MissionPhase::Planning;
                 action_running_ = false;
                 behavior_.reset();
@@ -265,7 +265,7 @@ void MissionExecutor::arrive(ExecutorOutput& out) {
     recovery_.reset();
     best_distance_ = 1e18;
     const Waypoint& wp = waypoint();
-    emit(MissionEvent::Type::WaypointReached,
+    post(MissionEvent::Type::WaypointReached,
          "reached waypoint " + std::to_string(waypoint_ + 1) + (wp.name.empty() ? "" : " (" + wp.name + ")"));
     action_ = 0;
     action_running_ = false;
@@ -283,11 +283,11 @@ void MissionExecutor::advance() {
     if (waypoint_ < static_cast<int>(mission_.waypoints.size())) return;
     ++loops_done_;
     waypoint_ = 0;
-    emit(MissionEvent::Type::LoopCompleted, "route completed " + std::to_string(loops_done_) + " time(s)", -1);
+    post(MissionEvent::Type::LoopCompleted, "route completed " + std::to_string(loops_done_) + " time(s)", -1);
     if (mission_.loops != 0 && loops_done_ >= mission_.loops) {
         state_ = MissionState::Succeeded;
         waypoint_ = static_cast<int>(mission_.waypoints.size()) - 1;
-        emit(MissionEvent::Type::Succeeded, "mission complete", -1);
+        post(MissionEvent::Type::Succeeded, "mission complete", -1);
     }
 }
 
@@ -304,7 +304,7 @@ void MissionExecutor::act(const Pose2& pose, const ExecutorInput& in, ExecutorOu
         turned_ = 0;
         last_yaw_ = pose.yaw;
         captures_ = 0;
-        emit(MissionEvent::Type::ActionStarted, toString(a.type));
+        post(MissionEvent::Type::ActionStarted, toString(a.type));
     }
     const double elapsed = in.now - behavior_start_;
     bool done = false;
@@ -313,7 +313,7 @@ void MissionExecutor::act(const Pose2& pose, const ExecutorInput& in, ExecutorOu
         case WaypointAction::Type::CaptureBurst:
             if (captures_ < a.count && elapsed >= captures_ * a.interval - 1e-9) {
                 ++captures_;
-                emit(MissionEvent::Type::CaptureFrame,
+                post(MissionEvent::Type::CaptureFrame,
                      "frame " + std::to_string(captures_) + " of " + std::to_string(a.count));
             }
             done = captures_ >= a.count;
@@ -339,7 +339,7 @@ void MissionExecutor::act(const Pose2& pose, const ExecutorInput& in, ExecutorOu
         case WaypointAction::Type::Pause: done = elapsed >= a.duration; break;
     }
     if (done) {
-        emit(MissionEvent::Type::ActionFinished, note);
+        post(MissionEvent::Type::ActionFinished, note);
         action_running_ = false;
         ++action_;
         if (action_ >= actions.size()) advance();
@@ -378,10 +378,10 @@ void MissionExecutor::recover(const ExecutorInput& in, const Pose2& pose, double
         behavior_origin_ = {pose.x, pose.y};
         turned_ = 0;
         last_yaw_ = pose.yaw;
-        emit(MissionEvent::Type::RecoveryStarted,
+        post(MissionEvent::Type::RecoveryStarted,
              std::string("recovery ") + std::to_string(recovery_.attempts()) + "/" +
                  std::to_string(recovery_.maxAttempts()) + ": " + toString(*next));
-        if (*next == RecoveryBehavior::ClearCostmaps) emit(MissionEvent::Type::ClearCostmaps, "clear costmaps");
+        if (*next == RecoveryBehavior::ClearCostmaps) post(MissionEvent::Type::ClearCostmaps, "clear costmaps");
     }
     const double elapsed = in.now - behavior_start_;
     const RecoveryConfig& rc = config_.recovery;

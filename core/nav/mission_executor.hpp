@@ -99,7 +99,7 @@ private:
     void arrive(ExecutorOutput& out);
     void advance();
     void fail(std::string message);
-    void emit(MissionEvent::Type type, std::string message = {}, int waypoint = -2);
+    void post(MissionEvent::Type type, std::string message = {}, int waypoint = -2);
     const Waypoint& waypoint() const { return mission_.waypoints[static_cast<std::size_t>(waypoint_)]; }
     std::string where(const Eigen::Vector2d& p) const;
 

@@ -142,3 +142,18 @@ TEST(Footprint, collides_only_when_an_obstacle_is_under_the_rectangle) {
     EXPECT_FALSE(footprintCollides(m, fp, {3.0, 2.15, 0}));        // 0.375 m to the side: clear of 0.35
     EXPECT_TRUE(footprintCollides(m, fp, {3.0, 2.15, M_PI / 2}));  // turned: the long side reaches it
 }
+
+TEST(LocalCostmap, places_each_point_with_the_sensor_pose_at_its_own_time_when_turning) {
+    LocalCostmap local;
+    PointCloud sweep;
+    sweep.points = {{2.0f, 0.0f, 0.3f}, {2.0f, 0.0f, 0.3f}};
+    sweep.time_offset = {0.0f, 0.1f};  // the same beam at the start and at the end of the sweep
+    const Pose3 start = toPose3({0, 0, 0.0}), end = toPose3({0, 0, 0.8});
+    local.update(sweep, start, end, Pose2{0, 0, 0.4});
+    const Costmap2D& m = local.costmap();
+    EXPECT_EQ(local.obstacleCells(), 2);
+    const double a0 = 0.8 * 0.5 / 16, a = 0.8 * 15.5 / 16;  // the first and last slices' poses
+    EXPECT_EQ(m.costAt(2.0 * std::cos(a0), 2.0 * std::sin(a0)), kLethalCost);
+    EXPECT_EQ(m.costAt(2.0 * std::cos(a), 2.0 * std::sin(a)), kLethalCost);
+    EXPECT_LT(m.costAt(2.0 * std::cos(0.4), 2.0 * std::sin(0.4)), kInscribedCost);  // not smeared to the middle
+}

@@ -1,7 +1,7 @@
 # Navigation in the simulator: core/nav driving robot/sim's SimWorld, faster than real time.
 if(TARGET sitewalk_robot_sim AND TARGET sitewalk_core_nav)
   sitewalk_add_gtest(sitewalk_robot_nav_sim_tests
-    SOURCES scene_grid.cpp nav_sim_harness.cpp nav_sim_test.cpp
+    SOURCES ${PROJECT_SOURCE_DIR}/app/cli/scene_occupancy.cpp nav_sim_harness.cpp nav_sim_test.cpp
     LIBS sitewalk_core_nav sitewalk_robot_sim
     LABELS integration
     TIMEOUT 600)
