@@ -1,0 +1,62 @@
+#pragma once
+// The detail editor of one finding: every field, frames by index and citations by clause
+// id. It edits a copy; applyRequested() hands the edited record to the review panel.
+// GUI thread only.
+#include <QWidget>
+#include <map>
+
+#include "core/store/records.hpp"
+
+class QLineEdit;
+class QComboBox;
+class QSpinBox;
+class QPlainTextEdit;
+class QPushButton;
+class QLabel;
+
+namespace sitewalk::gui {
+
+class FindingEditor : public QWidget {
+    Q_OBJECT
+public:
+    explicit FindingEditor(QWidget* parent = nullptr);
+
+    // `frame_index` maps frame ids to capture indices (the editor shows indices).
+    void setFinding(const core::FindingRecord& f, const std::map<core::Id, int>& frame_index);
+    void clear();
+    // The record with the form's values; `ok` false (and `error` set) when a field is bad.
+    core::FindingRecord edited(bool* ok, QString* error) const;
+    bool isModified() const { return modified_; }
+
+    // For tests and wiring.
+    QLineEdit* titleEdit() const { return title_; }
+    QComboBox* statusBox() const { return status_; }
+    QSpinBox* severityBox() const { return severity_; }
+    QLineEdit* framesEdit() const { return frames_; }
+    QPushButton* applyButton() const { return apply_; }
+
+signals:
+    void applyRequested();
+
+private:
+    void setModified(bool m);
+
+    core::FindingRecord current_;
+    std::map<core::Id, int> frame_index_;
+    bool modified_ = false;
+    QLabel* origin_;
+    QLineEdit* title_;
+    QComboBox* status_;
+    QSpinBox* severity_;
+    QComboBox* category_;
+    QPlainTextEdit* text_;
+    QLineEdit* clauses_;
+    QLineEdit* frames_;
+    QPlainTextEdit* action_;
+    QLineEdit* responsible_;
+    QLineEdit* due_;
+    QPushButton* apply_;
+    QPushButton* revert_;
+};
+
+}  // namespace sitewalk::gui
