@@ -10,12 +10,12 @@
 namespace sitewalk::core::slam {
 
 struct GridConfig {
-    double resolution = 0.05;     // m
-    double floor_z = 0.0;         // m, map frame (the base frame starts on the floor plane)
+    double resolution = 0.1;      // m (keyframe clouds are thinned to about this spacing)
+    double floor_z = -0.32;       // m, map frame: the Go2's base origin stands ~0.32 m above the floor
     double min_height = 0.08;     // m above floor: lower things are stepped over
     double max_height = 0.50;     // m above floor: the Go2 standing is ~0.40 m tall
     double max_range = 8.0;       // m: farther points neither clear nor block
-    int min_hits = 2;             // band points in a cell before it is an obstacle
+    int min_hits = 1;             // band points in a cell before it is an obstacle
 };
 
 // `clouds[i]` is in the sensor frame, taken at `sensor_poses[i]` (map frame).

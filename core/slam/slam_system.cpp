@@ -55,11 +55,14 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
     u.fitness = r.fitness;
 
     // Lost: relocalize against the loaded map, or start a fresh local map when mapping
-    const bool lost = r.state == TrackingState::Lost;
-    lost_sweeps_ = lost ? lost_sweeps_ + 1 : 0;
+    // On a fixed map, floor and ceiling match anywhere: a sweep that stays poor is as lost
+    const bool poor = r.state == TrackingState::Lost ||
+                      (mode_ == SlamMode::Localization && r.state == TrackingState::Degraded && !r.frame.empty());
+    lost_sweeps_ = poor ? lost_sweeps_ + 1 : 0;
+    const bool lost = r.state == TrackingState::Lost || lost_sweeps_ >= 2;
     if ((lost || relocalize_now_) && !r.frame.empty()) {
         if (mode_ == SlamMode::Localization) {
-            if (relocalize_now_ || lost_sweeps_ % std::max(1, config_.relocalize_every) == 1) {
+            if (relocalize_now_ || (lost_sweeps_ - 2) % std::max(1, config_.relocalize_every) == 0) {
                 relocalize_now_ = false;
                 u.relocalized = tryRelocalize(r.frame, r.stamp);
             }
@@ -212,7 +215,8 @@ OccupancyGrid SlamSystem::occupancyGrid() const {
     std::vector<Points> storage;
     std::vector<const Points*> clouds;
     std::vector<Pose3> poses;
-    mapSources(mode_ == SlamMode::Mapping ? keyframes_ : std::vector<Keyframe>{}, graph_, loaded_points_, loaded_places_,
+    static const std::vector<Keyframe> none;
+    mapSources(mode_ == SlamMode::Mapping ? keyframes_ : none, graph_, loaded_points_, loaded_places_,
                config_.grid.max_range, storage, clouds, poses);
     OccupancyGrid g = buildOccupancyGrid(clouds, poses, config_.grid);
     g.version = point_map_.version();
@@ -224,7 +228,8 @@ std::unique_ptr<octomap::OcTree> SlamSystem::octoMap() const {
     std::vector<Points> storage;
     std::vector<const Points*> clouds;
     std::vector<Pose3> poses;
-    mapSources(mode_ == SlamMode::Mapping ? keyframes_ : std::vector<Keyframe>{}, graph_, loaded_points_, loaded_places_,
+    static const std::vector<Keyframe> none;
+    mapSources(mode_ == SlamMode::Mapping ? keyframes_ : none, graph_, loaded_points_, loaded_places_,
                config_.octomap.max_range, storage, clouds, poses);
     return buildOctoMap(clouds, poses, config_.octomap);
 }

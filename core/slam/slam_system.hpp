@@ -30,7 +30,7 @@ struct SlamConfig {
     Pose3 lidar_extrinsic = Pose3::Identity();  // base <- lidar
     double keyframe_distance = 0.5;              // m
     double keyframe_angle = 0.25;                // rad
-    double keyframe_voxel = 0.15;                // m, keyframe cloud thinning
+    double keyframe_voxel = 0.1;                 // m, keyframe cloud thinning
     bool loop_closure = true;
     double loop_search_radius = 3.0;             // m, around the drifted estimate
     double loop_min_travel = 12.0;               // m travelled since the candidate

@@ -1,4 +1,4 @@
 sitewalk_add_gtest(sitewalk_core_slam_tests
-  SOURCES synthetic_scene.cpp odometry_test.cpp
+  SOURCES synthetic_scene.cpp odometry_test.cpp slam_system_test.cpp
   LIBS sitewalk_core_slam
   TIMEOUT 120)

@@ -35,7 +35,7 @@ SyntheticScene SyntheticScene::room() {
     s.boxes.push_back({{-1.0, 2.8, 0}, {-0.6, 3.2, 3}});    // pillar
     s.boxes.push_back({{4.5, -3.0, 0}, {5.5, -2.0, 0.6}});  // low box
     s.boxes.push_back({{0.5, -2.2, 0.8}, {1.5, -1.8, 0.9}}); // table top
-    s.boxes.push_back({{-2.5, 0.5, 0}, {-2.0, 1.0, 1.4}});  // post
+    s.boxes.push_back({{-2.5, -1.0, 0}, {-2.0, -0.5, 1.4}});  // post
     return s;
 }
 
