@@ -3,12 +3,37 @@
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 add_library(sitewalk_gui STATIC
+  app_settings.cpp app_settings.hpp
+  autonomy_worker.cpp autonomy_worker.hpp
+  camera_panel.cpp camera_panel.hpp
+  findings_panel.cpp findings_panel.hpp
+  inspection_reader.cpp inspection_reader.hpp
+  language.cpp language.hpp
+  latency_probe.cpp latency_probe.hpp
+  link_factory.cpp link_factory.hpp
   main_window.cpp main_window.hpp
+  main_window_session.cpp
+  map_accumulator.cpp map_accumulator.hpp
   map_scene.cpp map_scene.hpp
+  map_view.cpp map_view.hpp
+  mission_panel.cpp mission_panel.hpp
+  ollama_probe.cpp ollama_probe.hpp
   orbit_camera.cpp orbit_camera.hpp
   render_worker.cpp render_worker.hpp
+  robot_panel.cpp robot_panel.hpp
+  robot_worker.cpp robot_worker.hpp
+  settings_dialog.cpp settings_dialog.hpp
+  start_dialog.cpp start_dialog.hpp
+  status_indicators.cpp status_indicators.hpp
+  teleop.cpp teleop.hpp
+  theme.cpp theme.hpp
+  trace_labels.cpp trace_labels.hpp
+  trace_panel.cpp trace_panel.hpp
+  verdict.cpp verdict.hpp
+  verdict_timeline.cpp verdict_timeline.hpp
   vtk_scene_renderer.cpp vtk_scene_renderer.hpp
   vtk_view.cpp vtk_view.hpp
+  waypoint_list.cpp waypoint_list.hpp
 )
 target_link_libraries(sitewalk_gui PUBLIC sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version
                       Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network Qt6::Concurrent
@@ -18,6 +43,19 @@ target_include_directories(sitewalk_gui PUBLIC ${PROJECT_SOURCE_DIR})
 # Registers VTK's OpenGL factory overrides so vtkRenderWindow::New() is a real window.
 vtk_module_autoinit(TARGETS sitewalk_gui MODULES VTK::RenderingOpenGL2)
 sitewalk_target_options(sitewalk_gui)
+
+# English and Spanish, compiled into the library's resources under :/i18n/.
+# `cmake --build <dir> --target update_translations` refreshes the .ts files from the sources.
+qt_add_translations(sitewalk_gui
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/sitewalk_en.ts ${PROJECT_SOURCE_DIR}/translations/sitewalk_es.ts
+  LUPDATE_OPTIONS -no-obsolete -locations none)
+
+# The review engineer's findings editor (app/gui/review) takes the Report dock when present.
+option(SITEWALK_GUI_REVIEW "Build the findings editor (app/gui/review) into the console" ON)
+if(SITEWALK_GUI_REVIEW AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/review/CMakeLists.txt)
+  add_subdirectory(review)
+  target_compile_definitions(sitewalk_gui PRIVATE SITEWALK_HAVE_REVIEW_PANEL=1)
+endif()
 
 add_executable(sitewalk main.cpp)
 target_link_libraries(sitewalk PRIVATE sitewalk_gui)

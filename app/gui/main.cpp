@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/gui/link_factory.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/version.hpp"
 
@@ -33,7 +34,10 @@ int main(int argc, char** argv) {
     parser.addVersionOption();
     parser.process(app);
 
-    sitewalk::gui::MainWindow window;
+    sitewalk::gui::MainWindowServices services;
+    services.make_link = &sitewalk::gui::makeRobotLink;
+    services.scenes = sitewalk::gui::simulatorScenes();
+    sitewalk::gui::MainWindow window(services);
     window.show();
     return app.exec();
 }

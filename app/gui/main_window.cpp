@@ -1,17 +1,361 @@
 #include "app/gui/main_window.hpp"
 
-#include <QLabel>
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QKeyEvent>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QSettings>
+#include <QAbstractSpinBox>
 #include <QStatusBar>
+#include <QTextEdit>
+#include <QThread>
+#include <QToolBar>
+#include <QToolButton>
+
+#include "app/gui/autonomy_worker.hpp"
+#include "app/gui/camera_panel.hpp"
+#include "app/gui/findings_panel.hpp"
+#include "app/gui/language.hpp"
+#include "app/gui/latency_probe.hpp"
+#include "app/gui/map_view.hpp"
+#include "app/gui/mission_panel.hpp"
+#include "app/gui/ollama_probe.hpp"
+#include "app/gui/robot_panel.hpp"
+#include "app/gui/status_indicators.hpp"
+#include "app/gui/theme.hpp"
+#include "app/gui/trace_panel.hpp"
+#include "app/gui/verdict_timeline.hpp"
+#ifdef SITEWALK_HAVE_REVIEW_PANEL
+#include "app/gui/review/review_panel.hpp"
+#endif
 
 namespace sitewalk::gui {
+namespace {
+constexpr int kLayoutVersion = 1;
+}
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    setWindowTitle(tr("SiteWalk"));
-    auto* label = new QLabel(tr("SiteWalk operator console"), this);
-    label->setAlignment(Qt::AlignCenter);
-    setCentralWidget(label);
-    statusBar()->showMessage(tr("Simulated site"));
-    resize(1280, 800);
+MainWindow::MainWindow(QWidget* parent) : MainWindow(MainWindowServices{}, parent) {}
+
+MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
+    : QMainWindow(parent), services_(std::move(services)) {
+    setObjectName("sitewalkMainWindow");
+    QSettings store;
+    settings_ = AppSettings::load(store);
+    languages_ = new LanguageManager(this);
+    reader_ = std::make_unique<InspectionReader>(this);
+    setDockNestingEnabled(true);
+    setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
+
+    buildPanels();
+    buildActions();
+    buildMenus();
+    wirePanels();
+#ifdef SITEWALK_HAVE_REVIEW_PANEL
+    auto* review = new ReviewPanel(this);
+    review->setObjectName("reviewPanel");
+    review_ = review;
+    setReportWidget(review);
+    connect(review, &ReviewPanel::findingSelected, this, &MainWindow::selectFinding);
+    connect(review, &ReviewPanel::findingsChanged, this, [this] {
+        reader_->refresh([this](InspectionSnapshot s) {
+            if (!s.error.isEmpty()) return;
+            snapshot_.verdicts = s.verdicts;
+            snapshot_.findings = s.findings;
+            timeline_->setFrames(snapshot_.verdicts);
+            findings_->setFindings(snapshot_.findings);
+        });
+    });
+    connect(review, &ReviewPanel::frameVerdictChanged, this, [this](core::Id) {
+        reader_->refresh([this](InspectionSnapshot s) {
+            if (s.error.isEmpty()) timeline_->setFrames(s.verdicts);
+        });
+    });
+    export_->setEnabled(true);
+    connect(export_, &QAction::triggered, review, [review] { review->exportWithDialog(core::review::ExportFormat{}); });
+#endif
+
+    // The autonomy worker (display map; SLAM and the mission plug in there) on its thread.
+    autonomy_thread_ = new QThread(this);
+    autonomy_thread_->setObjectName("sitewalk-autonomy");
+    autonomy_ = new AutonomyWorker;
+    autonomy_->moveToThread(autonomy_thread_);
+    connect(autonomy_thread_, &QThread::finished, autonomy_, &QObject::deleteLater);
+    connect(autonomy_, &AutonomyWorker::mapUpdated, this,
+            [this](std::shared_ptr<const std::vector<Eigen::Vector3f>> pts) { map_->setMapPoints(*pts); });
+    connect(autonomy_, &AutonomyWorker::localizationChanged, this,
+            [this](const QString& s) { indicators_->setLocalization(s); });
+    autonomy_thread_->start();
+
+    ollama_ = new OllamaProbe(this);
+    connect(ollama_, &OllamaProbe::statusChanged, this, [this](OllamaProbe::Status s, const QStringList& models) {
+        switch (s) {
+            case OllamaProbe::Status::Ok:
+                indicators_->setOllama(tr("%n model(s)", nullptr, static_cast<int>(models.size())), true);
+                break;
+            case OllamaProbe::Status::Unreachable:
+                indicators_->setOllama(tr("not reachable"), false);
+                break;
+            default: indicators_->setOllama(tr("checking…"), false); break;
+        }
+    });
+    ollama_->setPeriodic(15000);
+
+    latency_ = new LatencyProbe(10, this);
+    latency_->start();
+
+    teleop_timer_.setInterval(100);  // 10 Hz keeps the link's 0.25 s command time-out fed
+    connect(&teleop_timer_, &QTimer::timeout, this, &MainWindow::sendTeleop);
+    qApp->installEventFilter(this);
+
+    resize(1440, 900);
+    default_layout_ = saveState(kLayoutVersion);
+    restoreGeometry(store.value("window/geometry").toByteArray());
+    restoreState(store.value("window/state").toByteArray(), kLayoutVersion);
+    applySettings(settings_);
+    retranslate();
+}
+
+MainWindow::~MainWindow() {
+    qApp->removeEventFilter(this);
+    stopRobot();
+    autonomy_thread_->quit();
+    autonomy_thread_->wait();
+}
+
+QDockWidget* MainWindow::addPanel(QWidget* panel, const char* object_name, Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(this);
+    dock->setObjectName(object_name);
+    dock->setWidget(panel);
+    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                      QDockWidget::DockWidgetClosable);
+    addDockWidget(area, dock);
+    return dock;
+}
+
+void MainWindow::buildPanels() {
+    map_ = new MapView(this);
+    camera_ = new CameraPanel(this);
+    timeline_ = new VerdictTimeline(this);
+    findings_ = new FindingsPanel(this);
+    trace_ = new TracePanel(this);
+    mission_ = new MissionPanel(this);
+    robot_panel_ = new RobotPanel(this);
+    // A small central area keeps docks resizable; the map is the natural centre.
+    map_dock_ = addPanel(map_, "mapDock", Qt::LeftDockWidgetArea);
+    camera_dock_ = addPanel(camera_, "cameraDock", Qt::RightDockWidgetArea);
+    trace_dock_ = addPanel(trace_, "traceDock", Qt::RightDockWidgetArea);
+    report_dock_ = addPanel(findings_, "reportDock", Qt::RightDockWidgetArea);
+    timeline_dock_ = addPanel(timeline_, "timelineDock", Qt::BottomDockWidgetArea);
+    mission_dock_ = addPanel(mission_, "missionDock", Qt::LeftDockWidgetArea);
+    robot_dock_ = addPanel(robot_panel_, "robotDock", Qt::LeftDockWidgetArea);
+    splitDockWidget(map_dock_, camera_dock_, Qt::Horizontal);
+    splitDockWidget(camera_dock_, trace_dock_, Qt::Vertical);
+    tabifyDockWidget(trace_dock_, report_dock_);
+    trace_dock_->raise();
+    tabifyDockWidget(mission_dock_, robot_dock_);
+    splitDockWidget(map_dock_, mission_dock_, Qt::Vertical);
+    resizeDocks({map_dock_, camera_dock_}, {800, 560}, Qt::Horizontal);
+    resizeDocks({map_dock_, mission_dock_}, {600, 220}, Qt::Vertical);
+    indicators_ = new StatusIndicators(statusBar());
+    connect(map_, &MapView::message, this, &MainWindow::say);
+}
+
+void MainWindow::buildActions() {
+    auto make = [this](const QKeySequence& key = {}) {
+        auto* a = new QAction(this);
+        if (!key.isEmpty()) a->setShortcut(key);
+        addAction(a);
+        return a;
+    };
+    estop_ = make();  // Space is handled in eventFilter so no widget can swallow it
+    estop_->setObjectName("emergencyStopAction");
+    start_ = make(QKeySequence::New);
+    open_ = make(QKeySequence::Open);
+    import_ = make(QKeySequence(Qt::CTRL | Qt::Key_I));
+    export_ = make(QKeySequence(Qt::CTRL | Qt::Key_E));
+    export_->setEnabled(false);  // the exporter arrives with the review panel
+    quit_ = make(QKeySequence::Quit);
+    settings_action_ = make(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+    daylight_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));
+    daylight_->setCheckable(true);
+    large_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+    large_->setCheckable(true);
+    reset_layout_ = make();
+    full_screen_ = make(QKeySequence::FullScreen);
+    full_screen_->setCheckable(true);
+    connect_ = make(QKeySequence(Qt::CTRL | Qt::Key_K));
+    disconnect_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
+    stand_ = make(QKeySequence(Qt::CTRL | Qt::Key_Up));
+    lie_ = make(QKeySequence(Qt::CTRL | Qt::Key_Down));
+    teleop_ = make(QKeySequence(Qt::CTRL | Qt::Key_T));
+    teleop_->setCheckable(true);
+    run_ = make(QKeySequence(Qt::Key_F5));
+    pause_ = make(QKeySequence(Qt::Key_F6));
+    stop_route_ = make(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+    shortcuts_ = make(QKeySequence::HelpContents);
+    diagnostics_ = make();
+    about_ = make();
+
+    safety_bar_ = addToolBar(QString());
+    safety_bar_->setObjectName("safetyBar");
+    safety_bar_->setMovable(false);
+    safety_bar_->setFloatable(false);
+    safety_bar_->toggleViewAction()->setEnabled(false);  // the stop can never be hidden
+    safety_bar_->toggleViewAction()->setVisible(false);
+    safety_bar_->addAction(estop_);
+    if (auto* b = qobject_cast<QToolButton*>(safety_bar_->widgetForAction(estop_))) {
+        b->setObjectName("emergencyStop");
+        b->setMinimumSize(140, 44);
+    }
+    safety_bar_->addSeparator();
+    for (auto* a : {start_, open_}) safety_bar_->addAction(a);
+    safety_bar_->addSeparator();
+    for (auto* a : {run_, pause_, stop_route_}) safety_bar_->addAction(a);
+    safety_bar_->addSeparator();
+    for (auto* a : {stand_, lie_, teleop_}) safety_bar_->addAction(a);
+    safety_bar_->addSeparator();
+    safety_bar_->addAction(daylight_);
+}
+
+void MainWindow::buildMenus() {
+    file_menu_ = menuBar()->addMenu(QString());
+    file_menu_->addActions({start_, open_, import_});
+    file_menu_->addSeparator();
+    file_menu_->addAction(export_);
+    file_menu_->addSeparator();
+    file_menu_->addAction(quit_);
+    edit_menu_ = menuBar()->addMenu(QString());
+    edit_menu_->addAction(settings_action_);
+    view_menu_ = menuBar()->addMenu(QString());
+    for (auto* d : {map_dock_, camera_dock_, timeline_dock_, report_dock_, trace_dock_, mission_dock_, robot_dock_})
+        view_menu_->addAction(d->toggleViewAction());
+    view_menu_->addSeparator();
+    view_menu_->addActions({daylight_, large_, full_screen_, reset_layout_});
+    robot_menu_ = menuBar()->addMenu(QString());
+    robot_menu_->addAction(estop_);
+    robot_menu_->addSeparator();
+    robot_menu_->addActions({connect_, disconnect_, stand_, lie_, teleop_});
+    mission_menu_ = menuBar()->addMenu(QString());
+    mission_menu_->addActions({run_, pause_, stop_route_});
+    help_menu_ = menuBar()->addMenu(QString());
+    help_menu_->addActions({shortcuts_, diagnostics_, about_});
+}
+
+void MainWindow::retranslate() {
+    setWindowTitle(snapshot_.info.site.empty()
+                       ? tr("SiteWalk")
+                       : tr("SiteWalk – %1").arg(QString::fromStdString(snapshot_.info.site)));
+    map_dock_->setWindowTitle(tr("3D map"));
+    camera_dock_->setWindowTitle(tr("Camera"));
+    timeline_dock_->setWindowTitle(tr("Verdict timeline"));
+    report_dock_->setWindowTitle(tr("Report"));
+    trace_dock_->setWindowTitle(tr("Trace"));
+    mission_dock_->setWindowTitle(tr("Mission"));
+    robot_dock_->setWindowTitle(tr("Robot"));
+    safety_bar_->setWindowTitle(tr("Safety"));
+    file_menu_->setTitle(tr("&File"));
+    edit_menu_->setTitle(tr("&Edit"));
+    view_menu_->setTitle(tr("&View"));
+    robot_menu_->setTitle(tr("&Robot"));
+    mission_menu_->setTitle(tr("&Mission"));
+    help_menu_->setTitle(tr("&Help"));
+    estop_->setText(tr("STOP (Space)"));
+    estop_->setToolTip(tr("Emergency stop: the robot stops and its motors go soft. Key: Space"));
+    start_->setText(tr("&New inspection…"));
+    open_->setText(tr("&Open inspection…"));
+    import_->setText(tr("&Import video…"));
+    export_->setText(tr("&Export report…"));
+    quit_->setText(tr("&Quit"));
+    settings_action_->setText(tr("&Settings…"));
+    daylight_->setText(tr("&Daylight theme"));
+    large_->setText(tr("&Large controls"));
+    reset_layout_->setText(tr("&Reset layout"));
+    full_screen_->setText(tr("&Full screen"));
+    connect_->setText(tr("&Connect"));
+    disconnect_->setText(tr("&Disconnect"));
+    stand_->setText(tr("Stand &up"));
+    lie_->setText(tr("&Lie down"));
+    teleop_->setText(tr("&Keyboard teleop"));
+    teleop_->setToolTip(tr("Drive with W/A/S/D and Q/E while holding Shift (dead-man key)"));
+    run_->setText(tr("&Run route"));
+    pause_->setText(tr("&Pause route"));
+    stop_route_->setText(tr("&Stop route"));
+    shortcuts_->setText(tr("&Keyboard shortcuts"));
+    diagnostics_->setText(tr("&Diagnostics"));
+    about_->setText(tr("&About SiteWalk"));
+    indicators_->retranslate();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::resetLayout() { restoreState(default_layout_, kLayoutVersion); }
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QSettings store;
+    store.setValue("window/geometry", saveGeometry());
+    store.setValue("window/state", saveState(kLayoutVersion));
+    settings_.save(store);
+    stopRobot();
+    event->accept();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (first_show_ && services_.ask_on_start) QTimer::singleShot(0, this, &MainWindow::showStartDialog);
+    first_show_ = false;
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    const auto type = event->type();
+    if (type == QEvent::KeyPress || type == QEvent::KeyRelease || type == QEvent::ShortcutOverride) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        auto* focus = qobject_cast<QWidget*>(watched);
+        const bool typing = qobject_cast<QLineEdit*>(focus) || qobject_cast<QTextEdit*>(focus) ||
+                            qobject_cast<QAbstractSpinBox*>(focus);
+        const bool ours = focus && focus->window() == this;
+        // Space stops the robot from anywhere in the window, except while typing text.
+        if (ours && !typing && key->key() == Qt::Key_Space && key->modifiers() == Qt::NoModifier) {
+            if (type == QEvent::KeyPress && !key->isAutoRepeat()) emergencyStop();
+            return true;
+        }
+        if (ours && !typing && teleop_->isChecked() && Teleop::isTeleopKey(key->key())) {
+            if (type == QEvent::KeyPress) teleop_keys_.press(key->key());
+            if (type == QEvent::KeyRelease && !key->isAutoRepeat()) teleop_keys_.release(key->key());
+            if (type != QEvent::ShortcutOverride) sendTeleop();
+            return true;
+        }
+    } else if (type == QEvent::ApplicationDeactivate && teleop_->isChecked()) {
+        teleop_keys_.releaseAll();  // losing focus counts as letting go of the dead-man key
+        sendTeleop();
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::say(const QString& text) {
+    statusBar()->showMessage(text, 8000);
+    emit statusMessage(text);
+}
+
+void MainWindow::applySettings(const AppSettings& settings) {
+    const bool language_changed = settings.language != languages_->language();
+    settings_ = settings;
+    if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance()))
+        applyTheme(*app, themeFromName(settings_.theme), settings_.large_controls);
+    {
+        const QSignalBlocker b1(daylight_), b2(large_);
+        daylight_->setChecked(settings_.theme == "daylight");
+        large_->setChecked(settings_.large_controls);
+    }
+    map_->setDaylight(settings_.theme == "daylight");
+    if (language_changed && !languages_->setLanguage(settings_.language))
+        say(tr("No translation for language \"%1\"; keeping the current one.").arg(settings_.language));
+    ollama_->setEndpoint(QUrl(settings_.ollama_endpoint));
 }
 
 }  // namespace sitewalk::gui

@@ -1,13 +1,158 @@
 #pragma once
-// The operator console's main window. GUI thread only.
+// The operator console's main window: dockable panels (3D map, camera, verdict timeline,
+// report, trace, mission, robot) with a saved layout, menus and shortcuts, the always
+// visible emergency stop (Space), and the status bar. It wires the panels to the
+// inspection reader, the robot worker and the autonomy worker, each on its own thread.
+// GUI thread only.
 #include <QMainWindow>
+#include <QPointer>
+#include <QTimer>
+#include <functional>
+#include <memory>
+
+#include "app/gui/app_settings.hpp"
+#include "app/gui/inspection_reader.hpp"
+#include "app/gui/robot_worker.hpp"
+#include "app/gui/start_dialog.hpp"
+#include "app/gui/teleop.hpp"
+
+class QAction;
+class QDockWidget;
+class QMenu;
+class QToolBar;
 
 namespace sitewalk::gui {
+
+class AutonomyWorker;
+class CameraPanel;
+class FindingsPanel;
+class LanguageManager;
+class LatencyProbe;
+class MapView;
+class MissionPanel;
+class OllamaProbe;
+class RobotPanel;
+class StatusIndicators;
+class TracePanel;
+class VerdictTimeline;
+
+// What the window is given by main.cpp (and fakes in tests).
+struct MainWindowServices {
+    // Makes the robot link for a start choice (simulator scene, Go2 settings); null when
+    // that kind of link is not built in.
+    std::function<std::unique_ptr<robot::RobotLink>(const StartChoice&)> make_link;
+    // Scene ids the simulator offers.
+    QStringList scenes;
+    bool camera_available = false;
+    bool ask_on_start = true;   // show the start dialog when the window first appears
+};
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit MainWindow(QWidget* parent = nullptr);
+    explicit MainWindow(MainWindowServices services, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Panels, for wiring and tests.
+    MapView* mapView() const { return map_; }
+    VerdictTimeline* timeline() const { return timeline_; }
+    TracePanel* tracePanel() const { return trace_; }
+    CameraPanel* cameraPanel() const { return camera_; }
+    FindingsPanel* findingsPanel() const { return findings_; }
+    RobotPanel* robotPanel() const { return robot_panel_; }
+    MissionPanel* missionPanel() const { return mission_; }
+    StatusIndicators* indicators() const { return indicators_; }
+    QAction* emergencyStopAction() const { return estop_; }
+    const InspectionSnapshot& snapshot() const { return snapshot_; }
+    const AppSettings& settings() const { return settings_; }
+    LanguageManager* languages() const { return languages_; }
+
+    // The review engineer's findings editor takes the Report dock's place.
+    void setReportWidget(QWidget* widget);
+    QDockWidget* reportDock() const { return report_dock_; }
+    // The review engineer's findings editor when it is built in, else null.
+    QWidget* reviewPanel() const { return review_; }
+
+    // Asynchronous: the inspectionOpened signal says when (and whether) it worked.
+    void openInspection(const QString& dir);
+    void start(const StartChoice& choice);
+    void applySettings(const AppSettings& settings);
+    void resetLayout();
+
+public slots:
+    void emergencyStop();
+    void showStartDialog();
+
+signals:
+    void inspectionOpened(const QString& error);
+    void traceShown();
+    void robotConnected(const QString& name);
+    void statusMessage(const QString& text);
+
+protected:
+    void changeEvent(QEvent* event) override;
+    void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void buildPanels();
+    void buildActions();
+    void buildMenus();
+    void retranslate();
+    void wirePanels();
+    void onSnapshot(InspectionSnapshot snapshot);
+    void selectFrame(core::Id frame_id);
+    void selectFinding(core::Id finding_id, int entry_number);
+    void startRobot(const StartChoice& choice);
+    void stopRobot();
+    void onRobotState(const robot::RobotState& state);
+    void sendTeleop();
+    void openSettings();
+    void showShortcuts();
+    void showDiagnostics();
+    void say(const QString& text);
+    QDockWidget* addPanel(QWidget* panel, const char* object_name, Qt::DockWidgetArea area);
+
+    MainWindowServices services_;
+    AppSettings settings_;
+    LanguageManager* languages_;
+    std::unique_ptr<InspectionReader> reader_;
+    InspectionSnapshot snapshot_;
+
+    MapView* map_ = nullptr;
+    VerdictTimeline* timeline_ = nullptr;
+    TracePanel* trace_ = nullptr;
+    CameraPanel* camera_ = nullptr;
+    FindingsPanel* findings_ = nullptr;
+    RobotPanel* robot_panel_ = nullptr;
+    MissionPanel* mission_ = nullptr;
+    StatusIndicators* indicators_ = nullptr;
+    OllamaProbe* ollama_ = nullptr;
+    LatencyProbe* latency_ = nullptr;
+    QDockWidget *map_dock_, *camera_dock_, *timeline_dock_, *report_dock_, *trace_dock_, *mission_dock_,
+        *robot_dock_;
+
+    QToolBar* safety_bar_ = nullptr;
+    QAction *estop_, *start_, *open_, *import_, *export_, *quit_, *settings_action_, *daylight_, *large_,
+        *reset_layout_, *full_screen_, *connect_, *disconnect_, *stand_, *lie_, *teleop_, *run_, *pause_,
+        *stop_route_, *shortcuts_, *diagnostics_, *about_;
+    QMenu *file_menu_, *edit_menu_, *view_menu_, *robot_menu_, *mission_menu_, *help_menu_;
+
+    QThread* robot_thread_ = nullptr;
+    RobotWorker* robot_ = nullptr;
+    QThread* autonomy_thread_ = nullptr;
+    AutonomyWorker* autonomy_ = nullptr;
+    core::Pose3 lidar_extrinsic_ = core::Pose3::Identity();
+    QString link_name_;
+    Teleop teleop_keys_;
+    QTimer teleop_timer_;
+    bool teleop_moving_ = false;
+    QByteArray default_layout_;
+    bool first_show_ = true;
+    core::Id selected_finding_ = 0;
+    QWidget* review_ = nullptr;
 };
 
 }  // namespace sitewalk::gui

@@ -1,0 +1,53 @@
+#include "app/gui/app_settings.hpp"
+
+namespace sitewalk::gui {
+
+QStringList AppSettings::categories() {
+    return {"falls", "housekeeping", "ppe", "electrical", "struck_by", "other"};
+}
+
+AppSettings AppSettings::load(QSettings& s) {
+    AppSettings a;
+    s.beginGroup("settings");
+    a.ollama_endpoint = s.value("ollama_endpoint", a.ollama_endpoint).toString();
+    a.model_b1 = s.value("model_b1", a.model_b1).toString();
+    a.model_b2 = s.value("model_b2", a.model_b2).toString();
+    a.model_b3 = s.value("model_b3", a.model_b3).toString();
+    a.model_b4 = s.value("model_b4", a.model_b4).toString();
+    a.frame_rate = s.value("frame_rate", a.frame_rate).toDouble();
+    for (const QString& c : categories())
+        a.severity_threshold[c] = s.value("threshold_" + c, a.severity_threshold.value(c, 4)).toInt();
+    a.retrieval_mode = s.value("retrieval_mode", a.retrieval_mode).toString();
+    a.language = s.value("language", a.language).toString();
+    a.theme = s.value("theme", a.theme).toString();
+    a.large_controls = s.value("large_controls", a.large_controls).toBool();
+    a.scene = s.value("scene", a.scene).toString();
+    a.go2_interface = s.value("go2_interface", a.go2_interface).toString();
+    a.go2_domain = s.value("go2_domain", a.go2_domain).toInt();
+    a.go2_lidar_topic = s.value("go2_lidar_topic", a.go2_lidar_topic).toString();
+    s.endGroup();
+    return a;
+}
+
+void AppSettings::save(QSettings& s) const {
+    s.beginGroup("settings");
+    s.setValue("ollama_endpoint", ollama_endpoint);
+    s.setValue("model_b1", model_b1);
+    s.setValue("model_b2", model_b2);
+    s.setValue("model_b3", model_b3);
+    s.setValue("model_b4", model_b4);
+    s.setValue("frame_rate", frame_rate);
+    for (auto it = severity_threshold.begin(); it != severity_threshold.end(); ++it)
+        s.setValue("threshold_" + it.key(), it.value());
+    s.setValue("retrieval_mode", retrieval_mode);
+    s.setValue("language", language);
+    s.setValue("theme", theme);
+    s.setValue("large_controls", large_controls);
+    s.setValue("scene", scene);
+    s.setValue("go2_interface", go2_interface);
+    s.setValue("go2_domain", go2_domain);
+    s.setValue("go2_lidar_topic", go2_lidar_topic);
+    s.endGroup();
+}
+
+}  // namespace sitewalk::gui

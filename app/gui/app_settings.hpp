@@ -1,0 +1,37 @@
+#pragma once
+// The console's settings, kept with QSettings. Plain struct; load/save on the GUI thread.
+#include <QMap>
+#include <QSettings>
+#include <QString>
+#include <QStringList>
+
+namespace sitewalk::gui {
+
+struct AppSettings {
+    QString ollama_endpoint = QStringLiteral("http://127.0.0.1:11434");
+    // Model per stage (paper defaults).
+    QString model_b1 = QStringLiteral("gemma3:12b");
+    QString model_b2 = QStringLiteral("llama3.3");
+    QString model_b3 = QStringLiteral("gemma3:12b");
+    QString model_b4 = QStringLiteral("deepseek-r1");
+    double frame_rate = 1.0;  // frames per second sent to analysis
+    // Severity at or above which a frame of that category counts as unsafe (paper: 4).
+    QMap<QString, int> severity_threshold{{"falls", 4},      {"housekeeping", 4}, {"ppe", 4},
+                                          {"electrical", 4}, {"struck_by", 4},    {"other", 4}};
+    QString retrieval_mode = QStringLiteral("hybrid");  // "bm25" | "hybrid"
+    QString language = QStringLiteral("en");             // "en" | "es"
+    QString theme = QStringLiteral("normal");            // "normal" | "daylight"
+    bool large_controls = false;
+    // Start dialog memory
+    QString scene = QStringLiteral("A");
+    QString go2_interface = QStringLiteral("eth0");
+    int go2_domain = 0;
+    QString go2_lidar_topic = QStringLiteral("rt/utlidar/cloud");
+
+    static QStringList categories();
+    static AppSettings load(QSettings& s);
+    void save(QSettings& s) const;
+    bool operator==(const AppSettings&) const = default;
+};
+
+}  // namespace sitewalk::gui

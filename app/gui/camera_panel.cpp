@@ -1,0 +1,84 @@
+#include "app/gui/camera_panel.hpp"
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include "app/gui/verdict_timeline.hpp"
+
+namespace sitewalk::gui {
+
+CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
+    setMinimumSize(160, 120);
+    setAccessibleName(tr("Camera"));
+}
+
+void CameraPanel::showFrame(const QImage& image, const FrameVerdict& verdict, bool live) {
+    image_ = image;
+    verdict_ = verdict;
+    live_ = live;
+    update();
+}
+
+void CameraPanel::clearFrame() {
+    image_ = QImage();
+    verdict_ = {};
+    update();
+}
+
+void CameraPanel::paintEvent(QPaintEvent*) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(rect(), Qt::black);
+    if (image_.isNull()) {
+        p.setPen(Qt::lightGray);
+        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("No camera frame yet"));
+        return;
+    }
+    const QSize fitted = image_.size().scaled(size(), Qt::KeepAspectRatio);
+    const QRect target(QPoint((width() - fitted.width()) / 2, (height() - fitted.height()) / 2), fitted);
+    p.drawImage(target, image_);
+
+    const QColor colour = live_ ? QColor(30, 140, 230) : VerdictTimeline::colourFor(verdict_);
+    p.setPen(QPen(colour, 6));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(target.adjusted(3, 3, -3, -3));
+
+    QString badge;
+    if (live_)
+        badge = tr("LIVE  frame %1").arg(verdict_.index);
+    else if (verdict_.verdict == Verdict::Unsafe || verdict_.verdict == Verdict::Safe)
+        badge = tr("%1  severity %2  frame %3  %4")
+                    .arg(verdictName(verdict_.verdict).toUpper())
+                    .arg(verdict_.severity)
+                    .arg(verdict_.index)
+                    .arg(formatTime(verdict_.t_seconds));
+    else
+        badge = tr("%1  frame %2  %3").arg(verdictName(verdict_.verdict).toUpper()).arg(verdict_.index).arg(formatTime(verdict_.t_seconds));
+    QFont f = font();
+    f.setBold(true);
+    f.setPointSizeF(f.pointSizeF() * 1.3);
+    p.setFont(f);
+    const QRect text = p.fontMetrics().boundingRect(badge).adjusted(-8, -4, 8, 4);
+    QRect box(target.topLeft() + QPoint(10, 10), text.size());
+    p.setPen(Qt::NoPen);
+    p.setBrush(colour);
+    p.drawRoundedRect(box, 4, 4);
+    p.setPen(colour.lightness() > 150 ? Qt::black : Qt::white);
+    p.drawText(box, Qt::AlignCenter, badge);
+
+    if (!live_ && !verdict_.reason.isEmpty()) {
+        QFont rf = font();
+        p.setFont(rf);
+        const QRect area(target.left() + 10, target.bottom() - 60, target.width() - 20, 50);
+        const QRect needed = p.fontMetrics().boundingRect(area, Qt::TextWordWrap | Qt::AlignLeft, verdict_.reason);
+        QRect bg = needed.adjusted(-6, -3, 6, 3);
+        bg.moveBottom(target.bottom() - 8);
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(0, 0, 0, 170));
+        p.drawRoundedRect(bg, 4, 4);
+        p.setPen(Qt::white);
+        p.drawText(bg.adjusted(6, 3, -6, -3), Qt::TextWordWrap | Qt::AlignLeft, verdict_.reason);
+    }
+}
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,33 @@
+#pragma once
+// The camera: the live feed or a recorded frame, with the frame's verdict and severity
+// drawn over it (a coloured border and a badge). GUI thread only.
+#include <QImage>
+#include <QWidget>
+
+#include "app/gui/verdict.hpp"
+
+namespace sitewalk::gui {
+
+class CameraPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit CameraPanel(QWidget* parent = nullptr);
+
+    // `live` marks a frame straight from the robot (not yet assessed: shows "live").
+    void showFrame(const QImage& image, const FrameVerdict& verdict, bool live = false);
+    void clearFrame();
+    const FrameVerdict& verdict() const { return verdict_; }
+    bool hasImage() const { return !image_.isNull(); }
+
+    QSize sizeHint() const override { return {480, 360}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+
+private:
+    QImage image_;
+    FrameVerdict verdict_;
+    bool live_ = false;
+};
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,394 @@
+// MainWindow: what happens when the user acts: opening inspections, selecting frames and
+// findings, the robot link and teleop, settings and help.
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QThread>
+
+#include "app/gui/autonomy_worker.hpp"
+#include "app/gui/camera_panel.hpp"
+#include "app/gui/findings_panel.hpp"
+#include "app/gui/language.hpp"
+#include "app/gui/latency_probe.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/map_view.hpp"
+#include "app/gui/mission_panel.hpp"
+#include "app/gui/ollama_probe.hpp"
+#include "app/gui/robot_panel.hpp"
+#include "app/gui/settings_dialog.hpp"
+#include "app/gui/status_indicators.hpp"
+#include "app/gui/trace_panel.hpp"
+#include "app/gui/verdict_timeline.hpp"
+#include "app/version.hpp"
+#ifdef SITEWALK_HAVE_REVIEW_PANEL
+#include "app/gui/review/review_panel.hpp"
+#endif
+
+namespace sitewalk::gui {
+
+void MainWindow::wirePanels() {
+    connect(estop_, &QAction::triggered, this, &MainWindow::emergencyStop);
+    connect(start_, &QAction::triggered, this, &MainWindow::showStartDialog);
+    connect(open_, &QAction::triggered, this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open an inspection folder"));
+        if (!dir.isEmpty()) openInspection(dir);
+    });
+    connect(import_, &QAction::triggered, this, [this] {
+        StartChoice c;
+        c.kind = StartChoice::Kind::Video;
+        c.path = QFileDialog::getOpenFileName(this, tr("Import a video"), QString(),
+                                              tr("Videos (*.mp4 *.mov *.avi *.mkv);;All files (*)"));
+        if (!c.path.isEmpty()) start(c);
+    });
+    connect(quit_, &QAction::triggered, this, &QWidget::close);
+    connect(settings_action_, &QAction::triggered, this, &MainWindow::openSettings);
+    connect(daylight_, &QAction::toggled, this, [this](bool on) {
+        AppSettings s = settings_;
+        s.theme = on ? "daylight" : "normal";
+        applySettings(s);
+    });
+    connect(large_, &QAction::toggled, this, [this](bool on) {
+        AppSettings s = settings_;
+        s.large_controls = on;
+        applySettings(s);
+    });
+    connect(reset_layout_, &QAction::triggered, this, &MainWindow::resetLayout);
+    connect(full_screen_, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
+    connect(connect_, &QAction::triggered, this, [this] {
+        StartChoice c;
+        c.scene = settings_.scene;
+        startRobot(c);
+    });
+    connect(disconnect_, &QAction::triggered, this, &MainWindow::stopRobot);
+    connect(stand_, &QAction::triggered, this, [this] {
+        if (robot_) QMetaObject::invokeMethod(robot_, &RobotWorker::standUp, Qt::QueuedConnection);
+    });
+    connect(lie_, &QAction::triggered, this, [this] {
+        if (robot_) QMetaObject::invokeMethod(robot_, &RobotWorker::lieDown, Qt::QueuedConnection);
+    });
+    connect(teleop_, &QAction::toggled, this, [this](bool on) {
+        teleop_keys_.releaseAll();
+        on ? teleop_timer_.start() : teleop_timer_.stop();
+        if (!on) sendTeleop();
+        say(on ? tr("Keyboard teleop on: hold Shift and use W/A/S/D, Q/E.") : tr("Keyboard teleop off."));
+    });
+    connect(shortcuts_, &QAction::triggered, this, &MainWindow::showShortcuts);
+    connect(diagnostics_, &QAction::triggered, this, &MainWindow::showDiagnostics);
+    connect(about_, &QAction::triggered, this, [this] {
+        QMessageBox::about(this, tr("About SiteWalk"),
+                           tr("<h3>SiteWalk %1</h3><p>Construction-site safety inspection with a Unitree Go2: "
+                              "map, camera, per-frame verdicts and a traceable report.</p><p>Build %2</p>")
+                               .arg(QString::fromUtf8(app::kVersion), QString::fromUtf8(app::kGitHash)));
+    });
+    for (auto* a : {run_, pause_, stop_route_}) a->setEnabled(false);  // until a mission executor is wired
+
+    connect(timeline_, &VerdictTimeline::frameSelected, this, &MainWindow::selectFrame);
+    connect(findings_, &FindingsPanel::findingSelected, this, &MainWindow::selectFinding);
+    connect(trace_, &TracePanel::frameActivated, this, [this](core::Id id) {
+        timeline_->selectFrame(id);
+        selectFrame(id);
+    });
+    connect(robot_panel_, &RobotPanel::standUpRequested, stand_, &QAction::trigger);
+    connect(robot_panel_, &RobotPanel::lieDownRequested, lie_, &QAction::trigger);
+    connect(robot_panel_, &RobotPanel::teleopToggled, teleop_, &QAction::setChecked);
+    connect(teleop_, &QAction::toggled, robot_panel_, &RobotPanel::setTeleopChecked);
+    connect(robot_panel_, &RobotPanel::speedLimitChanged, this, [this](double v) {
+        if (robot_)
+            QMetaObject::invokeMethod(robot_, [w = robot_, v] { w->setSpeedLimit(v, 1.0); }, Qt::QueuedConnection);
+    });
+    connect(map_, &MapView::waypointsChanged, this, [this] { mission_->showWaypoints(map_->waypoints()); });
+    connect(mission_, &MissionPanel::waypointSelected, map_, &MapView::selectWaypoint);
+    connect(mission_, &MissionPanel::waypointEdited, this, [this](int i, double x, double y, double yaw_deg) {
+        map_->waypoints().move(i, x, y);
+        map_->waypoints().setHeading(i, yaw_deg * M_PI / 180.0);
+        map_->refreshWaypoints();
+    });
+    connect(mission_, &MissionPanel::deleteRequested, this, [this](int i) {
+        map_->waypoints().remove(i);
+        map_->refreshWaypoints();
+    });
+    connect(map_, &MapView::goalRequested, this, [this](const core::Pose2&) {
+        if (!robot_) say(tr("Goal noted. Connect a robot to drive there."));
+    });
+}
+
+void MainWindow::setReportWidget(QWidget* widget) {
+    if (!widget) return;
+    QWidget* old = report_dock_->widget();
+    report_dock_->setWidget(widget);
+    if (old == findings_) {
+        findings_->hide();
+        findings_->setParent(this);  // kept: it still answers findingsPanel() for wiring
+    }
+}
+
+void MainWindow::openInspection(const QString& dir) {
+    say(tr("Opening %1…").arg(dir));
+    stopRobot();
+    reader_->open(dir.toStdString(), [this](InspectionSnapshot s) { onSnapshot(std::move(s)); });
+}
+
+void MainWindow::onSnapshot(InspectionSnapshot s) {
+    if (!s.error.isEmpty()) {
+        say(s.error);
+        emit inspectionOpened(s.error);
+        return;
+    }
+    snapshot_ = std::move(s);
+    timeline_->setFrames(snapshot_.verdicts);
+    findings_->setFindings(snapshot_.findings,
+                           snapshot_.report ? QString::fromStdString(snapshot_.report->rendered_text) : QString());
+    // The map: where the frames were taken, and a marker per finding at its frames' poses.
+    std::vector<Eigen::Vector3d> path;
+    std::unordered_map<core::Id, Eigen::Vector3d> where;
+    for (const auto& f : snapshot_.frames)
+        if (f.pose) {
+            path.push_back(f.pose->translation());
+            where[f.id] = f.pose->translation();
+        }
+    map_->setTrajectory(path);
+    std::vector<FindingMarker> markers;
+    for (const auto& f : snapshot_.findings)
+        for (core::Id id : f.frame_ids)
+            if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false});
+    map_->setFindingMarkers(markers);
+    if (!path.empty()) {
+        const auto& last = snapshot_.frames.back();
+        if (last.pose) map_->setRobotPose(core::toPose2(*last.pose));
+    }
+    map_->resetView();
+#ifdef SITEWALK_HAVE_REVIEW_PANEL
+    if (auto* review = qobject_cast<ReviewPanel*>(review_)) {
+        if (!review->setInspection(QString::fromStdString(snapshot_.dir.string())))
+            say(tr("The report can be read but not edited: %1").arg(review->lastError()));
+    }
+#endif
+    trace_->clear();
+    camera_->clearFrame();
+    retranslate();
+    say(tr("Opened %1: %n frame(s)", nullptr, static_cast<int>(snapshot_.frames.size()))
+            .arg(QString::fromStdString(snapshot_.info.site)));
+    emit inspectionOpened(QString());
+}
+
+void MainWindow::selectFrame(core::Id frame_id) {
+    reader_->traceFrame(frame_id, [this, frame_id](FrameTraceResult r) {
+        FrameVerdict v;
+        for (const auto& fv : timeline_->frames())
+            if (fv.frame_id == frame_id) v = fv;
+        if (!r.image.isNull()) camera_->showFrame(r.image, v);
+        trace_->showFrame(r);
+        trace_dock_->raise();
+        emit traceShown();
+    });
+}
+
+void MainWindow::selectFinding(core::Id finding_id, int entry_number) {
+    selected_finding_ = finding_id;
+    reader_->traceFinding(finding_id, [this, finding_id, entry_number](FindingTraceResult r) {
+        if (finding_id != selected_finding_) return;  // a newer selection is on its way
+        trace_->showFinding(r, entry_number);
+        trace_dock_->raise();
+        // Highlight the finding's markers; show its first frame.
+        std::vector<FindingMarker> markers = map_->scene().findings;
+        std::unordered_map<core::Id, Eigen::Vector3d> where;
+        for (const auto& f : snapshot_.frames)
+            if (f.pose) where[f.id] = f.pose->translation();
+        for (auto& m : markers) {
+            m.selected = false;
+            for (core::Id id : r.trace.finding.frame_ids)
+                if (auto it = where.find(id); it != where.end() && (it->second - m.position).norm() < 1e-6)
+                    m.selected = true;
+        }
+        map_->setFindingMarkers(markers);
+        if (!r.trace.frames.empty()) {
+            const core::Id first = r.trace.frames.front().frame.id;
+            timeline_->selectFrame(first);
+            FrameVerdict v;
+            for (const auto& fv : timeline_->frames())
+                if (fv.frame_id == first) v = fv;
+            if (!r.images.empty() && !r.images.front().isNull()) camera_->showFrame(r.images.front(), v);
+        }
+        emit traceShown();
+    });
+}
+
+void MainWindow::showStartDialog() {
+    StartDialog dialog(settings_, services_.scenes, services_.camera_available, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    start(dialog.choice());
+}
+
+void MainWindow::start(const StartChoice& choice) {
+    switch (choice.kind) {
+        case StartChoice::Kind::PastInspection:
+            if (choice.path.isEmpty())
+                say(tr("Choose the folder of the inspection to open."));
+            else
+                openInspection(choice.path);
+            return;
+        case StartChoice::Kind::Video:
+            say(tr("Video import is not available in this build yet. Use sitewalk-cli to import, then open the inspection."));
+            return;
+        case StartChoice::Kind::Camera:
+            say(tr("The laptop camera source is not available in this build yet."));
+            return;
+        case StartChoice::Kind::Simulator:
+            settings_.scene = choice.scene;
+            [[fallthrough]];
+        case StartChoice::Kind::Go2:
+            if (choice.kind == StartChoice::Kind::Go2) {
+                settings_.go2_interface = choice.go2_interface;
+                settings_.go2_domain = choice.go2_domain;
+                settings_.go2_lidar_topic = choice.go2_lidar_topic;
+            }
+            startRobot(choice);
+            return;
+    }
+}
+
+void MainWindow::startRobot(const StartChoice& choice) {
+    stopRobot();
+    if (!services_.make_link) {
+        say(tr("No robot link is built into this program."));
+        return;
+    }
+    auto make = services_.make_link;
+    robot_thread_ = new QThread(this);
+    robot_thread_->setObjectName("sitewalk-robot");
+    robot_ = new RobotWorker([make, choice] { return make(choice); });
+    robot_->moveToThread(robot_thread_);
+    connect(robot_thread_, &QThread::finished, robot_, &QObject::deleteLater);
+    connect(robot_, &RobotWorker::connected, this, [this](const QString& name) {
+        link_name_ = name;
+        robot_panel_->setLinkName(name);
+        indicators_->setLink(name, true);
+        say(tr("Connected to %1").arg(name));
+        emit robotConnected(name);
+    });
+    connect(robot_, &RobotWorker::connectFailed, this, [this](const QString& why) {
+        indicators_->setLink(tr("failed"), false);
+        say(tr("Could not connect to the robot: %1").arg(why));
+        QMessageBox::warning(this, tr("Robot"), tr("Could not connect to the robot.\n\n%1").arg(why));
+    });
+    connect(robot_, &RobotWorker::stateChanged, this, &MainWindow::onRobotState);
+    connect(robot_, &RobotWorker::cameraImage, this, [this](const QImage& img, qint64) {
+        FrameVerdict v;
+        v.index = -1;
+        camera_->showFrame(img, v, true);
+    });
+    AutonomyWorker* autonomy = autonomy_;
+    const core::Pose3 extrinsic = lidar_extrinsic_;
+    connect(robot_, &RobotWorker::sweepReceived, autonomy_,
+            [autonomy, extrinsic](std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& pose) {
+                autonomy->offerSweep(std::move(sweep), pose, extrinsic);
+            },
+            Qt::DirectConnection);  // offerSweep is thread-safe; newest sweep wins
+    connect(robot_, &RobotWorker::alarm, this, [this](const QString& text) { say(tr("Robot alarm: %1").arg(text)); });
+    connect(robot_, &RobotWorker::commandFailed, this,
+            [this](const QString& what, const QString& why) { say(tr("%1 failed: %2").arg(what, why)); });
+    connect(robot_, &RobotWorker::emergencyStopDone, this, [this](bool ok, const QString& msg) {
+        say(ok ? tr("Emergency stop: the robot is stopped and its motors are soft.")
+               : tr("Emergency stop could not be confirmed: %1").arg(msg));
+    });
+    map_->clearAll();
+    QMetaObject::invokeMethod(autonomy_, &AutonomyWorker::reset, Qt::QueuedConnection);
+    indicators_->setLink(tr("connecting…"), false);
+    robot_thread_->start();
+    QMetaObject::invokeMethod(robot_, &RobotWorker::connectLink, Qt::QueuedConnection);
+    const double limit = robot_panel_->speedLimit();
+    QMetaObject::invokeMethod(robot_, [w = robot_, limit] { w->setSpeedLimit(limit, 1.0); }, Qt::QueuedConnection);
+}
+
+void MainWindow::stopRobot() {
+    if (!robot_thread_) return;
+    QMetaObject::invokeMethod(robot_, &RobotWorker::disconnectLink, Qt::QueuedConnection);
+    robot_thread_->quit();
+    robot_thread_->wait();  // the worker is deleted on finished
+    delete robot_thread_;
+    robot_thread_ = nullptr;
+    robot_ = nullptr;
+    link_name_.clear();
+    robot_panel_->setLinkName({});
+    indicators_->setLink({}, false);
+}
+
+void MainWindow::onRobotState(const robot::RobotState& state) {
+    robot_panel_->setState(state);
+    indicators_->setBattery(state.battery_percent);
+    indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_name_, QString::fromUtf8(robot::toString(state.health))),
+                         state.health == robot::LinkHealth::Ok);
+    const core::Pose2 p = core::toPose2(state.odom_pose);
+    map_->setRobotPose(p);
+    map_->appendTrajectory({p.x, p.y, 0});
+}
+
+void MainWindow::sendTeleop() {
+    if (!robot_) return;
+    const auto cmd = teleop_keys_.command({robot_panel_->speedLimit(), 1.0});
+    const bool moving = cmd.vx != 0 || cmd.vy != 0 || cmd.yaw_rate != 0;
+    robot_panel_->setTeleopActive(moving);
+    if (moving) {
+        QMetaObject::invokeMethod(robot_, [w = robot_, cmd] { w->move(cmd.vx, cmd.vy, cmd.yaw_rate); },
+                                  Qt::QueuedConnection);
+    } else if (teleop_moving_) {
+        QMetaObject::invokeMethod(robot_, &RobotWorker::stopMove, Qt::QueuedConnection);
+    }
+    teleop_moving_ = moving;
+}
+
+void MainWindow::emergencyStop() {
+    teleop_->setChecked(false);
+    teleop_keys_.releaseAll();
+    if (!robot_) {
+        say(tr("Emergency stop: no robot is connected."));
+        return;
+    }
+    robot_->emergencyStopNow();
+    say(tr("EMERGENCY STOP sent."));
+}
+
+void MainWindow::openSettings() {
+    SettingsDialog dialog(settings_, ollama_->models(), this);
+    connect(&dialog, &SettingsDialog::refreshModelsRequested, this, [this](const QString& ep) {
+        ollama_->setEndpoint(QUrl(ep));
+    });
+    connect(ollama_, &OllamaProbe::statusChanged, &dialog,
+            [&dialog](OllamaProbe::Status, const QStringList& models) { dialog.setInstalledModels(models); });
+    if (dialog.exec() != QDialog::Accepted) return;
+    applySettings(dialog.settings());
+    QSettings store;
+    settings_.save(store);
+}
+
+void MainWindow::showShortcuts() {
+    QMessageBox::information(
+        this, tr("Keyboard shortcuts"),
+        tr("<table>"
+           "<tr><td><b>Space</b></td><td>Emergency stop (always)</td></tr>"
+           "<tr><td><b>Ctrl+T</b></td><td>Keyboard teleop on/off; then hold <b>Shift</b> with W/S, A/D, Q/E</td></tr>"
+           "<tr><td><b>Ctrl+Up / Ctrl+Down</b></td><td>Stand up / lie down</td></tr>"
+           "<tr><td><b>Ctrl+N / Ctrl+O</b></td><td>New / open inspection</td></tr>"
+           "<tr><td><b>F5 / F6 / Shift+F5</b></td><td>Run / pause / stop the route</td></tr>"
+           "<tr><td><b>N, G, W</b></td><td>Map: navigate, set goal, edit waypoints</td></tr>"
+           "<tr><td><b>T, F, R</b></td><td>Map: top-down, follow robot, reset view</td></tr>"
+           "<tr><td><b>Arrows, +, −</b></td><td>Map: orbit (Shift: pan), zoom; timeline: previous/next frame, zoom</td></tr>"
+           "<tr><td><b>Ctrl+Shift+D / Ctrl+Shift+L</b></td><td>Daylight theme / large controls</td></tr>"
+           "<tr><td><b>Tab</b></td><td>Move between panels</td></tr>"
+           "</table>"));
+}
+
+void MainWindow::showDiagnostics() {
+    QMessageBox::information(this, tr("Diagnostics"),
+                             tr("GUI event loop: worst stall %1 ms, mean lateness %2 ms over %3 samples.\n"
+                                "Robot link: %4\nOllama: %5")
+                                 .arg(latency_->worstMs(), 0, 'f', 1)
+                                 .arg(latency_->meanMs(), 0, 'f', 2)
+                                 .arg(latency_->samples())
+                                 .arg(link_name_.isEmpty() ? tr("none") : link_name_, indicators_->ollamaText()));
+}
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,46 @@
+#pragma once
+// What the 3D map shows, as plain data. The GUI thread edits a copy and hands an immutable
+// snapshot to the render thread; each layer has a version so unchanged layers are reused.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/types/pose.hpp"
+
+namespace sitewalk::gui {
+
+struct FindingMarker {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    int severity = 0;  // 1..5
+    bool selected = false;
+};
+
+struct MapScene {
+    // Map points (map frame), shared between snapshots: replace the pointer and bump the
+    // version to change them.
+    std::shared_ptr<const std::vector<Eigen::Vector3f>> points;
+    std::uint64_t points_version = 0;
+    std::optional<core::Pose2> robot;             // robot base on the floor
+    double footprint_length = 0.70, footprint_width = 0.31;  // Go2, m
+    std::vector<Eigen::Vector3d> trajectory;      // where the robot has been
+    std::vector<Eigen::Vector3d> planned_path;    // where it is going
+    std::vector<core::Pose2> waypoints;
+    int selected_waypoint = -1;
+    std::optional<core::Pose2> goal;
+    std::vector<FindingMarker> findings;
+    bool show_grid = true;
+};
+
+using MapSceneSnapshot = std::shared_ptr<const MapScene>;
+
+// Height → colour ramp (blue low, green, yellow, red high), in 0..255 RGB.
+struct Rgb {
+    unsigned char r, g, b;
+};
+Rgb heightColour(float z, float z_min, float z_max);
+// Severity 1..5 → colour (yellow to dark red); 0 → grey.
+Rgb severityColour(int severity);
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,100 @@
+#include "app/gui/mission_panel.hpp"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace sitewalk::gui {
+
+MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
+    table_ = new QTableWidget(0, 3, this);
+    table_->setObjectName("waypointTable");
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    run_ = new QPushButton(this);
+    pause_ = new QPushButton(this);
+    stop_ = new QPushButton(this);
+    delete_ = new QPushButton(this);
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    status_ = new QLabel(this);
+    status_->setWordWrap(true);
+    auto* buttons = new QHBoxLayout;
+    for (auto* b : {run_, pause_, stop_, delete_}) buttons->addWidget(b);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(table_, 1);
+    layout->addLayout(buttons);
+    layout->addWidget(progress_);
+    layout->addWidget(status_);
+    connect(run_, &QPushButton::clicked, this, &MissionPanel::runRequested);
+    connect(pause_, &QPushButton::clicked, this, &MissionPanel::pauseRequested);
+    connect(stop_, &QPushButton::clicked, this, &MissionPanel::stopRequested);
+    connect(delete_, &QPushButton::clicked, this, [this] {
+        if (table_->currentRow() >= 0) emit deleteRequested(table_->currentRow());
+    });
+    connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {
+        if (!filling_ && row >= 0) emit waypointSelected(row);
+    });
+    connect(table_, &QTableWidget::cellChanged, this, [this](int row, int) {
+        if (filling_) return;
+        auto num = [this, row](int col) {
+            auto* item = table_->item(row, col);
+            return item ? item->text().toDouble() : 0.0;
+        };
+        emit waypointEdited(row, num(0), num(1), num(2));
+    });
+    setRunning(false);
+    retranslate();
+}
+
+void MissionPanel::retranslate() {
+    table_->setHorizontalHeaderLabels({tr("x (m)"), tr("y (m)"), tr("heading (°)")});
+    run_->setText(tr("&Run route"));
+    pause_->setText(tr("&Pause"));
+    stop_->setText(tr("S&top route"));
+    delete_->setText(tr("&Delete"));
+    if (status_->text().isEmpty()) status_->setText(tr("Add waypoints on the map (Waypoints tool), then run the route."));
+}
+
+void MissionPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        status_->clear();
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void MissionPanel::showWaypoints(const WaypointList& list) {
+    filling_ = true;
+    table_->setRowCount(list.size());
+    for (int i = 0; i < list.size(); ++i) {
+        const auto& p = list.poses()[static_cast<std::size_t>(i)];
+        const double values[3] = {p.x, p.y, p.yaw * 180.0 / M_PI};
+        for (int c = 0; c < 3; ++c)
+            table_->setItem(i, c, new QTableWidgetItem(QString::number(values[c], 'f', c == 2 ? 0 : 2)));
+    }
+    filling_ = false;
+    run_->setEnabled(!list.empty() && stop_->isEnabled() == false);
+}
+
+void MissionPanel::setProgress(int reached, int total, const QString& status) {
+    progress_->setRange(0, std::max(1, total));
+    progress_->setValue(reached);
+    status_->setText(status);
+}
+
+void MissionPanel::setRunning(bool running) {
+    run_->setEnabled(!running && table_->rowCount() > 0);
+    pause_->setEnabled(running);
+    stop_->setEnabled(running);
+}
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,129 @@
+#include "app/gui/robot_worker.hpp"
+
+#include <QCoreApplication>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace sitewalk::gui {
+
+RobotWorker::RobotWorker(RobotLinkFactory factory) : factory_(std::move(factory)) {
+    qRegisterMetaType<sitewalk::robot::RobotState>();
+    qRegisterMetaType<std::shared_ptr<const sitewalk::core::PointCloud>>();
+    qRegisterMetaType<sitewalk::core::Pose3>();
+}
+
+RobotWorker::~RobotWorker() {
+    if (link_) link_->disconnect();
+}
+
+void RobotWorker::connectLink() {
+    if (link_ && link_->isConnected()) return;
+    if (!factory_) {
+        emit connectFailed(tr("No robot is configured."));
+        return;
+    }
+    std::unique_ptr<robot::RobotLink> made;
+    try {
+        made = factory_();
+    } catch (const std::exception& e) {
+        emit connectFailed(tr("Could not create the robot link: %1").arg(QString::fromUtf8(e.what())));
+        return;
+    }
+    if (!made) {
+        emit connectFailed(tr("This robot link is not available in this build."));
+        return;
+    }
+    {
+        const std::lock_guard lock(link_mutex_);
+        link_ = std::move(made);
+    }
+    robot::RobotLink::Listener listener;
+    listener.on_state = [this](const robot::RobotState& s) {
+        // Thin out to 20 Hz: the status bar does not need 500 Hz.
+        const qint64 now = core::steadyNow().ns;
+        if (now - last_state_ns_.load() < 50000000) return;
+        last_state_ns_ = now;
+        emit stateChanged(s);
+    };
+    listener.on_camera = [this](const robot::CameraFrame& f) {
+        // Drop frames while one is still being decoded: the newest wins.
+        if (camera_busy_.exchange(true)) return;
+        QImage img = QImage::fromData(f.image.bytes.data(), static_cast<int>(f.image.bytes.size()));
+        camera_busy_ = false;
+        if (!img.isNull()) emit cameraImage(img, f.image.stamp.ns);
+    };
+    robot::RobotLink* raw = link_.get();
+    listener.on_sweep = [this, raw](const core::PointCloud& c) {
+        auto copy = std::make_shared<const core::PointCloud>(c);
+        const core::Pose3 pose = raw->latestState().odom_pose * raw->lidarExtrinsic();
+        emit sweepReceived(std::move(copy), pose);
+    };
+    listener.on_alarm = [this](const std::string& text) { emit alarm(QString::fromStdString(text)); };
+    link_->setListener(std::move(listener));
+    const auto r = link_->connect();
+    if (!r.ok) {
+        emit connectFailed(QString::fromStdString(r.message));
+        const std::lock_guard lock(link_mutex_);
+        link_.reset();
+        return;
+    }
+    emit connected(QString::fromStdString(link_->name()));
+}
+
+void RobotWorker::disconnectLink() {
+    if (!link_) return;
+    link_->disconnect();
+    {
+        const std::lock_guard lock(link_mutex_);
+        link_.reset();
+    }
+    emit disconnected();
+}
+
+void RobotWorker::report(const char* what, const robot::CommandResult& r) {
+    if (!r.ok) emit commandFailed(tr(what), QString::fromStdString(r.message));
+}
+
+void RobotWorker::move(double vx, double vy, double yaw_rate) {
+    if (link_) report(QT_TR_NOOP("Move"), link_->move({vx, vy, yaw_rate}));
+}
+
+void RobotWorker::stopMove() {
+    if (link_) report(QT_TR_NOOP("Stop"), link_->stopMove());
+}
+
+void RobotWorker::emergencyStop() {
+    if (!link_) return;
+    link_->stopMove();
+    report(QT_TR_NOOP("Emergency stop"), link_->damp());
+}
+
+void RobotWorker::emergencyStopNow() {
+    std::shared_ptr<robot::RobotLink> link;
+    {
+        const std::lock_guard lock(link_mutex_);
+        link = link_;
+    }
+    if (!link) {
+        emit emergencyStopDone(false, tr("No robot is connected."));
+        return;
+    }
+    (void)QtConcurrent::run([this, link] {
+        link->stopMove();
+        const auto r = link->damp();
+        emit emergencyStopDone(r.ok, QString::fromStdString(r.message));
+    });
+}
+
+void RobotWorker::standUp() {
+    if (link_) report(QT_TR_NOOP("Stand up"), link_->standUp());
+}
+
+void RobotWorker::lieDown() {
+    if (link_) report(QT_TR_NOOP("Lie down"), link_->standDown());
+}
+
+void RobotWorker::setSpeedLimit(double linear_m_s, double yaw_rad_s) {
+    if (link_) link_->setLimits({linear_m_s, yaw_rad_s});
+}
+
+}  // namespace sitewalk::gui

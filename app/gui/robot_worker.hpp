@@ -1,0 +1,67 @@
+#pragma once
+// The robot link on its own thread. The GUI calls the slots through queued connections
+// (never blocking); link callbacks (on the link's threads) are turned into signals, with
+// camera JPEGs decoded here, off the GUI thread. State is forwarded at most at 20 Hz.
+#include <QImage>
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+
+#include "robot/link/robot_link.hpp"
+
+namespace sitewalk::gui {
+
+using RobotLinkFactory = std::function<std::unique_ptr<robot::RobotLink>()>;
+
+class RobotWorker : public QObject {
+    Q_OBJECT
+public:
+    explicit RobotWorker(RobotLinkFactory factory);
+    ~RobotWorker() override;
+
+public slots:
+    // All slots run on the worker's thread.
+    void connectLink();
+    void disconnectLink();
+    void move(double vx, double vy, double yaw_rate);
+    void stopMove();
+    void emergencyStop();
+    void standUp();
+    void lieDown();
+    void setSpeedLimit(double linear_m_s, double yaw_rad_s);
+
+public:
+    // Any thread: damps the robot at once on a pool thread, not behind queued work.
+    void emergencyStopNow();
+
+signals:
+    void emergencyStopDone(bool ok, const QString& message);
+    void connected(const QString& name);
+    void connectFailed(const QString& why);
+    void disconnected();
+    void stateChanged(const sitewalk::robot::RobotState& state);
+    void cameraImage(const QImage& image, qint64 stamp_ns);
+    // `sensor_pose`: the LiDAR's pose in the odometry frame when the sweep arrived.
+    void sweepReceived(std::shared_ptr<const sitewalk::core::PointCloud> sweep,
+                       const sitewalk::core::Pose3& sensor_pose);
+    void alarm(const QString& text);
+    void commandFailed(const QString& what, const QString& why);
+
+private:
+    void report(const char* what, const robot::CommandResult& r);
+
+    RobotLinkFactory factory_;
+    std::shared_ptr<robot::RobotLink> link_;  // written on the worker thread only
+    mutable std::mutex link_mutex_;           // guards link_ for emergencyStopNow()
+    std::atomic<qint64> last_state_ns_{0};
+    std::atomic<bool> camera_busy_{false};
+};
+
+}  // namespace sitewalk::gui
+
+Q_DECLARE_METATYPE(sitewalk::robot::RobotState)
+Q_DECLARE_METATYPE(std::shared_ptr<const sitewalk::core::PointCloud>)
+Q_DECLARE_METATYPE(sitewalk::core::Pose3)

@@ -1,0 +1,152 @@
+#include "app/gui/settings_dialog.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace sitewalk::gui {
+namespace {
+QComboBox* modelBox(const QString& current, QWidget* parent) {
+    auto* b = new QComboBox(parent);
+    b->setEditable(true);  // a model not installed yet can still be named
+    b->setCurrentText(current);
+    return b;
+}
+}  // namespace
+
+SettingsDialog::SettingsDialog(const AppSettings& settings, const QStringList& installed_models,
+                               QWidget* parent)
+    : QDialog(parent), base_(settings) {
+    endpoint_ = new QLineEdit(settings.ollama_endpoint, this);
+    refresh_ = new QPushButton(this);
+    b1_ = modelBox(settings.model_b1, this);
+    b2_ = modelBox(settings.model_b2, this);
+    b3_ = modelBox(settings.model_b3, this);
+    b4_ = modelBox(settings.model_b4, this);
+    models_note_ = new QLabel(this);
+    models_note_->setWordWrap(true);
+    rate_ = new QDoubleSpinBox(this);
+    rate_->setRange(0.1, 10.0);
+    rate_->setSingleStep(0.5);
+    rate_->setDecimals(1);
+    rate_->setValue(settings.frame_rate);
+    for (const QString& c : AppSettings::categories()) {
+        auto* s = new QSpinBox(this);
+        s->setRange(1, 5);
+        s->setValue(settings.severity_threshold.value(c, 4));
+        thresholds_[c] = s;
+    }
+    retrieval_ = new QComboBox(this);
+    retrieval_->addItem(QString(), "bm25");
+    retrieval_->addItem(QString(), "hybrid");
+    retrieval_->setCurrentIndex(settings.retrieval_mode == "bm25" ? 0 : 1);
+    language_ = new QComboBox(this);
+    language_->addItem(QStringLiteral("English"), "en");
+    language_->addItem(QStringLiteral("Español"), "es");
+    language_->setCurrentIndex(settings.language == "es" ? 1 : 0);
+    theme_ = new QComboBox(this);
+    theme_->addItem(QString(), "normal");
+    theme_->addItem(QString(), "daylight");
+    theme_->setCurrentIndex(settings.theme == "daylight" ? 1 : 0);
+    large_ = new QCheckBox(this);
+    large_->setChecked(settings.large_controls);
+
+    form_ = new QFormLayout;
+    auto* ep = new QHBoxLayout;
+    ep->addWidget(endpoint_, 1);
+    ep->addWidget(refresh_);
+    form_->addRow(new QLabel(this), ep);
+    form_->addRow(new QLabel(this), models_note_);
+    for (auto* w : {b1_, b2_, b3_, b4_}) form_->addRow(new QLabel(this), w);
+    form_->addRow(new QLabel(this), rate_);
+    for (const QString& c : AppSettings::categories()) form_->addRow(new QLabel(this), thresholds_[c]);
+    form_->addRow(new QLabel(this), retrieval_);
+    form_->addRow(new QLabel(this), language_);
+    form_->addRow(new QLabel(this), theme_);
+    form_->addRow(new QLabel(this), large_);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    connect(refresh_, &QPushButton::clicked, this, [this] { emit refreshModelsRequested(endpoint_->text()); });
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form_);
+    layout->addWidget(buttons);
+    setInstalledModels(installed_models);
+    retranslate();
+}
+
+void SettingsDialog::retranslate() {
+    setWindowTitle(tr("Settings"));
+    refresh_->setText(tr("&Check"));
+    refresh_->setToolTip(tr("Ask the server which models are installed"));
+    const QStringList labels = {tr("Ollama &endpoint:"), QString(),
+                                tr("B1 &caption model:"), tr("B2 &rules model:"),
+                                tr("B3 &assessment model:"), tr("B4 re&port model:"),
+                                tr("Analysis &frame rate (per s):")};
+    for (int row = 0; row < labels.size(); ++row)
+        if (auto* item = form_->itemAt(row, QFormLayout::LabelRole))
+            if (auto* l = qobject_cast<QLabel*>(item->widget())) l->setText(labels[row]);
+    const QMap<QString, QString> names = {{"falls", tr("Falls")},           {"housekeeping", tr("Housekeeping")},
+                                          {"ppe", tr("PPE")},               {"electrical", tr("Electrical")},
+                                          {"struck_by", tr("Struck-by")},   {"other", tr("Other")}};
+    int row = labels.size();
+    for (const QString& c : AppSettings::categories()) {
+        if (auto* item = form_->itemAt(row, QFormLayout::LabelRole))
+            if (auto* l = qobject_cast<QLabel*>(item->widget()))
+                l->setText(tr("Unsafe from severity (%1):").arg(names.value(c)));
+        ++row;
+    }
+    const QStringList tail = {tr("Re&trieval:"), tr("&Language:"), tr("T&heme:"), QString()};
+    for (int i = 0; i < tail.size(); ++i)
+        if (auto* item = form_->itemAt(row + i, QFormLayout::LabelRole))
+            if (auto* l = qobject_cast<QLabel*>(item->widget())) l->setText(tail[i]);
+    retrieval_->setItemText(0, tr("Keywords (BM25)"));
+    retrieval_->setItemText(1, tr("Hybrid (keywords + embeddings)"));
+    theme_->setItemText(0, tr("Normal"));
+    theme_->setItemText(1, tr("Daylight (high contrast)"));
+    large_->setText(tr("&Large touch-friendly controls"));
+    for (auto* t : thresholds_) t->setToolTip(tr("Frames of this category at or above this severity count as unsafe"));
+}
+
+void SettingsDialog::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QDialog::changeEvent(event);
+}
+
+void SettingsDialog::setInstalledModels(const QStringList& models) {
+    for (auto* b : {b1_, b2_, b3_, b4_}) {
+        const QString current = b->currentText();
+        b->clear();
+        b->addItems(models);
+        b->setCurrentText(current);
+    }
+    models_note_->setText(models.isEmpty() ? tr("No installed models found: is Ollama running at this address?")
+                                           : tr("%n model(s) installed on the server.", nullptr, static_cast<int>(models.size())));
+}
+
+AppSettings SettingsDialog::settings() const {
+    AppSettings s = base_;
+    s.ollama_endpoint = endpoint_->text().trimmed();
+    s.model_b1 = b1_->currentText();
+    s.model_b2 = b2_->currentText();
+    s.model_b3 = b3_->currentText();
+    s.model_b4 = b4_->currentText();
+    s.frame_rate = rate_->value();
+    for (auto it = thresholds_.begin(); it != thresholds_.end(); ++it) s.severity_threshold[it.key()] = it.value()->value();
+    s.retrieval_mode = retrieval_->currentData().toString();
+    s.language = language_->currentData().toString();
+    s.theme = theme_->currentData().toString();
+    s.large_controls = large_->isChecked();
+    return s;
+}
+
+}  // namespace sitewalk::gui

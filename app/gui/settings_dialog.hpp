@@ -1,0 +1,50 @@
+#pragma once
+// Settings: Ollama endpoint, a model per stage (from the installed models), analysis frame
+// rate, severity threshold per hazard category, retrieval mode, language, theme and large
+// controls. Edits a copy; the caller applies it on accept. GUI thread only.
+#include <QDialog>
+#include <QMap>
+
+#include "app/gui/app_settings.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSpinBox;
+
+namespace sitewalk::gui {
+
+class SettingsDialog : public QDialog {
+    Q_OBJECT
+public:
+    SettingsDialog(const AppSettings& settings, const QStringList& installed_models,
+                   QWidget* parent = nullptr);
+
+    AppSettings settings() const;
+    void setInstalledModels(const QStringList& models);
+
+signals:
+    void refreshModelsRequested(const QString& endpoint);
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+
+    AppSettings base_;
+    QLineEdit* endpoint_;
+    QComboBox *b1_, *b2_, *b3_, *b4_, *retrieval_, *language_, *theme_;
+    QDoubleSpinBox* rate_;
+    QMap<QString, QSpinBox*> thresholds_;
+    QCheckBox* large_;
+    QFormLayout* form_;
+    QPushButton* refresh_;
+    QLabel* models_note_;
+};
+
+}  // namespace sitewalk::gui

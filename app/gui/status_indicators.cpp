@@ -1,0 +1,81 @@
+#include "app/gui/status_indicators.hpp"
+
+#include <QLabel>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <algorithm>
+
+namespace sitewalk::gui {
+namespace {
+QString dot(bool ok) { return ok ? QStringLiteral("🟢 ") : QStringLiteral("🔴 "); }
+}  // namespace
+
+StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
+    link_ = new QLabel(bar);
+    battery_ = new QLabel(bar);
+    localization_ = new QLabel(bar);
+    ollama_ = new QLabel(bar);
+    queue_ = new QProgressBar(bar);
+    job_ = new QProgressBar(bar);
+    for (auto* p : {queue_, job_}) {
+        p->setMaximumWidth(220);
+        p->setTextVisible(true);
+        p->hide();
+    }
+    link_->setObjectName("statusLink");
+    ollama_->setObjectName("statusOllama");
+    queue_->setObjectName("statusQueue");
+    for (QWidget* w : std::initializer_list<QWidget*>{link_, battery_, localization_, ollama_, queue_, job_})
+        bar->addPermanentWidget(w);
+    retranslate();
+}
+
+void StatusIndicators::retranslate() {
+    link_->setText(dot(link_ok_) + tr("Robot: %1").arg(link_text_.isEmpty() ? tr("none") : link_text_));
+    battery_->setText(battery_percent_ < 0 ? tr("Battery: –") : tr("Battery: %1 %").arg(battery_percent_, 0, 'f', 0));
+    localization_->setText(tr("Localization: %1").arg(localization_text_.isEmpty() ? tr("–") : localization_text_));
+    ollama_->setText(dot(ollama_ok_) + tr("Ollama: %1").arg(ollama_text_.isEmpty() ? tr("not checked") : ollama_text_));
+    queue_->setFormat(tr("Analysis %v/%m"));
+    job_->setFormat(job_text_ + QStringLiteral(" %p%"));
+}
+
+void StatusIndicators::setLink(const QString& text, bool ok) {
+    link_text_ = text;
+    link_ok_ = ok;
+    retranslate();
+}
+
+void StatusIndicators::setBattery(double percent) {
+    battery_percent_ = percent;
+    retranslate();
+}
+
+void StatusIndicators::setLocalization(const QString& state) {
+    localization_text_ = state;
+    retranslate();
+}
+
+void StatusIndicators::setOllama(const QString& text, bool ok) {
+    ollama_text_ = text;
+    ollama_ok_ = ok;
+    retranslate();
+}
+
+void StatusIndicators::setQueue(int done, int total) {
+    queue_->setVisible(total > 0);
+    queue_->setRange(0, std::max(1, total));
+    queue_->setValue(done);
+}
+
+void StatusIndicators::setJob(const QString& what, int percent) {
+    job_text_ = what;
+    job_->setVisible(percent >= 0);
+    job_->setRange(0, 100);
+    job_->setValue(std::max(0, percent));
+    retranslate();
+}
+
+QString StatusIndicators::linkText() const { return link_->text(); }
+QString StatusIndicators::ollamaText() const { return ollama_->text(); }
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,38 @@
+#pragma once
+// The status bar's permanent indicators: robot link, battery, localization, Ollama, and the
+// analysis queue / import / export progress. GUI thread only.
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+class QStatusBar;
+
+namespace sitewalk::gui {
+
+class StatusIndicators : public QObject {
+    Q_OBJECT
+public:
+    explicit StatusIndicators(QStatusBar* bar);
+
+    void setLink(const QString& text, bool ok);
+    void setBattery(double percent);      // < 0: unknown
+    void setLocalization(const QString& state);
+    void setOllama(const QString& text, bool ok);
+    void setQueue(int done, int total);   // total 0 hides the bar
+    void setJob(const QString& what, int percent);  // percent < 0 hides (import, export)
+
+    QString linkText() const;
+    QString ollamaText() const;
+    QProgressBar* queueBar() const { return queue_; }
+    QProgressBar* jobBar() const { return job_; }
+    void retranslate();
+
+private:
+    QLabel *link_, *battery_, *localization_, *ollama_;
+    QProgressBar *queue_, *job_;
+    QString link_text_, localization_text_, ollama_text_, job_text_;
+    bool link_ok_ = false, ollama_ok_ = false;
+    double battery_percent_ = -1;
+};
+
+}  // namespace sitewalk::gui

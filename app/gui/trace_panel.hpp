@@ -1,0 +1,53 @@
+#pragma once
+// The trace: a report line → its findings → frames → each frame's assessment → rules →
+// the regulation clauses (full text) → the caption → the image. Every step carries a
+// citable label (B16-3AB, see trace_labels.hpp). Selecting a step shows its full text
+// and, for frame steps, the image. GUI thread only; data comes from InspectionReader.
+#include <QImage>
+#include <QWidget>
+#include <vector>
+
+#include "app/gui/inspection_reader.hpp"
+
+class QLabel;
+class QTextBrowser;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace sitewalk::gui {
+
+class TracePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit TracePanel(QWidget* parent = nullptr);
+
+    // `entry_number` is the finding's 1-based place in the report (its "4.n" label).
+    void showFinding(const FindingTraceResult& result, int entry_number);
+    void showFrame(const FrameTraceResult& result);
+    void clear();
+
+    QTreeWidget* tree() const { return tree_; }
+    // Every label shown, in tree order (for tests and copy-out).
+    QStringList labels() const;
+    QString detailText() const;
+    bool showsImage() const;
+
+signals:
+    void frameActivated(core::Id frame_id);
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void addFrame(QTreeWidgetItem* parent, const core::FrameTrace& trace, const QImage& image);
+    void showDetail(QTreeWidgetItem* item);
+    void retranslate();
+
+    QTreeWidget* tree_;
+    QTextBrowser* detail_;
+    QLabel* image_;
+    QLabel* placeholder_;
+    std::vector<QImage> images_;  // indexed by the item's image slot
+};
+
+}  // namespace sitewalk::gui

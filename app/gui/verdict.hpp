@@ -1,0 +1,32 @@
+#pragma once
+// A frame's verdict as the console shows it: the human override wins over the model's
+// assessment; no assessment yet means pending. Plain data, any thread.
+#include <QString>
+#include <optional>
+
+#include "core/store/records.hpp"
+
+namespace sitewalk::gui {
+
+enum class Verdict { Pending, Safe, Unsafe, Failed };
+
+struct FrameVerdict {
+    core::Id frame_id = 0;
+    int index = 0;
+    double t_seconds = 0;  // since the first frame of the inspection
+    Verdict verdict = Verdict::Pending;
+    int severity = 0;      // 1..5 when assessed
+    QString reason;
+    bool overridden = false;
+};
+
+FrameVerdict verdictFor(const core::FrameRecord& frame, double t0_seconds,
+                        const std::optional<core::AssessmentRecord>& assessment,
+                        const std::optional<core::FrameOverride>& override_);
+
+// "pending" / "safe" / "unsafe" / "failed", translated.
+QString verdictName(Verdict v);
+// "12.4 s" or "3:05.2" from seconds.
+QString formatTime(double seconds);
+
+}  // namespace sitewalk::gui

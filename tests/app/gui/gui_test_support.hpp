@@ -1,0 +1,62 @@
+#pragma once
+// Shared helpers for the console's widget tests: one QApplication for the process, an
+// artefact folder for screenshots, and a way to wait on the event loop.
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QString>
+#include <QTemporaryDir>
+#include <cstdlib>
+#include <functional>
+#include <set>
+
+namespace sitewalk::gui::test {
+
+inline QApplication& app() {
+    static int argc = 1;
+    static char name[] = "sitewalk_gui_tests";
+    static char* argv[] = {name, nullptr};
+    static QApplication* instance = [] {
+        if (!std::getenv("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+        // Settings and saved layouts go to a throw-away folder, never the user's.
+        static QTemporaryDir config;
+        qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+        auto* a = new QApplication(argc, argv);
+        QCoreApplication::setOrganizationName("SiteWalkTests");
+        QCoreApplication::setApplicationName("sitewalk_gui_tests");
+        return a;
+    }();
+    return *instance;
+}
+
+inline bool haveDisplay() {
+    const char* d = std::getenv("DISPLAY");
+    return d && *d;
+}
+
+// Processes events until `done` is true or `ms` pass; returns done().
+inline bool waitFor(const std::function<bool()>& done, int ms = 10000) {
+    QElapsedTimer t;
+    t.start();
+    while (!done() && t.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 20);
+    return done();
+}
+
+inline QString artifactPath(const QString& file) {
+    const char* bin = std::getenv("SITEWALK_BINARY_DIR");
+    QDir dir(QString::fromLocal8Bit(bin ? bin : SITEWALK_BINARY_DIR) + "/artifacts/gui");
+    dir.mkpath(".");
+    return dir.filePath(file);
+}
+
+// How many distinct colours an image has (a blank render has one or two).
+inline int distinctColours(const QImage& image, int step = 3) {
+    std::set<QRgb> colours;
+    const QImage img = image.convertToFormat(QImage::Format_RGB32);
+    for (int y = 0; y < img.height(); y += step)
+        for (int x = 0; x < img.width(); x += step) colours.insert(img.pixel(x, y));
+    return static_cast<int>(colours.size());
+}
+
+}  // namespace sitewalk::gui::test

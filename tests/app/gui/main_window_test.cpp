@@ -1,0 +1,200 @@
+// Screenshot and behaviour tests of the whole window on a stored inspection and on a
+// (fake) live robot.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTest>
+#include <QToolBar>
+#include <QTreeWidget>
+
+#include "app/gui/camera_panel.hpp"
+#include "app/gui/findings_panel.hpp"
+#include "app/gui/latency_probe.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/map_view.hpp"
+#include "app/gui/robot_panel.hpp"
+#include "app/gui/status_indicators.hpp"
+#include "app/gui/trace_panel.hpp"
+#include "app/gui/verdict_timeline.hpp"
+#include "app/gui/vtk_view.hpp"
+#include "fake_robot_link.hpp"
+#include "gui_test_support.hpp"
+#include "test_inspection.hpp"
+
+using namespace sitewalk;
+using namespace sitewalk::gui;
+
+namespace {
+MainWindowServices quietServices() {
+    MainWindowServices s;
+    s.ask_on_start = false;
+    return s;
+}
+
+bool openAndWait(MainWindow& w, const std::filesystem::path& dir) {
+    QSignalSpy opened(&w, &MainWindow::inspectionOpened);
+    w.openInspection(QString::fromStdString(dir.string()));
+    return test::waitFor([&] { return opened.count() > 0; }) && opened.at(0).at(0).toString().isEmpty();
+}
+}  // namespace
+
+TEST(MainWindow, has_every_panel_and_an_emergency_stop_that_cannot_be_hidden) {
+    test::app();
+    MainWindow w(quietServices());
+    for (const char* name : {"mapDock", "cameraDock", "timelineDock", "reportDock", "traceDock", "missionDock", "robotDock"})
+        EXPECT_NE(w.findChild<QDockWidget*>(name), nullptr) << name;
+    ASSERT_NE(w.emergencyStopAction(), nullptr);
+    auto* bar = w.findChild<QToolBar*>("safetyBar");
+    ASSERT_NE(bar, nullptr);
+    EXPECT_FALSE(bar->toggleViewAction()->isEnabled());
+}
+
+TEST(MainWindow, opens_a_past_inspection_and_traces_a_report_line) {
+    test::app();
+    auto insp = test::makeInspection(24);
+    MainWindow w(quietServices());
+    w.resize(1400, 900);
+    w.show();
+    ASSERT_TRUE(openAndWait(w, insp.dir));
+    EXPECT_EQ(w.timeline()->frames().size(), 24u);
+    EXPECT_EQ(w.findingsPanel()->count(), 2);
+
+    // Timeline has coloured cells: safe, unsafe, failed and pending all appear.
+    const QImage timeline = w.timeline()->grab().toImage();
+    EXPECT_GE(test::distinctColours(timeline, 2), 4);
+
+    QSignalSpy traced(&w, &MainWindow::traceShown);
+    w.findingsPanel()->selectRow(0);
+    ASSERT_TRUE(test::waitFor([&] { return traced.count() > 0; }));
+    const QStringList labels = w.tracePanel()->labels();
+    EXPECT_TRUE(labels.contains("4.1")) << labels.join(' ').toStdString();
+    EXPECT_TRUE(labels.contains("B0")) << labels.join(' ').toStdString();
+    EXPECT_TRUE(labels.contains("B0-3AB")) << labels.join(' ').toStdString();
+    EXPECT_TRUE(labels.contains("B5-2A")) << labels.join(' ').toStdString();
+    EXPECT_TRUE(labels.contains("B10-1")) << labels.join(' ').toStdString();
+    EXPECT_TRUE(labels.contains("1926.100(a)")) << labels.join(' ').toStdString();
+    EXPECT_TRUE(w.tracePanel()->detailText().contains("Ladder use without head protection"));
+    EXPECT_TRUE(w.cameraPanel()->hasImage());
+
+    // A clause step shows the clause's full text.
+    auto* tree = w.tracePanel()->tree();
+    const auto hits = tree->findItems("1926.100(a)", Qt::MatchRecursive | Qt::MatchExactly, 0);
+    ASSERT_FALSE(hits.isEmpty());
+    tree->setCurrentItem(hits.front());
+    EXPECT_TRUE(w.tracePanel()->detailText().contains("protective helmets"));
+
+    if (test::haveDisplay()) {
+        auto* view = w.mapView()->view();
+        ASSERT_TRUE(test::waitFor([&] { return view->framesRendered() > 0; }));
+        test::waitFor([] { return false; }, 300);  // let the last coalesced frame land
+        EXPECT_GT(test::distinctColours(view->grab().toImage()), 10) << "3D view is blank";
+    }
+    w.grab().save(test::artifactPath("main_window_trace.png"));
+}
+
+TEST(MainWindow, selecting_a_frame_on_the_timeline_shows_its_image_and_trace) {
+    test::app();
+    auto insp = test::makeInspection(12, false);
+    MainWindow w(quietServices());
+    w.show();
+    ASSERT_TRUE(openAndWait(w, insp.dir));
+    QSignalSpy traced(&w, &MainWindow::traceShown);
+    w.timeline()->selectFrame(insp.frame_ids[5], true);
+    ASSERT_TRUE(test::waitFor([&] { return traced.count() > 0; }));
+    EXPECT_TRUE(w.cameraPanel()->hasImage());
+    EXPECT_EQ(w.cameraPanel()->verdict().verdict, Verdict::Unsafe);
+    EXPECT_TRUE(w.tracePanel()->labels().contains("B5-3AB"));
+    EXPECT_TRUE(w.tracePanel()->showsImage());
+}
+
+TEST(MainWindow, explains_a_folder_that_is_not_an_inspection) {
+    test::app();
+    QTemporaryDir empty;
+    MainWindow w(quietServices());
+    QSignalSpy opened(&w, &MainWindow::inspectionOpened);
+    w.openInspection(empty.path());
+    ASSERT_TRUE(test::waitFor([&] { return opened.count() > 0; }));
+    EXPECT_TRUE(opened.at(0).at(0).toString().contains("not a SiteWalk inspection"));
+}
+
+TEST(MainWindow, saves_its_layout_on_close) {
+    test::app();
+    {
+        MainWindow w(quietServices());
+        w.show();
+        w.close();
+    }
+    QSettings s;
+    EXPECT_FALSE(s.value("window/state").toByteArray().isEmpty());
+}
+
+TEST(MainWindow, live_robot_fills_status_map_and_camera_and_space_stops_it) {
+    test::app();
+    test::FakeRobotLink* link = nullptr;
+    MainWindowServices services = quietServices();
+    services.make_link = [&link](const StartChoice&) {
+        auto l = std::make_unique<test::FakeRobotLink>();
+        link = l.get();
+        return l;
+    };
+    MainWindow w(services);
+    w.resize(1400, 900);
+    w.show();
+    w.activateWindow();
+    QSignalSpy connected(&w, &MainWindow::robotConnected);
+    StartChoice sim;
+    w.start(sim);
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }));
+    ASSERT_TRUE(test::waitFor([&] { return w.cameraPanel()->hasImage() && w.mapView()->scene().points && !w.mapView()->scene().points->empty(); }));
+    EXPECT_TRUE(w.mapView()->scene().robot.has_value());
+    EXPECT_GT(w.mapView()->scene().trajectory.size(), 1u);
+    EXPECT_TRUE(w.indicators()->linkText().contains("Fake Go2"));
+
+    // Space from anywhere in the window is the emergency stop.
+    w.timeline()->setFocus();
+    QTest::keyClick(w.timeline(), Qt::Key_Space);
+    ASSERT_TRUE(test::waitFor([&] { return link && link->damp_calls.load() > 0; }, 3000));
+
+    // Teleop moves only with the dead-man key held.
+    emit w.robotPanel()->teleopToggled(true);
+    QTest::keyPress(w.timeline(), Qt::Key_W);
+    test::waitFor([] { return false; }, 250);
+    EXPECT_EQ(link->last_vx.load(), 0.0);
+    QTest::keyPress(w.timeline(), Qt::Key_Shift, Qt::ShiftModifier);
+    QTest::keyPress(w.timeline(), Qt::Key_W, Qt::ShiftModifier);
+    ASSERT_TRUE(test::waitFor([&] { return link->last_vx.load() > 0; }, 3000));
+    QTest::keyRelease(w.timeline(), Qt::Key_Shift);
+    QTest::keyRelease(w.timeline(), Qt::Key_W);
+    if (test::haveDisplay()) {
+        test::waitFor([&] { return w.mapView()->view()->framesRendered() > 2; });
+        EXPECT_GT(test::distinctColours(w.mapView()->view()->grab().toImage()), 10);
+    }
+    w.grab().save(test::artifactPath("main_window_live.png"));
+}
+
+TEST(MainWindow, gui_thread_does_not_stall_during_a_simulated_mission) {
+    test::app();
+    MainWindowServices services = quietServices();
+    services.make_link = [](const StartChoice&) { return std::make_unique<test::FakeRobotLink>(); };
+    MainWindow w(services);
+    w.resize(1280, 800);
+    w.show();
+    QSignalSpy connected(&w, &MainWindow::robotConnected);
+    w.start(StartChoice{});
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }));
+    w.mapView()->setFollowRobot(true);
+    LatencyProbe probe(5);
+    probe.start();
+    test::waitFor([] { return false; }, 4000);
+    probe.stop();
+    std::printf("[ latency ] GUI event loop during a simulated mission: worst stall %.1f ms, mean %.2f ms, %d samples, %d frames rendered\n",
+                probe.worstMs(), probe.meanMs(), probe.samples(), w.mapView()->view()->framesRendered());
+    EXPECT_GT(probe.samples(), 100);
+    // 50 ms is the product's bound; a shared CI machine gets slack unless asked to be strict.
+    const double bound = qEnvironmentVariableIsSet("SITEWALK_STRICT_LATENCY") ? 50.0 : 400.0;
+    EXPECT_LT(probe.worstMs(), bound);
+}

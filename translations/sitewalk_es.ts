@@ -1,0 +1,1038 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="es_ES">
+<context>
+    <name>sitewalk::gui::AutonomyWorker</name>
+    <message>
+        <source>odometry</source>
+        <translation>odometría</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::CameraPanel</name>
+    <message>
+        <source>Camera</source>
+        <translation>Cámara</translation>
+    </message>
+    <message>
+        <source>No camera frame yet</source>
+        <translation>Todavía no hay imagen de la cámara</translation>
+    </message>
+    <message>
+        <source>LIVE  frame %1</source>
+        <translation>EN VIVO  fotograma %1</translation>
+    </message>
+    <message>
+        <source>%1  severity %2  frame %3  %4</source>
+        <translation>%1  gravedad %2  fotograma %3  %4</translation>
+    </message>
+    <message>
+        <source>%1  frame %2  %3</source>
+        <translation>%1  fotograma %2  %3</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::FindingsPanel</name>
+    <message>
+        <source>No report yet. Findings appear here when the report is written.</source>
+        <translation>Todavía no hay informe. Los hallazgos aparecen aquí cuando se redacta el informe.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n finding(s). Select one to trace it.</source>
+        <translation><numerusform>%n hallazgo. Selecciónelo para rastrearlo.</numerusform><numerusform>%n hallazgos. Seleccione uno para rastrearlo.</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1  %2  (severity %3, %n frame(s))</source>
+        <translation><numerusform>%1  %2  (gravedad %3, %n fotograma)</numerusform><numerusform>%1  %2  (gravedad %3, %n fotogramas)</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::InspectionReader</name>
+    <message>
+        <source>This folder is not a SiteWalk inspection (no inspection.sqlite). Choose the folder an inspection was saved in.</source>
+        <translation>Esta carpeta no es una inspección de SiteWalk (no contiene inspection.sqlite). Elija la carpeta en la que se guardó una inspección.</translation>
+    </message>
+    <message>
+        <source>Could not open the inspection: %1</source>
+        <translation>No se pudo abrir la inspección: %1</translation>
+    </message>
+    <message>
+        <source>No inspection is open.</source>
+        <translation>No hay ninguna inspección abierta.</translation>
+    </message>
+    <message>
+        <source>Could not read the inspection: %1</source>
+        <translation>No se pudo leer la inspección: %1</translation>
+    </message>
+    <message>
+        <source>Could not trace the frame: %1</source>
+        <translation>No se pudo rastrear el fotograma: %1</translation>
+    </message>
+    <message>
+        <source>Could not trace the finding: %1</source>
+        <translation>No se pudo rastrear el hallazgo: %1</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::MainWindow</name>
+    <message numerus="yes">
+        <source>%n model(s)</source>
+        <translation><numerusform>%n modelo</numerusform><numerusform>%n modelos</numerusform></translation>
+    </message>
+    <message>
+        <source>not reachable</source>
+        <translation>no disponible</translation>
+    </message>
+    <message>
+        <source>checking…</source>
+        <translation>comprobando…</translation>
+    </message>
+    <message>
+        <source>SiteWalk</source>
+        <translation>SiteWalk</translation>
+    </message>
+    <message>
+        <source>SiteWalk – %1</source>
+        <translation>SiteWalk – %1</translation>
+    </message>
+    <message>
+        <source>3D map</source>
+        <translation>Mapa 3D</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Cámara</translation>
+    </message>
+    <message>
+        <source>Verdict timeline</source>
+        <translation>Línea de tiempo de veredictos</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Informe</translation>
+    </message>
+    <message>
+        <source>Trace</source>
+        <translation>Trazabilidad</translation>
+    </message>
+    <message>
+        <source>Mission</source>
+        <translation>Misión</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Safety</source>
+        <translation>Seguridad</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Archivo</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Editar</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ver</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Robot</translation>
+    </message>
+    <message>
+        <source>&amp;Mission</source>
+        <translation>&amp;Misión</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>A&amp;yuda</translation>
+    </message>
+    <message>
+        <source>STOP (Space)</source>
+        <translation>PARAR (Espacio)</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot stops and its motors go soft. Key: Space</source>
+        <translation>Parada de emergencia: el robot se detiene y sus motores quedan sin fuerza. Tecla: Espacio</translation>
+    </message>
+    <message>
+        <source>&amp;New inspection…</source>
+        <translation>&amp;Nueva inspección…</translation>
+    </message>
+    <message>
+        <source>&amp;Open inspection…</source>
+        <translation>&amp;Abrir inspección…</translation>
+    </message>
+    <message>
+        <source>&amp;Import video…</source>
+        <translation>&amp;Importar vídeo…</translation>
+    </message>
+    <message>
+        <source>&amp;Export report…</source>
+        <translation>&amp;Exportar informe…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Configuración…</translation>
+    </message>
+    <message>
+        <source>&amp;Daylight theme</source>
+        <translation>Tema de &amp;luz diurna</translation>
+    </message>
+    <message>
+        <source>&amp;Large controls</source>
+        <translation>&amp;Controles grandes</translation>
+    </message>
+    <message>
+        <source>&amp;Reset layout</source>
+        <translation>&amp;Restablecer disposición</translation>
+    </message>
+    <message>
+        <source>&amp;Full screen</source>
+        <translation>&amp;Pantalla completa</translation>
+    </message>
+    <message>
+        <source>&amp;Connect</source>
+        <translation>&amp;Conectar</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Desconectar</translation>
+    </message>
+    <message>
+        <source>Stand &amp;up</source>
+        <translation>&amp;Levantarse</translation>
+    </message>
+    <message>
+        <source>&amp;Lie down</source>
+        <translation>&amp;Tumbarse</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard teleop</source>
+        <translation>&amp;Teleoperación con teclado</translation>
+    </message>
+    <message>
+        <source>Drive with W/A/S/D and Q/E while holding Shift (dead-man key)</source>
+        <translation>Conduzca con W/A/S/D y Q/E mientras mantiene pulsada Mayús (tecla de hombre muerto)</translation>
+    </message>
+    <message>
+        <source>&amp;Run route</source>
+        <translation>&amp;Ejecutar ruta</translation>
+    </message>
+    <message>
+        <source>&amp;Pause route</source>
+        <translation>&amp;Pausar ruta</translation>
+    </message>
+    <message>
+        <source>&amp;Stop route</source>
+        <translation>&amp;Detener ruta</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>&amp;Diagnostics</source>
+        <translation>&amp;Diagnóstico</translation>
+    </message>
+    <message>
+        <source>&amp;About SiteWalk</source>
+        <translation>&amp;Acerca de SiteWalk</translation>
+    </message>
+    <message>
+        <source>No translation for language "%1"; keeping the current one.</source>
+        <translation>No hay traducción para el idioma «%1»; se mantiene el actual.</translation>
+    </message>
+    <message>
+        <source>Open an inspection folder</source>
+        <translation>Abrir una carpeta de inspección</translation>
+    </message>
+    <message>
+        <source>Import a video</source>
+        <translation>Importar un vídeo</translation>
+    </message>
+    <message>
+        <source>Videos (*.mp4 *.mov *.avi *.mkv);;All files (*)</source>
+        <translation>Vídeos (*.mp4 *.mov *.avi *.mkv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Keyboard teleop on: hold Shift and use W/A/S/D, Q/E.</source>
+        <translation>Teleoperación con teclado activada: mantenga Mayús y use W/A/S/D, Q/E.</translation>
+    </message>
+    <message>
+        <source>Keyboard teleop off.</source>
+        <translation>Teleoperación con teclado desactivada.</translation>
+    </message>
+    <message>
+        <source>About SiteWalk</source>
+        <translation>Acerca de SiteWalk</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;SiteWalk %1&lt;/h3&gt;&lt;p&gt;Construction-site safety inspection with a Unitree Go2: map, camera, per-frame verdicts and a traceable report.&lt;/p&gt;&lt;p&gt;Build %2&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;SiteWalk %1&lt;/h3&gt;&lt;p&gt;Inspección de seguridad en obras con un Unitree Go2: mapa, cámara, veredictos por fotograma y un informe trazable.&lt;/p&gt;&lt;p&gt;Compilación %2&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Goal noted. Connect a robot to drive there.</source>
+        <translation>Objetivo anotado. Conecte un robot para ir hasta allí.</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Abriendo %1…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Opened %1: %n frame(s)</source>
+        <translation><numerusform>Abierta %1: %n fotograma</numerusform><numerusform>Abierta %1: %n fotogramas</numerusform></translation>
+    </message>
+    <message>
+        <source>Choose the folder of the inspection to open.</source>
+        <translation>Elija la carpeta de la inspección que desea abrir.</translation>
+    </message>
+    <message>
+        <source>Video import is not available in this build yet. Use sitewalk-cli to import, then open the inspection.</source>
+        <translation>La importación de vídeo aún no está disponible en esta versión. Importe con sitewalk-cli y después abra la inspección.</translation>
+    </message>
+    <message>
+        <source>The laptop camera source is not available in this build yet.</source>
+        <translation>La cámara del portátil aún no está disponible en esta versión.</translation>
+    </message>
+    <message>
+        <source>No robot link is built into this program.</source>
+        <translation>Este programa no incluye ningún enlace con el robot.</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>Conectado a %1</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+    <message>
+        <source>Could not connect to the robot: %1</source>
+        <translation>No se pudo conectar con el robot: %1</translation>
+    </message>
+    <message>
+        <source>Could not connect to the robot.
+
+%1</source>
+        <translation>No se pudo conectar con el robot.
+
+%1</translation>
+    </message>
+    <message>
+        <source>Robot alarm: %1</source>
+        <translation>Alarma del robot: %1</translation>
+    </message>
+    <message>
+        <source>%1 failed: %2</source>
+        <translation>%1 falló: %2</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped and its motors are soft.</source>
+        <translation>Parada de emergencia: el robot está detenido y sus motores sin fuerza.</translation>
+    </message>
+    <message>
+        <source>Emergency stop could not be confirmed: %1</source>
+        <translation>No se pudo confirmar la parada de emergencia: %1</translation>
+    </message>
+    <message>
+        <source>connecting…</source>
+        <translation>conectando…</translation>
+    </message>
+    <message>
+        <source>Emergency stop: no robot is connected.</source>
+        <translation>Parada de emergencia: no hay ningún robot conectado.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP sent.</source>
+        <translation>PARADA DE EMERGENCIA enviada.</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Emergency stop (always)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+T&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Keyboard teleop on/off; then hold &lt;b&gt;Shift&lt;/b&gt; with W/S, A/D, Q/E&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Up / Ctrl+Down&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Stand up / lie down&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+N / Ctrl+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;New / open inspection&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F5 / F6 / Shift+F5&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Run / pause / stop the route&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N, G, W&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Map: navigate, set goal, edit waypoints&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;T, F, R&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Map: top-down, follow robot, reset view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Arrows, +, −&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Map: orbit (Shift: pan), zoom; timeline: previous/next frame, zoom&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+D / Ctrl+Shift+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Daylight theme / large controls&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Move between panels&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Espacio&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Parada de emergencia (siempre)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+T&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Teleoperación con teclado sí/no; después mantenga &lt;b&gt;Mayús&lt;/b&gt; con W/S, A/D, Q/E&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Arriba / Ctrl+Abajo&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Levantarse / tumbarse&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+N / Ctrl+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Nueva / abrir inspección&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F5 / F6 / Mayús+F5&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Ejecutar / pausar / detener la ruta&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N, G, W&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Mapa: navegar, fijar objetivo, editar puntos de ruta&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;T, F, R&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Mapa: vista cenital, seguir al robot, restablecer vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Flechas, +, −&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Mapa: orbitar (Mayús: desplazar), zoom; línea de tiempo: fotograma anterior/siguiente, zoom&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Mayús+D / Ctrl+Mayús+L&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Tema de luz diurna / controles grandes&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Tab&lt;/b&gt;&lt;/td&gt;&lt;td&gt;Pasar de un panel a otro&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message>
+        <source>Diagnostics</source>
+        <translation>Diagnóstico</translation>
+    </message>
+    <message>
+        <source>GUI event loop: worst stall %1 ms, mean lateness %2 ms over %3 samples.
+Robot link: %4
+Ollama: %5</source>
+        <translation>Bucle de eventos de la interfaz: peor bloqueo %1 ms, retraso medio %2 ms en %3 muestras.
+Enlace con el robot: %4
+Ollama: %5</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::MapView</name>
+    <message>
+        <source>&amp;Navigate</source>
+        <translation>&amp;Navegar</translation>
+    </message>
+    <message>
+        <source>Orbit, pan and zoom the view (N)</source>
+        <translation>Orbitar, desplazar y ampliar la vista (N)</translation>
+    </message>
+    <message>
+        <source>&amp;Goal</source>
+        <translation>&amp;Objetivo</translation>
+    </message>
+    <message>
+        <source>Click the floor to send the robot there; drag to set its heading (G)</source>
+        <translation>Haga clic en el suelo para enviar allí al robot; arrastre para fijar su orientación (G)</translation>
+    </message>
+    <message>
+        <source>&amp;Waypoints</source>
+        <translation>&amp;Puntos de ruta</translation>
+    </message>
+    <message>
+        <source>Click to add a waypoint, drag one to move it, Delete removes it (W)</source>
+        <translation>Haga clic para añadir un punto de ruta, arrástrelo para moverlo, Supr lo elimina (W)</translation>
+    </message>
+    <message>
+        <source>&amp;Top-down</source>
+        <translation>Vista &amp;cenital</translation>
+    </message>
+    <message>
+        <source>Look straight down on the map (T)</source>
+        <translation>Mirar el mapa desde arriba (T)</translation>
+    </message>
+    <message>
+        <source>&amp;Follow robot</source>
+        <translation>&amp;Seguir al robot</translation>
+    </message>
+    <message>
+        <source>Keep the robot in the centre of the view (F)</source>
+        <translation>Mantener el robot en el centro de la vista (F)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset view</source>
+        <translation>&amp;Restablecer vista</translation>
+    </message>
+    <message>
+        <source>Show the whole map (R)</source>
+        <translation>Mostrar todo el mapa (R)</translation>
+    </message>
+    <message>
+        <source>&amp;Delete waypoint</source>
+        <translation>&amp;Eliminar punto de ruta</translation>
+    </message>
+    <message>
+        <source>&amp;Save route…</source>
+        <translation>&amp;Guardar ruta…</translation>
+    </message>
+    <message>
+        <source>&amp;Load route…</source>
+        <translation>&amp;Cargar ruta…</translation>
+    </message>
+    <message>
+        <source>Drag to orbit, right-drag or Shift+drag to pan, wheel to zoom; arrow keys work too</source>
+        <translation>Arrastre para orbitar, arrastre con el botón derecho o con Mayús para desplazar, rueda para ampliar; las flechas también sirven</translation>
+    </message>
+    <message>
+        <source>Goal set at (%1, %2) m, heading %3°</source>
+        <translation>Objetivo fijado en (%1, %2) m, orientación %3°</translation>
+    </message>
+    <message>
+        <source>Save route</source>
+        <translation>Guardar ruta</translation>
+    </message>
+    <message>
+        <source>SiteWalk routes (*.json)</source>
+        <translation>Rutas de SiteWalk (*.json)</translation>
+    </message>
+    <message>
+        <source>Route saved to %1</source>
+        <translation>Ruta guardada en %1</translation>
+    </message>
+    <message>
+        <source>Load route</source>
+        <translation>Cargar ruta</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loaded %n waypoint(s)</source>
+        <translation><numerusform>Cargado %n punto de ruta</numerusform><numerusform>Cargados %n puntos de ruta</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::MissionPanel</name>
+    <message>
+        <source>x (m)</source>
+        <translation>x (m)</translation>
+    </message>
+    <message>
+        <source>y (m)</source>
+        <translation>y (m)</translation>
+    </message>
+    <message>
+        <source>heading (°)</source>
+        <translation>orientación (°)</translation>
+    </message>
+    <message>
+        <source>&amp;Run route</source>
+        <translation>&amp;Ejecutar ruta</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pausar</translation>
+    </message>
+    <message>
+        <source>S&amp;top route</source>
+        <translation>&amp;Detener ruta</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>&amp;Eliminar</translation>
+    </message>
+    <message>
+        <source>Add waypoints on the map (Waypoints tool), then run the route.</source>
+        <translation>Añada puntos de ruta en el mapa (herramienta Puntos de ruta) y después ejecute la ruta.</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::RobotPanel</name>
+    <message>
+        <source>Link</source>
+        <translation>Enlace</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Battery</source>
+        <translation>Batería</translation>
+    </message>
+    <message>
+        <source>Latency</source>
+        <translation>Latencia</translation>
+    </message>
+    <message>
+        <source>Stand &amp;up</source>
+        <translation>&amp;Levantarse</translation>
+    </message>
+    <message>
+        <source>&amp;Lie down</source>
+        <translation>&amp;Tumbarse</translation>
+    </message>
+    <message>
+        <source>Speed limit: %1 m/s</source>
+        <translation>Límite de velocidad: %1 m/s</translation>
+    </message>
+    <message>
+        <source>Speed limit</source>
+        <translation>Límite de velocidad</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard teleop</source>
+        <translation>&amp;Teleoperación con teclado</translation>
+    </message>
+    <message>
+        <source>Off. Turn on to drive with the keyboard.</source>
+        <translation>Desactivada. Actívela para conducir con el teclado.</translation>
+    </message>
+    <message>
+        <source>Moving: release Shift to stop.</source>
+        <translation>En movimiento: suelte Mayús para parar.</translation>
+    </message>
+    <message>
+        <source>Hold Shift (dead-man) with W/S forward/back, A/D sideways, Q/E turn.</source>
+        <translation>Mantenga Mayús (hombre muerto) con W/S adelante/atrás, A/D lateral, Q/E girar.</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>sin conexión</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconocido</translation>
+    </message>
+    <message>
+        <source>%1 % (%2 V)</source>
+        <translation>%1 % (%2 V)</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::RobotWorker</name>
+    <message>
+        <source>No robot is configured.</source>
+        <translation>No hay ningún robot configurado.</translation>
+    </message>
+    <message>
+        <source>Could not create the robot link: %1</source>
+        <translation>No se pudo crear el enlace con el robot: %1</translation>
+    </message>
+    <message>
+        <source>This robot link is not available in this build.</source>
+        <translation>Este enlace con el robot no está disponible en esta versión.</translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation>Mover</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Parar</translation>
+    </message>
+    <message>
+        <source>Emergency stop</source>
+        <translation>Parada de emergencia</translation>
+    </message>
+    <message>
+        <source>No robot is connected.</source>
+        <translation>No hay ningún robot conectado.</translation>
+    </message>
+    <message>
+        <source>Stand up</source>
+        <translation>Levantarse</translation>
+    </message>
+    <message>
+        <source>Lie down</source>
+        <translation>Tumbarse</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>Configuración</translation>
+    </message>
+    <message>
+        <source>&amp;Check</source>
+        <translation>&amp;Comprobar</translation>
+    </message>
+    <message>
+        <source>Ask the server which models are installed</source>
+        <translation>Preguntar al servidor qué modelos están instalados</translation>
+    </message>
+    <message>
+        <source>Ollama &amp;endpoint:</source>
+        <translation>&amp;Dirección de Ollama:</translation>
+    </message>
+    <message>
+        <source>B1 &amp;caption model:</source>
+        <translation>Modelo de &amp;descripción B1:</translation>
+    </message>
+    <message>
+        <source>B2 &amp;rules model:</source>
+        <translation>Modelo de &amp;reglas B2:</translation>
+    </message>
+    <message>
+        <source>B3 &amp;assessment model:</source>
+        <translation>Modelo de &amp;evaluación B3:</translation>
+    </message>
+    <message>
+        <source>B4 re&amp;port model:</source>
+        <translation>Modelo de &amp;informe B4:</translation>
+    </message>
+    <message>
+        <source>Analysis &amp;frame rate (per s):</source>
+        <translation>&amp;Fotogramas analizados (por s):</translation>
+    </message>
+    <message>
+        <source>Falls</source>
+        <translation>Caídas</translation>
+    </message>
+    <message>
+        <source>Housekeeping</source>
+        <translation>Orden y limpieza</translation>
+    </message>
+    <message>
+        <source>PPE</source>
+        <translation>EPI</translation>
+    </message>
+    <message>
+        <source>Electrical</source>
+        <translation>Eléctrico</translation>
+    </message>
+    <message>
+        <source>Struck-by</source>
+        <translation>Golpes</translation>
+    </message>
+    <message>
+        <source>Other</source>
+        <translation>Otros</translation>
+    </message>
+    <message>
+        <source>Unsafe from severity (%1):</source>
+        <translation>Inseguro desde la gravedad (%1):</translation>
+    </message>
+    <message>
+        <source>Re&amp;trieval:</source>
+        <translation>&amp;Búsqueda:</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Idioma:</translation>
+    </message>
+    <message>
+        <source>T&amp;heme:</source>
+        <translation>&amp;Tema:</translation>
+    </message>
+    <message>
+        <source>Keywords (BM25)</source>
+        <translation>Palabras clave (BM25)</translation>
+    </message>
+    <message>
+        <source>Hybrid (keywords + embeddings)</source>
+        <translation>Híbrida (palabras clave + embeddings)</translation>
+    </message>
+    <message>
+        <source>Normal</source>
+        <translation>Normal</translation>
+    </message>
+    <message>
+        <source>Daylight (high contrast)</source>
+        <translation>Luz diurna (alto contraste)</translation>
+    </message>
+    <message>
+        <source>&amp;Large touch-friendly controls</source>
+        <translation>Controles &amp;grandes para pantalla táctil</translation>
+    </message>
+    <message>
+        <source>Frames of this category at or above this severity count as unsafe</source>
+        <translation>Los fotogramas de esta categoría con esta gravedad o mayor cuentan como inseguros</translation>
+    </message>
+    <message>
+        <source>No installed models found: is Ollama running at this address?</source>
+        <translation>No se encontraron modelos instalados: ¿está Ollama en marcha en esta dirección?</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n model(s) installed on the server.</source>
+        <translation><numerusform>%n modelo instalado en el servidor.</numerusform><numerusform>%n modelos instalados en el servidor.</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::StartDialog</name>
+    <message>
+        <source>Start an inspection</source>
+        <translation>Iniciar una inspección</translation>
+    </message>
+    <message>
+        <source>Where do you want to inspect?</source>
+        <translation>¿Dónde quiere inspeccionar?</translation>
+    </message>
+    <message>
+        <source>&amp;Simulated site (no robot needed)</source>
+        <translation>Obra &amp;simulada (no hace falta robot)</translation>
+    </message>
+    <message>
+        <source>Unitree &amp;Go2 on the network</source>
+        <translation>Unitree &amp;Go2 en la red</translation>
+    </message>
+    <message>
+        <source>Open a &amp;past inspection</source>
+        <translation>Abrir una inspección &amp;anterior</translation>
+    </message>
+    <message>
+        <source>Import a &amp;video</source>
+        <translation>Importar un &amp;vídeo</translation>
+    </message>
+    <message>
+        <source>&amp;Camera on this computer (walk-through on foot)</source>
+        <translation>&amp;Cámara de este ordenador (recorrido a pie)</translation>
+    </message>
+    <message>
+        <source>&amp;Camera on this computer (none found)</source>
+        <translation>&amp;Cámara de este ordenador (no se encontró ninguna)</translation>
+    </message>
+    <message>
+        <source>Sc&amp;ene:</source>
+        <translation>&amp;Escena:</translation>
+    </message>
+    <message>
+        <source>Network &amp;interface:</source>
+        <translation>&amp;Interfaz de red:</translation>
+    </message>
+    <message>
+        <source>DDS &amp;domain id:</source>
+        <translation>Id. de &amp;dominio DDS:</translation>
+    </message>
+    <message>
+        <source>&amp;LiDAR topic:</source>
+        <translation>&amp;Tema del LiDAR:</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Examinar…</translation>
+    </message>
+    <message>
+        <source>Frames from the default camera are analysed as you walk.</source>
+        <translation>Los fotogramas de la cámara predeterminada se analizan mientras camina.</translation>
+    </message>
+    <message>
+        <source>Inspection &amp;folder:</source>
+        <translation>&amp;Carpeta de la inspección:</translation>
+    </message>
+    <message>
+        <source>Video &amp;file:</source>
+        <translation>&amp;Archivo de vídeo:</translation>
+    </message>
+    <message>
+        <source>Open an inspection folder</source>
+        <translation>Abrir una carpeta de inspección</translation>
+    </message>
+    <message>
+        <source>Import a video</source>
+        <translation>Importar un vídeo</translation>
+    </message>
+    <message>
+        <source>Videos (*.mp4 *.mov *.avi *.mkv);;All files (*)</source>
+        <translation>Vídeos (*.mp4 *.mov *.avi *.mkv);;Todos los archivos (*)</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::StatusIndicators</name>
+    <message>
+        <source>Robot: %1</source>
+        <translation>Robot: %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
+    </message>
+    <message>
+        <source>Battery: –</source>
+        <translation>Batería: –</translation>
+    </message>
+    <message>
+        <source>Battery: %1 %</source>
+        <translation>Batería: %1 %</translation>
+    </message>
+    <message>
+        <source>Localization: %1</source>
+        <translation>Localización: %1</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>Ollama: %1</source>
+        <translation>Ollama: %1</translation>
+    </message>
+    <message>
+        <source>not checked</source>
+        <translation>sin comprobar</translation>
+    </message>
+    <message>
+        <source>Analysis %v/%m</source>
+        <translation>Análisis %v/%m</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::TracePanel</name>
+    <message>
+        <source>Step</source>
+        <translation>Paso</translation>
+    </message>
+    <message>
+        <source>What it says</source>
+        <translation>Qué dice</translation>
+    </message>
+    <message>
+        <source>Select a report line, a finding or a frame to see where it came from.</source>
+        <translation>Seleccione una línea del informe, un hallazgo o un fotograma para ver de dónde procede.</translation>
+    </message>
+    <message>
+        <source>no pose recorded</source>
+        <translation>sin posición registrada</translation>
+    </message>
+    <message>
+        <source>map position (%1, %2) m</source>
+        <translation>posición en el mapa (%1, %2) m</translation>
+    </message>
+    <message>
+        <source>Frame %1 at %2 s, %3</source>
+        <translation>Fotograma %1 a los %2 s, %3</translation>
+    </message>
+    <message>
+        <source>Override</source>
+        <translation>Corrección</translation>
+    </message>
+    <message>
+        <source>%1 by %2: %3</source>
+        <translation>%1 por %2: %3</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;A person set this frame to &lt;b&gt;%1&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;%2&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Una persona marcó este fotograma como &lt;b&gt;%1&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;%2&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fallido: %1</translation>
+    </message>
+    <message>
+        <source>%1, severity %2: %3</source>
+        <translation>%1, gravedad %2: %3</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;%1 Safety assessment&lt;/h3&gt;&lt;p&gt;&lt;b&gt;%2&lt;/b&gt;, severity %3 of 5&lt;/p&gt;&lt;p&gt;%4&lt;/p&gt;&lt;p&gt;&lt;i&gt;Rule cited:&lt;/i&gt; %5&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;%1 Evaluación de seguridad&lt;/h3&gt;&lt;p&gt;&lt;b&gt;%2&lt;/b&gt;, gravedad %3 de 5&lt;/p&gt;&lt;p&gt;%4&lt;/p&gt;&lt;p&gt;&lt;i&gt;Regla citada:&lt;/i&gt; %5&lt;/p&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n rule(s)</source>
+        <translation><numerusform>%n regla</numerusform><numerusform>%n reglas</numerusform></translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;%1 Regulation rules&lt;/h3&gt;</source>
+        <translation>&lt;h3&gt;%1 Reglas normativas&lt;/h3&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;%1 (%2)&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Principle:&lt;/b&gt; %3&lt;/p&gt;&lt;p&gt;&lt;b&gt;Check:&lt;/b&gt; %4&lt;/p&gt;&lt;p&gt;&lt;b&gt;Cites:&lt;/b&gt; %5&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;%1 (%2)&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Principio:&lt;/b&gt; %3&lt;/p&gt;&lt;p&gt;&lt;b&gt;Comprobación:&lt;/b&gt; %4&lt;/p&gt;&lt;p&gt;&lt;b&gt;Cita:&lt;/b&gt; %5&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Flags:&lt;/b&gt; %1&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Avisos:&lt;/b&gt; %1&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Clauses</source>
+        <translation>Cláusulas</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clause(s) retrieved (%1)</source>
+        <translation><numerusform>%n cláusula recuperada (%1)</numerusform><numerusform>%n cláusulas recuperadas (%1)</numerusform></translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Retrieved clauses&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Query:&lt;/b&gt; %1&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Cláusulas recuperadas&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Consulta:&lt;/b&gt; %1&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>score %1: %2</source>
+        <translation>puntuación %1: %2</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;%1 Scene description&lt;/h3&gt;&lt;p&gt;%2&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;%1 Descripción de la escena&lt;/h3&gt;&lt;p&gt;%2&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Imagen</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Frame %1, %2 × %3 px&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Fotograma %1, %2 × %3 px&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>Error</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;%1 %2&lt;/h3&gt;&lt;p&gt;%3&lt;/p&gt;&lt;p&gt;&lt;b&gt;Severity&lt;/b&gt; %4, &lt;b&gt;category&lt;/b&gt; %5, &lt;b&gt;status&lt;/b&gt; %6&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;%1 %2&lt;/h3&gt;&lt;p&gt;%3&lt;/p&gt;&lt;p&gt;&lt;b&gt;Gravedad&lt;/b&gt; %4, &lt;b&gt;categoría&lt;/b&gt; %5, &lt;b&gt;estado&lt;/b&gt; %6&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Corrective action:&lt;/b&gt; %1&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Acción correctiva:&lt;/b&gt; %1&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::Verdict</name>
+    <message>
+        <source>pending</source>
+        <translation>pendiente</translation>
+    </message>
+    <message>
+        <source>safe</source>
+        <translation>seguro</translation>
+    </message>
+    <message>
+        <source>unsafe</source>
+        <translation>inseguro</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::VerdictTimeline</name>
+    <message>
+        <source>Verdict timeline</source>
+        <translation>Línea de tiempo de veredictos</translation>
+    </message>
+    <message>
+        <source>No frames yet</source>
+        <translation>Todavía no hay fotogramas</translation>
+    </message>
+    <message>
+        <source>Frame %1 at %2: %3</source>
+        <translation>Fotograma %1 a %2: %3</translation>
+    </message>
+    <message>
+        <source> (severity %1)</source>
+        <translation> (gravedad %1)</translation>
+    </message>
+    <message>
+        <source>, set by a person</source>
+        <translation>, fijado por una persona</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::VtkSceneRenderer</name>
+    <message>
+        <source>The 3D view needs an X display (run under a desktop session or xvfb-run).</source>
+        <translation>La vista 3D necesita una pantalla X (ejecútelo en una sesión de escritorio o con xvfb-run).</translation>
+    </message>
+    <message>
+        <source>VTK could not create an OpenGL window.</source>
+        <translation>VTK no pudo crear una ventana OpenGL.</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::VtkView</name>
+    <message>
+        <source>Preparing the 3D view…</source>
+        <translation>Preparando la vista 3D…</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::WaypointList</name>
+    <message>
+        <source>The waypoint file is not valid JSON (%1).</source>
+        <translation>El archivo de puntos de ruta no es JSON válido (%1).</translation>
+    </message>
+    <message>
+        <source>This is not a SiteWalk waypoint file.</source>
+        <translation>No es un archivo de puntos de ruta de SiteWalk.</translation>
+    </message>
+    <message>
+        <source>A waypoint in the file has no x or y.</source>
+        <translation>Un punto de ruta del archivo no tiene x o y.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>No se puede leer %1: %2</translation>
+    </message>
+</context>
+</TS>
