@@ -113,7 +113,7 @@ void AnalysisPipeline::end(bool ok, const QString& text) {
 void AnalysisPipeline::pump() {
     if (ended_) return;
     if (cancelled_) {
-        if (active_ == 0) end(false, QStringLiteral("Analysis cancelled."));
+        if (active_ == 0) end(false, stop_reason_.isEmpty() ? QStringLiteral("Analysis cancelled.") : stop_reason_);
         return;
     }
     if (preflight_ == Preflight::NotStarted && (!waiting_.empty() || finishing_)) start();
@@ -365,6 +365,16 @@ void AnalysisPipeline::call(std::shared_ptr<Call> c) {
                 return;
             }
             const core::Id call_id = record(*c, r);
+            if (r.status.kind == ollama::ErrorKind::Connection || r.status.kind == ollama::ErrorKind::ModelMissing) {
+                // The server is gone or lost a model: every further frame would fail the same way.
+                stop_reason_ = QString::fromStdString(r.status.error) +
+                               QStringLiteral(" The frames analysed so far are kept; run the analysis again to continue.");
+                cancelled_ = true;
+                waiting_.clear();
+                c->fail(r.status.error, call_id);
+                for (auto id : std::set<ollama::RequestId>(requests_)) client_.cancel(id);
+                return;
+            }
             if (!r.status.ok()) {
                 c->fail(r.status.error, call_id);
                 return;

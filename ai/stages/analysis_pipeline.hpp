@@ -92,6 +92,7 @@ private:
     int active_ = 0;
     bool finishing_ = false, report_started_ = false, ended_ = false, cancelled_ = false;
     std::set<ollama::RequestId> requests_;
+    QString stop_reason_;
     PipelineStats stats_;
 };
 

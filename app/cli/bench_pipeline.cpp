@@ -112,13 +112,10 @@ int benchPipeline(const QStringList& args) {
             std::fprintf(stderr, "bench pipeline: %s\n", qPrintable(outcome.message));
             return 1;
         }
-        double model_ms = 0;
-        for (const auto& c : store->modelCalls()) model_ms += c.duration_ms;
         const double overhead = static_cast<double>(outcome.stats.overhead_ns) / 1e6 / frames;
         best_overhead = std::min(best_overhead, overhead);
         runs.push_back({{"in_flight", n}, {"wall_s", wall_s}, {"frames_per_s", frames / wall_s},
-                        {"overhead_ms_per_frame", overhead}, {"model_calls", outcome.stats.model_calls},
-                        {"model_ms_reported", model_ms}});
+                        {"overhead_ms_per_frame", overhead}, {"model_calls", outcome.stats.model_calls}});
     }
     if (fake.state() != QProcess::NotRunning) {
         fake.terminate();

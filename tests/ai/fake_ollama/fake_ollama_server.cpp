@@ -210,7 +210,7 @@ void FakeOllamaServer::chat(QTcpSocket* s, const json& body) {
         }
         if (!piece.empty()) pieces.push_back(piece);
     }
-    auto chunk = [&](const std::string& text, const std::string& thinking = {}) {
+    auto chunk = [model](const std::string& text, const std::string& thinking = {}) {
         json msg{{"role", "assistant"}, {"content", text}};
         if (!thinking.empty()) msg["thinking"] = thinking;
         return line(json{{"model", model}, {"created_at", "2026-01-01T00:00:00Z"}, {"message", msg}, {"done", false}});

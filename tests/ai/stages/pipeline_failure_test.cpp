@@ -157,3 +157,14 @@ TEST_F(PipelineTest, cancel_stops_a_run_whose_model_stalls) {
     EXPECT_FALSE(ok);
     EXPECT_TRUE(store_->latestAssessments().empty());
 }
+
+TEST_F(PipelineTest, losing_the_server_stops_the_run_instead_of_failing_every_frame) {
+    for (int i = 0; i < 4; ++i) addFrame(Scene::Debris, i, i);
+    rule(chatRule("[template b2_rules", "", -1, Behaviour::Drop));
+    const RunOutcome r = run();
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("ollama serve"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("run the analysis again"), std::string::npos);
+    EXPECT_TRUE(store_->latestAssessments().empty());   // nothing marked failed: a re-run continues
+    EXPECT_LE(server_->chatCount("[template b1_caption"), 3);
+}
