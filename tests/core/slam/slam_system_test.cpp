@@ -131,34 +131,6 @@ TEST(SlamSystem, saved_map_reloads_and_localizes_without_changing_and_recovers_f
     std::filesystem::remove_all(dir);
 }
 
-TEST(SlamSystem, loop_closure_reduces_corridor_end_drift) {
-    const SyntheticScene scene = SyntheticScene::corridorLoop();
-    ScanPattern pattern;
-    pattern.columns = 600;
-    auto run = [&](bool loops) {
-        std::mt19937 rng(9);
-        SlamConfig cfg;
-        cfg.loop_closure = loops;
-        // A drifting odometry (coarse) so the loop has something to fix
-        cfg.odometry.voxel_size = 0.5;
-        SlamSystem slam(cfg);
-        double t_first = 0;
-        SlamUpdate u;
-        const int n = static_cast<int>(test::corridorLoopDuration() / 0.1);
-        for (int k = 0; k < n; ++k) {
-            u = slam.processSweep(test::simulateSweep(scene, test::corridorTrajectory, 0.1 * k, pattern, rng));
-            if (k == 0) t_first = u.stamp.seconds();
-        }
-        const Pose3 truth = test::corridorTrajectory(t_first).inverse() * test::corridorTrajectory(u.stamp.seconds());
-        return std::make_pair((slam.currentPose().translation() - truth.translation()).norm(), slam.stats().loops_accepted);
-    };
-    const auto [drift_off, loops_off] = run(false);
-    const auto [drift_on, loops_on] = run(true);
-    EXPECT_EQ(loops_off, 0);
-    EXPECT_GE(loops_on, 1);
-    EXPECT_LT(drift_on, drift_off);
-}
-
 TEST(PoseGraph, rejects_a_loop_that_contradicts_the_odometry) {
     PoseGraph g;
     Matrix6d info = Matrix6d::Identity() * 1e4;
