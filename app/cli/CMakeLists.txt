@@ -4,6 +4,7 @@ add_executable(sitewalk-cli
   commands.cpp
   cmd_info.cpp
   bench.cpp
+  bench_slam.cpp
   cmd_paths.cpp
   cmd_export.cpp
   cmd_retrieve.cpp
@@ -20,5 +21,7 @@ add_executable(sitewalk-cli
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
 target_link_libraries(sitewalk-cli PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)  # bench pipeline frames
+target_link_libraries(sitewalk-cli PRIVATE sitewalk::pcl_registration sitewalk::pcl_filters sitewalk::pcl_search
+                      sitewalk::pcl_kdtree sitewalk::pcl_common)
 sitewalk_target_options(sitewalk-cli)
 install(TARGETS sitewalk-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,7 @@ static std::span<const Bench> benches() {
         {"sim", "Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)", benchSim},
         {"pipeline", "AI pipeline overhead per frame and throughput (fake Ollama)", benchPipeline},
         {"plan", "Global planner time (Dijkstra, A*) on 1000x1000 and 2000x2000 grids", benchPlan},
+        {"slam", "SLAM accuracy and cost on the simulator sequences, PCL GICP as baseline", benchSlam},
     };
     return table;
 }

@@ -16,5 +16,6 @@ int benchRetrieval(const QStringList& args);
 int benchSim(const QStringList& args);
 int benchPipeline(const QStringList& args);
 int benchPlan(const QStringList& args);
+int benchSlam(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -1,0 +1,264 @@
+// sitewalk-cli bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
+// Runs the simulator's sequences through SlamSystem and, in the same run, PCL's GICP
+// frame-to-frame as the baseline; prints accuracy (ATE, RTE), per-sweep cost on one core
+// (thread CPU time), dropped sweeps under real-time arrival, loop closure's effect on the
+// corridor's end-point drift, and peak RSS.
+// GCC 12 reports false array-bounds errors inside Eigen's umeyama as PCL instantiates it.
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+#include <QStringList>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_types.h>
+#include <pcl/registration/gicp.h>
+#include <sys/resource.h>
+#include <vector>
+
+#include "app/cli/bench.hpp"
+#include "core/slam/slam_system.hpp"
+#include "robot/sim/sim_sequence.hpp"
+
+namespace sitewalk::cli {
+
+using core::Pose3;
+using core::Timestamp;
+namespace slam = core::slam;
+namespace sim = robot::sim;
+
+namespace {
+
+double threadMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)))];
+}
+
+struct Sample {
+    Timestamp stamp;
+    Pose3 gt;  // world <- base
+};
+
+struct Trajectories {
+    std::vector<Pose3> est, gt;  // base poses, both relative to their first
+};
+
+struct Figures {
+    double ate = 0, rte = 0, median_ms = 0, p95_ms = 0, end_drift = 0, path_m = 0;
+    std::size_t sweeps = 0, dropped = 0;
+};
+
+// Accuracy of an estimated trajectory against ground truth, both expressed relative to
+// their first pose (the map frame is the base at the start).
+void accuracy(const Trajectories& t, Figures& f) {
+    const std::size_t n = std::min(t.est.size(), t.gt.size());
+    if (n < 2) return;
+    double se = 0;
+    std::vector<double> path(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        se += (t.est[i].translation() - t.gt[i].translation()).squaredNorm();
+        if (i) path[i] = path[i - 1] + (t.gt[i].translation() - t.gt[i - 1].translation()).norm();
+    }
+    f.ate = std::sqrt(se / static_cast<double>(n));
+    f.path_m = path.back();
+    f.end_drift = (t.est[n - 1].translation() - t.gt[n - 1].translation()).norm();
+    // RTE: translation error over 10 m segments, as a percentage of the segment length
+    const double seg = std::min(10.0, 0.5 * path.back());
+    double sum = 0;
+    int count = 0;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < n && seg > 0.5; ++i) {
+        while (j < n && path[j] - path[i] < seg) ++j;
+        if (j >= n) break;
+        const Pose3 de = t.est[i].inverse() * t.est[j], dg = t.gt[i].inverse() * t.gt[j];
+        sum += (de.translation() - dg.translation()).norm() / (path[j] - path[i]) * 100.0;
+        ++count;
+    }
+    f.rte = count ? sum / count : 0;
+}
+
+// Real-time arrival at the sweep rate with one pending slot (newest wins): which sweeps a
+// processor costing `cost_ms` would have handled.
+struct Scheduler {
+    double busy_until = -1e9;
+    std::size_t dropped = 0;
+    bool pending = false;
+    bool admit(double arrival_s) {
+        if (arrival_s >= busy_until) return true;
+        if (pending) ++dropped;
+        pending = true;
+        return false;
+    }
+    void ran(double start_s, double cost_ms) {
+        busy_until = std::max(busy_until, start_s) + cost_ms * 1e-3;
+        pending = false;
+    }
+};
+
+struct SequenceData {
+    std::vector<core::PointCloud> sweeps;
+    std::vector<Pose3> gt_start;  // world <- base at each sweep's first firing
+    Pose3 extrinsic = Pose3::Identity();
+    const sim::SimSequence* seq = nullptr;
+};
+
+Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops) {
+    slam::SlamConfig cfg;
+    cfg.lidar_extrinsic = data.extrinsic;
+    cfg.loop_closure = loops;
+    slam::SlamSystem system(cfg);
+    Scheduler sched;
+    std::vector<double> ms;
+    std::vector<Timestamp> stamps;
+    for (const auto& sweep : data.sweeps) {
+        const double arrival = sweep.stamp.seconds() + 0.1;  // a sweep is whole at its end
+        if (!sched.admit(arrival)) continue;
+        const double t0 = threadMs();
+        const auto u = system.processSweep(sweep);
+        const double cost = threadMs() - t0;
+        sched.ran(arrival, cost);
+        ms.push_back(cost);
+        if (u.processed) stamps.push_back(u.stamp);
+    }
+    Figures f;
+    f.sweeps = data.sweeps.size();
+    f.dropped = sched.dropped;
+    f.median_ms = percentile(ms, 0.5);
+    f.p95_ms = percentile(ms, 0.95);
+    Trajectories t;
+    if (!stamps.empty()) {
+        const Pose3 gt0inv = seq.gtBasePoseAt(stamps.front()).inverse();
+        for (const auto& s : stamps) {
+            const auto est = system.poseAt(s);
+            if (!est) continue;
+            t.est.push_back(*est);
+            t.gt.push_back(gt0inv * seq.gtBasePoseAt(s));
+        }
+    }
+    accuracy(t, f);
+    return f;
+}
+
+Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
+    using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+    Scheduler sched;
+    std::vector<double> ms;
+    Trajectories t;
+    Cloud::Ptr previous;
+    Pose3 pose = data.extrinsic, last_step = Pose3::Identity();
+    Pose3 gt0inv = Pose3::Identity();
+    bool first = true;
+    for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
+        const auto& sweep = data.sweeps[k];
+        const double arrival = sweep.stamp.seconds() + 0.1;
+        if (!sched.admit(arrival)) continue;
+        const double t0 = threadMs();
+        Cloud::Ptr raw(new Cloud), cloud(new Cloud);
+        raw->reserve(sweep.size());
+        for (const auto& p : sweep.points)
+            if (p.allFinite() && p.norm() > 0.4f) raw->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+        pcl::VoxelGrid<pcl::PointXYZ> vg;
+        vg.setInputCloud(raw);
+        vg.setLeafSize(static_cast<float>(voxel), static_cast<float>(voxel), static_cast<float>(voxel));
+        vg.filter(*cloud);
+        if (previous && !cloud->empty()) {
+            pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
+            gicp.setInputSource(cloud);
+            gicp.setInputTarget(previous);
+            gicp.setMaxCorrespondenceDistance(1.0);
+            gicp.setMaximumIterations(30);
+            Cloud aligned;
+            gicp.align(aligned, last_step.matrix().cast<float>());
+            if (gicp.hasConverged()) {
+                Pose3 step;
+                step.matrix() = gicp.getFinalTransformation().cast<double>();
+                last_step = step;
+            }
+            pose = pose * last_step;
+        }
+        previous = cloud;
+        const double cost = threadMs() - t0;
+        sched.ran(arrival, cost);
+        ms.push_back(cost);
+        const Pose3 gt = seq.gtBasePoseAt(sweep.stamp);
+        if (first) gt0inv = gt.inverse(), first = false;
+        t.est.push_back(pose * data.extrinsic.inverse());
+        t.gt.push_back(gt0inv * gt);
+    }
+    Figures f;
+    f.sweeps = data.sweeps.size();
+    f.dropped = sched.dropped;
+    f.median_ms = percentile(ms, 0.5);
+    f.p95_ms = percentile(ms, 0.95);
+    accuracy(t, f);
+    return f;
+}
+
+nlohmann::json toJson(const Figures& f) {
+    return {{"ate_m", f.ate},         {"rte_percent", f.rte}, {"median_ms", f.median_ms},
+            {"p95_ms", f.p95_ms},     {"sweeps", f.sweeps},  {"dropped_sweeps", f.dropped},
+            {"end_drift_m", f.end_drift}, {"path_m", f.path_m}};
+}
+
+}  // namespace
+
+int benchSlam(const QStringList& args) {
+    const bool json = args.contains("--json");
+    const bool gicp = !args.contains("--no-gicp");
+    double max_seconds = 240;
+    QStringList names = {"A", "B", "C", "corridor"};
+    for (int i = 0; i + 1 < args.size(); ++i) {
+        if (args[i] == "--max-seconds") max_seconds = args[i + 1].toDouble();
+        if (args[i] == "--sequences") names = args[i + 1].split(',');
+    }
+    nlohmann::json out;
+    out["benchmark"] = "slam";
+    out["cpu_time"] = "thread CPU time per sweep, one core";
+    out["gicp_voxel_m"] = 0.2;
+    for (const QString& name : names) {
+        nlohmann::json entry;
+        try {
+            sim::SimSequenceConfig cfg;
+            cfg.max_duration_s = max_seconds;
+            sim::SimSequence seq(sim::loadSceneShared(name.toStdString()), cfg);
+            SequenceData data;
+            data.extrinsic = seq.lidarExtrinsic();
+            while (auto s = seq.next()) data.sweeps.push_back(std::move(s->sweep.cloud));
+            entry["points_per_sweep"] = data.sweeps.empty() ? 0 : data.sweeps.front().size();
+            const Figures ours = runSlam(seq, data, true);
+            entry["sitewalk"] = toJson(ours);
+            if (name == "corridor") {
+                const Figures no_loops = runSlam(seq, data, false);
+                entry["without_loop_closure"] = toJson(no_loops);
+                entry["loop_closure_drift_ratio"] = no_loops.end_drift > 0 ? ours.end_drift / no_loops.end_drift : 0.0;
+            }
+            if (gicp) {
+                const Figures base = runGicp(seq, data, 0.2);
+                entry["gicp"] = toJson(base);
+                entry["speedup_vs_gicp"] = ours.median_ms > 0 ? base.median_ms / ours.median_ms : 0.0;
+            }
+        } catch (const std::exception& e) {
+            entry["error"] = e.what();
+        }
+        out["sequences"][name.toStdString()] = entry;
+        if (!json) std::printf("%s: %s\n", name.toUtf8().constData(), entry.dump().c_str());
+        std::fflush(stdout);
+    }
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    out["peak_rss_mb"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
+    if (json) std::printf("%s\n", out.dump(2).c_str());
+    else std::printf("peak RSS: %.1f MB\n", static_cast<double>(ru.ru_maxrss) / 1024.0);
+    return 0;
+}
+
+}  // namespace sitewalk::cli
