@@ -13,10 +13,11 @@ static std::span<const Bench> benches() {
     static const Bench table[] = {
         {"none", "(placeholder until the first benchmark lands)", nullptr},
         {"retrieval", "Recall@5 and latency of regulation retrieval (query set)", benchRetrieval},
-        {"sim", "Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)", benchSim},
-        {"pipeline", "AI pipeline overhead per frame and throughput (fake Ollama)", benchPipeline},
+        {"selection", "Frame selection on scenes A/B/C: VLM calls saved, hazards kept", benchSelection},
         {"plan", "Global planner time (Dijkstra, A*) on 1000x1000 and 2000x2000 grids", benchPlan},
         {"slam", "SLAM accuracy and cost on the simulator sequences, PCL GICP as baseline", benchSlam},
+        {"pipeline", "AI pipeline overhead per frame and throughput (fake Ollama)", benchPipeline},
+        {"sim", "Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)", benchSim},
     };
     return table;
 }

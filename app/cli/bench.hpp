@@ -13,9 +13,10 @@ struct Bench {
 
 // Benchmarks (keep in the order of bench.cpp).
 int benchRetrieval(const QStringList& args);
-int benchSim(const QStringList& args);
-int benchPipeline(const QStringList& args);
+int benchSelection(const QStringList& args);
 int benchPlan(const QStringList& args);
 int benchSlam(const QStringList& args);
+int benchPipeline(const QStringList& args);
+int benchSim(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -58,6 +58,14 @@ int benchRetrieval(const QStringList& args) {
                          {"index_build_ms", std::chrono::duration<double, std::milli>(t1 - t0).count()},
                          {"misses", misses}};
         for (const auto& [source, s] : by_source) j[key + "_" + source] = s.first / s.second;
+        // Queries never used for tuning the synonyms: the estimate for new captions.
+        const auto heldout_file = core::dataPath("regulations/queries/hazard_queries_heldout.json");
+        if (!p.isSet("queries") && std::filesystem::exists(heldout_file)) {
+            const auto heldout = loadQuerySet(heldout_file);
+            const QuerySetScore hs = scoreQuerySet(retriever, heldout, k, 1);
+            j["heldout_" + key] = hs.recall_at_k;
+            j["heldout_queries"] = heldout.size();
+        }
         if (p.isSet("json")) {
             std::printf("%s\n", j.dump(2).c_str());
         } else {
@@ -68,6 +76,9 @@ int benchRetrieval(const QStringList& args) {
                         score.recall_at_k, score.hit_rate_at_k, score.median_latency_ms, score.p95_latency_ms);
             for (const auto& [source, s] : by_source)
                 std::printf("  recall@%d on %s queries: %.3f (%d)\n", k, source.c_str(), s.first / s.second, s.second);
+            if (j.contains("heldout_" + key))
+                std::printf("  recall@%d on held-out queries: %.3f (%d)\n", k, j["heldout_" + key].get<double>(),
+                            j["heldout_queries"].get<int>());
         }
         return 0;
     } catch (const ai::retrieval::CorpusError& e) {

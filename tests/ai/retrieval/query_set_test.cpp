@@ -29,7 +29,11 @@ TEST(QuerySet, has_the_papers_table_1_and_at_least_sixty_queries_with_unique_ids
 
 TEST(QuerySet, every_reference_names_clauses_that_exist_in_the_corpus) {
     const Corpus corpus = Corpus::loadDirectory(kRegulations);
-    for (const auto& q : loadQuerySet(kRegulations / "queries" / "hazard_queries.json")) {
+    auto all = loadQuerySet(kRegulations / "queries" / "hazard_queries.json");
+    const auto heldout = loadQuerySet(kRegulations / "queries" / "hazard_queries_heldout.json");
+    EXPECT_GE(heldout.size(), 20u);
+    all.insert(all.end(), heldout.begin(), heldout.end());
+    for (const auto& q : all) {
         for (const auto& ref : q.relevant) {
             std::size_t start = 0;
             for (;;) {
