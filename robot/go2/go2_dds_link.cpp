@@ -15,7 +15,7 @@
 #include "robot/go2/motion_keeper.hpp"
 #include "robot/go2/rpc_table.hpp"
 
-Q_LOGGING_CATEGORY(lcGo2, "sitewalk.robot.go2")
+Q_LOGGING_CATEGORY(lcGo2, "sitewalk.robot.go2", QtInfoMsg)
 
 namespace sitewalk::robot::go2 {
 namespace {
@@ -331,6 +331,9 @@ void Go2DdsLink::Impl::checkHealth(Timestamp now) {
             // Nothing more is sent for motion until state returns.
             std::lock_guard lock(control_mutex);
             motion_blocked = true;
+            // If only the state stream broke, commands may still get through: ask the robot
+            // to stop now rather than walk out its last Move.
+            if (motion.holding()) sendRequest(sport_req_writer, ids.next(), sport_api::kStopMove, "", true);
             motion.clear();
         }
         const std::string alarm = "Lost the link to the robot: no state for " +

@@ -193,6 +193,8 @@ TEST_F(Go2LinkTest, link_loss_is_detected_within_600_ms_and_stops_motion) {
         EXPECT_EQ(link_->stats().moves_sent, moves_at_alarm_) << "a Move was sent after the link was lost";
         EXPECT_GT(moves_at_alarm_, 0u);
     }
+    // The held velocity is stopped, in case commands still get through.
+    EXPECT_EQ(count(sport_api::kStopMove), 1u);
     // State back: health back.
     twin_->pauseState(false);
     ASSERT_TRUE(waitFor([&] { return link_->latestState().health == LinkHealth::Ok; }, 1.0));
