@@ -41,8 +41,12 @@ Costmap2D randomGrid(int n, double fraction, std::uint32_t seed) {
     std::bernoulli_distribution obstacle(fraction);
     Costmap2D m(n, n, 0.05, {0, 0});
     for (auto& c : m.cells()) c = obstacle(rng) ? kLethalCost : kFreeCost;
-    m.set(0, 0, kFreeCost);
-    m.set(n - 1, n - 1, kFreeCost);
+    // Keep the two corners' 3x3 blocks open so no map walls its start or goal off.
+    for (int dy = 0; dy < 3; ++dy)
+        for (int dx = 0; dx < 3; ++dx) {
+            m.set(dx, dy, kFreeCost);
+            m.set(n - 1 - dx, n - 1 - dy, kFreeCost);
+        }
     return m;
 }
 
