@@ -30,6 +30,10 @@
         <source>%1  frame %2  %3</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>LIVE</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::FindingsPanel</name>
@@ -377,6 +381,10 @@ Ollama: %5</source>
     </message>
     <message>
         <source>none</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The report can be read but not edited: %1</source>
         <translation type="unfinished" />
     </message>
 </context>

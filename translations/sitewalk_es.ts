@@ -30,6 +30,10 @@
         <source>%1  frame %2  %3</source>
         <translation>%1  fotograma %2  %3</translation>
     </message>
+    <message>
+        <source>LIVE</source>
+        <translation>EN VIVO</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::FindingsPanel</name>
@@ -378,6 +382,10 @@ Ollama: %5</translation>
     <message>
         <source>none</source>
         <translation>ninguno</translation>
+    </message>
+    <message>
+        <source>The report can be read but not edited: %1</source>
+        <translation>El informe se puede leer pero no editar: %1</translation>
     </message>
 </context>
 <context>

@@ -18,6 +18,7 @@ add_executable(sitewalk-cli
   analysis_options.cpp
   bench_pipeline.cpp
   bench_sim.cpp
+  cmd_mission.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)

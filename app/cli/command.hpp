@@ -24,5 +24,6 @@ int runImport(const QStringList& args);
 int runRetrieve(const QStringList& args);
 int runEval(const QStringList& args);
 int runAnalyze(const QStringList& args);
+int runMission(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -12,6 +12,7 @@ std::span<const Command> commands() {
         {"retrieve", "Show the regulation clauses a hazard description retrieves", runRetrieve},
         {"eval", "Score frame verdicts: confusion matrix, recall, precision, F1", runEval},
         {"analyze", "Analyse a video with the four AI stages on local Ollama", runAnalyze},
+        {"mission", "Run an inspection walk on the simulator and store its frames", runMission},
     };
     return table;
 }

@@ -45,7 +45,7 @@ void CameraPanel::paintEvent(QPaintEvent*) {
 
     QString badge;
     if (live_)
-        badge = tr("LIVE  frame %1").arg(verdict_.index);
+        badge = verdict_.index >= 0 ? tr("LIVE  frame %1").arg(verdict_.index) : tr("LIVE");
     else if (verdict_.verdict == Verdict::Unsafe || verdict_.verdict == Verdict::Safe)
         badge = tr("%1  severity %2  frame %3  %4")
                     .arg(verdictName(verdict_.verdict).toUpper())

@@ -151,14 +151,19 @@ void MainWindow::buildPanels() {
     timeline_dock_ = addPanel(timeline_, "timelineDock", Qt::BottomDockWidgetArea);
     mission_dock_ = addPanel(mission_, "missionDock", Qt::LeftDockWidgetArea);
     robot_dock_ = addPanel(robot_panel_, "robotDock", Qt::LeftDockWidgetArea);
+    // Left: the map over mission/robot (tabbed); right: camera over trace/report (tabbed);
+    // bottom: the timeline, kept short.
     splitDockWidget(map_dock_, camera_dock_, Qt::Horizontal);
+    splitDockWidget(map_dock_, mission_dock_, Qt::Vertical);
+    tabifyDockWidget(mission_dock_, robot_dock_);
+    mission_dock_->raise();
     splitDockWidget(camera_dock_, trace_dock_, Qt::Vertical);
     tabifyDockWidget(trace_dock_, report_dock_);
     trace_dock_->raise();
-    tabifyDockWidget(mission_dock_, robot_dock_);
-    splitDockWidget(map_dock_, mission_dock_, Qt::Vertical);
-    resizeDocks({map_dock_, camera_dock_}, {800, 560}, Qt::Horizontal);
-    resizeDocks({map_dock_, mission_dock_}, {600, 220}, Qt::Vertical);
+    resizeDocks({map_dock_, camera_dock_}, {820, 560}, Qt::Horizontal);
+    resizeDocks({map_dock_, mission_dock_}, {560, 200}, Qt::Vertical);
+    resizeDocks({camera_dock_, trace_dock_}, {330, 430}, Qt::Vertical);
+    resizeDocks({timeline_dock_}, {96}, Qt::Vertical);
     indicators_ = new StatusIndicators(statusBar());
     connect(map_, &MapView::message, this, &MainWindow::say);
 }

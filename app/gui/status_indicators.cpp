@@ -7,7 +7,11 @@
 
 namespace sitewalk::gui {
 namespace {
-QString dot(bool ok) { return ok ? QStringLiteral("🟢 ") : QStringLiteral("🔴 "); }
+// A coloured dot (rich text) so the state reads at a glance, with the word beside it.
+QString dot(bool ok) {
+    return ok ? QStringLiteral("<span style='color:#1a8f3a'>&#9679;</span> ")
+              : QStringLiteral("<span style='color:#c40000'>&#9679;</span> ");
+}
 }  // namespace
 
 StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
@@ -22,6 +26,8 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
         p->setTextVisible(true);
         p->hide();
     }
+    link_->setTextFormat(Qt::RichText);
+    ollama_->setTextFormat(Qt::RichText);
     link_->setObjectName("statusLink");
     ollama_->setObjectName("statusOllama");
     queue_->setObjectName("statusQueue");
@@ -31,10 +37,10 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
 }
 
 void StatusIndicators::retranslate() {
-    link_->setText(dot(link_ok_) + tr("Robot: %1").arg(link_text_.isEmpty() ? tr("none") : link_text_));
+    link_->setText(dot(link_ok_) + tr("Robot: %1").arg(link_text_.isEmpty() ? tr("none") : link_text_).toHtmlEscaped());
     battery_->setText(battery_percent_ < 0 ? tr("Battery: –") : tr("Battery: %1 %").arg(battery_percent_, 0, 'f', 0));
     localization_->setText(tr("Localization: %1").arg(localization_text_.isEmpty() ? tr("–") : localization_text_));
-    ollama_->setText(dot(ollama_ok_) + tr("Ollama: %1").arg(ollama_text_.isEmpty() ? tr("not checked") : ollama_text_));
+    ollama_->setText(dot(ollama_ok_) + tr("Ollama: %1").arg(ollama_text_.isEmpty() ? tr("not checked") : ollama_text_).toHtmlEscaped());
     queue_->setFormat(tr("Analysis %v/%m"));
     job_->setFormat(job_text_ + QStringLiteral(" %p%"));
 }
@@ -75,7 +81,7 @@ void StatusIndicators::setJob(const QString& what, int percent) {
     retranslate();
 }
 
-QString StatusIndicators::linkText() const { return link_->text(); }
-QString StatusIndicators::ollamaText() const { return ollama_->text(); }
+QString StatusIndicators::linkText() const { return link_text_; }
+QString StatusIndicators::ollamaText() const { return ollama_text_; }
 
 }  // namespace sitewalk::gui

@@ -14,6 +14,7 @@
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/latency_probe.hpp"
+#include "app/gui/link_factory.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/map_view.hpp"
 #include "app/gui/robot_panel.hpp"
@@ -88,10 +89,10 @@ TEST(MainWindow, opens_a_past_inspection_and_traces_a_report_line) {
     EXPECT_TRUE(w.tracePanel()->detailText().contains("protective helmets"));
 
     if (test::haveDisplay()) {
+        // Frames render on their own thread; wait for one drawn after the scene arrived.
         auto* view = w.mapView()->view();
-        ASSERT_TRUE(test::waitFor([&] { return view->framesRendered() > 0; }));
-        test::waitFor([] { return false; }, 300);  // let the last coalesced frame land
-        EXPECT_GT(test::distinctColours(view->grab().toImage()), 10) << "3D view is blank";
+        EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(view->lastFrame()) > 10; }, 15000))
+            << "3D view is blank";
     }
     w.grab().save(test::artifactPath("main_window_trace.png"));
 }
@@ -170,8 +171,7 @@ TEST(MainWindow, live_robot_fills_status_map_and_camera_and_space_stops_it) {
     QTest::keyRelease(w.timeline(), Qt::Key_Shift);
     QTest::keyRelease(w.timeline(), Qt::Key_W);
     if (test::haveDisplay()) {
-        test::waitFor([&] { return w.mapView()->view()->framesRendered() > 2; });
-        EXPECT_GT(test::distinctColours(w.mapView()->view()->grab().toImage()), 10);
+        EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(w.mapView()->view()->lastFrame()) > 10; }, 15000));
     }
     w.grab().save(test::artifactPath("main_window_live.png"));
 }
@@ -197,4 +197,58 @@ TEST(MainWindow, gui_thread_does_not_stall_during_a_simulated_mission) {
     // 50 ms is the product's bound; a shared CI machine gets slack unless asked to be strict.
     const double bound = qEnvironmentVariableIsSet("SITEWALK_STRICT_LATENCY") ? 50.0 : 400.0;
     EXPECT_LT(probe.worstMs(), bound);
+}
+
+TEST(MainWindow, switches_to_spanish_and_back_without_losing_the_open_work) {
+    test::app();
+    auto insp = test::makeInspection(20);
+    MainWindow w(quietServices());
+    w.show();
+    ASSERT_TRUE(openAndWait(w, insp.dir));
+    QSignalSpy traced(&w, &MainWindow::traceShown);
+    w.findingsPanel()->selectRow(1);
+    ASSERT_TRUE(test::waitFor([&] { return traced.count() > 0; }));
+    const QStringList labels = w.tracePanel()->labels();
+    auto* file_menu = w.menuBar()->actions().front();
+    EXPECT_EQ(file_menu->text(), "&File");
+
+    AppSettings es = w.settings();
+    es.language = "es";
+    w.applySettings(es);
+    ASSERT_TRUE(test::waitFor([&] { return file_menu->text() == "&Archivo"; }, 3000)) << file_menu->text().toStdString();
+    EXPECT_EQ(w.tracePanel()->tree()->headerItem()->text(0), "Paso");
+    EXPECT_EQ(w.timeline()->frames().size(), 20u);
+    EXPECT_EQ(w.tracePanel()->labels(), labels);  // the trace on screen is kept
+    w.grab().save(test::artifactPath("main_window_es.png"));
+
+    AppSettings en = w.settings();
+    en.language = "en";
+    w.applySettings(en);
+    EXPECT_TRUE(test::waitFor([&] { return file_menu->text() == "&File"; }, 3000));
+}
+
+TEST(MainWindow, simulated_scene_a_fills_the_map_and_camera) {
+    test::app();
+    MainWindowServices services = quietServices();
+    services.make_link = &makeRobotLink;
+    MainWindow w(services);
+    w.resize(1400, 900);
+    w.show();
+    QSignalSpy connected(&w, &MainWindow::robotConnected);
+    StartChoice a;
+    a.kind = StartChoice::Kind::Simulator;
+    a.scene = "A";
+    w.start(a);
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }, 30000)) << "the simulator did not connect";
+    ASSERT_TRUE(test::waitFor([&] {
+        const auto& pts = w.mapView()->scene().points;
+        return pts && pts->size() > 500;
+    }, 30000)) << "no LiDAR map from the simulator";
+    EXPECT_TRUE(w.mapView()->scene().robot.has_value());
+    if (test::haveDisplay()) {
+        EXPECT_TRUE(test::waitFor([&] { return w.cameraPanel()->hasImage(); }, 30000)) << "no simulated camera frame";
+        w.mapView()->resetView();
+        EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(w.mapView()->view()->lastFrame()) > 10; }, 15000));
+    }
+    w.grab().save(test::artifactPath("main_window_scene_a.png"));
 }

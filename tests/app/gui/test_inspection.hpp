@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 
 #include "core/store/inspection_store.hpp"
 
@@ -37,8 +38,10 @@ inline std::vector<std::uint8_t> jpegOf(int index, bool unsafe) {
     return {bytes.begin(), bytes.end()};
 }
 
-// `frames` frames; every 5th is unsafe, frame 7 failed, the last two pending.
+// `frames` frames; every 5th is unsafe, frame 7 failed, the last two pending. The report's
+// findings cite frames 0, 5, 10 and 15, so a report needs at least 18 frames.
 inline TestInspection makeInspection(int frames = 24, bool with_report = true) {
+    if (with_report && frames < 18) throw std::invalid_argument("makeInspection: a report needs 18 frames");
     TestInspection t;
     t.tmp = std::make_unique<QTemporaryDir>();
     t.dir = std::filesystem::path(t.tmp->path().toStdString()) / "inspection";

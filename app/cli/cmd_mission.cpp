@@ -1,0 +1,220 @@
+// sitewalk-cli mission --scene A --out DIR: a whole inspection walk on the simulator,
+// headless. The robot follows the scene's route, frames are captured as it walks and stored
+// in a new inspection (with pose and ground truth), and a summary is printed at the end.
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <nlohmann/json.hpp>
+
+#include "ai/stages/analysis_session.hpp"
+#include "app/cli/analysis_options.hpp"
+#include "app/cli/command.hpp"
+#include "app/cli/nav_motion_driver.hpp"
+#include "core/store/inspection_store.hpp"
+#include "robot/sim/scene_error.hpp"
+#include "robot/sim/scene_loader.hpp"
+#include "robot/sim/sim_mission.hpp"
+#include "robot/sim/virtual_display.hpp"
+
+namespace sitewalk::cli {
+
+namespace {
+
+QString tr(const char* s) { return QCoreApplication::translate("mission", s); }
+
+// The AI hook: a per-frame callback that receives the stored frame's id with the frame. The
+// analysis pipeline plugs in here (one call per captured frame, in capture order); with
+// --no-ai the list stays empty.
+using FrameHook = std::function<void(core::Id frame_id, const robot::sim::SimCameraFrame& frame)>;
+
+}  // namespace
+
+int runMission(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription(tr("Run an inspection walk on the simulator and store its frames."));
+    p.addHelpOption();
+    p.addOption({"scene", tr("Scene id (A, B, C, corridor) or a scene .json file."), "scene", "A"});
+    p.addOption({"out", tr("New inspection folder (must be empty or absent)."), "dir"});
+    p.addOption({"seed", tr("Simulation seed (same seed, same mission)."), "n", "1"});
+    p.addOption({"speedup", tr("Pace to this many times real time (0 = as fast as possible)."), "x", "0"});
+    p.addOption({"fps", tr("Camera frames per simulated second."), "f", "2"});
+    p.addOption({"no-ai", tr("Capture and store frames only; run no AI stage.")});
+    p.addOption({"snapshots", tr("Also save every frame's JPEG into this folder, for a look."), "dir"});
+    p.addOption({"max-seconds", tr("Stop after this many simulated seconds."), "s", "1800"});
+    p.addOption({"json", tr("Print the summary as JSON.")});
+    p.addOption({"nav", tr("Walk the route with the navigation stack (planner, controller, recovery) instead of the simple follower.")});
+    addAnalysisOptions(p);
+    p.process(QStringList{"sitewalk-cli mission"} + args);
+    if (!p.isSet("out")) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: give the inspection folder with --out DIR. See --help.")));
+        return 2;
+    }
+    bool ok_seed = false, ok_speed = false, ok_fps = false, ok_max = false;
+    const auto seed = p.value("seed").toULongLong(&ok_seed);
+    const double speedup = p.value("speedup").toDouble(&ok_speed);
+    const double fps = p.value("fps").toDouble(&ok_fps);
+    const double max_s = p.value("max-seconds").toDouble(&ok_max);
+    if (!ok_seed || !ok_speed || speedup < 0 || !ok_fps || fps <= 0 || fps > 30 || !ok_max || max_s <= 0) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: --seed, --speedup, --fps (0-30) or --max-seconds is not a valid number.")));
+        return 2;
+    }
+    const bool json = p.isSet("json");
+    const std::string scene_name = p.value("scene").toStdString();
+    const std::filesystem::path out = p.value("out").toStdString();
+    std::filesystem::path snapshots;
+    if (p.isSet("snapshots")) {
+        snapshots = p.value("snapshots").toStdString();
+        std::error_code ec;
+        std::filesystem::create_directories(snapshots, ec);
+        if (ec) {
+            std::fprintf(stderr, "sitewalk-cli mission: %s %s\n", qPrintable(tr("cannot create the snapshots folder:")), ec.message().c_str());
+            return 1;
+        }
+    }
+
+    robot::sim::VirtualDisplay display;  // outlives the mission's render window
+    if (auto problem = display.ensure()) {
+        std::fprintf(stderr, "sitewalk-cli mission: %s\n", problem->c_str());
+        return 1;
+    }
+    try {
+        auto scene = std::make_shared<const robot::sim::Scene>(robot::sim::loadSceneByName(scene_name));
+        robot::sim::MissionConfig cfg;
+        cfg.sim.seed = seed;
+        cfg.sim.camera_config.rate_hz = fps;
+        cfg.speedup = speedup;
+        cfg.max_duration_s = max_s;
+        robot::sim::SimMission mission(scene, cfg);
+        if (p.isSet("nav")) mission.setDriver(std::make_unique<NavMotionDriver>(*scene));
+
+        const nlohmann::json settings{{"scene", scene->id},   {"scene_file", scene->source_file}, {"seed", seed},
+                                      {"fps", fps},           {"speedup", speedup},               {"ai", !p.isSet("no-ai")},
+                                      {"camera", {{"width", cfg.sim.camera_config.width},
+                                                  {"height", cfg.sim.camera_config.height},
+                                                  {"hfov_deg", cfg.sim.camera_config.hfov_deg}}}};
+        core::InspectionInfo info;
+        info.site = scene->name;
+        info.source_kind = "simulator";
+        info.source = scene->id;
+        info.robot = "Unitree Go2 EDU (simulated)";
+        info.started_at = core::wallNow();
+        info.settings_json = settings.dump();
+        auto store = core::InspectionStore::create(out, info);
+
+        std::vector<FrameHook> hooks;  // empty with --no-ai
+        std::unique_ptr<ai::stages::AnalysisSession> analysis;
+        if (!p.isSet("no-ai")) {
+            ai::stages::SessionOptions options;
+            if (const auto error = readAnalysisOptions(p, options)) {
+                std::fprintf(stderr, "sitewalk-cli mission: %s\n", qPrintable(*error));
+                return 2;
+            }
+            analysis = std::make_unique<ai::stages::AnalysisSession>(*store, options);
+            analysis->start([json](const QString& line) {
+                if (!json) std::printf("  AI %s\n", qPrintable(line));
+            });
+            hooks.push_back([&analysis](core::Id frame_id, const robot::sim::SimCameraFrame&) {
+                analysis->pipeline().enqueueFrame(frame_id);
+                QCoreApplication::processEvents();  // let the analysis run while the robot walks
+            });
+        }
+
+        const std::string source = "sim:" + scene->id;
+        mission.addFrameSink([&](const robot::sim::SimCameraFrame& f) {
+            core::FrameRecord rec;
+            rec.index = store->nextFrameIndex();
+            rec.stamp = f.frame.image.stamp;
+            rec.width = f.frame.image.width;
+            rec.height = f.frame.image.height;
+            rec.pose = f.frame.gt_pose;
+            rec.source = source;
+            rec.gt_label = f.frame.gt_unsafe.value_or(false) ? "unsafe" : "safe";
+            rec.gt_hazards = f.frame.gt_visible_hazards;
+            const core::Id id = store->addFrame(rec, f.frame.image.bytes, "jpg");
+            if (!snapshots.empty()) {
+                char name[64];
+                std::snprintf(name, sizeof name, "%s_%05d.jpg", scene->id.c_str(), rec.index);
+                std::ofstream(snapshots / name, std::ios::binary)
+                    .write(reinterpret_cast<const char*>(f.frame.image.bytes.data()), std::streamsize(f.frame.image.bytes.size()));
+            }
+            for (auto& h : hooks) h(id, f);
+        });
+        int last_pct = -1;
+        mission.setProgress([&](double progress, const std::string& status) {
+            const int pct = int(progress * 100);
+            if (json || pct == last_pct) return;
+            last_pct = pct;
+            std::printf("[%3d%%] t=%6.1fs  frames %d  %s\n", pct, mission.world().now().seconds(), store->frameCount(), status.c_str());
+            std::fflush(stdout);
+        });
+        const robot::sim::MissionSummary sum = mission.run();
+        store->setEnded(core::wallNow());
+        std::optional<ai::stages::SessionOutcome> outcome;
+        if (analysis) outcome = analysis->finishAndWait();
+
+        nlohmann::json hazards = nlohmann::json::object();
+        for (const auto& [id, n] : sum.hazard_frames) hazards[id] = n;
+        const nlohmann::json j{{"inspection", store->dir().string()},
+                               {"uuid", store->info().uuid},
+                               {"scene", scene->id},
+                               {"seed", seed},
+                               {"frames", sum.frames},
+                               {"unsafe_frames", sum.unsafe_frames},
+                               {"safe_frames", sum.frames - sum.unsafe_frames},
+                               {"hazard_frames", hazards},
+                               {"hazards_never_seen", sum.hazards_never_seen},
+                               {"route_completed", sum.route_completed},
+                               {"sim_seconds", sum.sim_seconds},
+                               {"wall_seconds", sum.wall_seconds},
+                               {"speed_x_realtime", sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0},
+                               {"distance_m", sum.distance_m},
+                               {"battery_used_percent", sum.battery_used_percent}};
+        nlohmann::json j_out = j;
+        if (outcome)
+            j_out["analysis"] = {{"ok", outcome->ok}, {"message", outcome->message.toStdString()},
+                                 {"frames_analysed", outcome->stats.frames_done - outcome->stats.frames_skipped},
+                                 {"frames_skipped", outcome->stats.frames_skipped},
+                                 {"unsafe", outcome->stats.frames_unsafe}, {"failed", outcome->stats.frames_failed},
+                                 {"model_calls", outcome->stats.model_calls},
+                                 {"findings", outcome->report_id ? store->findings(*outcome->report_id).size() : 0}};
+        if (json) {
+            std::printf("%s\n", j_out.dump(2).c_str());
+        } else {
+            std::printf("\n%s %s\n", qPrintable(tr("Inspection stored in")), store->dir().c_str());
+            std::printf("  %s: %d (%d unsafe, %d safe by ground truth)\n", qPrintable(tr("frames")), sum.frames,
+                        sum.unsafe_frames, sum.frames - sum.unsafe_frames);
+            std::printf("  %s:", qPrintable(tr("hazards seen (frames)")));
+            for (const auto& [id, n] : sum.hazard_frames) std::printf(" %s(%d)", id.c_str(), n);
+            std::printf("\n");
+            if (!sum.hazards_never_seen.empty()) {
+                std::printf("  %s:", qPrintable(tr("hazards never in view")));
+                for (const auto& id : sum.hazards_never_seen) std::printf(" %s", id.c_str());
+                std::printf("\n");
+            }
+            std::printf("  %s: %.1f s simulated in %.1f s (%.2fx real time), %.1f m walked, battery -%.1f %%\n",
+                        qPrintable(tr("time")), sum.sim_seconds, sum.wall_seconds,
+                        sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0, sum.distance_m,
+                        sum.battery_used_percent);
+            if (!sum.route_completed)
+                std::printf("  %s\n", qPrintable(tr("The route was not completed (time limit reached).")));
+        }
+        if (outcome && !json)
+            std::printf("  %s: %s\n", qPrintable(tr("analysis")), qPrintable(outcome->message));
+        return sum.route_completed && (!outcome || outcome->ok) ? 0 : 1;
+    } catch (const robot::sim::SceneError& e) {
+        std::fprintf(stderr, "sitewalk-cli mission: %s %s\n", qPrintable(tr("bad scene file:")), e.what());
+        return 1;
+    } catch (const core::StoreError& e) {
+        std::fprintf(stderr, "sitewalk-cli mission: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "sitewalk-cli mission: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace sitewalk::cli
