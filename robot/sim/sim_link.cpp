@@ -30,6 +30,12 @@ void SimLink::installSink() {
                     gt_pose_ = world_->gtBasePose();
                 }
                 if (listener_.on_state) listener_.on_state(s);
+                if (!battery_warned_ && s.battery_percent >= 0 && s.battery_percent < kBatteryLowPercent) {
+                    battery_warned_ = true;
+                    if (listener_.on_alarm)
+                        listener_.on_alarm("simulated battery low (" + std::to_string(int(s.battery_percent)) +
+                                           " %): end the mission and charge");
+                }
             },
         .on_sweep =
             [this](const LidarSweep& s) {

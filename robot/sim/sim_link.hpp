@@ -82,6 +82,8 @@ private:
     VelocityLimits limits_;
     core::Pose3 lidar_ext_, camera_ext_;
 
+    static constexpr double kBatteryLowPercent = 15;
+    bool battery_warned_ = false;           // stepping thread only
     std::atomic<bool> connected_{false};
     std::atomic<bool> stop_{false};
     std::thread thread_;

@@ -74,3 +74,17 @@ TEST(SimLink, damp_is_accepted_in_every_state) {
     EXPECT_EQ(link.latestState().mode, RobotMode::Damping);
     EXPECT_FALSE(link.move({0.1, 0, 0}).ok);
 }
+
+TEST(SimLink, warns_once_when_the_battery_runs_low) {
+    SimConfig cfg;
+    cfg.lidar = false;
+    cfg.motion.battery_start_percent = 15.05;
+    SimLink link(room(), cfg, SimLink::Clock::Stepped);
+    std::vector<std::string> alarms;
+    link.setListener({.on_state = {}, .on_sweep = {}, .on_camera = {},
+                      .on_alarm = [&](const std::string& a) { alarms.push_back(a); }});
+    link.connect();
+    link.step(30.0);  // 0.012 %/s standing
+    ASSERT_EQ(alarms.size(), 1u);
+    EXPECT_NE(alarms[0].find("battery low"), std::string::npos);
+}
