@@ -32,7 +32,7 @@ const std::vector<SynonymGroup>& constructionSynonyms() {
          "passageways aisles walkways"},
         {{"blocking", "blocked", "obstruct", "obstructed", "in the way", "in the middle of", "walk around"},
          "kept clear obstructions free safe movement"},
-        {{"trip", "tripping", "trip hazard", "stumble"}, "tripping hazards passageways debris", 1.0},
+        {{"trip", "tripping", "trip hazard", "stumble"}, "tripping hazards passageways debris"},
         {{"stack", "stacked", "pile", "piled", "stored", "heap"}, "stored stacked piled storage"},
         // Material handling, equipment
         {{"forklift", "fork lift", "fork", "lift truck", "pallet truck", "telehandler", "pallet jack"},

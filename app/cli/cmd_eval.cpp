@@ -88,9 +88,13 @@ int runEval(const QStringList& args) {
                     "TP", "FP", "TN", "FN", "acc", "prec", "recall", "F1", "failed", "unasd", "nolab");
         for (const auto& s : report.scenarios) printScore(s);
         printScore(report.overall);
-        if (report.overall.matrix.total() == 0)
-            std::printf("%s\n", qPrintable(tr("No frame could be scored: the inspections have no assessed frames with "
-                                              "a truth label. Run the analysis first, or give --labels.")));
+        const auto& o = report.overall;
+        if (o.matrix.total() == 0 && o.unassessed + o.failed == o.frames)
+            std::printf("%s\n", qPrintable(tr("No frame could be scored: no frame has a verdict yet. Run the AI "
+                                              "analysis first (sitewalk-cli analyze, or mission without --no-ai).")));
+        else if (o.matrix.total() == 0)
+            std::printf("%s\n", qPrintable(tr("No frame could be scored: the assessed frames have no truth label. "
+                                              "Give a labels file with --labels.")));
     }
     return 0;
 }
