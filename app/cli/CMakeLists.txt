@@ -6,6 +6,7 @@ add_executable(sitewalk-cli
   bench.cpp
   cmd_paths.cpp
   cmd_export.cpp
+  bench_export.cpp
   cmd_retrieve.cpp
   cmd_eval.cpp
   bench_retrieval.cpp

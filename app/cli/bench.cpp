@@ -18,6 +18,7 @@ static std::span<const Bench> benches() {
         {"slam", "SLAM accuracy and cost on the simulator sequences, PCL GICP as baseline", benchSlam},
         {"pipeline", "AI pipeline overhead per frame and throughput (fake Ollama)", benchPipeline},
         {"sim", "Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)", benchSim},
+        {"export", "Report export time and size (PDF, HTML, JSON ...) and the JSON round trip", benchExport},
     };
     return table;
 }

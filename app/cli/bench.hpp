@@ -18,5 +18,6 @@ int benchPlan(const QStringList& args);
 int benchSlam(const QStringList& args);
 int benchPipeline(const QStringList& args);
 int benchSim(const QStringList& args);
+int benchExport(const QStringList& args);
 
 }  // namespace sitewalk::cli

@@ -94,6 +94,7 @@ ReviewPanel::ReviewPanel(QWidget* parent) : QWidget(parent) {
     verdict_ = new QComboBox(verdict_box);
     verdict_->addItem(QString(), "safe");
     verdict_->addItem(QString(), "unsafe");
+    verdict_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     reason_ = new QLineEdit(verdict_box);
     override_ = new QPushButton(verdict_box);
     clear_override_ = new QPushButton(verdict_box);

@@ -7,6 +7,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QPixmap>
 #include <QTableWidget>
 #include <cstdlib>
 
@@ -64,6 +65,10 @@ TEST(ReviewPanel, lists_the_findings_and_says_which_one_is_selected) {
     EXPECT_EQ(selected[0][0].value<core::Id>(), fx.sample.findings[1]);
     EXPECT_EQ(selected[0][1].toInt(), 2);
     EXPECT_EQ(fx.panel.editor()->titleEdit()->text(), "Hard hat not worn");
+    if (const char* keep = std::getenv("SITEWALK_REVIEW_KEEP")) {
+        fx.panel.resize(720, 820);
+        fx.panel.grab().save(QString::fromUtf8(keep) + "/review_panel.png");
+    }
 }
 
 TEST(ReviewPanel, an_applied_edit_is_saved_and_undo_redo_work_from_the_actions) {
