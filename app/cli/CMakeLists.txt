@@ -18,8 +18,10 @@ add_executable(sitewalk-cli
   cmd_analyze.cpp
   analysis_options.cpp
   bench_pipeline.cpp
-  bench_sim.cpp
   cmd_mission.cpp
+  bench_sim.cpp
+  cmd_go2.cpp
+  bench_go2.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)

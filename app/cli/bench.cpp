@@ -19,6 +19,7 @@ static std::span<const Bench> benches() {
         {"pipeline", "AI pipeline overhead per frame and throughput (fake Ollama)", benchPipeline},
         {"sim", "Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)", benchSim},
         {"export", "Report export time and size (PDF, HTML, JSON ...) and the JSON round trip", benchExport},
+        {"go2", "PointCloud2 decoding speed for the Go2 LiDAR layouts (30k-point sweeps)", benchGo2},
     };
     return table;
 }

@@ -19,5 +19,6 @@ int benchSlam(const QStringList& args);
 int benchPipeline(const QStringList& args);
 int benchSim(const QStringList& args);
 int benchExport(const QStringList& args);
+int benchGo2(const QStringList& args);
 
 }  // namespace sitewalk::cli

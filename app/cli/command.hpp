@@ -25,5 +25,6 @@ int runRetrieve(const QStringList& args);
 int runEval(const QStringList& args);
 int runAnalyze(const QStringList& args);
 int runMission(const QStringList& args);
+int runGo2(const QStringList& args);
 
 }  // namespace sitewalk::cli

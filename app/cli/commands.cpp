@@ -13,6 +13,7 @@ std::span<const Command> commands() {
         {"eval", "Score frame verdicts: confusion matrix, recall, precision, F1", runEval},
         {"analyze", "Analyse a video with the four AI stages on local Ollama", runAnalyze},
         {"mission", "Run an inspection walk on the simulator and store its frames", runMission},
+        {"go2", "Connect to a Unitree Go2 over DDS: state, LiDAR, camera, one command", runGo2},
     };
     return table;
 }
