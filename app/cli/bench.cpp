@@ -11,7 +11,6 @@ namespace sitewalk::cli {
 
 static std::span<const Bench> benches() {
     static const Bench table[] = {
-        {"none", "(placeholder until the first benchmark lands)", nullptr},
         {"retrieval", "Recall@5 and latency of regulation retrieval (query set)", benchRetrieval},
         {"selection", "Frame selection on scenes A/B/C: VLM calls saved, hazards kept", benchSelection},
         {"plan", "Global planner time (Dijkstra, A*) on 1000x1000 and 2000x2000 grids", benchPlan},
