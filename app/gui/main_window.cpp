@@ -113,7 +113,7 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
     resize(1440, 900);
     default_layout_ = saveState(kLayoutVersion);
     restoreGeometry(store.value("window/geometry").toByteArray());
-    restoreState(store.value("window/state").toByteArray(), kLayoutVersion);
+    restored_layout_ = restoreState(store.value("window/state").toByteArray(), kLayoutVersion);
     applySettings(settings_);
     retranslate();
 }
@@ -163,7 +163,6 @@ void MainWindow::buildPanels() {
     resizeDocks({map_dock_, camera_dock_}, {820, 560}, Qt::Horizontal);
     resizeDocks({map_dock_, mission_dock_}, {560, 200}, Qt::Vertical);
     resizeDocks({camera_dock_, trace_dock_}, {330, 430}, Qt::Vertical);
-    resizeDocks({timeline_dock_}, {96}, Qt::Vertical);
     indicators_ = new StatusIndicators(statusBar());
     connect(map_, &MapView::message, this, &MainWindow::say);
 }
@@ -213,7 +212,7 @@ void MainWindow::buildActions() {
     safety_bar_->addAction(estop_);
     if (auto* b = qobject_cast<QToolButton*>(safety_bar_->widgetForAction(estop_))) {
         b->setObjectName("emergencyStop");
-        b->setMinimumSize(140, 44);
+        b->setMinimumSize(190, 44);
     }
     safety_bar_->addSeparator();
     for (auto* a : {start_, open_}) safety_bar_->addAction(a);
@@ -312,6 +311,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);
+    if (first_show_ && !restored_layout_) {
+        // Sizes only stick once the window has its real size: keep the timeline short.
+        resizeDocks({timeline_dock_}, {110}, Qt::Vertical);
+        resizeDocks({map_dock_, mission_dock_}, {height() - 380, 200}, Qt::Vertical);
+    }
     if (first_show_ && services_.ask_on_start) QTimer::singleShot(0, this, &MainWindow::showStartDialog);
     first_show_ = false;
 }

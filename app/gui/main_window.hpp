@@ -150,7 +150,7 @@ private:
     QTimer teleop_timer_;
     bool teleop_moving_ = false;
     QByteArray default_layout_;
-    bool first_show_ = true;
+    bool first_show_ = true, restored_layout_ = false;
     core::Id selected_finding_ = 0;
     QWidget* review_ = nullptr;
 };

@@ -74,11 +74,22 @@ void TracePanel::retranslate() {
 }
 
 void TracePanel::changeEvent(QEvent* event) {
-    if (event->type() == QEvent::LanguageChange) retranslate();
+    if (event->type() == QEvent::LanguageChange) {
+        if (shown_finding_) {
+            const auto f = *shown_finding_;
+            showFinding(f, shown_entry_);
+        } else if (shown_frame_) {
+            const auto f = *shown_frame_;
+            showFrame(f);
+        }
+        retranslate();
+    }
     QWidget::changeEvent(event);
 }
 
 void TracePanel::clear() {
+    shown_finding_.reset();
+    shown_frame_.reset();
     tree_->clear();
     images_.clear();
     detail_->clear();
@@ -184,6 +195,8 @@ void TracePanel::addFrame(QTreeWidgetItem* parent, const core::FrameTrace& t, co
 
 void TracePanel::showFinding(const FindingTraceResult& result, int entry_number) {
     clear();
+    shown_finding_ = result;
+    shown_entry_ = entry_number;
     if (!result.error.isEmpty()) {
         addItem(nullptr, tree_, tr("Error"), result.error, result.error.toHtmlEscaped());
         retranslate();
@@ -207,6 +220,7 @@ void TracePanel::showFinding(const FindingTraceResult& result, int entry_number)
 
 void TracePanel::showFrame(const FrameTraceResult& result) {
     clear();
+    shown_frame_ = result;
     if (!result.error.isEmpty()) {
         addItem(nullptr, tree_, tr("Error"), result.error, result.error.toHtmlEscaped());
         retranslate();

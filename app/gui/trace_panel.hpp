@@ -5,6 +5,7 @@
 // and, for frame steps, the image. GUI thread only; data comes from InspectionReader.
 #include <QImage>
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 #include "app/gui/inspection_reader.hpp"
@@ -48,6 +49,10 @@ private:
     QLabel* image_;
     QLabel* placeholder_;
     std::vector<QImage> images_;  // indexed by the item's image slot
+    // What is shown, so a language switch can rebuild it in the new language.
+    std::optional<FindingTraceResult> shown_finding_;
+    std::optional<FrameTraceResult> shown_frame_;
+    int shown_entry_ = 0;
 };
 
 }  // namespace sitewalk::gui

@@ -29,6 +29,7 @@ VerdictTimeline::VerdictTimeline(QWidget* parent) : QWidget(parent) {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setAccessibleName(tr("Verdict timeline"));
+    setMaximumHeight(240);  // a strip, not a panel: the dock stays short
     scroll_ = new QScrollBar(Qt::Horizontal, this);
     connect(scroll_, &QScrollBar::valueChanged, this, qOverload<>(&QWidget::update));
 }

@@ -218,7 +218,11 @@ TEST(MainWindow, switches_to_spanish_and_back_without_losing_the_open_work) {
     ASSERT_TRUE(test::waitFor([&] { return file_menu->text() == "&Archivo"; }, 3000)) << file_menu->text().toStdString();
     EXPECT_EQ(w.tracePanel()->tree()->headerItem()->text(0), "Paso");
     EXPECT_EQ(w.timeline()->frames().size(), 20u);
-    EXPECT_EQ(w.tracePanel()->labels(), labels);  // the trace on screen is kept
+    // The trace on screen is kept, rebuilt in Spanish: same citable steps, translated words.
+    const QStringList es_labels = w.tracePanel()->labels();
+    EXPECT_EQ(es_labels.size(), labels.size());
+    EXPECT_TRUE(es_labels.contains("4.2") && es_labels.contains("B15-3AB")) << es_labels.join(' ').toStdString();
+    EXPECT_TRUE(es_labels.contains(QString::fromUtf8("Cláusulas"))) << es_labels.join(' ').toStdString();
     w.grab().save(test::artifactPath("main_window_es.png"));
 
     AppSettings en = w.settings();
