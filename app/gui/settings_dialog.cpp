@@ -80,6 +80,17 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, const QStringList& i
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form_);
     layout->addWidget(buttons);
+    // Every label's mnemonic (Alt+letter) jumps to its field: all of it works from the keyboard.
+    for (int row = 0; row < form_->rowCount(); ++row) {
+        auto* label_item = form_->itemAt(row, QFormLayout::LabelRole);
+        auto* field_item = form_->itemAt(row, QFormLayout::FieldRole);
+        auto* label = label_item ? qobject_cast<QLabel*>(label_item->widget()) : nullptr;
+        if (!label || !field_item) continue;
+        QWidget* field = field_item->widget();
+        if (!field && field_item->layout() && field_item->layout()->count() > 0)
+            field = field_item->layout()->itemAt(0)->widget();
+        if (field) label->setBuddy(field);
+    }
     setInstalledModels(installed_models);
     retranslate();
 }
