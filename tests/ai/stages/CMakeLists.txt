@@ -12,10 +12,10 @@ target_include_directories(sitewalk_ai_pipeline_tests PRIVATE ${OpenCV_INCLUDE_D
 # sitewalk-cli analyze against the fake-ollama program (both as processes).
 if(TARGET sitewalk-cli)
   sitewalk_add_gtest(sitewalk_ai_cli_tests
-    SOURCES cli_analyze_test.cpp
+    SOURCES cli_analyze_test.cpp cli_mission_test.cpp
     LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
     LABELS integration
-    TIMEOUT 240)
+    TIMEOUT 600)
   target_include_directories(sitewalk_ai_cli_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
   add_dependencies(sitewalk_ai_cli_tests sitewalk-cli fake-ollama)
 endif()

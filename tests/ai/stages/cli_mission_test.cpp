@@ -1,0 +1,72 @@
+// End to end on the simulator: `sitewalk-cli mission --scene A` with the four stages running
+// against the fake-ollama program (both processes, real sockets). The report's findings must
+// trace to frames, rules, clauses and captions.
+#include <gtest/gtest.h>
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <filesystem>
+
+#include "core/store/inspection_store.hpp"
+#include "tests/ai/fake_ollama/qt_test_support.hpp"
+
+using namespace sitewalk;
+
+TEST(CliMission, scene_a_with_the_four_stages_gives_findings_that_trace_to_frames_rules_clauses_and_captions) {
+    test::ensureQtApp();
+    QTemporaryDir tmp;
+    ASSERT_TRUE(tmp.isValid());
+    QProcess fake;
+    fake.start(QStringLiteral(SITEWALK_BINARY_DIR "/tests/ai/fake_ollama/fake-ollama"), {"--port", "0"});
+    ASSERT_TRUE(fake.waitForStarted(5000));
+    ASSERT_TRUE(fake.waitForReadyRead(5000));
+    const QString url = QString::fromUtf8(fake.readLine()).trimmed().section(' ', 2);
+    ASSERT_TRUE(url.startsWith("http://127.0.0.1:")) << url.toStdString();
+
+    // 150 simulated seconds of scene A's route reach the cords in water (A4, A5).
+    const QString out_dir = tmp.filePath("insp");
+    QProcess cli;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("SITEWALK_DATA_DIR", SITEWALK_SOURCE_DIR);
+    cli.setProcessEnvironment(env);
+    cli.start(QStringLiteral(SITEWALK_BINARY_DIR "/app/cli/sitewalk-cli"),
+              {"mission", "--scene", "A", "--out", out_dir, "--endpoint", url, "--speedup", "0", "--fps", "1",
+               "--max-seconds", "150", "--seed", "1"});
+    ASSERT_TRUE(cli.waitForFinished(600000));
+    const std::string log = (cli.readAllStandardOutput() + cli.readAllStandardError()).toStdString();
+    fake.terminate();
+    fake.waitForFinished(2000);
+    // The walk stops at the time limit before the route ends, which the CLI reports with exit
+    // code 1; anything else non-zero is a failure.
+    ASSERT_TRUE(cli.exitCode() == 0 || (cli.exitCode() == 1 && log.find("time limit reached") != std::string::npos))
+        << log;
+    ASSERT_NE(log.find("analysis: Report written"), std::string::npos) << log;
+
+    auto store = core::InspectionStore::open(out_dir.toStdString(), core::InspectionStore::Mode::ReadOnly);
+    EXPECT_EQ(store->integrityCheck(), "ok");
+    EXPECT_GT(store->frameCount(), 100) << log;
+    ASSERT_TRUE(store->latestReport()) << log;
+    const auto findings = store->findings();
+    ASSERT_FALSE(findings.empty()) << log;
+    for (const auto& f : findings) {
+        const auto trace = store->traceFinding(f.id);
+        ASSERT_FALSE(trace.frames.empty()) << f.title;
+        EXPECT_FALSE(trace.finding.clause_ids.empty()) << f.title;
+        for (const auto& c : trace.clauses) EXPECT_FALSE(c.text.empty()) << c.clause_id;
+        for (const auto& fr : trace.frames) {
+            EXPECT_TRUE(fr.frame.pose) << "frame " << fr.frame.index << " has no pose";
+            ASSERT_TRUE(fr.caption) << "frame " << fr.frame.index;
+            EXPECT_FALSE(fr.caption->text.empty());
+            ASSERT_TRUE(fr.retrieval) << "frame " << fr.frame.index;
+            EXPECT_FALSE(fr.retrieval->clauses.empty());
+            ASSERT_TRUE(fr.rules) << "frame " << fr.frame.index;
+            EXPECT_EQ(fr.rules->rules.size(), 4u);
+            ASSERT_TRUE(fr.assessment) << "frame " << fr.frame.index;
+            EXPECT_EQ(fr.assessment->label, "unsafe");
+            EXPECT_GE(fr.assessment->severity, 4);
+            EXPECT_FALSE(fr.clauses.empty());
+            EXPECT_FALSE(fr.calls.empty());
+            EXPECT_TRUE(std::filesystem::exists(store->absolute(fr.frame.image_path))) << fr.frame.image_path;
+        }
+    }
+}
