@@ -1,4 +1,4 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="es_ES">
 <context>
@@ -36,6 +36,156 @@
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::ExportRunner</name>
+    <message>
+        <source>The export was cancelled.</source>
+        <translation>Se canceló la exportación.</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::FindingEditor</name>
+    <message>
+        <source>Open</source>
+        <translation>Abierto</translation>
+    </message>
+    <message>
+        <source>Confirmed</source>
+        <translation>Confirmado</translation>
+    </message>
+    <message>
+        <source>False alarm</source>
+        <translation>Falsa alarma</translation>
+    </message>
+    <message>
+        <source>Resolved</source>
+        <translation>Resuelto</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconocido</translation>
+    </message>
+    <message>
+        <source>1 minor ... 5 critical; 4 and 5 are unsafe</source>
+        <translation>1 leve ... 5 crítico; 4 y 5 son inseguros</translation>
+    </message>
+    <message>
+        <source>Falls</source>
+        <translation>Caídas</translation>
+    </message>
+    <message>
+        <source>Housekeeping</source>
+        <translation>Orden y limpieza</translation>
+    </message>
+    <message>
+        <source>PPE</source>
+        <translation>EPP</translation>
+    </message>
+    <message>
+        <source>Electrical</source>
+        <translation>Eléctrico</translation>
+    </message>
+    <message>
+        <source>Struck-by</source>
+        <translation>Golpes por objetos</translation>
+    </message>
+    <message>
+        <source>Other</source>
+        <translation>Otro</translation>
+    </message>
+    <message>
+        <source>e.g. 1926.1053(b)(1), 1926.100(a)</source>
+        <translation>p. ej. 1926.1053(b)(1), 1926.100(a)</translation>
+    </message>
+    <message>
+        <source>frame numbers, e.g. 15, 16</source>
+        <translation>números de fotograma, p. ej. 15, 16</translation>
+    </message>
+    <message>
+        <source>YYYY-MM-DD</source>
+        <translation>AAAA-MM-DD</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Aplicar</translation>
+    </message>
+    <message>
+        <source>Save the changes now (every change is saved and can be undone)</source>
+        <translation>Guardar los cambios ahora (cada cambio se guarda y se puede deshacer)</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Revertir</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Título</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Severity</source>
+        <translation>Gravedad</translation>
+    </message>
+    <message>
+        <source>Category</source>
+        <translation>Categoría</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Descripción</translation>
+    </message>
+    <message>
+        <source>OSHA citations</source>
+        <translation>Citas de OSHA</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Fotogramas</translation>
+    </message>
+    <message>
+        <source>Corrective action</source>
+        <translation>Acción correctiva</translation>
+    </message>
+    <message>
+        <source>Responsible</source>
+        <translation>Responsable</translation>
+    </message>
+    <message>
+        <source>Due date</source>
+        <translation>Fecha límite</translation>
+    </message>
+    <message>
+        <source>Select a finding to edit it.</source>
+        <translation>Seleccione un hallazgo para editarlo.</translation>
+    </message>
+    <message>
+        <source>Added by the inspector</source>
+        <translation>Añadido por el inspector</translation>
+    </message>
+    <message>
+        <source>Drafted by the model, edited by the inspector (kept on regeneration)</source>
+        <translation>Redactado por el modelo, editado por el inspector (se conserva al regenerar)</translation>
+    </message>
+    <message>
+        <source>Drafted by the model</source>
+        <translation>Redactado por el modelo</translation>
+    </message>
+    <message>
+        <source>Give the finding a title.</source>
+        <translation>Dé un título al hallazgo.</translation>
+    </message>
+    <message>
+        <source>There is no frame %1 in this inspection.</source>
+        <translation>No hay ningún fotograma %1 en esta inspección.</translation>
+    </message>
+    <message>
+        <source>Write the due date as YYYY-MM-DD, or leave it empty.</source>
+        <translation>Escriba la fecha límite como AAAA-MM-DD o déjela vacía.</translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::gui::FindingsPanel</name>
     <message>
         <source>No report yet. Findings appear here when the report is written.</source>
@@ -43,11 +193,24 @@
     </message>
     <message numerus="yes">
         <source>%n finding(s). Select one to trace it.</source>
-        <translation><numerusform>%n hallazgo. Selecciónelo para rastrearlo.</numerusform><numerusform>%n hallazgos. Seleccione uno para rastrearlo.</numerusform></translation>
+        <translation>
+            <numerusform>%n hallazgo. Selecciónelo para rastrearlo.</numerusform>
+            <numerusform>%n hallazgos. Seleccione uno para rastrearlo.</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%1  %2  (severity %3, %n frame(s))</source>
-        <translation><numerusform>%1  %2  (gravedad %3, %n fotograma)</numerusform><numerusform>%1  %2  (gravedad %3, %n fotogramas)</numerusform></translation>
+        <translation>
+            <numerusform>%1  %2  (gravedad %3, %n fotograma)</numerusform>
+            <numerusform>%1  %2  (gravedad %3, %n fotogramas)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::Fn</name>
+    <message>
+        <source>Saved.</source>
+        <translation>Guardado.</translation>
     </message>
 </context>
 <context>
@@ -81,7 +244,10 @@
     <name>sitewalk::gui::MainWindow</name>
     <message numerus="yes">
         <source>%n model(s)</source>
-        <translation><numerusform>%n modelo</numerusform><numerusform>%n modelos</numerusform></translation>
+        <translation>
+            <numerusform>%n modelo</numerusform>
+            <numerusform>%n modelos</numerusform>
+        </translation>
     </message>
     <message>
         <source>not reachable</source>
@@ -252,7 +418,7 @@
         <translation>&amp;Acerca de SiteWalk</translation>
     </message>
     <message>
-        <source>No translation for language "%1"; keeping the current one.</source>
+        <source>No translation for language &quot;%1&quot;; keeping the current one.</source>
         <translation>No hay traducción para el idioma «%1»; se mantiene el actual.</translation>
     </message>
     <message>
@@ -293,7 +459,10 @@
     </message>
     <message numerus="yes">
         <source>Opened %1: %n frame(s)</source>
-        <translation><numerusform>Abierta %1: %n fotograma</numerusform><numerusform>Abierta %1: %n fotogramas</numerusform></translation>
+        <translation>
+            <numerusform>Abierta %1: %n fotograma</numerusform>
+            <numerusform>Abierta %1: %n fotogramas</numerusform>
+        </translation>
     </message>
     <message>
         <source>Choose the folder of the inspection to open.</source>
@@ -476,7 +645,10 @@ Ollama: %5</translation>
     </message>
     <message numerus="yes">
         <source>Loaded %n waypoint(s)</source>
-        <translation><numerusform>Cargado %n punto de ruta</numerusform><numerusform>Cargados %n puntos de ruta</numerusform></translation>
+        <translation>
+            <numerusform>Cargado %n punto de ruta</numerusform>
+            <numerusform>Cargados %n puntos de ruta</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -512,6 +684,177 @@ Ollama: %5</translation>
     <message>
         <source>Add waypoints on the map (Waypoints tool), then run the route.</source>
         <translation>Añada puntos de ruta en el mapa (herramienta Puntos de ruta) y después ejecute la ruta.</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::ReviewPanel</name>
+    <message>
+        <source>Exported to %1</source>
+        <translation>Exportado a %1</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Deshacer</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Rehacer</translation>
+    </message>
+    <message>
+        <source>Add from frame</source>
+        <translation>Añadir desde fotograma</translation>
+    </message>
+    <message>
+        <source>Add a finding of your own from the frame chosen below</source>
+        <translation>Añadir un hallazgo propio a partir del fotograma elegido abajo</translation>
+    </message>
+    <message>
+        <source>Merge</source>
+        <translation>Combinar</translation>
+    </message>
+    <message>
+        <source>Merge the selected findings into the first one</source>
+        <translation>Combinar los hallazgos seleccionados en el primero</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>Dividir</translation>
+    </message>
+    <message>
+        <source>Split the selected finding into one finding per frame</source>
+        <translation>Dividir el hallazgo seleccionado en un hallazgo por fotograma</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>PDF report...</source>
+        <translation>Informe PDF...</translation>
+    </message>
+    <message>
+        <source>HTML page...</source>
+        <translation>Página HTML...</translation>
+    </message>
+    <message>
+        <source>Markdown...</source>
+        <translation>Markdown...</translation>
+    </message>
+    <message>
+        <source>CSV checklist...</source>
+        <translation>Lista de verificación CSV...</translation>
+    </message>
+    <message>
+        <source>JSON trace...</source>
+        <translation>Trazabilidad JSON...</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportar</translation>
+    </message>
+    <message>
+        <source>Entry</source>
+        <translation>Entrada</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Severity</source>
+        <translation>Gravedad</translation>
+    </message>
+    <message>
+        <source>Category</source>
+        <translation>Categoría</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Título</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Fotogramas</translation>
+    </message>
+    <message>
+        <source>Frame verdict</source>
+        <translation>Veredicto del fotograma</translation>
+    </message>
+    <message>
+        <source>Frame </source>
+        <translation>Fotograma </translation>
+    </message>
+    <message>
+        <source>really safe</source>
+        <translation>realmente seguro</translation>
+    </message>
+    <message>
+        <source>really unsafe</source>
+        <translation>realmente inseguro</translation>
+    </message>
+    <message>
+        <source>Why (kept beside the model&apos;s verdict)</source>
+        <translation>Por qué (se guarda junto al veredicto del modelo)</translation>
+    </message>
+    <message>
+        <source>Override</source>
+        <translation>Corregir</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Borrar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Open an inspection to review its findings.</source>
+        <translation>Abra una inspección para revisar sus hallazgos.</translation>
+    </message>
+    <message>
+        <source>Every change is saved at once. Reviewing as %1.</source>
+        <translation>Cada cambio se guarda al instante. Revisando como %1.</translation>
+    </message>
+    <message>
+        <source>The inspector&apos;s: kept when the report is regenerated</source>
+        <translation>Del inspector: se conserva al regenerar el informe</translation>
+    </message>
+    <message>
+        <source>The model&apos;s draft</source>
+        <translation>Borrador del modelo</translation>
+    </message>
+    <message>
+        <source>model: %1 (%2)</source>
+        <translation>modelo: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>model: not assessed</source>
+        <translation>modelo: sin evaluar</translation>
+    </message>
+    <message>
+        <source>Undo: %1</source>
+        <translation>Deshacer: %1</translation>
+    </message>
+    <message>
+        <source>Redo: %1</source>
+        <translation>Rehacer: %1</translation>
+    </message>
+    <message>
+        <source>New finding</source>
+        <translation>Nuevo hallazgo</translation>
+    </message>
+    <message>
+        <source>Only a finding with two or more frames can be split.</source>
+        <translation>Solo se puede dividir un hallazgo con dos o más fotogramas.</translation>
+    </message>
+    <message>
+        <source>Export the inspection</source>
+        <translation>Exportar la inspección</translation>
+    </message>
+    <message>
+        <source>Exporting to %1...</source>
+        <translation>Exportando a %1...</translation>
     </message>
 </context>
 <context>
@@ -732,7 +1075,10 @@ Ollama: %5</translation>
     </message>
     <message numerus="yes">
         <source>%n model(s) installed on the server.</source>
-        <translation><numerusform>%n modelo instalado en el servidor.</numerusform><numerusform>%n modelos instalados en el servidor.</numerusform></translation>
+        <translation>
+            <numerusform>%n modelo instalado en el servidor.</numerusform>
+            <numerusform>%n modelos instalados en el servidor.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -905,7 +1251,10 @@ Ollama: %5</translation>
     </message>
     <message numerus="yes">
         <source>%n rule(s)</source>
-        <translation><numerusform>%n regla</numerusform><numerusform>%n reglas</numerusform></translation>
+        <translation>
+            <numerusform>%n regla</numerusform>
+            <numerusform>%n reglas</numerusform>
+        </translation>
     </message>
     <message>
         <source>&lt;h3&gt;%1 Regulation rules&lt;/h3&gt;</source>
@@ -925,7 +1274,10 @@ Ollama: %5</translation>
     </message>
     <message numerus="yes">
         <source>%n clause(s) retrieved (%1)</source>
-        <translation><numerusform>%n cláusula recuperada (%1)</numerusform><numerusform>%n cláusulas recuperadas (%1)</numerusform></translation>
+        <translation>
+            <numerusform>%n cláusula recuperada (%1)</numerusform>
+            <numerusform>%n cláusulas recuperadas (%1)</numerusform>
+        </translation>
     </message>
     <message>
         <source>&lt;h3&gt;Retrieved clauses&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Query:&lt;/b&gt; %1&lt;/p&gt;</source>
