@@ -7,6 +7,7 @@
 #include "ai/stages/analysis_pipeline.hpp"
 #include "ai/stages/report_renderer.hpp"
 #include "ai/stages/stage_requests.hpp"
+#include "core/review/regeneration.hpp"
 
 namespace sitewalk::ai::stages {
 
@@ -168,12 +169,20 @@ void AnalysisPipeline::completeReport(core::Id call_id, const std::string& reply
     }
     content.validation_notes = notes;
 
+    // A second report on the same inspection goes through the review rule: the inspector's
+    // findings stay as they are, untouched model findings are replaced, repeats are dropped.
     core::Id report_id = 0;
+    const auto current = store_.findings();
     store_.transaction([&] {
         report_id = store_.addReport({0, settings_.report_format, renderReport(content), call_id, core::wallNow()});
-        for (auto f : content.findings) {
-            f.report_id = report_id;
-            store_.addFinding(f);
+        if (current.empty()) {
+            for (auto f : content.findings) {
+                f.report_id = report_id;
+                store_.addFinding(f);
+            }
+        } else {
+            core::review::applyRegeneration(store_, report_id, core::review::planRegeneration(current, content.findings),
+                                            "SiteWalk (B4 report)");
         }
     });
     emit reportReady(report_id);

@@ -143,3 +143,34 @@ TEST_F(PipelineTest, the_checklist_and_log_formats_use_their_own_templates) {
     ASSERT_TRUE(run(s).ok);
     EXPECT_EQ(store_->latestReport()->format, "log");
 }
+
+TEST_F(PipelineTest, a_new_report_after_an_inspector_edit_keeps_the_edit_and_repeats_nothing) {
+    addFrame(Scene::Clear, 0.0, 1);
+    addFrame(Scene::Debris, 1.0, 2);
+    addFrame(Scene::Debris, 2.0, 3);
+    addFrame(Scene::Cord, 3.0, 4);
+    ASSERT_TRUE(run().ok);
+    const auto first = store_->findings();
+    ASSERT_EQ(first.size(), 2u);
+    auto edited = first[0];
+    edited.status = "confirmed";
+    edited.corrective_action = "Clear the walkway before the shift starts";
+    edited.locked = true;
+    store_->updateFinding(edited, "ana");
+
+    ai::stages::StageSettings s;
+    s.seed = 7;  // enters the prompts: the stages run again and B4 writes a new report
+    ASSERT_TRUE(run(s).ok);
+    const auto second = store_->findings();
+    EXPECT_EQ(second.size(), first.size()) << "the same hazards must not be reported twice";
+    const auto kept = store_->finding(edited.id);
+    ASSERT_TRUE(kept) << "the inspector's finding was removed by the new report";
+    EXPECT_EQ(kept->status, "confirmed");
+    EXPECT_EQ(kept->corrective_action, "Clear the walkway before the shift starts");
+    EXPECT_EQ(kept->report_id, store_->latestReport()->id);
+    // The untouched model finding is replaced (deleted, then written anew), not kept beside it.
+    const auto log = store_->auditLog();
+    EXPECT_TRUE(std::any_of(log.begin(), log.end(), [&](const core::AuditEntry& e) {
+        return e.entity == "finding" && e.entity_id == first[1].id && e.field == "deleted";
+    }));
+}
