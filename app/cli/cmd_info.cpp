@@ -24,6 +24,8 @@ int runInfo(const QStringList& args) {
                                                  core::InspectionStore::Mode::ReadOnly);
         const auto info = store->info();
         const auto assessments = store->latestAssessments();
+        const std::size_t findings = store->findings().size();
+        const std::string integrity = store->integrityCheck();
         int unsafe = 0, failed = 0;
         for (const auto& a : assessments) {
             unsafe += a.label == "unsafe";
@@ -39,9 +41,9 @@ int runInfo(const QStringList& args) {
                          {"assessed", assessments.size()},
                          {"unsafe", unsafe},
                          {"failed", failed},
-                         {"findings", store->findings().size()},
+                         {"findings", findings},
                          {"model_calls", store->modelCalls().size()},
-                         {"integrity", store->integrityCheck()}};
+                         {"integrity", integrity}};
         if (p.isSet("json")) {
             std::printf("%s\n", j.dump(2).c_str());
         } else {
@@ -49,7 +51,7 @@ int runInfo(const QStringList& args) {
                         "unsafe %d, failed %d\n  findings: %zu\n  database: %s\n",
                         info.uuid.c_str(), info.site.c_str(), info.source.c_str(),
                         info.source_kind.c_str(), store->frameCount(), assessments.size(), unsafe,
-                        failed, store->findings().size(), store->integrityCheck().c_str());
+                        failed, findings, integrity.c_str());
         }
         return 0;
     } catch (const core::StoreError& e) {
