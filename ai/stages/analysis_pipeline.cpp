@@ -292,6 +292,7 @@ void AnalysisPipeline::runAssess(std::shared_ptr<FrameJob> job) {
         a.severity = p.severity;
         a.label = p.label;
         a.reason = p.reason;
+        a.category = p.category;
         a.model_call_id = call_id;
         for (const auto& r : job->rules->rules)
             if (ruleLabel(r) == p.rule_label) a.cited_rule_id = r.id;

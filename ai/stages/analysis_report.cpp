@@ -2,6 +2,7 @@
 // held-for-review frames and citation checks against the store.
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "ai/stages/analysis_jobs.hpp"
 #include "ai/stages/analysis_pipeline.hpp"
@@ -13,7 +14,10 @@ namespace sitewalk::ai::stages {
 
 using nlohmann::json;
 
+// The category the assessment was stored with; inspections from before schema 3 only have
+// it in the B3 reply, so it is read from there.
 static std::string categoryOf(const core::InspectionStore& store, const core::AssessmentRecord& a) {
+    if (!a.category.empty()) return a.category;
     if (!a.model_call_id) return "other";
     const auto m = store.modelCall(*a.model_call_id);
     if (!m) return "other";
@@ -171,18 +175,28 @@ void AnalysisPipeline::completeReport(core::Id call_id, const std::string& reply
 
     // A second report on the same inspection goes through the review rule: the inspector's
     // findings stay as they are, untouched model findings are replaced, repeats are dropped.
+    // The rendered text lists the findings the report ends up with: the inspector's kept
+    // ones first, then the model's new ones.
     core::Id report_id = 0;
     const auto current = store_.findings();
+    std::optional<core::review::RegenerationPlan> plan;
+    ReportContent rendered = content;
+    if (!current.empty()) {
+        plan = core::review::planRegeneration(current, content.findings);
+        rendered.findings.clear();
+        for (const auto& f : current)
+            if (std::find(plan->keep.begin(), plan->keep.end(), f.id) != plan->keep.end()) rendered.findings.push_back(f);
+        rendered.findings.insert(rendered.findings.end(), plan->add.begin(), plan->add.end());
+    }
     store_.transaction([&] {
-        report_id = store_.addReport({0, settings_.report_format, renderReport(content), call_id, core::wallNow()});
-        if (current.empty()) {
+        report_id = store_.addReport({0, settings_.report_format, renderReport(rendered), call_id, core::wallNow()});
+        if (!plan) {
             for (auto f : content.findings) {
                 f.report_id = report_id;
                 store_.addFinding(f);
             }
         } else {
-            core::review::applyRegeneration(store_, report_id, core::review::planRegeneration(current, content.findings),
-                                            "SiteWalk (B4 report)");
+            core::review::applyRegeneration(store_, report_id, *plan, "SiteWalk (B4 report)");
         }
     });
     emit reportReady(report_id);

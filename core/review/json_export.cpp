@@ -146,6 +146,7 @@ std::string exportJson(const InspectionSnapshot& s, const JsonExportOptions& opt
                                 {"severity", a.severity},
                                 {"label", a.label},
                                 {"reason", a.reason},
+                                {"category", a.category},
                                 {"cited_rule", cited},
                                 {"uses_rules", t.rules && a.rule_set_id == t.rules->id},
                                 {"model_call", callRef(a.model_call_id)}};

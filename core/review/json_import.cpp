@@ -150,6 +150,7 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
             a.severity = num<int>(ja, "severity");
             a.label = str(ja, "label");
             a.reason = str(ja, "reason");
+            a.category = str(ja, "category");
             a.model_call_id = callRef(ja, "model_call");
             if (ja.contains("cited_rule") && ja["cited_rule"].is_number_integer()) {
                 const auto stored = store.latestRuleSet(fid);

@@ -21,7 +21,7 @@ namespace sitewalk::core {
 class InspectionStore {
 public:
     enum class Mode { ReadWrite, ReadOnly };
-    static constexpr int kSchemaVersion = 2;
+    static constexpr int kSchemaVersion = 3;
     static constexpr const char* kDatabaseName = "inspection.sqlite";
 
     // Creates a new inspection in `dir` (made if missing; must be empty or absent).

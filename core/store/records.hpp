@@ -112,6 +112,7 @@ struct AssessmentRecord {
     std::string reason;         // one sentence
     std::optional<Id> cited_rule_id;
     std::optional<Id> model_call_id;
+    std::string category;       // hazard category of the verdict ("" in inspections before schema 3)
 };
 
 struct FrameOverride {

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/store/sqlite_util.hpp"
+#include "core/store/store_error.hpp"
 
 namespace sitewalk::core::schema {
 
@@ -116,12 +117,44 @@ ALTER TABLE findings ADD COLUMN locked INTEGER NOT NULL DEFAULT 0;
 CREATE INDEX audit_by_entity ON audit_log(entity, entity_id);
 )SQL";
 
-constexpr const char* const kMigrations[] = {kV1, kV2};
+// Version 3: finding ids are never reused (AUTOINCREMENT), so the audit entries of a deleted
+// finding never point at a later one; the assessment keeps the hazard category it was
+// written with. SQLite cannot add AUTOINCREMENT to a table, so findings is rebuilt (the
+// caller turns foreign keys off for this, or DROP TABLE would cascade to finding_frames).
+constexpr const char* kV3 = R"SQL(
+CREATE TABLE findings_v3 (
+  id INTEGER PRIMARY KEY AUTOINCREMENT, report_id INTEGER REFERENCES reports(id),
+  status TEXT NOT NULL CHECK (status IN ('open', 'confirmed', 'false_alarm', 'resolved')),
+  title TEXT NOT NULL, text TEXT NOT NULL DEFAULT '',
+  severity INTEGER NOT NULL DEFAULT 0 CHECK (severity BETWEEN 0 AND 5),
+  category TEXT NOT NULL DEFAULT '', corrective_action TEXT NOT NULL DEFAULT '',
+  responsible TEXT NOT NULL DEFAULT '', due_date TEXT NOT NULL DEFAULT '',
+  origin TEXT NOT NULL DEFAULT 'model' CHECK (origin IN ('model', 'human')),
+  flags TEXT NOT NULL DEFAULT '', locked INTEGER NOT NULL DEFAULT 0);
+INSERT INTO findings_v3 (id, report_id, status, title, text, severity, category, corrective_action,
+                         responsible, due_date, origin, flags, locked)
+  SELECT id, report_id, status, title, text, severity, category, corrective_action,
+         responsible, due_date, origin, flags, locked FROM findings;
+DROP TABLE findings;
+ALTER TABLE findings_v3 RENAME TO findings;
+DELETE FROM sqlite_sequence WHERE name = 'findings';
+INSERT INTO sqlite_sequence (name, seq) VALUES ('findings', MAX(
+  COALESCE((SELECT MAX(id) FROM findings), 0),
+  COALESCE((SELECT MAX(entity_id) FROM audit_log WHERE entity = 'finding'), 0)));
+ALTER TABLE assessments ADD COLUMN category TEXT NOT NULL DEFAULT '';
+)SQL";
+
+constexpr const char* const kMigrations[] = {kV1, kV2, kV3};
 
 int userVersion(sqlite3* db) {
     sql::Stmt q(db, "PRAGMA user_version");
     q.step();
     return static_cast<int>(q.i64(0));
+}
+
+bool pragmaFlag(sqlite3* db, const char* name) {
+    sql::Stmt q(db, std::string("PRAGMA ") + name);
+    return q.step() && q.i64(0) != 0;
 }
 
 }  // namespace
@@ -132,16 +165,26 @@ int latestVersion() { return static_cast<int>(std::size(kMigrations)); }
 void migrate(sqlite3* db, int target) {
     int version = userVersion(db);
     if (version >= target) return;
+    // Rebuilding a table must not fire its foreign keys; the pragma only works outside a
+    // transaction, and foreign_key_check proves the rebuilt tables still agree.
+    const bool foreign_keys = pragmaFlag(db, "foreign_keys");
+    sql::exec(db, "PRAGMA foreign_keys=OFF");
     sql::exec(db, "BEGIN IMMEDIATE");
     try {
         for (; version < target; ++version) sql::exec(db, kMigrations[version]);
+        sql::Stmt check(db, "PRAGMA foreign_key_check");
+        if (check.step())
+            throw StoreError(StoreError::Kind::Corrupt, "The inspection could not be upgraded: table " + check.text(0) +
+                                                             " refers to a missing row. Nothing was changed.");
         sql::exec(db, ("PRAGMA user_version = " + std::to_string(target)).c_str());
         sql::exec(db, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
         sql::exec(db, "COMMIT");
     } catch (...) {
         sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+        if (foreign_keys) sqlite3_exec(db, "PRAGMA foreign_keys=ON", nullptr, nullptr, nullptr);
         throw;
     }
+    if (foreign_keys) sql::exec(db, "PRAGMA foreign_keys=ON");
 }
 
 }  // namespace sitewalk::core::schema

@@ -169,19 +169,19 @@ std::optional<RuleSetRecord> InspectionStore::latestRuleSet(Id frame_id) const {
 
 Id InspectionStore::addAssessment(const AssessmentRecord& a) {
     sql::Stmt(db_, "INSERT INTO assessments (frame_id, rule_set_id, status, severity, label, reason, cited_rule_id, "
-                   "model_call_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+                   "model_call_id, category) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")
         .bind(1, a.frame_id).bind(2, a.rule_set_id).bind(3, a.status).bind(4, a.severity).bind(5, a.label)
-        .bind(6, a.reason).bind(7, a.cited_rule_id).bind(8, a.model_call_id).run();
+        .bind(6, a.reason).bind(7, a.cited_rule_id).bind(8, a.model_call_id).bind(9, a.category).run();
     return sqlite3_last_insert_rowid(db_);
 }
 
 static constexpr const char* kAssessmentColumns =
     "SELECT a.id, a.frame_id, a.rule_set_id, a.status, a.severity, a.label, a.reason, a.cited_rule_id, "
-    "a.model_call_id FROM assessments a ";
+    "a.model_call_id, a.category FROM assessments a ";
 
 static AssessmentRecord readAssessment(const sql::Stmt& q) {
     return {q.i64(0), q.i64(1), q.optI64(2), q.text(3), static_cast<int>(q.i64(4)),
-            q.text(5), q.text(6), q.optI64(7), q.optI64(8)};
+            q.text(5), q.text(6), q.optI64(7), q.optI64(8), q.text(9)};
 }
 
 std::optional<AssessmentRecord> InspectionStore::latestAssessment(Id frame_id) const {

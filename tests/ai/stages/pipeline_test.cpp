@@ -156,6 +156,7 @@ TEST_F(PipelineTest, a_new_report_after_an_inspector_edit_keeps_the_edit_and_rep
     edited.status = "confirmed";
     edited.corrective_action = "Clear the walkway before the shift starts";
     edited.locked = true;
+    edited.title = "Debris blocks the east walkway (confirmed on site)";
     store_->updateFinding(edited, "ana");
 
     ai::stages::StageSettings s;
@@ -168,6 +169,9 @@ TEST_F(PipelineTest, a_new_report_after_an_inspector_edit_keeps_the_edit_and_rep
     EXPECT_EQ(kept->status, "confirmed");
     EXPECT_EQ(kept->corrective_action, "Clear the walkway before the shift starts");
     EXPECT_EQ(kept->report_id, store_->latestReport()->id);
+    // The new report's text lists the inspector's finding too, not only the model's.
+    EXPECT_NE(store_->latestReport()->rendered_text.find(edited.title), std::string::npos)
+        << store_->latestReport()->rendered_text;
     // The untouched model finding is replaced (deleted, then written anew), not kept beside it.
     const auto log = store_->auditLog();
     EXPECT_TRUE(std::any_of(log.begin(), log.end(), [&](const core::AuditEntry& e) {

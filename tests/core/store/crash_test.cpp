@@ -28,7 +28,7 @@ namespace {
                 const Id cap = s->addCaption({0, frame, "caption " + std::to_string(i), std::nullopt});
                 (void)cap;
                 s->addAssessment({0, frame, std::nullopt, "ok", 1 + i % 5, i % 5 >= 3 ? "unsafe" : "safe",
-                                  "reason", std::nullopt, std::nullopt});
+                                  "reason", std::nullopt, std::nullopt, "other"});
             });
             const std::int32_t committed = i;
             if (::write(fd, &committed, sizeof committed) != sizeof committed) ::_exit(3);

@@ -48,7 +48,7 @@ Pipeline writeFullChain(InspectionStore& s, double t) {
     call.stage = "B3";
     const Id c3 = s.addModelCall(call);
     p.assessment = s.addAssessment({0, p.frame, p.rules, "ok", 5, "unsafe", "The ladder is not secured.",
-                                    stored->rules.front().id, c3});
+                                    stored->rules.front().id, c3, "struck_by"});
     FindingRecord fi;
     fi.title = "Unsecured ladder";
     fi.severity = 5;
@@ -168,7 +168,7 @@ TEST(InspectionStore, RerunAddsArtifactsAndLatestWins) {
     TempDir tmp;
     auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
     const auto p = writeFullChain(*s, 1.0);
-    s->addAssessment({0, p.frame, p.rules, "ok", 2, "safe", "Second look: fine.", std::nullopt, std::nullopt});
+    s->addAssessment({0, p.frame, p.rules, "ok", 2, "safe", "Second look: fine.", std::nullopt, std::nullopt, ""});
     EXPECT_EQ(s->latestAssessment(p.frame)->label, "safe");
     const auto all = s->latestAssessments();
     ASSERT_EQ(all.size(), 1u);
@@ -179,8 +179,8 @@ TEST(InspectionStore, AssessmentOutsideSeverityRangeIsRefused) {
     TempDir tmp;
     auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
     const Id f = s->addFrame(test::sampleFrame(1), test::fakeJpeg(5));
-    EXPECT_THROW(s->addAssessment({0, f, std::nullopt, "ok", 7, "unsafe", "x", std::nullopt, std::nullopt}), StoreError);
-    EXPECT_NO_THROW(s->addAssessment({0, f, std::nullopt, "failed", 0, "", "", std::nullopt, std::nullopt}));
+    EXPECT_THROW(s->addAssessment({0, f, std::nullopt, "ok", 7, "unsafe", "x", std::nullopt, std::nullopt, ""}), StoreError);
+    EXPECT_NO_THROW(s->addAssessment({0, f, std::nullopt, "failed", 0, "", "", std::nullopt, std::nullopt, ""}));
 }
 
 TEST(InspectionStore, ArtifactForUnknownFrameIsRefusedByForeignKey) {
@@ -246,18 +246,66 @@ TEST(InspectionStore, OlderSchemaIsMigratedForwardKeepingDataAndABackup) {
             "PRAGMA user_version = 1; PRAGMA application_id = " + std::to_string(schema::kApplicationId) + ";"
             "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, started_at_ns) "
             "VALUES (1, 'u', 'old site', 'simulator', 'A', 'go2', 5);"
-            "INSERT INTO findings (status, title) VALUES ('open', 'Old finding');";
+            "INSERT INTO frames (idx, stamp_ns, image_path) VALUES (0, 1, 'frames/0.jpg');"
+            "INSERT INTO findings (id, status, title) VALUES (1, 'open', 'Old finding');"
+            "INSERT INTO finding_frames (finding_id, frame_id) VALUES (1, 1);"
+            // finding 2 was deleted in version 1; only its audit entry is left.
+            "INSERT INTO audit_log (entity, entity_id, field, old_value, new_value, who, at_ns) "
+            "VALUES ('finding', 2, 'deleted', '{}', '', 'ana', 6);";
         ASSERT_EQ(sqlite3_exec(db, setup.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
         sqlite3_close(db);
     }
     auto s = InspectionStore::open(dir);
-    EXPECT_EQ(s->schemaVersion(), 2);
+    EXPECT_EQ(s->schemaVersion(), InspectionStore::kSchemaVersion);
+    EXPECT_EQ(s->schemaVersion(), schema::latestVersion());
     EXPECT_EQ(s->info().site, "old site");
     const auto fs = s->findings();
     ASSERT_EQ(fs.size(), 1u);
     EXPECT_EQ(fs[0].title, "Old finding");
     EXPECT_FALSE(fs[0].locked);
+    EXPECT_EQ(s->integrityCheck(), "ok");
     EXPECT_TRUE(std::filesystem::exists(dir / "inspection.sqlite.v1.bak"));
+    // The rebuilt findings table kept its links to frames...
+    EXPECT_EQ(fs[0].frame_ids, std::vector<Id>{1});
+    // ...and never hands out the id of the finding deleted before the upgrade.
+    FindingRecord next;
+    next.title = "New finding";
+    EXPECT_GT(s->addFinding(next), 2);
+}
+
+TEST(InspectionStore, ADeletedFindingsIdIsNeverGivenToTheNextOne) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    FindingRecord f;
+    f.title = "Open edge";
+    const Id first = s->addFinding(f);
+    const Id newest = s->addFinding(f);
+    s->deleteFinding(newest, "ana");
+    const Id next = s->addFinding(f);
+    EXPECT_GT(next, newest);
+    EXPECT_NE(next, first);
+    // The audit entry of the deleted finding still names only the deleted one.
+    int entries_for_newest = 0;
+    for (const auto& e : s->auditLog()) entries_for_newest += (e.entity == "finding" && e.entity_id == newest);
+    EXPECT_EQ(entries_for_newest, 1);
+    EXPECT_FALSE(s->finding(newest).has_value());
+}
+
+TEST(InspectionStore, AssessmentKeepsItsHazardCategory) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    const Id frame = s->addFrameRecord(test::sampleFrame(0));
+    AssessmentRecord a;
+    a.frame_id = frame;
+    a.severity = 4;
+    a.label = "unsafe";
+    a.reason = "worker at an open edge without a guardrail";
+    a.category = "falls";
+    s->addAssessment(a);
+    ASSERT_TRUE(s->latestAssessment(frame).has_value());
+    EXPECT_EQ(s->latestAssessment(frame)->category, "falls");
+    ASSERT_EQ(s->latestAssessments().size(), 1u);
+    EXPECT_EQ(s->latestAssessments()[0].category, "falls");
 }
 
 TEST(InspectionStore, ReadOnlyOpenReadsButRefusesWrites) {
