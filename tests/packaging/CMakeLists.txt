@@ -11,5 +11,8 @@ add_test(NAME appstream_metainfo_is_valid
 # and runs a simulated mission.
 add_test(NAME installed_cli_runs_a_mission_from_its_prefix
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_mission.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME version_names_the_built_commit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_names_commit.sh $<TARGET_FILE:sitewalk-cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(desktop_entry_is_valid appstream_metainfo_is_valid installed_cli_runs_a_mission_from_its_prefix
+                     version_names_the_built_commit
                      PROPERTIES LABELS "packaging" TIMEOUT 600)
