@@ -35,6 +35,11 @@ inline bool haveDisplay() {
     return d && *d;
 }
 
+// VTK draws through X even when Qt is offscreen: without a display a rendering check
+// would pass without checking anything, so it fails instead and says how to run it.
+#define SITEWALK_REQUIRE_DISPLAY() \
+    ASSERT_TRUE(::sitewalk::gui::test::haveDisplay()) << "needs an X display: run the tests with scripts/test.sh or under xvfb-run"
+
 // Processes events until `done` is true or `ms` pass; returns done().
 inline bool waitFor(const std::function<bool()>& done, int ms = 10000) {
     QElapsedTimer t;

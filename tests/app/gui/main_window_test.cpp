@@ -88,12 +88,11 @@ TEST(MainWindow, opens_a_past_inspection_and_traces_a_report_line) {
     tree->setCurrentItem(hits.front());
     EXPECT_TRUE(w.tracePanel()->detailText().contains("protective helmets"));
 
-    if (test::haveDisplay()) {
-        // Frames render on their own thread; wait for one drawn after the scene arrived.
-        auto* view = w.mapView()->view();
-        EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(view->lastFrame()) > 10; }, 15000))
-            << "3D view is blank";
-    }
+    SITEWALK_REQUIRE_DISPLAY();
+    // Frames render on their own thread; wait for one drawn after the scene arrived.
+    auto* view = w.mapView()->view();
+    EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(view->lastFrame()) > 10; }, 15000))
+        << "3D view is blank";
     w.grab().save(test::artifactPath("main_window_trace.png"));
 }
 
@@ -170,9 +169,9 @@ TEST(MainWindow, live_robot_fills_status_map_and_camera_and_space_stops_it) {
     ASSERT_TRUE(test::waitFor([&] { return link->last_vx.load() > 0; }, 3000));
     QTest::keyRelease(w.timeline(), Qt::Key_Shift);
     QTest::keyRelease(w.timeline(), Qt::Key_W);
-    if (test::haveDisplay()) {
-        EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(w.mapView()->view()->lastFrame()) > 10; }, 15000));
-    }
+    SITEWALK_REQUIRE_DISPLAY();
+    EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(w.mapView()->view()->lastFrame()) > 10; }, 15000))
+        << "3D view is blank";
     w.grab().save(test::artifactPath("main_window_live.png"));
 }
 

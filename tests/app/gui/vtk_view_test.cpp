@@ -33,7 +33,7 @@ std::shared_ptr<MapScene> sampleScene() {
 }  // namespace
 
 TEST(VtkSceneRenderer, renders_a_map_that_is_not_blank) {
-    if (!test::haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+    SITEWALK_REQUIRE_DISPLAY();
     VtkSceneRenderer renderer;
     ASSERT_TRUE(renderer.available()) << renderer.unavailableReason().toStdString();
     OrbitCamera cam;
@@ -44,7 +44,7 @@ TEST(VtkSceneRenderer, renders_a_map_that_is_not_blank) {
 }
 
 TEST(VtkSceneRenderer, top_down_view_puts_a_finding_marker_where_the_camera_says) {
-    if (!test::haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+    SITEWALK_REQUIRE_DISPLAY();
     VtkSceneRenderer renderer;
     ASSERT_TRUE(renderer.available());
     MapScene scene;
@@ -62,7 +62,7 @@ TEST(VtkSceneRenderer, top_down_view_puts_a_finding_marker_where_the_camera_says
 }
 
 TEST(VtkView, shows_a_rendered_frame_in_the_widget) {
-    if (!test::haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+    SITEWALK_REQUIRE_DISPLAY();
     test::app();
     VtkView view;
     view.resize(480, 360);
@@ -75,7 +75,7 @@ TEST(VtkView, shows_a_rendered_frame_in_the_widget) {
 }
 
 TEST(VtkView, coalesces_many_redraw_requests_into_few_frames) {
-    if (!test::haveDisplay()) GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+    SITEWALK_REQUIRE_DISPLAY();
     test::app();
     VtkView view;
     view.resize(200, 150);

@@ -25,7 +25,7 @@ class SceneRoute : public ::testing::TestWithParam<std::tuple<std::string, int>>
 
 TEST_P(SceneRoute, reaches_every_waypoint_without_the_footprint_touching_the_scene) {
     const auto& [scene, seed] = GetParam();
-    if (!shipped(scene)) GTEST_SKIP() << "scene " << scene << " is not in resources/scenes yet";
+    ASSERT_TRUE(shipped(scene)) << "scene " << scene << " is missing from resources/scenes";
     NavSim sim({.scene = scene, .seed = static_cast<std::uint64_t>(seed), .executor = {}, .worker = {}});
     const Mission route = sim.sceneRouteMission();
     ASSERT_FALSE(route.empty());

@@ -10,8 +10,10 @@ using namespace sitewalk::robot::sim;
 
 namespace {
 
-#define SKIP_WITHOUT_DISPLAY()                                                           \
-    if (auto why = CameraRenderer::displayProblem()) GTEST_SKIP() << *why
+// The camera renders through X: without a display these checks would check nothing, so
+// they fail and say why (scripts/test.sh runs them under xvfb-run).
+#define REQUIRE_DISPLAY()                                                                \
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why
 
 SimConfig smallCamera(std::uint64_t seed) {
     SimConfig cfg;
@@ -48,7 +50,7 @@ TEST(CameraRenderer, without_a_display_the_message_says_to_use_xvfb) {
 }
 
 TEST(CameraRenderer, renders_jpeg_frames_at_the_configured_rate_with_ground_truth) {
-    SKIP_WITHOUT_DISPLAY();
+    REQUIRE_DISPLAY();
     const auto f = frames(5, 2.0);
     ASSERT_EQ(f.size(), 5u);  // t = 0, 0.5, 1, 1.5, 2
     for (const auto& fr : f) {
@@ -65,7 +67,7 @@ TEST(CameraRenderer, renders_jpeg_frames_at_the_configured_rate_with_ground_trut
 }
 
 TEST(CameraRenderer, same_seed_gives_the_same_image_bytes) {
-    SKIP_WITHOUT_DISPLAY();
+    REQUIRE_DISPLAY();
     const auto a = frames(9, 1.0), b = frames(9, 1.0);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {

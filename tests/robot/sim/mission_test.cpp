@@ -7,7 +7,7 @@
 using namespace sitewalk::robot::sim;
 
 TEST(SimMission, captures_frames_with_ground_truth_while_walking_the_route) {
-    if (auto why = CameraRenderer::displayProblem()) GTEST_SKIP() << *why;
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why;
     MissionConfig cfg;
     cfg.sim.lidar = false;
     cfg.sim.camera_config.width = 160;
