@@ -11,6 +11,7 @@ namespace {
 
 constexpr int kFreeMultiplier = 16;
 constexpr int kEscapeMultiplier = 255;
+constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
 // Direction d moves by (kDx[d], kDy[d]); 0-3 straight, 4-7 diagonal.
 constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
 constexpr int kDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
@@ -27,7 +28,6 @@ void GridPlanner::setConfig(const PlannerConfig& config) {
 }
 
 void GridPlanner::buildMultipliers() {
-    int max_mult = kFreeMultiplier;
     for (int c = 0; c < 256; ++c) {
         int m = 0;
         const bool unknown = c == kUnknownCost;
@@ -38,27 +38,50 @@ void GridPlanner::buildMultipliers() {
             m = std::clamp(kFreeMultiplier + static_cast<int>(std::lround(scaled)), kFreeMultiplier, 200);
         }
         multiplier_[c] = static_cast<std::uint8_t>(m);
-        max_mult = std::max(max_mult, m);
     }
     // Room for the largest step plus the largest heuristic drop (A* keys), as a power of two.
     const int span = kDiagonalUnits * (kEscapeMultiplier + kFreeMultiplier) + 1;
     std::size_t n = 1;
     while (n < static_cast<std::size_t>(span)) n <<= 1;
-    buckets_.assign(n, {});
+    buckets_.assign(n, Bucket{});
+    storage_.assign(n, {});
+    for (std::size_t b = 0; b < n; ++b) grow(b);
+}
+
+void GridPlanner::grow(std::size_t b) {
+    std::vector<std::uint32_t>& s = storage_[b];
+    s.resize(std::max<std::size_t>(32, 2 * s.size()));
+    buckets_[b].items = s.data();
+    buckets_[b].capacity = static_cast<std::uint32_t>(s.size());
 }
 
 void GridPlanner::prepare(const Costmap2D& map, CellIndex start) {
     pw_ = map.width() + 2;
     ph_ = map.height() + 2;
     const std::size_t n = static_cast<std::size_t>(pw_) * static_cast<std::size_t>(ph_);
-    weight_.assign(n, 0);
-    dist_.assign(n, std::numeric_limits<std::uint32_t>::max());
+    // Sized once per grid size; every cell is written below, so there is no clearing pass.
+    weight_.resize(n);
+    dist_.resize(n);
     if (config_.algorithm == PlannerAlgorithm::AStar) state_.assign(n, 0);
+    // Walls and the border get distance 0: no step improves on it, so relaxing a step needs
+    // no separate test for walls (nor for expanded cells, whose distance is at most the key).
+    std::fill_n(weight_.data(), pw_, std::uint8_t{0});
+    std::fill_n(dist_.data(), pw_, 0u);
+    std::fill_n(weight_.data() + n - pw_, pw_, std::uint8_t{0});
+    std::fill_n(dist_.data() + n - pw_, pw_, 0u);
     const std::uint8_t* cells = map.data();
     for (int y = 0; y < map.height(); ++y) {
         const std::uint8_t* src = cells + map.index(0, y);
-        std::uint8_t* dst = weight_.data() + static_cast<std::size_t>(y + 1) * pw_ + 1;
-        for (int x = 0; x < map.width(); ++x) dst[x] = multiplier_[src[x]];
+        const std::size_t row = static_cast<std::size_t>(y + 1) * pw_;
+        std::uint8_t* w = weight_.data() + row;
+        std::uint32_t* d = dist_.data() + row;
+        w[0] = w[pw_ - 1] = 0;
+        d[0] = d[pw_ - 1] = 0;
+        for (int x = 0; x < map.width(); ++x) {
+            const std::uint8_t m = multiplier_[src[x]];
+            w[x + 1] = m;
+            d[x + 1] = m ? kUnreached : 0u;
+        }
     }
     // A start inside the inflated zone (not in an obstacle) may walk out of it, expensively.
     const std::size_t s = static_cast<std::size_t>(start.y + 1) * pw_ + start.x + 1;
@@ -69,8 +92,11 @@ void GridPlanner::prepare(const Costmap2D& map, CellIndex start) {
             const std::uint8_t c = map.at(x, y);
             const int dx = x - start.x, dy = y - start.y;
             if (dx * dx + dy * dy > r * r || c == kLethalCost || c == kUnknownCost) continue;
-            std::uint8_t& w = weight_[static_cast<std::size_t>(y + 1) * pw_ + x + 1];
-            if (w == 0) w = kEscapeMultiplier;
+            const std::size_t i = static_cast<std::size_t>(y + 1) * pw_ + x + 1;
+            if (weight_[i] == 0) {
+                weight_[i] = kEscapeMultiplier;
+                dist_[i] = kUnreached;
+            }
         }
     }
 }
@@ -115,8 +141,7 @@ PlanResult GridPlanner::plan(const Costmap2D& map, const Eigen::Vector2d& start,
 
 template <bool kAStar>
 bool GridPlanner::search(std::uint32_t s, std::uint32_t gi, CellIndex goal, std::size_t& expanded) {
-    const int pw = pw_;
-    const std::uint32_t upw = static_cast<std::uint32_t>(pw);
+    const std::uint32_t upw = static_cast<std::uint32_t>(pw_);
     const int gx = goal.x + 1, gy = goal.y + 1;
     auto heuristic = [gx, gy](int x, int y) -> std::uint32_t {
         const int ax = std::abs(x - gx), ay = std::abs(y - gy);
@@ -127,30 +152,37 @@ bool GridPlanner::search(std::uint32_t s, std::uint32_t gi, CellIndex goal, std:
     const std::uint8_t* weight = weight_.data();
     std::uint32_t* dist = dist_.data();
     std::uint8_t* closed = state_.data();
-    std::vector<std::uint32_t>* buckets = buckets_.data();
+    Bucket* buckets = buckets_.data();
+    auto push = [this, buckets, mask](std::uint32_t key, std::uint32_t cell) {
+        Bucket* b = buckets + (key & mask);
+        if (b->size == b->capacity) [[unlikely]] grow(key & mask);
+        b->items[b->size++] = cell;
+    };
 
     dist[s] = 0;
     std::uint32_t cur = 0;
     if constexpr (kAStar) cur = heuristic(static_cast<int>(s % upw), static_cast<int>(s / upw));
-    buckets[cur & mask].push_back(s);
-    std::size_t pending = 1;
+    push(cur, s);
+    std::size_t pending = 1, done = 0;
     bool found = false;
     int cx = 0, cy = 0;
-    // Relaxes the step from the cell being expanded to n with weight w (units per step u).
-    auto relax = [&](std::uint32_t n, std::uint32_t w, std::uint32_t units, std::uint32_t base, int dx, int dy) {
-        const std::uint32_t nd = base + units * w;
-        if (nd >= dist[n]) return;  // also rejects expanded cells: their distance is final
+    // The step from the cell being expanded (at `base`) into n: `units` times n's weight;
+    // `open` is false when a diagonal would cut a corner.
+    auto relax = [&](std::uint32_t n, std::uint32_t units, std::uint32_t base, bool open, int dx,
+                     int dy) __attribute__((always_inline)) {
+        const std::uint32_t nd = base + units * weight[n];
+        // One branch: walls hold 0 and expanded cells at most the current key.
+        if (!((nd < dist[n]) & open)) return;
         dist[n] = nd;
         std::uint32_t key = nd;
         if constexpr (kAStar) key += heuristic(cx + dx, cy + dy);
-        buckets[key & mask].push_back(n);
+        push(key, n);
         ++pending;
     };
     while (pending > 0 && !found) {
-        std::vector<std::uint32_t>& bucket = buckets[cur & mask];
-        while (!bucket.empty()) {
-            const std::uint32_t idx = bucket.back();
-            bucket.pop_back();
+        Bucket& bucket = buckets[cur & mask];
+        while (bucket.size > 0) {
+            const std::uint32_t idx = bucket.items[--bucket.size];
             --pending;
             const std::uint32_t base = dist[idx];
             if constexpr (kAStar) {
@@ -161,33 +193,27 @@ bool GridPlanner::search(std::uint32_t s, std::uint32_t gi, CellIndex goal, std:
             } else {
                 if (base != cur) continue;  // a stale duplicate: its cell was reached cheaper
             }
-            ++expanded;
-            if (idx == gi) {
+            ++done;
+            if (idx == gi) {  // the goal's distance is final: stop here
                 found = true;
                 break;
             }
-            // Straight steps first; a diagonal needs both straight cells beside it open.
-            const std::uint32_t e = weight[idx + 1], n = weight[idx + upw], w = weight[idx - 1], so = weight[idx - upw];
-            if (e) relax(idx + 1, e, kStraightUnits, base, 1, 0);
-            if (n) relax(idx + upw, n, kStraightUnits, base, 0, 1);
-            if (w) relax(idx - 1, w, kStraightUnits, base, -1, 0);
-            if (so) relax(idx - upw, so, kStraightUnits, base, 0, -1);
-            if (e && n) {
-                if (const std::uint32_t c = weight[idx + upw + 1]) relax(idx + upw + 1, c, kDiagonalUnits, base, 1, 1);
-            }
-            if (w && n) {
-                if (const std::uint32_t c = weight[idx + upw - 1]) relax(idx + upw - 1, c, kDiagonalUnits, base, -1, 1);
-            }
-            if (w && so) {
-                if (const std::uint32_t c = weight[idx - upw - 1]) relax(idx - upw - 1, c, kDiagonalUnits, base, -1, -1);
-            }
-            if (e && so) {
-                if (const std::uint32_t c = weight[idx - upw + 1]) relax(idx - upw + 1, c, kDiagonalUnits, base, 1, -1);
-            }
+            const bool e = weight[idx + 1] != 0, no = weight[idx + upw] != 0;
+            const bool w = weight[idx - 1] != 0, so = weight[idx - upw] != 0;
+            relax(idx + 1, kStraightUnits, base, true, 1, 0);
+            relax(idx + upw, kStraightUnits, base, true, 0, 1);
+            relax(idx - 1, kStraightUnits, base, true, -1, 0);
+            relax(idx - upw, kStraightUnits, base, true, 0, -1);
+            // A diagonal needs both straight cells beside it open (no corner cutting).
+            relax(idx + upw + 1, kDiagonalUnits, base, e & no, 1, 1);
+            relax(idx + upw - 1, kDiagonalUnits, base, w & no, -1, 1);
+            relax(idx - upw - 1, kDiagonalUnits, base, w & so, -1, -1);
+            relax(idx - upw + 1, kDiagonalUnits, base, e & so, 1, -1);
         }
         ++cur;
     }
-    for (auto& b : buckets_) b.clear();
+    for (Bucket& b : buckets_) b.size = 0;
+    expanded += done;
     return found;
 }
 
@@ -217,10 +243,11 @@ PlanResult GridPlanner::planCells(const Costmap2D& map, CellIndex start, CellInd
     }
 
     // Walk back from the goal along steps whose cost explains the difference in distance:
-    // every dist value is the cost of a real walk, and expanded cells never change.
+    // every reached cell's distance is the cost of a real walk, and the search has stopped.
     r.ok = true;
     r.cost = dist_[gi];
     std::uint32_t idx = gi;
+    auto open = [this](std::uint32_t i) { return weight_[i] != 0; };
     while (true) {
         const int y = static_cast<int>(idx) / pw;
         r.cells.push_back({static_cast<int>(idx) - y * pw - 1, y - 1});
@@ -229,8 +256,8 @@ PlanResult GridPlanner::planCells(const Costmap2D& map, CellIndex start, CellInd
         std::uint32_t prev = idx;
         for (int d = 0; d < 8 && prev == idx; ++d) {
             const std::uint32_t n = idx - kDx[d] - kDy[d] * pw;  // the step d that would arrive here
-            if (dist_[n] == std::numeric_limits<std::uint32_t>::max()) continue;
-            if (d >= 4 && (weight_[n + kDx[d]] == 0 || weight_[n + kDy[d] * pw] == 0)) continue;
+            if (dist_[n] == kUnreached || (!open(n) && n != s)) continue;
+            if (d >= 4 && (!open(n + kDx[d]) || !open(n + kDy[d] * pw))) continue;
             const std::uint32_t step = (d < 4 ? kStraightUnits : kDiagonalUnits) * w;
             if (dist_[n] + step == here) prev = n;
         }

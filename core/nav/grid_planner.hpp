@@ -1,9 +1,9 @@
 #pragma once
 // The global planner: Dijkstra (as in the paper) or A* on an 8-connected costmap, with a
 // bucket queue on integer costs over flat arrays (no allocation once warmed up), so a
-// 1000x1000 grid plans in milliseconds. A step costs its length (12 straight, 17 diagonal:
-// 17/12 ~ sqrt 2) times the entered cell's multiplier (16 when free, growing with the cost).
-// Cells at or above `blocked_cost` (inscribed by default) are walls; no corner cutting.
+// 1000x1000 grid plans in milliseconds; both stop as soon as the goal is expanded. A step
+// costs its length (12 straight, 17 diagonal: 17/12 ~ sqrt 2) times the entered cell's
+// multiplier (16 when free, growing with the cost). Cells at or above `blocked_cost` (inscribed by default) are walls; no corner cutting.
 // One planner per thread: it keeps its scratch buffers between calls.
 #include <array>
 #include <cstdint>
@@ -53,7 +53,13 @@ public:
     PlanResult planCells(const Costmap2D& map, CellIndex start, CellIndex goal);
 
 private:
+    // A bucket of the queue: a plain array that only grows (reused across calls).
+    struct Bucket {
+        std::uint32_t* items = nullptr;  // into storage_
+        std::uint32_t size = 0, capacity = 0;
+    };
     void buildMultipliers();
+    void grow(std::size_t bucket);
     bool findGoalNear(const Costmap2D& map, CellIndex& goal) const;
     void prepare(const Costmap2D& map, CellIndex start);
     template <bool kAStar>
@@ -61,12 +67,14 @@ private:
 
     PlannerConfig config_;
     std::array<std::uint8_t, 256> multiplier_{};
-    // Scratch over the grid padded by one wall cell on each side.
+    // Scratch over the grid padded by one wall cell on each side, kept between calls, so
+    // neighbours are fixed offsets and need no bounds checks.
     int pw_ = 0, ph_ = 0;
     std::vector<std::uint8_t> weight_;    // multiplier per padded cell, 0 = wall
-    std::vector<std::uint32_t> dist_;     // best cost so far
+    std::vector<std::uint32_t> dist_;     // best cost so far; walls and the border hold 0
     std::vector<std::uint8_t> state_;     // A*: 1 once expanded
-    std::vector<std::vector<std::uint32_t>> buckets_;
+    std::vector<Bucket> buckets_;         // a ring: queued keys span less than its size
+    std::vector<std::vector<std::uint32_t>> storage_;  // each bucket's items
 };
 
 }  // namespace sitewalk::core::nav

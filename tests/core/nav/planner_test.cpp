@@ -94,6 +94,40 @@ INSTANTIATE_TEST_SUITE_P(Both, PlannerOptimality,
                          ::testing::Values(PlannerAlgorithm::Dijkstra, PlannerAlgorithm::AStar),
                          [](const auto& info) { return std::string(toString(info.param)); });
 
+// The planner keeps its buffers between calls (walls hold distance 0, nothing is cleared
+// that the next fill does not overwrite): one instance, reused on grids of changing size,
+// costs and unknown space, with random ends, must match brute force every time.
+TEST_P(PlannerOptimality, stays_optimal_when_one_instance_is_reused_on_changing_random_grids) {
+    PlannerConfig cfg;
+    cfg.algorithm = GetParam();
+    cfg.allow_unknown = true;
+    GridPlanner p(cfg);
+    std::mt19937 rng(GetParam() == PlannerAlgorithm::AStar ? 11 : 12);
+    int planned = 0;
+    for (int round = 0; round < 40; ++round) {
+        const int w = 5 + int(rng() % 30), h = 5 + int(rng() % 30);
+        Costmap2D m = randomMap(w, h, 0.05 + 0.3 * double(rng() % 100) / 100.0, rng(), round % 3 != 0);
+        for (auto& c : m.cells())
+            if (rng() % 10 == 0) c = kUnknownCost;
+        if (round % 4 == 1) Inflator({0.1, 0.3, 3.0}).inflate(m);
+        const CellIndex s{int(rng() % w), int(rng() % h)}, g{int(rng() % w), int(rng() % h)};
+        if (p.cellMultiplier(m.at(s.x, s.y)) == 0 || p.cellMultiplier(m.at(g.x, g.y)) == 0) continue;
+        const std::uint64_t best = bruteForceCost(m, p, s, g);
+        const PlanResult r = p.planCells(m, s, g);
+        if (best == std::numeric_limits<std::uint64_t>::max()) {
+            EXPECT_FALSE(r.ok) << "round " << round;
+            continue;
+        }
+        ++planned;
+        ASSERT_TRUE(r.ok) << "round " << round << ": " << r.error;
+        EXPECT_EQ(r.cost, best) << "round " << round;
+        EXPECT_EQ(walkCost(m, p, r.cells), best) << "round " << round;
+        EXPECT_EQ(r.cells.front(), s);
+        EXPECT_EQ(r.cells.back(), g);
+    }
+    EXPECT_GE(planned, 15);
+}
+
 TEST(Planner, astar_expands_fewer_cells_than_dijkstra_for_the_same_cost) {
     const Costmap2D m = randomMap(200, 200, 0.15, 42, false);
     GridPlanner dijkstra({PlannerAlgorithm::Dijkstra});
