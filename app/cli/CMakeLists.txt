@@ -13,7 +13,6 @@ add_executable(sitewalk-cli
   bench_selection.cpp
   bench_plan.cpp
   nav_motion_driver.cpp
-  scene_occupancy.cpp
   bench_slam.cpp
   cmd_analyze.cpp
   analysis_options.cpp

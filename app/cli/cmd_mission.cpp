@@ -47,6 +47,8 @@ int runMission(const QStringList& args) {
     p.addOption({"max-seconds", tr("Stop after this many simulated seconds."), "s", "1800"});
     p.addOption({"json", tr("Print the summary as JSON.")});
     p.addOption({"nav", tr("Walk the route with the navigation stack (planner, controller, recovery) instead of the simple follower.")});
+    p.addOption({"slam", tr("With --nav: localize with SLAM on the LiDAR sweeps instead of the simulator's ground truth.")});
+    p.addOption({"slam-map", tr("With --nav --slam: plan on the map SLAM builds as it walks instead of the scene's map.")});
     addAnalysisOptions(p);
     p.process(QStringList{"sitewalk-cli mission"} + args);
     if (!p.isSet("out")) {
@@ -63,6 +65,10 @@ int runMission(const QStringList& args) {
         return 2;
     }
     const bool json = p.isSet("json");
+    if ((p.isSet("slam") || p.isSet("slam-map")) && !p.isSet("nav")) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: --slam and --slam-map need --nav.")));
+        return 2;
+    }
     const std::string scene_name = p.value("scene").toStdString();
     const std::filesystem::path out = p.value("out").toStdString();
     std::filesystem::path snapshots;
@@ -89,7 +95,17 @@ int runMission(const QStringList& args) {
         cfg.speedup = speedup;
         cfg.max_duration_s = max_s;
         robot::sim::SimMission mission(scene, cfg);
-        if (p.isSet("nav")) mission.setDriver(std::make_unique<NavMotionDriver>(*scene));
+        NavMotionDriver* nav = nullptr;
+        if (p.isSet("nav")) {
+            NavDriverOptions o;
+            o.localization = p.isSet("slam") || p.isSet("slam-map") ? NavLocalization::Slam : NavLocalization::GroundTruth;
+            o.slam_map = p.isSet("slam-map");
+            o.lidar_extrinsic = mission.world().lidarExtrinsic();
+            o.start_pose = mission.world().gtBasePose();  // where the robot is put down on the site
+            auto driver = std::make_unique<NavMotionDriver>(*scene, o);
+            nav = driver.get();
+            mission.setDriver(std::move(driver));
+        }
 
         const nlohmann::json settings{{"scene", scene->id},   {"scene_file", scene->source_file}, {"seed", seed},
                                       {"fps", fps},           {"speedup", speedup},               {"ai", !p.isSet("no-ai")},
@@ -156,6 +172,10 @@ int runMission(const QStringList& args) {
         std::optional<ai::stages::SessionOutcome> outcome;
         if (analysis) outcome = analysis->finishAndWait();
 
+        nlohmann::json waypoints = nlohmann::json::array();
+        for (const auto& w : sum.waypoints)
+            waypoints.push_back({{"index", w.index}, {"name", w.name}, {"reached", w.reached},
+                                 {"reached_at_s", w.reached ? nlohmann::json(w.reached_at_s) : nlohmann::json(nullptr)}});
         nlohmann::json hazards = nlohmann::json::object();
         for (const auto& [id, n] : sum.hazard_frames) hazards[id] = n;
         const nlohmann::json j{{"inspection", store->dir().string()},
@@ -168,12 +188,31 @@ int runMission(const QStringList& args) {
                                {"hazard_frames", hazards},
                                {"hazards_never_seen", sum.hazards_never_seen},
                                {"route_completed", sum.route_completed},
+                               {"end", robot::sim::toString(sum.end)},
+                               {"failure", sum.failure},
+                               {"waypoints_reached", sum.waypoints_reached},
+                               {"waypoints", waypoints},
                                {"sim_seconds", sum.sim_seconds},
                                {"wall_seconds", sum.wall_seconds},
                                {"speed_x_realtime", sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0},
                                {"distance_m", sum.distance_m},
                                {"battery_used_percent", sum.battery_used_percent}};
         nlohmann::json j_out = j;
+        if (nav) {
+            const NavDriverStats st = nav->stats();
+            nlohmann::json n{{"localization", p.isSet("slam") || p.isSet("slam-map") ? "slam" : "ground_truth"},
+                             {"global_map", p.isSet("slam-map") ? "slam_grid" : "scene_ground_truth"},
+                             {"sweeps", st.sweeps},
+                             {"replans", st.replans},
+                             {"recoveries", st.recoveries},
+                             {"localization_lost", st.localization_lost}};
+            if (p.isSet("slam") || p.isSet("slam-map"))
+                n["slam"] = {{"pose_error_rms_m", st.pose_error_rms}, {"pose_error_max_m", st.pose_error_max},
+                             {"pose_error_final_m", st.pose_error_final}, {"yaw_error_max_rad", st.yaw_error_max},
+                             {"pose_samples", st.pose_samples}, {"lost_sweeps", st.slam_lost_sweeps},
+                             {"cpu_ms_per_sweep_median", st.slam_cpu_ms_median}, {"map_rebuilds", st.map_rebuilds}};
+            j_out["navigation"] = n;
+        }
         if (outcome)
             j_out["analysis"] = {{"ok", outcome->ok}, {"message", outcome->message.toStdString()},
                                  {"frames_analysed", outcome->stats.frames_done - outcome->stats.frames_skipped},
@@ -199,8 +238,21 @@ int runMission(const QStringList& args) {
                         qPrintable(tr("time")), sum.sim_seconds, sum.wall_seconds,
                         sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0, sum.distance_m,
                         sum.battery_used_percent);
-            if (!sum.route_completed)
+            std::printf("  %s: %d / %zu\n", qPrintable(tr("waypoints reached")), sum.waypoints_reached, sum.waypoints.size());
+            if (sum.end == robot::sim::MissionEnd::NavigationFailed)
+                std::printf("  %s %s\n", qPrintable(tr("Navigation failed:")), sum.failure.c_str());
+            else if (!sum.route_completed)
                 std::printf("  %s\n", qPrintable(tr("The route was not completed (time limit reached).")));
+            if (nav) {
+                const NavDriverStats st = nav->stats();
+                std::printf("  %s: %d, %s: %d, %s: %d\n", qPrintable(tr("replans")), st.replans,
+                            qPrintable(tr("recoveries")), st.recoveries, qPrintable(tr("localization lost")),
+                            st.localization_lost);
+                if (st.pose_samples > 0)
+                    std::printf("  %s: RMS %.2f m, max %.2f m, final %.2f m, yaw max %.2f rad (%.0f ms CPU per sweep)\n",
+                                qPrintable(tr("SLAM pose error")), st.pose_error_rms, st.pose_error_max,
+                                st.pose_error_final, st.yaw_error_max, st.slam_cpu_ms_median);
+            }
         }
         if (outcome && !json)
             std::printf("  %s: %s\n", qPrintable(tr("analysis")), qPrintable(outcome->message));

@@ -15,6 +15,7 @@ add_library(sitewalk_core_nav STATIC
   mission_executor.cpp
   click_goal.cpp
   frontier.cpp
+  occupancy_transform.cpp
 )
 target_link_libraries(sitewalk_core_nav PUBLIC sitewalk_core_types Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@ add_library(sitewalk_robot_sim STATIC
   ray_caster.cpp lidar_model.cpp go2_motion.cpp odometry_model.cpp visibility.cpp
   camera_renderer.cpp sign_texture.cpp
   sim_world.cpp route_follower.cpp sim_sequence.cpp sim_link.cpp sim_mission.cpp virtual_display.cpp
+  scene_occupancy.cpp
 )
 # RobotLink's shared helpers (clampToLimits, toString) live in sitewalk_robot; CMake
 # resolves the static-library cycle.

@@ -18,6 +18,19 @@ std::string RouteFollower::status() const {
     return "to waypoint " + std::to_string(index_ + 1) + " of " + std::to_string(route_.size());
 }
 
+DriveOutcome RouteFollower::outcome() const {
+    DriveOutcome o;
+    o.finished = o.succeeded = finished();
+    for (std::size_t i = 0; i < route_.size(); ++i) {
+        WaypointOutcome w;
+        w.index = static_cast<int>(i) + 1;
+        w.reached = i < reached_at_.size();
+        w.reached_at_s = w.reached ? reached_at_[i] : -1;
+        o.waypoints.push_back(w);
+    }
+    return o;
+}
+
 VelocityCommand RouteFollower::update(const Input& in) {
     constexpr double kDeg = std::numbers::pi / 180;
     VelocityCommand cmd;
@@ -27,6 +40,7 @@ VelocityCommand RouteFollower::update(const Input& in) {
             const double dx = wp.pose.x - in.pose.x, dy = wp.pose.y - in.pose.y;
             const double dist = std::hypot(dx, dy);
             if (dist <= cfg_.arrive_radius) {
+                if (reached_at_.size() == index_) reached_at_.push_back(in.stamp.seconds());
                 phase_ = wp.face ? Phase::Face : Phase::Dwell;
                 dwell_until_ = in.stamp + wp.dwell_s;
                 continue;

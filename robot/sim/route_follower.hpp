@@ -26,6 +26,7 @@ public:
     bool finished() const override { return index_ >= route_.size(); }
     double progress() const override;
     std::string status() const override;
+    DriveOutcome outcome() const override;
     std::size_t waypointIndex() const { return index_; }
 
 private:
@@ -35,6 +36,7 @@ private:
     std::size_t index_ = 0;
     Phase phase_ = Phase::Walk;
     core::Timestamp dwell_until_;
+    std::vector<double> reached_at_;  // stamp (s) each waypoint was reached
 };
 
 }  // namespace sitewalk::robot::sim

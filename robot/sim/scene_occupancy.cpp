@@ -1,11 +1,9 @@
-#include "app/cli/scene_occupancy.hpp"
+#include "robot/sim/scene_occupancy.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace sitewalk::cli {
-
-using namespace robot::sim;
+namespace sitewalk::robot::sim {
 
 namespace {
 
@@ -88,4 +86,4 @@ core::slam::OccupancyGrid sceneOccupancy(const Scene& scene, double resolution, 
     return g;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::robot::sim

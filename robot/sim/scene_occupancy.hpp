@@ -6,14 +6,14 @@
 #include "core/slam/occupancy_grid.hpp"
 #include "robot/sim/scene.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::robot::sim {
 
 struct HeightBand {
     double min = 0.08;  // m above the floor
     double max = 0.60;
 };
 
-core::slam::OccupancyGrid sceneOccupancy(const robot::sim::Scene& scene, double resolution, HeightBand band = {},
+core::slam::OccupancyGrid sceneOccupancy(const Scene& scene, double resolution, HeightBand band = {},
                                          double margin = 1.0);
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::robot::sim

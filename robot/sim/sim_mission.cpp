@@ -6,6 +6,16 @@
 
 namespace sitewalk::robot::sim {
 
+const char* toString(MissionEnd e) {
+    switch (e) {
+        case MissionEnd::RouteCompleted: return "route_completed";
+        case MissionEnd::NavigationFailed: return "navigation_failed";
+        case MissionEnd::TimeLimit: return "time_limit";
+        case MissionEnd::Cancelled: return "cancelled";
+    }
+    return "?";
+}
+
 SimMission::SimMission(std::shared_ptr<const Scene> scene, MissionConfig cfg) : cfg_(std::move(cfg)) {
     cfg_.sim.camera = true;
     world_ = std::make_unique<SimWorld>(std::move(scene), cfg_.sim);
@@ -19,7 +29,7 @@ MissionSummary SimMission::run() {
     const double battery0 = world_->state().battery_percent;
     world_->setSink({
         .on_state = {},
-        .on_sweep = {},
+        .on_sweep = [this](const LidarSweep& s) { driver_->onSweep(s); },
         .on_camera =
             [&](const SimCameraFrame& f) {
                 ++sum.frames;
@@ -66,7 +76,22 @@ MissionSummary SimMission::run() {
         }
     }
     sum.cancelled = cancel_;
-    sum.route_completed = route_done;
+    // Honest: a driver that stopped because it gave up did not complete the route.
+    const DriveOutcome outcome = driver_->outcome();
+    sum.route_completed = route_done && outcome.succeeded;
+    sum.failure = outcome.failure;
+    sum.end = sum.route_completed ? MissionEnd::RouteCompleted
+              : route_done        ? MissionEnd::NavigationFailed
+              : sum.cancelled     ? MissionEnd::Cancelled
+                                  : MissionEnd::TimeLimit;
+    if (sum.end == MissionEnd::NavigationFailed && sum.failure.empty()) sum.failure = driver_->status();
+    for (WaypointOutcome w : outcome.waypoints) {
+        if (w.reached) {
+            w.reached_at_s -= t0.seconds();
+            ++sum.waypoints_reached;
+        }
+        sum.waypoints.push_back(std::move(w));
+    }
     sum.sim_seconds = world_->now() - t0;
     sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     sum.battery_used_percent = battery0 - world_->state().battery_percent;

@@ -2,7 +2,9 @@
 // SimMission: one headless inspection walk on the simulator. The robot follows the scene's
 // route (RouteFollower, or any MotionDriver given), the camera captures frames as it walks,
 // and every frame goes to the frame sinks: the CLI's store writer and, later, the AI
-// pipeline. Runs on the caller's thread, as fast as possible or paced to `speedup` x real
+// pipeline. Each LiDAR sweep goes to the driver (MotionDriver::onSweep) before its next
+// update, and the summary says honestly how the walk ended (the driver's DriveOutcome: which
+// waypoints were reached, why it gave up). Runs on the caller's thread, as fast as possible or paced to `speedup` x real
 // time. Not thread-safe; cancel from another thread with cancel().
 #include <atomic>
 #include <functional>
@@ -26,6 +28,10 @@ struct MissionConfig {
     double settle_s = 1.0;           // stand before walking (first frames from the start)
 };
 
+// Why the walk ended.
+enum class MissionEnd { RouteCompleted, NavigationFailed, TimeLimit, Cancelled };
+const char* toString(MissionEnd e);
+
 struct MissionSummary {
     int frames = 0;
     int unsafe_frames = 0;                       // ground truth
@@ -35,8 +41,12 @@ struct MissionSummary {
     double wall_seconds = 0;
     double distance_m = 0;
     double battery_used_percent = 0;
-    bool route_completed = false;
+    bool route_completed = false;                // every waypoint reached (not just "the driver stopped")
     bool cancelled = false;
+    MissionEnd end = MissionEnd::TimeLimit;
+    std::string failure;                         // plain words when navigation gave up
+    std::vector<WaypointOutcome> waypoints;      // reached_at_s: seconds since the mission started
+    int waypoints_reached = 0;
 };
 
 class SimMission {

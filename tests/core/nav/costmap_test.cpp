@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/nav/costmap.hpp"
@@ -7,6 +8,7 @@
 #include "core/nav/global_costmap.hpp"
 #include "core/nav/inflation.hpp"
 #include "core/nav/local_costmap.hpp"
+#include "core/nav/occupancy_transform.hpp"
 
 using namespace sitewalk::core;
 using namespace sitewalk::core::nav;
@@ -156,4 +158,28 @@ TEST(LocalCostmap, places_each_point_with_the_sensor_pose_at_its_own_time_when_t
     EXPECT_EQ(m.costAt(2.0 * std::cos(a0), 2.0 * std::sin(a0)), kLethalCost);
     EXPECT_EQ(m.costAt(2.0 * std::cos(a), 2.0 * std::sin(a)), kLethalCost);
     EXPECT_LT(m.costAt(2.0 * std::cos(0.4), 2.0 * std::sin(0.4)), kInscribedCost);  // not smeared to the middle
+}
+
+TEST(OccupancyTransform, lays_a_slam_grid_onto_the_site_frame_rotated_and_regridded) {
+    using sitewalk::core::slam::OccupancyGrid;
+    OccupancyGrid src = OccupancyGrid::covering({-2, -2}, {2, 2}, 0.1);
+    std::fill(src.cells.begin(), src.cells.end(), OccupancyGrid::kFree);
+    const auto c = src.worldToCell(1.05, 0.55);
+    ASSERT_TRUE(c);
+    src.set(c->x(), c->y(), OccupancyGrid::kOccupied);
+    // The SLAM map's origin sits at (2, 3) in the site, turned by 90 degrees.
+    const sitewalk::core::Pose2 site_from_map{2.0, 3.0, M_PI / 2};
+    const OccupancyGrid out = transformGrid(src, site_from_map, Eigen::AlignedBox2d(Eigen::Vector2d(-1, -1), Eigen::Vector2d(8, 8)), 0.05);
+    EXPECT_DOUBLE_EQ(out.resolution, 0.05);
+    // (1.05, 0.55) in the map is (2 - 0.55, 3 + 1.05) in the site.
+    const auto hit = out.worldToCell(2 - 0.55, 3 + 1.05);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(out.at(hit->x(), hit->y()), OccupancyGrid::kOccupied);
+    const auto free_cell = out.worldToCell(2.0, 3.0);
+    EXPECT_EQ(out.at(free_cell->x(), free_cell->y()), OccupancyGrid::kFree);
+    const auto outside = out.worldToCell(7.5, 7.5);  // beyond the SLAM map: never seen
+    EXPECT_EQ(out.at(outside->x(), outside->y()), OccupancyGrid::kUnknown);
+    int occupied = 0;
+    for (auto v : out.cells) occupied += v == OccupancyGrid::kOccupied;
+    EXPECT_EQ(occupied, 4);  // one 10 cm cell is four 5 cm cells
 }

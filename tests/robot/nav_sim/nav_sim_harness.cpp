@@ -4,8 +4,8 @@
 
 #include "core/nav/footprint.hpp"
 #include "robot/sim/scene_loader.hpp"
+#include "robot/sim/scene_occupancy.hpp"
 #include "robot/sim/sim_sequence.hpp"
-#include "app/cli/scene_occupancy.hpp"
 
 namespace sitewalk::robot::sim::test {
 
@@ -51,8 +51,8 @@ NavSim::NavSim(NavSimOptions options)
     cfg.limits.yaw_rate = std::max(1.0, options_.executor.controller.max_yaw_rate);
     world_ = std::make_unique<SimWorld>(scene_, cfg);
     world_->setSink({.on_state = {}, .on_sweep = [this](const LidarSweep& s) { onSweep(s); }, .on_camera = {}});
-    global_ = GlobalCostmapBuilder().build(cli::sceneOccupancy(*scene_, 0.05));
-    truth_ = rawCostmap(cli::sceneOccupancy(*scene_, 0.025));
+    global_ = GlobalCostmapBuilder().build(sceneOccupancy(*scene_, 0.05));
+    truth_ = rawCostmap(sceneOccupancy(*scene_, 0.025));
     last_pose_ = world_->gtPlanar();
 }
 
