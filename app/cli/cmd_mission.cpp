@@ -3,6 +3,7 @@
 // in a new inspection (with pose and ground truth), and a summary is printed at the end.
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "app/cli/analysis_options.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/nav_motion_driver.hpp"
+#include "core/nav/mission_json.hpp"
 #include "core/store/inspection_store.hpp"
 #include "robot/sim/scene_error.hpp"
 #include "robot/sim/scene_loader.hpp"
@@ -48,7 +50,10 @@ int runMission(const QStringList& args) {
     p.addOption({"json", tr("Print the summary as JSON.")});
     p.addOption({"nav", tr("Walk the route with the navigation stack (planner, controller, recovery) instead of the simple follower.")});
     p.addOption({"slam", tr("With --nav: localize with SLAM on the LiDAR sweeps instead of the simulator's ground truth.")});
-    p.addOption({"slam-map", tr("With --nav --slam: plan on the map SLAM builds as it walks instead of the scene's map.")});
+    p.addOption({"slam-map", tr("With --nav: localize with SLAM and plan on the map it builds as it walks instead of the scene's map.")});
+    p.addOption({"mission", tr("With --nav: run this mission file (JSON, see --save-mission) instead of the scene's route."), "file"});
+    p.addOption({"goal", tr("With --nav: walk to one goal instead of the route (x,y or x,y,yaw_deg in the scene frame)."), "x,y[,yaw]"});
+    p.addOption({"save-mission", tr("With --nav: write the mission that runs (the scene's route by default) to this JSON file, to edit and run again with --mission."), "file"});
     addAnalysisOptions(p);
     p.process(QStringList{"sitewalk-cli mission"} + args);
     if (!p.isSet("out")) {
@@ -65,9 +70,38 @@ int runMission(const QStringList& args) {
         return 2;
     }
     const bool json = p.isSet("json");
-    if ((p.isSet("slam") || p.isSet("slam-map")) && !p.isSet("nav")) {
-        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: --slam and --slam-map need --nav.")));
+    if ((p.isSet("slam") || p.isSet("slam-map") || p.isSet("mission") || p.isSet("goal") || p.isSet("save-mission")) &&
+        !p.isSet("nav")) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: --slam, --slam-map, --mission, --goal and --save-mission need --nav.")));
         return 2;
+    }
+    std::optional<core::nav::Mission> nav_mission;
+    if (p.isSet("mission") && p.isSet("goal")) {
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: give either --mission or --goal, not both.")));
+        return 2;
+    }
+    if (p.isSet("mission")) {
+        try {
+            nav_mission = core::nav::loadMission(p.value("mission").toStdString());
+        } catch (const core::nav::MissionFileError& e) {
+            std::fprintf(stderr, "sitewalk-cli mission: %s\n", e.what());
+            return 2;
+        }
+        if (nav_mission->empty()) {
+            std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: the mission file has no waypoints.")));
+            return 2;
+        }
+    }
+    if (p.isSet("goal")) {
+        const QStringList parts = p.value("goal").split(',');
+        bool ok = parts.size() == 2 || parts.size() == 3;
+        double v[3] = {0, 0, 0};
+        for (int i = 0; ok && i < parts.size(); ++i) v[i] = parts[i].trimmed().toDouble(&ok);
+        if (!ok) {
+            std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli mission: --goal wants x,y or x,y,yaw_deg (metres, degrees), e.g. --goal 9,3,90.")));
+            return 2;
+        }
+        nav_mission = core::nav::Mission::toGoal({v[0], v[1], v[2] * M_PI / 180.0}, parts.size() == 3);
     }
     const std::string scene_name = p.value("scene").toStdString();
     const std::filesystem::path out = p.value("out").toStdString();
@@ -102,6 +136,16 @@ int runMission(const QStringList& args) {
             o.slam_map = p.isSet("slam-map");
             o.lidar_extrinsic = mission.world().lidarExtrinsic();
             o.start_pose = mission.world().gtBasePose();  // where the robot is put down on the site
+            o.mission = nav_mission;
+            if (p.isSet("save-mission")) {
+                try {
+                    core::nav::saveMission(nav_mission ? *nav_mission : NavMotionDriver::routeMission(*scene),
+                                           p.value("save-mission").toStdString());
+                } catch (const core::nav::MissionFileError& e) {
+                    std::fprintf(stderr, "sitewalk-cli mission: %s\n", e.what());
+                    return 1;
+                }
+            }
             auto driver = std::make_unique<NavMotionDriver>(*scene, o);
             nav = driver.get();
             mission.setDriver(std::move(driver));

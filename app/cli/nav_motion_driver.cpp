@@ -29,6 +29,17 @@ double sweepFraction(const core::PointCloud& cloud, core::Timestamp t) {
     return std::clamp((t - cloud.stamp) / double(span), 0.0, 1.0);
 }
 
+// SLAM's x, y and heading with the height, roll and pitch the robot itself knows (IMU and
+// legs): a degree of SLAM pitch would lift the floor 9 cm at 5 m, into the obstacle band.
+core::Pose3 levelled(const core::Pose2& planar, const core::Pose3& odom) {
+    const Eigen::Matrix3d R = odom.rotation();
+    const double odom_yaw = std::atan2(R(1, 0), R(0, 0));
+    core::Pose3 T = core::Pose3::Identity();
+    T.linear() = Eigen::AngleAxisd(planar.yaw - odom_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
+    T.translation() = Eigen::Vector3d(planar.x, planar.y, odom.translation().z());
+    return T;
+}
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
     std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
@@ -77,7 +88,7 @@ NavMotionDriver::NavMotionDriver(const robot::sim::Scene& scene, NavDriverOption
         cfg.lidar_extrinsic = options_.lidar_extrinsic;
         slam_ = std::make_unique<core::slam::SlamSystem>(cfg);
     }
-    const Mission route = routeMission(scene);
+    const Mission route = options_.mission ? *options_.mission : routeMission(scene);
     reached_at_.assign(route.waypoints.size(), -1.0);
     exec_.start(route);
 }
@@ -119,8 +130,10 @@ void NavMotionDriver::onSweep(const robot::sim::LidarSweep& sweep) {
     // The local costmap from the same sweep, placed by SLAM (odometry spreads it over the sweep).
     if (options_.use_sweeps) {
         const core::Pose3 scene_from_odom = est * odom_at_slam_.inverse();
-        local_.update(sweep.cloud, scene_from_odom * sweep.odom_start * ext, scene_from_odom * sweep.odom_end * ext,
-                      core::toPose2(scene_from_odom * sweep.odom_end), floor_z_);
+        const core::Pose2 first = core::toPose2(scene_from_odom * sweep.odom_start);
+        const core::Pose2 last = core::toPose2(scene_from_odom * sweep.odom_end);
+        local_.update(sweep.cloud, levelled(first, sweep.odom_start) * ext, levelled(last, sweep.odom_end) * ext, last,
+                      floor_z_);
         have_local_ = true;
     }
     if (options_.slam_map && (u.keyframe_added || u.loop_closed)) rebuildGlobalFromSlam(u.stamp.seconds());

@@ -38,6 +38,7 @@ struct NavDriverOptions {
     core::Pose3 lidar_extrinsic = core::Pose3::Identity();  // base <- lidar
     core::Pose3 start_pose = core::Pose3::Identity();       // scene <- base at the start
     double map_rebuild_period = 2.0;               // s between global costmaps from SLAM's grid
+    std::optional<core::nav::Mission> mission;     // what to run; default: the scene's route
 };
 
 // What the CLI reports besides the outcome.

@@ -122,7 +122,7 @@ NavRun runNav(const Scene& world, const Scene& map, NavLocalization loc, double 
 }  // namespace
 
 TEST(NavDriver, an_obstacle_missing_from_the_map_is_seen_by_the_lidar_and_walked_around) {
-    if (auto why = CameraRenderer::displayProblem()) GTEST_SKIP() << *why;
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why;
     const Scene map = firstLeg();
     Scene world = map;  // a pallet stack on the line the map says is free
     SceneObject pallet;
@@ -140,7 +140,7 @@ TEST(NavDriver, an_obstacle_missing_from_the_map_is_seen_by_the_lidar_and_walked
 }
 
 TEST(NavDriver, with_slam_it_navigates_on_the_slam_pose_and_stays_close_to_the_truth) {
-    if (auto why = CameraRenderer::displayProblem()) GTEST_SKIP() << *why;
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why;
     const Scene scene = firstLeg();
     const NavRun r = runNav(scene, scene, NavLocalization::Slam, 150);
     EXPECT_TRUE(r.summary.route_completed) << r.summary.failure;
@@ -152,7 +152,7 @@ TEST(NavDriver, with_slam_it_navigates_on_the_slam_pose_and_stays_close_to_the_t
 }
 
 TEST(NavDriver, when_slam_loses_tracking_the_robot_stops_and_the_mission_fails_honestly) {
-    if (auto why = CameraRenderer::displayProblem()) GTEST_SKIP() << *why;
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why;
     const Scene scene = firstLeg();
     const NavRun r = runNav(scene, scene, NavLocalization::Slam, 150, /*blind_from_s=*/12.0);
     EXPECT_GT(r.stats.slam_lost_sweeps, 0);

@@ -88,7 +88,7 @@ MissionConfig smallMission(double seconds) {
 }  // namespace
 
 TEST(SimMission, a_driver_that_gives_up_ends_the_mission_as_failed_not_as_route_completed) {
-    if (auto why = CameraRenderer::displayProblem()) GTEST_SKIP() << *why;
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why;
     SimMission mission(loadSceneShared("A"), smallMission(60));
     auto driver = std::make_unique<GivingUpDriver>();
     GivingUpDriver* d = driver.get();
@@ -111,7 +111,7 @@ TEST(SimMission, a_driver_that_gives_up_ends_the_mission_as_failed_not_as_route_
 }
 
 TEST(SimMission, the_route_follower_reports_the_waypoints_it_reached_before_the_time_limit) {
-    if (auto why = CameraRenderer::displayProblem()) GTEST_SKIP() << *why;
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why;
     MissionConfig cfg = smallMission(45);
     cfg.sim.lidar = false;
     SimMission mission(loadSceneShared("A"), cfg);
