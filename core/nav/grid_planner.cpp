@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sitewalk::core::nav {
 
@@ -11,7 +15,8 @@ namespace {
 
 constexpr int kFreeMultiplier = 16;
 constexpr int kEscapeMultiplier = 255;
-constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
+// Below 2^31, so signed SIMD comparisons order every distance correctly.
+constexpr std::uint32_t kUnreached = 0x7FFFFFFFu;
 // Direction d moves by (kDx[d], kDy[d]); 0-3 straight, 4-7 diagonal.
 constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
 constexpr int kDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
@@ -60,8 +65,9 @@ void GridPlanner::prepare(const Costmap2D& map, CellIndex start) {
     ph_ = map.height() + 2;
     const std::size_t n = static_cast<std::size_t>(pw_) * static_cast<std::size_t>(ph_);
     // Sized once per grid size; every cell is written below, so there is no clearing pass.
-    weight_.resize(n);
-    dist_.resize(n);
+    // Four spare cells at the end: the vector loads read a 4-cell window around each neighbour row.
+    weight_.resize(n + 4);
+    dist_.resize(n + 4);
     if (config_.algorithm == PlannerAlgorithm::AStar) state_.assign(n, 0);
     // Walls and the border get distance 0: no step improves on it, so relaxing a step needs
     // no separate test for walls (nor for expanded cells, whose distance is at most the key).
@@ -200,6 +206,45 @@ bool GridPlanner::search(std::uint32_t s, std::uint32_t gi, CellIndex goal, std:
             }
             const bool e = weight[idx + 1] != 0, no = weight[idx + upw] != 0;
             const bool w = weight[idx - 1] != 0, so = weight[idx - upw] != 0;
+#if defined(__SSE2__)
+            if constexpr (!kAStar) {
+                // All eight steps at once: the three neighbour rows as 4-cell windows
+                // [x-1, x+2]; a lane improves when base + units * weight beats its distance
+                // (walls hold 0). Only the improved ones (about one per cell) are queued.
+                const __m128i vbase = _mm_set1_epi32(static_cast<int>(base));
+                const __m128i zero = _mm_setzero_si128();
+                const __m128i diag_units = _mm_setr_epi32(kDiagonalUnits, kStraightUnits, kDiagonalUnits, 0);
+                const __m128i mid_units = _mm_setr_epi32(kStraightUnits, 0, kStraightUnits, 0);
+                alignas(16) std::uint32_t nd[12];
+                auto row = [&](std::uint32_t first, __m128i units, std::uint32_t* out) {
+                    std::uint32_t w4;
+                    std::memcpy(&w4, weight + first, 4);
+                    __m128i wv = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(w4)), zero), zero);
+                    // weight <= 255 and units <= 17: the 16-bit product is exact.
+                    const __m128i v = _mm_add_epi32(vbase, _mm_mullo_epi16(wv, units));
+                    _mm_store_si128(reinterpret_cast<__m128i*>(out), v);
+                    const __m128i old = _mm_loadu_si128(reinterpret_cast<const __m128i*>(dist + first));
+                    return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmplt_epi32(v, old))));
+                };
+                unsigned m = row(idx - upw - 1, diag_units, nd) | (row(idx - 1, mid_units, nd + 4) << 4) |
+                             (row(idx + upw - 1, diag_units, nd + 8) << 8);
+                // Lanes: 0-2 the row below (SW, S, SE), 4 and 6 west and east, 8-10 above (NW,
+                // N, NE); diagonals need both straight cells beside them open.
+                const unsigned allowed = 0x2u | (w && so ? 0x1u : 0u) | (e && so ? 0x4u : 0u) | 0x50u | 0x200u |
+                                         (w && no ? 0x100u : 0u) | (e && no ? 0x400u : 0u);
+                m &= allowed;
+                while (m) {
+                    const int k = __builtin_ctz(m);
+                    m &= m - 1;
+                    const std::uint32_t n = idx + static_cast<std::uint32_t>((k >> 2) - 1) * upw +
+                                            static_cast<std::uint32_t>(k & 3) - 1u;
+                    dist[n] = nd[k];
+                    push(nd[k], n);
+                    ++pending;
+                }
+                continue;
+            }
+#endif
             relax(idx + 1, kStraightUnits, base, true, 1, 0);
             relax(idx + upw, kStraightUnits, base, true, 0, 1);
             relax(idx - 1, kStraightUnits, base, true, -1, 0);
