@@ -2,10 +2,63 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es_ES">
 <context>
+    <name>sitewalk::gui::AiWorker</name>
+    <message>
+        <source>The inspection could not be created in %1: %2. Frames are not being recorded; check the folder in the settings or free some disk space.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A frame could not be saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The analysis cannot start: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame %1 could not be analysed: %2. It is marked failed; Mission ▸ Retry analysis tries again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no answer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The analysis stopped: %1 %n frame(s) wait for analysis; they are kept and analysed when you retry (Mission ▸ Retry analysis) or when Ollama answers again.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::gui::AutonomyWorker</name>
     <message>
-        <source>odometry</source>
-        <translation>odometría</translation>
+        <source>relocalized</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>starting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tracking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>degraded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%n sweep(s) dropped)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -36,10 +89,88 @@
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::CameraRecorder</name>
+    <message>
+        <source>Walk-through with %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot create the inspection folder for the walk-through: %1 Choose a folder you can write to, with free space.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The walk-through stopped storing frames: %1 The %2 frame(s) stored so far are kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::ExportMenu</name>
+    <message>
+        <source>Exported to %1</source>
+        <translation type="unfinished">Exportado a %1</translation>
+    </message>
+    <message>
+        <source>Open an inspection first (File → Open inspection), then export it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An export is already running: wait for it or cancel it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exporting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">Cancelar</translation>
+    </message>
+    <message>
+        <source>Exporting to %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E&amp;xport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;PDF report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;HTML page…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Markdown…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;CSV checklist…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;JSON trace…</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::gui::ExportRunner</name>
     <message>
         <source>The export was cancelled.</source>
         <translation>Se canceló la exportación.</translation>
+    </message>
+    <message>
+        <source>The folder %1 does not exist and cannot be made here. Choose another folder for the export.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SiteWalk cannot write into the folder %1 (%2). Choose a folder you can write to, such as your Documents folder or a USB drive, and export again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The export could not be written to %1: the disk is full (or the file is too big for it). Free some space or choose another drive, then export again.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -469,14 +600,6 @@
         <translation>Elija la carpeta de la inspección que desea abrir.</translation>
     </message>
     <message>
-        <source>Video import is not available in this build yet. Use sitewalk-cli to import, then open the inspection.</source>
-        <translation>La importación de vídeo aún no está disponible en esta versión. Importe con sitewalk-cli y después abra la inspección.</translation>
-    </message>
-    <message>
-        <source>The laptop camera source is not available in this build yet.</source>
-        <translation>La cámara del portátil aún no está disponible en esta versión.</translation>
-    </message>
-    <message>
         <source>No robot link is built into this program.</source>
         <translation>Este programa no incluye ningún enlace con el robot.</translation>
     </message>
@@ -555,6 +678,14 @@ Ollama: %5</translation>
     <message>
         <source>The report can be read but not edited: %1</source>
         <translation>El informe se puede leer pero no editar: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Walk-through with the laptop camera…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the video file to import.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -650,6 +781,190 @@ Ollama: %5</translation>
             <numerusform>Cargados %n puntos de ruta</numerusform>
         </translation>
     </message>
+    <message>
+        <source>&amp;Voxels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the OctoMap voxels on or off (V)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Showing %1 of %2 voxels (thinned evenly to keep the view fast).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Voxels made from the point map (%1 m cubes): no saved OctoMap here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::MediaSources</name>
+    <message numerus="yes">
+        <source>Importing %1: %n frame(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Walk-through started: frames are stored in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Walk-through: %n frame(s) stored</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Walk-through ended: %n frame(s) stored.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>SiteWalk</source>
+        <translation type="unfinished">SiteWalk</translation>
+    </message>
+    <message>
+        <source>Another import or walk-through is running: stop it first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Importing %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">Cancelar</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n frame(s) from the video.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Walk-through: starting the camera…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation type="unfinished">Parar</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::MissionControl</name>
+    <message>
+        <source>The report is written: its findings are in the Report panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The scene&apos;s inspection route is loaded (%n waypoint(s)); press Run route (F5).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Connect a robot first (Robot ▸ Connect), then run the route.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The route has no waypoints: add some on the map with the Waypoints tool (W).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot is not standing (emergency stop or lying down): stand it up (Ctrl+Up), then run the route again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot is not standing: stand it up (Ctrl+Up) before sending it to a goal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analysing the waiting frames again…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Going to the goal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Route started.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>On the way to the goal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>On the way to waypoint %1 of %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reached waypoint %1 of %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The way to waypoint %1 is blocked; trying to get free (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Localization lost: the robot stopped and waits for SLAM to find its place.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Localization is back; the route goes on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Route paused. Resume (F6) goes on from here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Route resumed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Route completed %n time(s); walking it again.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Goal reached.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Route complete: every waypoint reached.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The mission failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Route stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Resume route</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pause route</source>
+        <translation type="unfinished">&amp;Pausar ruta</translation>
+    </message>
+    <message>
+        <source>Retry &amp;analysis of waiting frames</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::MissionPanel</name>
@@ -684,6 +999,29 @@ Ollama: %5</translation>
     <message>
         <source>Add waypoints on the map (Waypoints tool), then run the route.</source>
         <translation>Añada puntos de ruta en el mapa (herramienta Puntos de ruta) y después ejecute la ruta.</translation>
+    </message>
+    <message>
+        <source>Res&amp;ume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;peat the route until stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Walk the route again and again (a patrol) until you stop it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Retry analysis (%n frame(s))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Send the frames that wait or failed to the AI stages again</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -856,6 +1194,26 @@ Ollama: %5</translation>
         <source>Exporting to %1...</source>
         <translation>Exportando a %1...</translation>
     </message>
+    <message>
+        <source>PDF report (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HTML page (*.html)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markdown (*.md)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>JSON trace (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV checklist (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::RobotPanel</name>
@@ -965,6 +1323,17 @@ Ollama: %5</translation>
     <message>
         <source>Lie down</source>
         <translation>Tumbarse</translation>
+    </message>
+    <message>
+        <source>Balance stand</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::SavedMap</name>
+    <message>
+        <source>The saved map %1 cannot be read (%2); the findings are shown without it.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1136,10 +1505,6 @@ Ollama: %5</translation>
         <translation>&amp;Examinar…</translation>
     </message>
     <message>
-        <source>Frames from the default camera are analysed as you walk.</source>
-        <translation>Los fotogramas de la cámara predeterminada se analizan mientras camina.</translation>
-    </message>
-    <message>
         <source>Inspection &amp;folder:</source>
         <translation>&amp;Carpeta de la inspección:</translation>
     </message>
@@ -1158,6 +1523,14 @@ Ollama: %5</translation>
     <message>
         <source>Videos (*.mp4 *.mov *.avi *.mkv);;All files (*)</source>
         <translation>Vídeos (*.mp4 *.mov *.avi *.mkv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Frames from the default camera are stored at the analysis frame rate as you walk, and analysed like the robot&apos;s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No camera found: plug one in or choose another source</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1197,6 +1570,64 @@ Ollama: %5</translation>
     <message>
         <source>Analysis %v/%m</source>
         <translation>Análisis %v/%m</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::ToolbarLabels</name>
+    <message>
+        <source>New</source>
+        <comment>toolbar: new inspection</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <comment>toolbar: open inspection</comment>
+        <translation type="unfinished">Abierto</translation>
+    </message>
+    <message>
+        <source>Video</source>
+        <comment>toolbar: import a video</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <comment>toolbar: walk-through with the laptop camera</comment>
+        <translation type="unfinished">Cámara</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <comment>toolbar: run the route</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <comment>toolbar: pause the route</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End route</source>
+        <comment>toolbar: stop the route (not the emergency stop)</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stand</source>
+        <comment>toolbar: stand up</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lie down</source>
+        <comment>toolbar: lie down</comment>
+        <translation type="unfinished">Tumbarse</translation>
+    </message>
+    <message>
+        <source>Teleop</source>
+        <comment>toolbar: keyboard teleoperation</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Daylight</source>
+        <comment>toolbar: daylight theme</comment>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1355,6 +1786,50 @@ Ollama: %5</translation>
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::VideoImportJob</name>
+    <message>
+        <source>The video file %1 was not found. Check that the drive is plugged in and choose the file again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SiteWalk cannot read %1 as a video: it is not a format it can decode (MP4/H.264, AVI/MJPG, MKV, MOV) or the file is damaged. Copy it again from the camera, or re-encode it (for example: ffmpeg -i input -c:v libx264 output.mp4) and import the new file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot create the inspection folder: %1 Choose a folder you can write to, with free space.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No frame of %1 could be stored: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Import cancelled: the %n frame(s) decoded so far are kept.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 ends early or is damaged after %2 s: the %n frame(s) up to there were imported and kept, and the analysis can run on them. To get the rest, copy the video again from the camera and import it once more.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::VoxelLayer</name>
+    <message>
+        <source>The OctoMap file %1 cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not an OctoMap binary file (.bt) or is damaged; the voxels are drawn from the point map instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::gui::VtkSceneRenderer</name>
     <message>
         <source>The 3D view needs an X display (run under a desktop session or xvfb-run).</source>
@@ -1370,6 +1845,17 @@ Ollama: %5</translation>
     <message>
         <source>Preparing the 3D view…</source>
         <translation>Preparando la vista 3D…</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::WalkThrough</name>
+    <message>
+        <source>No camera found: plug one in or choose another source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The camera stopped: %1. Check its cable, then start the walk-through again.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
