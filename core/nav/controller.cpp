@@ -28,7 +28,15 @@ const char* toString(ControlStatus s) {
     return "?";
 }
 
-PathFollower::PathFollower(ControllerConfig config) : config_(config) {}
+ControllerConfig ControllerConfig::withinRobotLimits() const {
+    ControllerConfig c = *this;
+    c.max_linear = std::clamp(c.max_linear, 0.0, kRobotMaxLinear);
+    c.max_yaw_rate = std::clamp(c.max_yaw_rate, 0.0, kRobotMaxYawRate);
+    c.min_speed = std::min(c.min_speed, c.max_linear);
+    return c;
+}
+
+PathFollower::PathFollower(ControllerConfig config) : config_(config.withinRobotLimits()) {}
 
 void PathFollower::setPath(Path path, std::optional<double> goal_yaw) {
     path_ = std::move(path);

@@ -14,6 +14,11 @@
 
 namespace sitewalk::core::nav {
 
+// The most the Go2 accepts from the controller (sport mode: lateral 1.0 m/s, yaw 4 rad/s;
+// the controller's linear limit applies per axis and in norm, so the lateral bound rules).
+inline constexpr double kRobotMaxLinear = 1.0;   // m/s
+inline constexpr double kRobotMaxYawRate = 4.0;  // rad/s
+
 struct ControllerConfig {
     double max_linear = 0.15;       // m/s, per axis and in norm (the paper's limit)
     double max_yaw_rate = 1.0;      // rad/s
@@ -30,6 +35,9 @@ struct ControllerConfig {
     double min_check_distance = 0.2;// m checked ahead even when slow
     double path_check_distance = 2.0; // m of path ahead checked for new obstacles
     Footprint footprint;
+
+    // The same with the speed limits clamped to what the robot accepts (and not negative).
+    ControllerConfig withinRobotLimits() const;
 };
 
 enum class ControlStatus { NoPath, Following, GoalReached, Blocked };
@@ -48,7 +56,8 @@ public:
     explicit PathFollower(ControllerConfig config = {});
 
     const ControllerConfig& config() const { return config_; }
-    void setConfig(const ControllerConfig& config) { config_ = config; }
+    // Limits above the robot's are clamped (see kRobotMaxLinear); safe between cycles.
+    void setConfig(const ControllerConfig& config) { config_ = config.withinRobotLimits(); }
     // A new path (keeps the current speed for a smooth hand-over). goal_yaw: final heading.
     void setPath(Path path, std::optional<double> goal_yaw = std::nullopt);
     void clear();

@@ -54,7 +54,17 @@ const char* toString(MissionEvent::Type t) {
 }
 
 MissionExecutor::MissionExecutor(ExecutorConfig config)
-    : config_(config), planner_(config.planner), follower_(config.controller), recovery_(config.recovery) {}
+    : config_(config), planner_(config.planner), follower_(config.controller), recovery_(config.recovery) {
+    config_.controller = follower_.config();  // limits as clamped to the robot's
+}
+
+void MissionExecutor::setSpeedLimits(double max_linear, double max_yaw_rate) {
+    ControllerConfig c = config_.controller;
+    c.max_linear = max_linear;
+    c.max_yaw_rate = max_yaw_rate;
+    follower_.setConfig(c);
+    config_.controller = follower_.config();
+}
 
 std::string MissionExecutor::where(const Eigen::Vector2d& p) const {
     char buf[64];

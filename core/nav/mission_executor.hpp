@@ -72,6 +72,9 @@ public:
     void pause();
     void resume();
     void abort();
+    // New speed limits, taking effect on the next tick, also mid-mission (the UI's speed
+    // slider); clamped to the robot's (kRobotMaxLinear, kRobotMaxYawRate).
+    void setSpeedLimits(double max_linear, double max_yaw_rate);
 
     ExecutorOutput tick(const ExecutorInput& in);
 

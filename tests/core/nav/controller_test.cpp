@@ -122,3 +122,18 @@ TEST(Controller, slows_down_beside_obstacles) {
     EXPECT_GT(beside, 0.0);
     EXPECT_NEAR(pose.x, 8.0, 0.1);
 }
+
+TEST(Controller, clamps_limits_above_what_the_robot_accepts) {
+    ControllerConfig cfg;
+    cfg.max_linear = 5.0;
+    cfg.max_yaw_rate = 20.0;
+    cfg.max_accel = 100;
+    PathFollower f(cfg);
+    EXPECT_DOUBLE_EQ(f.config().max_linear, kRobotMaxLinear);
+    EXPECT_DOUBLE_EQ(f.config().max_yaw_rate, kRobotMaxYawRate);
+    f.setPath(resamplePath({{0, 0}, {20, 0}}, 0.05));
+    const ControlOutput out = f.compute({0, 0, 0}, nullptr, 0.05);
+    EXPECT_NEAR(out.cmd.vx, kRobotMaxLinear, 1e-9);
+    EXPECT_DOUBLE_EQ(ControllerConfig{}.max_linear, 0.15);  // the paper's defaults stay
+    EXPECT_DOUBLE_EQ(ControllerConfig{}.max_yaw_rate, 1.0);
+}

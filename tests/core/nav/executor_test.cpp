@@ -144,6 +144,26 @@ TEST(MissionExecutor, pauses_resumes_and_aborts_on_request) {
     EXPECT_EQ(run.count(Type::Aborted), 1);
 }
 
+TEST(MissionExecutor, takes_new_speed_limits_mid_mission_within_the_robots) {
+    SimRun run;
+    run.exec.goTo({8.0, 1.0, 0});
+    run.runFor(6);
+    EXPECT_LE(run.max_speed, 0.15 + 1e-9);  // the paper's default
+    EXPECT_GT(run.max_speed, 0.14);
+    run.exec.setSpeedLimits(0.05, 0.5);
+    run.max_speed = 0;
+    run.runFor(3);
+    EXPECT_LE(run.max_speed, 0.05 + 1e-9);
+    EXPECT_GT(run.max_speed, 0.04);
+    EXPECT_EQ(run.exec.state(), MissionState::Running);
+    run.exec.setSpeedLimits(9.0, 9.0);  // more than the Go2 takes
+    EXPECT_DOUBLE_EQ(run.exec.config().controller.max_linear, kRobotMaxLinear);
+    EXPECT_DOUBLE_EQ(run.exec.config().controller.max_yaw_rate, kRobotMaxYawRate);
+    run.runFor(60);
+    EXPECT_EQ(run.exec.state(), MissionState::Succeeded) << run.exec.lastError();
+    EXPECT_FALSE(run.collided);
+}
+
 TEST(MissionExecutor, repeats_the_route_as_many_times_as_asked) {
     SimRun run;
     Mission m;
