@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "core/nav/occupancy_transform.hpp"
+#include "core/slam/occupancy_grid_builder.hpp"
 #include "core/slam/slam_system.hpp"
 #include "robot/sim/scene_occupancy.hpp"
 #include "robot/sim/sim_world.hpp"
@@ -136,15 +137,35 @@ void NavMotionDriver::onSweep(const robot::sim::LidarSweep& sweep) {
                       floor_z_);
         have_local_ = true;
     }
+    if (options_.slam_map && u.keyframe_added) {
+        core::slam::Points thin;
+        thin.reserve(sweep.cloud.points.size() / 4 + 1);
+        for (std::size_t i = 0; i < sweep.cloud.points.size(); i += 4)
+            if (sweep.cloud.points[i].allFinite()) thin.push_back(sweep.cloud.points[i].cast<double>());
+        kf_clouds_.push_back(std::move(thin));
+        kf_odom_.push_back(odom_at_slam_);
+    }
     if (options_.slam_map && (u.keyframe_added || u.loop_closed)) rebuildGlobalFromSlam(u.stamp.seconds());
 }
 
 void NavMotionDriver::rebuildGlobalFromSlam(double now_s) {
     if (now_s - last_rebuild_s_ < options_.map_rebuild_period) return;
     last_rebuild_s_ = now_s;
-    const core::slam::OccupancyGrid grid = slam_->occupancyGrid();
+    const std::vector<core::Pose3> poses = slam_->keyframePoses();
+    const std::size_t n = std::min(poses.size(), kf_clouds_.size());
+    if (n == 0) return;
+    std::vector<const core::slam::Points*> clouds;
+    std::vector<core::Pose3> sensors;
+    for (std::size_t i = 0; i < n; ++i) {
+        clouds.push_back(&kf_clouds_[i]);
+        const core::Pose2 planar = core::toPose2(options_.start_pose * poses[i]);
+        sensors.push_back(levelled(planar, kf_odom_[i]) * options_.lidar_extrinsic);
+    }
+    core::slam::GridConfig cfg;
+    cfg.floor_z = floor_z_;  // scene frame
+    const core::slam::OccupancyGrid grid = core::slam::buildOccupancyGrid(clouds, sensors, cfg);
     if (grid.empty()) return;
-    global_ = global_builder_.build(transformGrid(grid, core::toPose2(options_.start_pose), site_, 0.05));
+    global_ = global_builder_.build(transformGrid(grid, core::Pose2{0, 0, 0}, site_, 0.05));
     ++stats_.map_rebuilds;
 }
 

@@ -5,8 +5,11 @@
 // the simulator's ground truth (default) or SLAM: core/slam's SlamSystem runs on the sweeps
 // and the executor gets its pose (carried forward between sweeps by the robot's odometry);
 // while SLAM reports tracking lost the executor gets no pose and the robot stands. The global
-// costmap is the scene's ground-truth occupancy, or with `slam_map` the occupancy grid SLAM
-// builds as it goes (unknown space allowed). The SLAM map frame is the base where mapping
+// costmap is the scene's ground-truth occupancy, or with `slam_map` an occupancy grid of
+// SLAM's keyframes (unknown space allowed): the keyframe sweeps placed at SLAM's keyframe
+// poses (loop closures move them) with the height, roll and pitch the robot measures, since
+// a few centimetres of SLAM height error put the floor into the obstacle band (SlamSystem's
+// own occupancyGrid() does that today). The SLAM map frame is the base where mapping
 // started; `start_pose` (where the robot was put down on the site) ties it to the scene.
 // Runs on the mission's thread; the outcome says which waypoints were reached and why not.
 #include <memory>
@@ -18,6 +21,7 @@
 #include "core/nav/global_costmap.hpp"
 #include "core/nav/local_costmap.hpp"
 #include "core/nav/mission_executor.hpp"
+#include "core/slam/preprocessing.hpp"
 #include "robot/sim/motion_driver.hpp"
 #include "robot/sim/scene.hpp"
 
@@ -97,6 +101,8 @@ private:
     double last_rebuild_s_ = -1e9;
     std::size_t keyframes_at_rebuild_ = 0;
     std::vector<double> slam_ms_, pose_err_;
+    std::vector<core::slam::Points> kf_clouds_;  // sensor frame, thinned
+    std::vector<core::Pose3> kf_odom_;           // robot odometry at each keyframe
 };
 
 }  // namespace sitewalk::cli

@@ -100,11 +100,13 @@ struct NavRun {
 };
 
 // Runs the mission in `world` with a nav driver that only knows `map` (the scene file).
-NavRun runNav(const Scene& world, const Scene& map, NavLocalization loc, double seconds, double blind_from_s = -1) {
+NavRun runNav(const Scene& world, const Scene& map, NavLocalization loc, double seconds, double blind_from_s = -1,
+              bool slam_map = false) {
     auto shared = std::make_shared<const Scene>(world);
     SimMission mission(shared, missionConfig(seconds));
     NavDriverOptions o;
     o.localization = loc;
+    o.slam_map = slam_map;
     o.lidar_extrinsic = mission.world().lidarExtrinsic();
     o.start_pose = mission.world().gtBasePose();
     auto watched = std::make_unique<Watched>(std::make_unique<NavMotionDriver>(map, o), world);
@@ -149,6 +151,16 @@ TEST(NavDriver, with_slam_it_navigates_on_the_slam_pose_and_stays_close_to_the_t
     EXPECT_LT(r.stats.pose_error_max, 0.3) << "RMS " << r.stats.pose_error_rms;
     RecordProperty("pose_error_rms_m", std::to_string(r.stats.pose_error_rms));
     RecordProperty("pose_error_max_m", std::to_string(r.stats.pose_error_max));
+}
+
+TEST(NavDriver, mapping_as_it_goes_it_plans_on_the_slam_keyframe_map_and_reaches_the_goals) {
+    if (auto why = CameraRenderer::displayProblem()) FAIL() << *why;
+    const Scene scene = firstLeg();
+    const NavRun r = runNav(scene, scene, NavLocalization::Slam, 150, -1, /*slam_map=*/true);
+    EXPECT_TRUE(r.summary.route_completed) << r.summary.failure;
+    EXPECT_FALSE(r.collided);
+    EXPECT_GT(r.stats.map_rebuilds, 2);  // the map grew while it walked
+    EXPECT_LT(r.stats.pose_error_max, 0.3);
 }
 
 TEST(NavDriver, when_slam_loses_tracking_the_robot_stops_and_the_mission_fails_honestly) {
