@@ -793,6 +793,56 @@ Ollama: %5</source>
         <source>Voxels made from the point map (%1 m cubes): no saved OctoMap here.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Navigate</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waypoints</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Top-down</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <comment>map tool: reset the view</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Voxels</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete waypoint</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save route</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load route</source>
+        <comment>map tool</comment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::MediaSources</name>

@@ -92,66 +92,66 @@
     <name>sitewalk::gui::CameraRecorder</name>
     <message>
         <source>Walk-through with %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Recorrido con %1</translation>
     </message>
     <message>
         <source>Cannot create the inspection folder for the walk-through: %1 Choose a folder you can write to, with free space.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede crear la carpeta de la inspección para el recorrido: %1 Elija una carpeta en la que pueda escribir y con espacio libre.</translation>
     </message>
     <message>
         <source>The walk-through stopped storing frames: %1 The %2 frame(s) stored so far are kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>El recorrido dejó de guardar fotogramas: %1 Se conservan los %2 fotogramas guardados hasta ahora.</translation>
     </message>
 </context>
 <context>
     <name>sitewalk::gui::ExportMenu</name>
     <message>
         <source>Exported to %1</source>
-        <translation type="unfinished">Exportado a %1</translation>
+        <translation>Exportado a %1</translation>
     </message>
     <message>
         <source>Open an inspection first (File → Open inspection), then export it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Abra primero una inspección (Archivo → Abrir inspección) y después expórtela.</translation>
     </message>
     <message>
         <source>An export is already running: wait for it or cancel it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ya hay una exportación en curso: espere a que termine o cancélela.</translation>
     </message>
     <message>
         <source>Exporting…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportando…</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Cancelar</translation>
+        <translation>Cancelar</translation>
     </message>
     <message>
         <source>Exporting to %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportando a %1…</translation>
     </message>
     <message>
         <source>E&amp;xport</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;xportar</translation>
     </message>
     <message>
         <source>&amp;PDF report…</source>
-        <translation type="unfinished"></translation>
+        <translation>Informe &amp;PDF…</translation>
     </message>
     <message>
         <source>&amp;HTML page…</source>
-        <translation type="unfinished"></translation>
+        <translation>Página &amp;HTML…</translation>
     </message>
     <message>
         <source>&amp;Markdown…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Markdown…</translation>
     </message>
     <message>
         <source>&amp;CSV checklist…</source>
-        <translation type="unfinished"></translation>
+        <translation>Lista de comprobación &amp;CSV…</translation>
     </message>
     <message>
         <source>&amp;JSON trace…</source>
-        <translation type="unfinished"></translation>
+        <translation>Traza &amp;JSON…</translation>
     </message>
 </context>
 <context>
@@ -162,15 +162,15 @@
     </message>
     <message>
         <source>The folder %1 does not exist and cannot be made here. Choose another folder for the export.</source>
-        <translation type="unfinished"></translation>
+        <translation>La carpeta %1 no existe y no se puede crear aquí. Elija otra carpeta para la exportación.</translation>
     </message>
     <message>
         <source>SiteWalk cannot write into the folder %1 (%2). Choose a folder you can write to, such as your Documents folder or a USB drive, and export again.</source>
-        <translation type="unfinished"></translation>
+        <translation>SiteWalk no puede escribir en la carpeta %1 (%2). Elija una carpeta en la que pueda escribir, como su carpeta Documentos o una memoria USB, y vuelva a exportar.</translation>
     </message>
     <message>
         <source>The export could not be written to %1: the disk is full (or the file is too big for it). Free some space or choose another drive, then export again.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pudo escribir la exportación en %1: el disco está lleno (o el archivo es demasiado grande para él). Libere espacio o elija otra unidad y vuelva a exportar.</translation>
     </message>
 </context>
 <context>
@@ -681,11 +681,11 @@ Ollama: %5</translation>
     </message>
     <message>
         <source>&amp;Walk-through with the laptop camera…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Recorrido con la cámara del portátil…</translation>
     </message>
     <message>
         <source>Choose the video file to import.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija el archivo de vídeo que quiere importar.</translation>
     </message>
 </context>
 <context>
@@ -783,78 +783,128 @@ Ollama: %5</translation>
     </message>
     <message>
         <source>&amp;Voxels</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vóxeles</translation>
     </message>
     <message>
         <source>Show the OctoMap voxels on or off (V)</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar u ocultar los vóxeles de OctoMap (V)</translation>
     </message>
     <message>
         <source>Showing %1 of %2 voxels (thinned evenly to keep the view fast).</source>
-        <translation type="unfinished"></translation>
+        <translation>Se muestran %1 de %2 vóxeles (aclarados de forma uniforme para que la vista siga siendo rápida).</translation>
     </message>
     <message>
         <source>Voxels made from the point map (%1 m cubes): no saved OctoMap here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vóxeles hechos a partir del mapa de puntos (cubos de %1 m): aquí no hay ningún OctoMap guardado.</translation>
+    </message>
+    <message>
+        <source>Navigate</source>
+        <comment>map tool</comment>
+        <translation>Navegar</translation>
+    </message>
+    <message>
+        <source>Goal</source>
+        <comment>map tool</comment>
+        <translation>Objetivo</translation>
+    </message>
+    <message>
+        <source>Waypoints</source>
+        <comment>map tool</comment>
+        <translation>Puntos</translation>
+    </message>
+    <message>
+        <source>Top-down</source>
+        <comment>map tool</comment>
+        <translation>Cenital</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <comment>map tool</comment>
+        <translation>Seguir</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <comment>map tool: reset the view</comment>
+        <translation>Vista</translation>
+    </message>
+    <message>
+        <source>Voxels</source>
+        <comment>map tool</comment>
+        <translation>Vóxeles</translation>
+    </message>
+    <message>
+        <source>Delete waypoint</source>
+        <comment>map tool</comment>
+        <translation>Borrar punto</translation>
+    </message>
+    <message>
+        <source>Save route</source>
+        <comment>map tool</comment>
+        <translation>Guardar ruta</translation>
+    </message>
+    <message>
+        <source>Load route</source>
+        <comment>map tool</comment>
+        <translation>Cargar ruta</translation>
     </message>
 </context>
 <context>
     <name>sitewalk::gui::MediaSources</name>
     <message numerus="yes">
         <source>Importing %1: %n frame(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Importando %1: %n fotograma</numerusform>
+            <numerusform>Importando %1: %n fotogramas</numerusform>
         </translation>
     </message>
     <message>
         <source>Walk-through started: frames are stored in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Recorrido iniciado: los fotogramas se guardan en %1</translation>
     </message>
     <message numerus="yes">
         <source>Walk-through: %n frame(s) stored</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Recorrido: %n fotograma guardado</numerusform>
+            <numerusform>Recorrido: %n fotogramas guardados</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Walk-through ended: %n frame(s) stored.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Recorrido terminado: %n fotograma guardado.</numerusform>
+            <numerusform>Recorrido terminado: %n fotogramas guardados.</numerusform>
         </translation>
     </message>
     <message>
         <source>SiteWalk</source>
-        <translation type="unfinished">SiteWalk</translation>
+        <translation>SiteWalk</translation>
     </message>
     <message>
         <source>Another import or walk-through is running: stop it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ya hay una importación o un recorrido en curso: deténgalo primero.</translation>
     </message>
     <message>
         <source>Importing %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Importando %1…</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Cancelar</translation>
+        <translation>Cancelar</translation>
     </message>
     <message numerus="yes">
         <source>Imported %n frame(s) from the video.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Se importó %n fotograma del vídeo.</numerusform>
+            <numerusform>Se importaron %n fotogramas del vídeo.</numerusform>
         </translation>
     </message>
     <message>
         <source>Walk-through: starting the camera…</source>
-        <translation type="unfinished"></translation>
+        <translation>Recorrido: iniciando la cámara…</translation>
     </message>
     <message>
         <source>Stop</source>
-        <translation type="unfinished">Parar</translation>
+        <translation>Detener</translation>
     </message>
 </context>
 <context>
@@ -1196,23 +1246,23 @@ Ollama: %5</translation>
     </message>
     <message>
         <source>PDF report (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Informe PDF (*.pdf)</translation>
     </message>
     <message>
         <source>HTML page (*.html)</source>
-        <translation type="unfinished"></translation>
+        <translation>Página HTML (*.html)</translation>
     </message>
     <message>
         <source>Markdown (*.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>Markdown (*.md)</translation>
     </message>
     <message>
         <source>JSON trace (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Traza JSON (*.json)</translation>
     </message>
     <message>
         <source>CSV checklist (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Lista de comprobación CSV (*.csv)</translation>
     </message>
 </context>
 <context>
@@ -1333,7 +1383,7 @@ Ollama: %5</translation>
     <name>sitewalk::gui::SavedMap</name>
     <message>
         <source>The saved map %1 cannot be read (%2); the findings are shown without it.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede leer el mapa guardado %1 (%2); los hallazgos se muestran sin él.</translation>
     </message>
 </context>
 <context>
@@ -1526,11 +1576,11 @@ Ollama: %5</translation>
     </message>
     <message>
         <source>Frames from the default camera are stored at the analysis frame rate as you walk, and analysed like the robot&apos;s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Los fotogramas de la cámara predeterminada se guardan a la frecuencia de análisis mientras camina, y se analizan como los del robot.</translation>
     </message>
     <message>
         <source>No camera found: plug one in or choose another source</source>
-        <translation type="unfinished"></translation>
+        <translation>No se encontró ninguna cámara: conecte una o elija otra fuente</translation>
     </message>
 </context>
 <context>
@@ -1577,57 +1627,57 @@ Ollama: %5</translation>
     <message>
         <source>New</source>
         <comment>toolbar: new inspection</comment>
-        <translation type="unfinished"></translation>
+        <translation>Nueva</translation>
     </message>
     <message>
         <source>Open</source>
         <comment>toolbar: open inspection</comment>
-        <translation type="unfinished">Abierto</translation>
+        <translation>Abrir</translation>
     </message>
     <message>
         <source>Video</source>
         <comment>toolbar: import a video</comment>
-        <translation type="unfinished"></translation>
+        <translation>Vídeo</translation>
     </message>
     <message>
         <source>Camera</source>
         <comment>toolbar: walk-through with the laptop camera</comment>
-        <translation type="unfinished">Cámara</translation>
+        <translation>Cámara</translation>
     </message>
     <message>
         <source>Run</source>
         <comment>toolbar: run the route</comment>
-        <translation type="unfinished"></translation>
+        <translation>Ejecutar</translation>
     </message>
     <message>
         <source>Pause</source>
         <comment>toolbar: pause the route</comment>
-        <translation type="unfinished"></translation>
+        <translation>Pausa</translation>
     </message>
     <message>
         <source>End route</source>
         <comment>toolbar: stop the route (not the emergency stop)</comment>
-        <translation type="unfinished"></translation>
+        <translation>Fin ruta</translation>
     </message>
     <message>
         <source>Stand</source>
         <comment>toolbar: stand up</comment>
-        <translation type="unfinished"></translation>
+        <translation>De pie</translation>
     </message>
     <message>
         <source>Lie down</source>
         <comment>toolbar: lie down</comment>
-        <translation type="unfinished">Tumbarse</translation>
+        <translation>Tumbar</translation>
     </message>
     <message>
         <source>Teleop</source>
         <comment>toolbar: keyboard teleoperation</comment>
-        <translation type="unfinished"></translation>
+        <translation>Teleop.</translation>
     </message>
     <message>
         <source>Daylight</source>
         <comment>toolbar: daylight theme</comment>
-        <translation type="unfinished"></translation>
+        <translation>Luz día</translation>
     </message>
 </context>
 <context>
@@ -1789,32 +1839,32 @@ Ollama: %5</translation>
     <name>sitewalk::gui::VideoImportJob</name>
     <message>
         <source>The video file %1 was not found. Check that the drive is plugged in and choose the file again.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se encontró el archivo de vídeo %1. Compruebe que la unidad está conectada y vuelva a elegir el archivo.</translation>
     </message>
     <message>
         <source>SiteWalk cannot read %1 as a video: it is not a format it can decode (MP4/H.264, AVI/MJPG, MKV, MOV) or the file is damaged. Copy it again from the camera, or re-encode it (for example: ffmpeg -i input -c:v libx264 output.mp4) and import the new file.</source>
-        <translation type="unfinished"></translation>
+        <translation>SiteWalk no puede leer %1 como vídeo: no es un formato que sepa decodificar (MP4/H.264, AVI/MJPG, MKV, MOV) o el archivo está dañado. Cópielo de nuevo desde la cámara, o vuelva a codificarlo (por ejemplo: ffmpeg -i entrada -c:v libx264 salida.mp4) e importe el archivo nuevo.</translation>
     </message>
     <message>
         <source>Cannot create the inspection folder: %1 Choose a folder you can write to, with free space.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede crear la carpeta de la inspección: %1 Elija una carpeta en la que pueda escribir y con espacio libre.</translation>
     </message>
     <message>
         <source>No frame of %1 could be stored: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pudo guardar ningún fotograma de %1: %2</translation>
     </message>
     <message numerus="yes">
         <source>Import cancelled: the %n frame(s) decoded so far are kept.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Importación cancelada: se conserva el %n fotograma decodificado hasta ahora.</numerusform>
+            <numerusform>Importación cancelada: se conservan los %n fotogramas decodificados hasta ahora.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%1 ends early or is damaged after %2 s: the %n frame(s) up to there were imported and kept, and the analysis can run on them. To get the rest, copy the video again from the camera and import it once more.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 termina antes de tiempo o está dañado a partir de %2 s: se importó y se conserva el %n fotograma hasta ese punto, y el análisis puede trabajar con él. Para obtener el resto, copie de nuevo el vídeo desde la cámara e impórtelo otra vez.</numerusform>
+            <numerusform>%1 termina antes de tiempo o está dañado a partir de %2 s: se importaron y se conservan los %n fotogramas hasta ese punto, y el análisis puede trabajar con ellos. Para obtener el resto, copie de nuevo el vídeo desde la cámara e impórtelo otra vez.</numerusform>
         </translation>
     </message>
 </context>
@@ -1822,11 +1872,11 @@ Ollama: %5</translation>
     <name>sitewalk::gui::VoxelLayer</name>
     <message>
         <source>The OctoMap file %1 cannot be read.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede leer el archivo OctoMap %1.</translation>
     </message>
     <message>
         <source>%1 is not an OctoMap binary file (.bt) or is damaged; the voxels are drawn from the point map instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es un archivo binario de OctoMap (.bt) o está dañado; los vóxeles se dibujan a partir del mapa de puntos.</translation>
     </message>
 </context>
 <context>
@@ -1851,11 +1901,11 @@ Ollama: %5</translation>
     <name>sitewalk::gui::WalkThrough</name>
     <message>
         <source>No camera found: plug one in or choose another source</source>
-        <translation type="unfinished"></translation>
+        <translation>No se encontró ninguna cámara: conecte una o elija otra fuente</translation>
     </message>
     <message>
         <source>The camera stopped: %1. Check its cable, then start the walk-through again.</source>
-        <translation type="unfinished"></translation>
+        <translation>La cámara se detuvo: %1. Revise su cable y vuelva a iniciar el recorrido.</translation>
     </message>
 </context>
 <context>

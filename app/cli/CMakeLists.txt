@@ -14,6 +14,7 @@ add_executable(sitewalk-cli
   bench_plan.cpp
   nav_motion_driver.cpp
   bench_slam.cpp
+  bench_slam_backend.cpp
   cmd_analyze.cpp
   analysis_options.cpp
   bench_pipeline.cpp

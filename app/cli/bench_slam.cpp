@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/cli/bench.hpp"
+#include "app/cli/bench_slam_backend.hpp"
 #include "core/slam/slam_system.hpp"
 #include "robot/sim/sim_sequence.hpp"
 
@@ -220,6 +221,7 @@ int benchSlam(const QStringList& args) {
         if (args[i] == "--max-seconds") max_seconds = args[i + 1].toDouble();
         if (args[i] == "--sequences") names = args[i + 1].split(',');
     }
+    if (args.contains("--backend-only")) names.clear();  // loop closure / long run only (bench_slam_backend)
     nlohmann::json out;
     out["benchmark"] = "slam";
     out["cpu_time"] = "thread CPU time per sweep, one core";
@@ -253,6 +255,8 @@ int benchSlam(const QStringList& args) {
         if (!json) std::printf("%s: %s\n", name.toUtf8().constData(), entry.dump().c_str());
         std::fflush(stdout);
     }
+    if (!args.contains("--no-backend")) out["backend"] = benchSlamBackend(args);
+    if (!json && out.contains("backend")) std::printf("backend: %s\n", out["backend"].dump().c_str());
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     out["peak_rss_mb"] = static_cast<double>(ru.ru_maxrss) / 1024.0;

@@ -6,8 +6,10 @@ add_library(sitewalk_gui STATIC
   app_settings.cpp app_settings.hpp
   autonomy_worker.cpp autonomy_worker.hpp
   camera_panel.cpp camera_panel.hpp
+  camera_recorder.cpp camera_recorder.hpp
   findings_panel.cpp findings_panel.hpp
   inspection_reader.cpp inspection_reader.hpp
+  job_progress.cpp job_progress.hpp
   language.cpp language.hpp
   latency_probe.cpp latency_probe.hpp
   link_factory.cpp link_factory.hpp
@@ -16,27 +18,38 @@ add_library(sitewalk_gui STATIC
   map_accumulator.cpp map_accumulator.hpp
   map_scene.cpp map_scene.hpp
   map_view.cpp map_view.hpp
+  media_sources.cpp media_sources.hpp
   mission_panel.cpp mission_panel.hpp
   ollama_probe.cpp ollama_probe.hpp
   orbit_camera.cpp orbit_camera.hpp
   render_worker.cpp render_worker.hpp
   robot_panel.cpp robot_panel.hpp
   robot_worker.cpp robot_worker.hpp
+  saved_map.cpp saved_map.hpp
   settings_dialog.cpp settings_dialog.hpp
   start_dialog.cpp start_dialog.hpp
   status_indicators.cpp status_indicators.hpp
   teleop.cpp teleop.hpp
   theme.cpp theme.hpp
+  toolbar_labels.cpp toolbar_labels.hpp
   trace_labels.cpp trace_labels.hpp
   trace_panel.cpp trace_panel.hpp
   verdict.cpp verdict.hpp
   verdict_timeline.cpp verdict_timeline.hpp
+  video_import.cpp video_import.hpp
+  voxel_layer.cpp voxel_layer.hpp
   vtk_scene_renderer.cpp vtk_scene_renderer.hpp
   vtk_view.cpp vtk_view.hpp
+  walk_through.cpp walk_through.hpp
   waypoint_list.cpp waypoint_list.hpp
 )
+# The laptop camera (walk-through on foot) needs Qt Multimedia: Debian's qt6-multimedia-dev.
+if(NOT TARGET Qt6::Multimedia)
+  message(FATAL_ERROR "Qt 6 Multimedia not found: install the Debian package qt6-multimedia-dev (scripts/setup.sh does).")
+endif()
 target_link_libraries(sitewalk_gui PUBLIC sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version
-                      Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network Qt6::Concurrent
+                      sitewalk_app_common
+                      Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network Qt6::Concurrent Qt6::Multimedia
                       VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore
                       VTK::RenderingCore VTK::RenderingOpenGL2)
 target_include_directories(sitewalk_gui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -88,7 +88,9 @@ void InspectionReader::open(const std::filesystem::path& dir, std::function<void
                     return s;
                 }
                 *store = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
-                return readSnapshot(**store);
+                InspectionSnapshot snap = readSnapshot(**store);
+                snap.map = loadSavedMap(**store);
+                return snap;
             } catch (const std::exception& e) {
                 s.error = QCoreApplication::translate("sitewalk::gui::InspectionReader", "Could not open the inspection: %1").arg(QString::fromUtf8(e.what()));
             }

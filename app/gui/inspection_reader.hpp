@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/gui/saved_map.hpp"
 #include "app/gui/verdict.hpp"
 #include "core/store/inspection_store.hpp"
 
@@ -25,6 +26,7 @@ struct InspectionSnapshot {
     std::vector<FrameVerdict> verdicts;          // one per frame, frame order
     std::optional<core::ReportRecord> report;    // the newest report
     std::vector<core::FindingRecord> findings;   // of that report (all when no report)
+    SavedMap map;                                // the saved SLAM map, read by open() only
     QString error;                               // non-empty when it failed
 };
 

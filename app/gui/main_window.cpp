@@ -18,6 +18,7 @@
 #include "app/gui/autonomy_worker.hpp"
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
+#include "app/gui/job_progress.hpp"
 #include "app/gui/language.hpp"
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/map_view.hpp"
@@ -26,9 +27,11 @@
 #include "app/gui/robot_panel.hpp"
 #include "app/gui/status_indicators.hpp"
 #include "app/gui/theme.hpp"
+#include "app/gui/toolbar_labels.hpp"
 #include "app/gui/trace_panel.hpp"
 #include "app/gui/verdict_timeline.hpp"
 #ifdef SITEWALK_HAVE_REVIEW_PANEL
+#include "app/gui/review/export_menu.hpp"
 #include "app/gui/review/review_panel.hpp"
 #endif
 
@@ -73,8 +76,14 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
             if (s.error.isEmpty()) timeline_->setFrames(s.verdicts);
         });
     });
+    // File → Export: a format per entry; Ctrl+E opens the same choice where the window is.
+    auto* exports = new ExportMenu(review, export_jobs_, this);
+    export_menu_ = exports;
+    file_menu_->insertMenu(export_, exports);
+    file_menu_->removeAction(export_);
     export_->setEnabled(true);
-    connect(export_, &QAction::triggered, review, [review] { review->exportWithDialog(core::review::ExportFormat{}); });
+    connect(exports, &ExportMenu::message, this, &MainWindow::say);
+    connect(export_, &QAction::triggered, this, [this, exports] { exports->popup(mapToGlobal(rect().center())); });
 #endif
 
     // The autonomy worker (display map; SLAM and the mission plug in there) on its thread.
@@ -164,6 +173,10 @@ void MainWindow::buildPanels() {
     resizeDocks({map_dock_, mission_dock_}, {560, 200}, Qt::Vertical);
     resizeDocks({camera_dock_, trace_dock_}, {330, 430}, Qt::Vertical);
     indicators_ = new StatusIndicators(statusBar());
+    jobs_ = new JobProgress(statusBar());
+    export_jobs_ = new JobProgress(statusBar());
+    statusBar()->addPermanentWidget(jobs_);
+    statusBar()->addPermanentWidget(export_jobs_);
     connect(map_, &MapView::message, this, &MainWindow::say);
 }
 
@@ -179,6 +192,7 @@ void MainWindow::buildActions() {
     start_ = make(QKeySequence::New);
     open_ = make(QKeySequence::Open);
     import_ = make(QKeySequence(Qt::CTRL | Qt::Key_I));
+    camera_action_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
     export_ = make(QKeySequence(Qt::CTRL | Qt::Key_E));
     export_->setEnabled(false);  // the exporter arrives with the review panel
     quit_ = make(QKeySequence::Quit);
@@ -222,11 +236,15 @@ void MainWindow::buildActions() {
     for (auto* a : {stand_, lie_, teleop_}) safety_bar_->addAction(a);
     safety_bar_->addSeparator();
     safety_bar_->addAction(daylight_);
+    using L = ToolbarLabels::Label;
+    new ToolbarLabels(safety_bar_, {{start_, L::New}, {open_, L::Open}, {run_, L::Run}, {pause_, L::Pause},
+                                    {stop_route_, L::StopRoute}, {stand_, L::Stand}, {lie_, L::Lie},
+                                    {teleop_, L::Teleop}, {daylight_, L::Daylight}});
 }
 
 void MainWindow::buildMenus() {
     file_menu_ = menuBar()->addMenu(QString());
-    file_menu_->addActions({start_, open_, import_});
+    file_menu_->addActions({start_, open_, import_, camera_action_});
     file_menu_->addSeparator();
     file_menu_->addAction(export_);
     file_menu_->addSeparator();
@@ -238,6 +256,8 @@ void MainWindow::buildMenus() {
         view_menu_->addAction(d->toggleViewAction());
     view_menu_->addSeparator();
     view_menu_->addActions({daylight_, large_, full_screen_, reset_layout_});
+    view_menu_->addSeparator();
+    view_menu_->addAction(map_->voxelsAction());
     robot_menu_ = menuBar()->addMenu(QString());
     robot_menu_->addAction(estop_);
     robot_menu_->addSeparator();
@@ -271,6 +291,7 @@ void MainWindow::retranslate() {
     start_->setText(tr("&New inspection…"));
     open_->setText(tr("&Open inspection…"));
     import_->setText(tr("&Import video…"));
+    camera_action_->setText(tr("&Walk-through with the laptop camera…"));
     export_->setText(tr("&Export report…"));
     quit_->setText(tr("&Quit"));
     settings_action_->setText(tr("&Settings…"));

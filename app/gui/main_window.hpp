@@ -26,6 +26,8 @@ namespace sitewalk::gui {
 class AutonomyWorker;
 class CameraPanel;
 class FindingsPanel;
+class JobProgress;
+class MediaSources;
 class LanguageManager;
 class LatencyProbe;
 class MapView;
@@ -67,6 +69,12 @@ public:
     const InspectionSnapshot& snapshot() const { return snapshot_; }
     const AppSettings& settings() const { return settings_; }
     LanguageManager* languages() const { return languages_; }
+    // Video import and the laptop-camera walk-through; their progress and the export's.
+    MediaSources* mediaSources() const { return media_; }
+    JobProgress* jobProgress() const { return jobs_; }
+    JobProgress* exportProgress() const { return export_jobs_; }
+    QMenu* exportMenu() const { return export_menu_; }
+    QToolBar* safetyBar() const { return safety_bar_; }
 
     // The review engineer's findings editor takes the Report dock's place.
     void setReportWidget(QWidget* widget);
@@ -153,6 +161,10 @@ private:
     bool first_show_ = true, restored_layout_ = false;
     core::Id selected_finding_ = 0;
     QWidget* review_ = nullptr;
+    MediaSources* media_ = nullptr;
+    JobProgress *jobs_ = nullptr, *export_jobs_ = nullptr;
+    QMenu* export_menu_ = nullptr;
+    QAction* camera_action_ = nullptr;
 };
 
 }  // namespace sitewalk::gui

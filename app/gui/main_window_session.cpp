@@ -15,6 +15,8 @@
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/map_view.hpp"
+#include "app/gui/media_sources.hpp"
+#include "app/gui/walk_through.hpp"
 #include "app/gui/mission_panel.hpp"
 #include "app/gui/ollama_probe.hpp"
 #include "app/gui/robot_panel.hpp"
@@ -42,6 +44,28 @@ void MainWindow::wirePanels() {
         c.path = QFileDialog::getOpenFileName(this, tr("Import a video"), QString(),
                                               tr("Videos (*.mp4 *.mov *.avi *.mkv);;All files (*)"));
         if (!c.path.isEmpty()) start(c);
+    });
+    connect(camera_action_, &QAction::triggered, this, [this] {
+        StartChoice c;
+        c.kind = StartChoice::Kind::Camera;
+        start(c);
+    });
+    // Video import and the camera walk-through make inspections; the window opens them.
+    media_ = new MediaSources(this, jobs_);
+    connect(media_, &MediaSources::message, this, &MainWindow::say);
+    connect(media_, &MediaSources::openRequested, this, &MainWindow::openInspection);
+    connect(media_, &MediaSources::liveImage, this, [this](const QImage& img) {
+        FrameVerdict v;
+        v.index = -1;
+        camera_->showFrame(img, v, true);
+    });
+    connect(media_, &MediaSources::framesAdded, this, [this] {
+        reader_->refresh([this](InspectionSnapshot s) {
+            if (!s.error.isEmpty()) return;
+            snapshot_.frames = std::move(s.frames);
+            snapshot_.verdicts = s.verdicts;
+            timeline_->setFrames(snapshot_.verdicts);
+        });
     });
     connect(quit_, &QAction::triggered, this, &QWidget::close);
     connect(settings_action_, &QAction::triggered, this, &MainWindow::openSettings);
@@ -150,6 +174,10 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
             where[f.id] = f.pose->translation();
         }
     map_->setTrajectory(path);
+    // The saved SLAM map (PCD points, OctoMap voxels) when the folder has one.
+    map_->setMapPoints(snapshot_.map.points ? snapshot_.map.points
+                                            : std::make_shared<const std::vector<Eigen::Vector3f>>());
+    map_->setVoxels(snapshot_.map.voxels);
     std::vector<FindingMarker> markers;
     for (const auto& f : snapshot_.findings)
         for (core::Id id : f.frame_ids)
@@ -171,6 +199,7 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
     retranslate();
     say(tr("Opened %1: %n frame(s)", nullptr, static_cast<int>(snapshot_.frames.size()))
             .arg(QString::fromStdString(snapshot_.info.site)));
+    if (!snapshot_.map.note.isEmpty()) say(snapshot_.map.note);
     emit inspectionOpened(QString());
 }
 
@@ -217,7 +246,7 @@ void MainWindow::selectFinding(core::Id finding_id, int entry_number) {
 }
 
 void MainWindow::showStartDialog() {
-    StartDialog dialog(settings_, services_.scenes, services_.camera_available, this);
+    StartDialog dialog(settings_, services_.scenes, services_.camera_available || WalkThrough::cameraAvailable(), this);
     if (dialog.exec() != QDialog::Accepted) return;
     start(dialog.choice());
 }
@@ -231,10 +260,14 @@ void MainWindow::start(const StartChoice& choice) {
                 openInspection(choice.path);
             return;
         case StartChoice::Kind::Video:
-            say(tr("Video import is not available in this build yet. Use sitewalk-cli to import, then open the inspection."));
+            if (choice.path.isEmpty())
+                say(tr("Choose the video file to import."));
+            else
+                media_->importVideo(choice.path, settings_.frame_rate);
             return;
         case StartChoice::Kind::Camera:
-            say(tr("The laptop camera source is not available in this build yet."));
+            stopRobot();
+            media_->startCamera(settings_.frame_rate);
             return;
         case StartChoice::Kind::Simulator:
             settings_.scene = choice.scene;

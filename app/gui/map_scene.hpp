@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/gui/voxel_layer.hpp"
 #include "core/types/pose.hpp"
 
 namespace sitewalk::gui {
@@ -31,6 +32,11 @@ struct MapScene {
     std::optional<core::Pose2> goal;
     std::vector<FindingMarker> findings;
     bool show_grid = true;
+    // OctoMap voxels: from the saved .bt when there is one, else made from `points` at
+    // live_voxel_size on the render thread. Drawn only when show_voxels.
+    std::shared_ptr<const VoxelSet> voxels;
+    bool show_voxels = false;
+    double live_voxel_size = 0.2;
 };
 
 using MapSceneSnapshot = std::shared_ptr<const MapScene>;

@@ -38,7 +38,8 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     top_down_ = make(true);
     follow_action_ = make(true);
     reset_ = make(false);
-    tools_->addSeparator();
+    voxels_ = make(true);
+    voxels_->setObjectName("voxelsAction");
     delete_ = make(false);
     save_ = make(false);
     load_ = make(false);
@@ -48,8 +49,17 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     top_down_->setShortcut(Qt::Key_T);
     follow_action_->setShortcut(Qt::Key_F);
     reset_->setShortcut(Qt::Key_R);
+    voxels_->setShortcut(Qt::Key_V);
     for (auto* a : tools_->actions()) a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     addActions(tools_->actions());
+    // The route's file tools go on a second row: one row does not fit a 1366 px screen in
+    // Spanish or with large controls.
+    route_tools_ = new QToolBar(this);
+    route_tools_->setObjectName("mapRouteTools");
+    for (auto* a : {delete_, save_, load_}) {
+        tools_->removeAction(a);
+        route_tools_->addAction(a);
+    }
 
     connect(navigate_, &QAction::triggered, this, [this] { setMode(Mode::Navigate); });
     connect(goal_, &QAction::triggered, this, [this] { setMode(Mode::Goal); });
@@ -57,6 +67,7 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     connect(top_down_, &QAction::toggled, this, &MapView::setTopDown);
     connect(follow_action_, &QAction::toggled, this, &MapView::setFollowRobot);
     connect(reset_, &QAction::triggered, this, &MapView::resetView);
+    connect(voxels_, &QAction::toggled, this, &MapView::setVoxelsVisible);
     connect(delete_, &QAction::triggered, this, &MapView::deleteSelectedWaypoint);
     connect(save_, &QAction::triggered, this, &MapView::saveWaypoints);
     connect(load_, &QAction::triggered, this, &MapView::loadWaypoints);
@@ -68,6 +79,7 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(tools_);
+    layout->addWidget(route_tools_);
     layout->addWidget(view_, 1);
     retranslate();
     publish();
@@ -86,9 +98,22 @@ void MapView::retranslate() {
     follow_action_->setToolTip(tr("Keep the robot in the centre of the view (F)"));
     reset_->setText(tr("&Reset view"));
     reset_->setToolTip(tr("Show the whole map (R)"));
+    voxels_->setText(tr("&Voxels"));
+    voxels_->setToolTip(tr("Show the OctoMap voxels on or off (V)"));
     delete_->setText(tr("&Delete waypoint"));
     save_->setText(tr("&Save route…"));
     load_->setText(tr("&Load route…"));
+    // Short words on the buttons; the tooltips keep the whole sentence.
+    navigate_->setIconText(tr("Navigate", "map tool"));
+    goal_->setIconText(tr("Goal", "map tool"));
+    waypoint_->setIconText(tr("Waypoints", "map tool"));
+    top_down_->setIconText(tr("Top-down", "map tool"));
+    follow_action_->setIconText(tr("Follow", "map tool"));
+    reset_->setIconText(tr("Reset", "map tool: reset the view"));
+    voxels_->setIconText(tr("Voxels", "map tool"));
+    delete_->setIconText(tr("Delete waypoint", "map tool"));
+    save_->setIconText(tr("Save route", "map tool"));
+    load_->setIconText(tr("Load route", "map tool"));
     view_->setToolTip(tr("Drag to orbit, right-drag or Shift+drag to pan, wheel to zoom; arrow keys work too"));
 }
 
@@ -148,6 +173,35 @@ void MapView::setMapPoints(std::vector<Eigen::Vector3f> points) {
     publish();
 }
 
+void MapView::setMapPoints(std::shared_ptr<const std::vector<Eigen::Vector3f>> points) {
+    scene_.points = std::move(points);
+    ++scene_.points_version;
+    publish();
+}
+
+void MapView::setVoxels(std::shared_ptr<const VoxelSet> voxels) {
+    scene_.voxels = std::move(voxels);
+    publish();
+}
+
+void MapView::setVoxelsVisible(bool on) {
+    {
+        const QSignalBlocker block(voxels_);
+        voxels_->setChecked(on);
+    }
+    if (scene_.show_voxels == on) return;
+    scene_.show_voxels = on;
+    publish();
+    if (!on) return;
+    if (scene_.voxels && scene_.voxels->capped())
+        emit message(tr("Showing %1 of %2 voxels (thinned evenly to keep the view fast).")
+                         .arg(scene_.voxels->centres.size())
+                         .arg(scene_.voxels->total));
+    else if (!scene_.voxels)
+        emit message(tr("Voxels made from the point map (%1 m cubes): no saved OctoMap here.")
+                         .arg(scene_.live_voxel_size, 0, 'f', 2));
+}
+
 void MapView::setRobotPose(const core::Pose2& pose) {
     scene_.robot = pose;
     if (follow_) {
@@ -188,7 +242,9 @@ void MapView::setGoal(std::optional<core::Pose2> goal) {
 void MapView::setDaylight(bool on) { view_->setStyle(RenderStyle{on}); }
 
 void MapView::clearAll() {
+    const bool voxels = scene_.show_voxels;
     scene_ = MapScene{};
+    scene_.show_voxels = voxels;
     waypoints_.clear();
     refreshWaypoints();
 }

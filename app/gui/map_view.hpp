@@ -35,6 +35,13 @@ public:
     bool followRobot() const { return follow_; }
 
     void setMapPoints(std::vector<Eigen::Vector3f> points);
+    void setMapPoints(std::shared_ptr<const std::vector<Eigen::Vector3f>> points);
+    // Voxels of the saved OctoMap (null: made from the point map when shown).
+    void setVoxels(std::shared_ptr<const VoxelSet> voxels);
+    void setVoxelsVisible(bool on);
+    bool voxelsVisible() const { return scene_.show_voxels; }
+    // The voxels on/off toggle (checkable; also in the window's View menu).
+    QAction* voxelsAction() const { return voxels_; }
     void setRobotPose(const core::Pose2& pose);
     void setTrajectory(std::vector<Eigen::Vector3d> trajectory);
     void appendTrajectory(const Eigen::Vector3d& p);
@@ -72,8 +79,8 @@ private:
     void retranslate();
 
     VtkView* view_;
-    QToolBar* tools_;
-    QAction *navigate_, *goal_, *waypoint_, *top_down_, *follow_action_, *reset_, *save_, *load_, *delete_;
+    QToolBar *tools_, *route_tools_;
+    QAction *navigate_, *goal_, *waypoint_, *top_down_, *follow_action_, *reset_, *save_, *load_, *delete_, *voxels_;
     QActionGroup* modes_;
     MapScene scene_;
     WaypointList waypoints_;

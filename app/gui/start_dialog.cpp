@@ -27,7 +27,7 @@ StartDialog::StartDialog(const AppSettings& settings, QStringList scenes, bool c
     past_ = new QRadioButton(this);
     video_ = new QRadioButton(this);
     camera_ = new QRadioButton(this);
-    camera_->setEnabled(camera_available);
+    camera_available_ = camera_available;
     int id = 0;
     for (auto* b : {sim_, go2_, past_, video_, camera_}) kinds_->addButton(b, id++);
     sim_->setChecked(true);
@@ -105,14 +105,17 @@ void StartDialog::retranslate() {
     go2_->setText(tr("Unitree &Go2 on the network"));
     past_->setText(tr("Open a &past inspection"));
     video_->setText(tr("Import a &video"));
-    camera_->setText(camera_->isEnabled() ? tr("&Camera on this computer (walk-through on foot)")
-                                          : tr("&Camera on this computer (none found)"));
+    camera_->setText(camera_available_ ? tr("&Camera on this computer (walk-through on foot)")
+                                       : tr("&Camera on this computer (none found)"));
     scene_label_->setText(tr("Sc&ene:"));
     iface_label_->setText(tr("Network &interface:"));
     domain_label_->setText(tr("DDS &domain id:"));
     topic_label_->setText(tr("&LiDAR topic:"));
     browse_->setText(tr("&Browse…"));
-    camera_label_->setText(tr("Frames from the default camera are analysed as you walk."));
+    camera_label_->setText(camera_available_
+                               ? tr("Frames from the default camera are stored at the analysis frame rate as you "
+                                    "walk, and analysed like the robot's.")
+                               : tr("No camera found: plug one in or choose another source"));
     path_label_->setText(past_->isChecked() ? tr("Inspection &folder:") : tr("Video &file:"));
 }
 
@@ -125,6 +128,8 @@ void StartDialog::updatePage() {
     const int k = kinds_->checkedId();
     pages_->setCurrentIndex(k <= 1 ? k : k <= 3 ? 2 : 3);
     retranslate();
+    // Without a camera the choice stays visible (so the user learns why) but can't be started.
+    if (auto* ok = buttons_->button(QDialogButtonBox::Ok)) ok->setEnabled(!(camera_->isChecked() && !camera_available_));
 }
 
 void StartDialog::browse() {

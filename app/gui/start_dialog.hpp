@@ -55,6 +55,7 @@ private:
     QLabel *scene_label_, *iface_label_, *domain_label_, *topic_label_, *path_label_, *camera_label_, *intro_;
     QPushButton* browse_;
     QDialogButtonBox* buttons_;
+    bool camera_available_ = false;
 };
 
 }  // namespace sitewalk::gui

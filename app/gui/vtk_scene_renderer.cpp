@@ -5,7 +5,9 @@
 #include <vtkCellArray.h>
 #include <vtkConeSource.h>
 #include <vtkCubeSource.h>
+#include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -78,6 +80,13 @@ struct VtkSceneRenderer::Impl {
     vtkNew<vtkActor> waypoint_actor, finding_actor;
     vtkNew<vtkCubeSource> robot_box;
     vtkNew<vtkConeSource> heading_cone, goal_cone;
+    // OctoMap voxels: one unit cube per voxel, scaled by its size (instanced by the mapper).
+    vtkNew<vtkPolyData> voxel_seeds;
+    vtkNew<vtkCubeSource> voxel_cube;
+    vtkNew<vtkGlyph3DMapper> voxel_mapper;
+    vtkNew<vtkActor> voxel_actor;
+    std::shared_ptr<const VoxelSet> live_voxels, shown_voxels;
+    std::uint64_t live_voxels_version = ~0ull;
     std::uint64_t points_version = ~0ull;
     Eigen::Vector3d bounds_min{-10, -10, 0}, bounds_max{10, 10, 0};
 
@@ -86,6 +95,7 @@ struct VtkSceneRenderer::Impl {
     void updateGrid();
     void updateGlyphs(const MapScene& s);
     void updateRobot(const MapScene& s);
+    void updateVoxels(const MapScene& s);
     void applyCamera(const OrbitCamera& c);
 };
 
@@ -146,7 +156,17 @@ void VtkSceneRenderer::Impl::setup() {
     finding_mapper->SetColorModeToDirectScalars();
     finding_actor->SetMapper(finding_mapper);
 
-    for (vtkActor* a : {grid.actor.Get(), points.actor.Get(), trajectory.actor.Get(),
+    voxel_mapper->SetInputData(voxel_seeds);
+    voxel_mapper->SetSourceConnection(voxel_cube->GetOutputPort());
+    voxel_mapper->SetScaleArray("sizes");
+    voxel_mapper->SetScaleModeToScaleByMagnitude();
+    voxel_mapper->ScalingOn();
+    voxel_mapper->SetColorModeToDirectScalars();
+    voxel_mapper->SetScalarModeToUsePointData();
+    voxel_actor->SetMapper(voxel_mapper);
+    voxel_actor->SetVisibility(0);
+
+    for (vtkActor* a : {voxel_actor.Get(), grid.actor.Get(), points.actor.Get(), trajectory.actor.Get(),
                         path.actor.Get(), robot.actor.Get(), heading.actor.Get(),
                         goal.actor.Get(), waypoint_actor.Get(), finding_actor.Get()})
         renderer->AddActor(a);
@@ -273,6 +293,48 @@ void VtkSceneRenderer::Impl::updateRobot(const MapScene& s) {
     }
 }
 
+void VtkSceneRenderer::Impl::updateVoxels(const MapScene& s) {
+    voxel_actor->SetVisibility(s.show_voxels ? 1 : 0);
+    if (!s.show_voxels) return;
+    std::shared_ptr<const VoxelSet> set = s.voxels;
+    if (!set) {
+        // No saved OctoMap: cubes from the live point map, remade when the points change.
+        if (live_voxels_version != s.points_version || !live_voxels) {
+            static const std::vector<Eigen::Vector3f> kNone;
+            live_voxels = voxelsFromPoints(s.points ? *s.points : kNone, s.live_voxel_size, kMaxVoxels);
+            live_voxels_version = s.points_version;
+        }
+        set = live_voxels;
+    }
+    if (set == shown_voxels) return;
+    shown_voxels = set;
+    const auto n = static_cast<vtkIdType>(set->centres.size());
+    vtkNew<vtkPoints> pts;
+    pts->SetNumberOfPoints(n);
+    vtkNew<vtkFloatArray> sizes;
+    sizes->SetName("sizes");
+    sizes->SetNumberOfTuples(n);
+    auto colours = makeColours(n);
+    float z_min = 0, z_max = 2.5f;
+    for (const auto& c : set->centres) {
+        z_min = std::min(z_min, c.z());
+        z_max = std::max(z_max, c.z());
+    }
+    for (vtkIdType i = 0; i < n; ++i) {
+        const auto& c = set->centres[static_cast<std::size_t>(i)];
+        pts->SetPoint(i, c.x(), c.y(), c.z());
+        sizes->SetValue(i, set->sizes[static_cast<std::size_t>(i)] * 0.92f);  // small gaps show the grid
+        const Rgb col = heightColour(c.z(), z_min, z_max);
+        const unsigned char rgb[3] = {col.r, col.g, col.b};
+        colours->SetTypedTuple(i, rgb);
+    }
+    voxel_seeds->Initialize();
+    voxel_seeds->SetPoints(pts);
+    voxel_seeds->GetPointData()->AddArray(sizes);
+    voxel_seeds->GetPointData()->SetScalars(colours);
+    voxel_seeds->Modified();
+}
+
 void VtkSceneRenderer::Impl::applyCamera(const OrbitCamera& c) {
     vtkCamera* cam = renderer->GetActiveCamera();
     const Eigen::Vector3d eye = c.eye(), up = c.up();
@@ -326,6 +388,7 @@ QImage VtkSceneRenderer::render(const MapScene& scene, const OrbitCamera& camera
     setPolyline(d.path.data, scene.planned_path, 0.08);
     d.updateGlyphs(scene);
     d.updateRobot(scene);
+    d.updateVoxels(scene);
     d.applyCamera(camera);
     d.window->Render();
 

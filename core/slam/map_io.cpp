@@ -114,9 +114,16 @@ bool writeGraphJson(const std::filesystem::path& path, const SavedGraph& g, std:
     j["version"] = 1;
     j["lidar_extrinsic"] = poseJson(g.lidar_extrinsic);
     auto& nodes = j["nodes"] = nlohmann::json::array();
-    for (std::size_t i = 0; i < g.graph.size(); ++i)
-        nodes.push_back({{"id", i}, {"stamp_ns", i < g.stamps.size() ? g.stamps[i].ns : 0},
-                         {"pose", poseJson(g.graph.pose(static_cast<int>(i)))}});
+    for (std::size_t i = 0; i < g.graph.size(); ++i) {
+        nlohmann::json n = {{"id", i}, {"stamp_ns", i < g.stamps.size() ? g.stamps[i].ns : 0},
+                            {"pose", poseJson(g.graph.pose(static_cast<int>(i)))}};
+        if (i < g.descriptors.size() && !g.descriptors[i].empty()) {
+            const ScanContext& d = g.descriptors[i];
+            n["scan_context"] = {{"rings", d.cells.rows()}, {"sectors", d.cells.cols()},
+                                 {"cells", std::vector<float>(d.cells.data(), d.cells.data() + d.cells.size())}};
+        }
+        nodes.push_back(std::move(n));
+    }
     auto& edges = j["edges"] = nlohmann::json::array();
     for (const auto& e : g.graph.edges()) {
         std::vector<double> info(e.information.data(), e.information.data() + 36);
@@ -137,6 +144,7 @@ bool readGraphJson(const std::filesystem::path& path, SavedGraph& g, std::string
         if (j.value("format", "") != "sitewalk-pose-graph")
             return fail(error, path.string() + " is not a SiteWalk pose graph.");
         g.stamps.clear();
+        g.descriptors.clear();
         g.graph.clear();
         g.lidar_extrinsic = Pose3::Identity();
         jsonPose(j.at("lidar_extrinsic"), g.lidar_extrinsic);
@@ -145,6 +153,17 @@ bool readGraphJson(const std::filesystem::path& path, SavedGraph& g, std::string
             if (!jsonPose(n.at("pose"), T)) return fail(error, path.string() + " has a malformed node pose.");
             g.graph.addNode(T);
             g.stamps.push_back(Timestamp{n.value("stamp_ns", std::int64_t{0})});
+            ScanContext d;
+            if (n.contains("scan_context")) {
+                const auto& sc = n.at("scan_context");
+                const int rings = sc.at("rings").get<int>(), sectors = sc.at("sectors").get<int>();
+                const auto cells = sc.at("cells").get<std::vector<float>>();
+                if (rings <= 0 || sectors <= 0 || cells.size() != static_cast<std::size_t>(rings) * static_cast<std::size_t>(sectors))
+                    return fail(error, path.string() + " has a malformed place descriptor.");
+                d.cells = Eigen::Map<const Eigen::MatrixXf>(cells.data(), rings, sectors);
+                d.ring_key = d.cells.rowwise().mean();
+            }
+            g.descriptors.push_back(std::move(d));
         }
         for (const auto& e : j.at("edges")) {
             PoseGraphEdge edge;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/slam/pose_graph.hpp"
+#include "core/slam/scan_context.hpp"
 #include "core/types/time.hpp"
 
 namespace sitewalk::core::slam {
@@ -19,6 +20,7 @@ struct SavedGraph {
     std::vector<Timestamp> stamps;  // per node
     PoseGraph graph;                // node poses are map-frame sensor poses
     Pose3 lidar_extrinsic = Pose3::Identity();
+    std::vector<ScanContext> descriptors;  // per node, empty where none was kept (optional in the file)
 };
 bool writeGraphJson(const std::filesystem::path& path, const SavedGraph& graph, std::string* error);
 bool readGraphJson(const std::filesystem::path& path, SavedGraph& graph, std::string* error);

@@ -1,6 +1,7 @@
 #pragma once
 // Pose graph over keyframes, optimised by sparse Levenberg-Marquardt on SE(3). Loop edges
-// carry a Cauchy kernel, and loops that still disagree after optimising are switched off,
+// carry a Cauchy kernel, loops that still disagree after the robust solve are switched off
+// (worst first), and a last plain least-squares solve over the survivors closes them fully,
 // so one wrong loop cannot bend the map. Not thread-safe; one owner.
 #include <Eigen/Core>
 #include <vector>
@@ -13,8 +14,12 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct PoseGraphConfig {
     int max_iterations = 15;
-    double cauchy_scale = 1.0;     // on the whitened loop error
+    // On the whitened loop error (sqrt chi2). Large enough that a right loop with a metre of
+    // drift still pulls the graph most of the way; a wrong one with metres of error fades.
+    double cauchy_scale = 3.0;
     double reject_chi2 = 25.0;     // a loop edge whose chi2 stays above this is rejected
+    int max_rejections = 5;        // per optimize() call
+    bool final_least_squares = true;  // after rejection, solve the survivors without the kernel
 };
 
 struct PoseGraphEdge {
@@ -49,8 +54,8 @@ public:
     double chi2(const PoseGraphEdge& e) const;
 
 private:
-    double solveOnce(int& iterations);
-    double cost() const;
+    double solveOnce(int& iterations, bool robust);
+    double cost(bool robust) const;
 
     PoseGraphConfig config_;
     std::vector<Pose3> poses_;

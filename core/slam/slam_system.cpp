@@ -19,8 +19,17 @@ static Matrix6d information(double sigma_t, double sigma_r) {
     return I;
 }
 
+static LoopConfig loopConfig(const SlamConfig& c) {
+    LoopConfig l = c.loop;
+    l.search_radius = c.loop_search_radius;
+    l.min_travel = c.loop_min_travel;
+    l.submap_half = c.loop_submap_half;
+    return l;
+}
+
 SlamSystem::SlamSystem(const SlamConfig& config)
-    : config_(config), odometry_(config.odometry), graph_(config.graph), point_map_(config.display_voxel) {
+    : config_(config), odometry_(config.odometry), graph_(config.graph), point_map_(config.display_voxel),
+      loops_(loopConfig(config), config.place) {
     odometry_.resetTo(config_.lidar_extrinsic, true);
 }
 
@@ -39,12 +48,19 @@ std::optional<Pose3> SlamSystem::poseAt(Timestamp t) const {
     return *sensor * config_.lidar_extrinsic.inverse();
 }
 
+std::optional<Pose3> SlamSystem::odometryPoseAt(Timestamp t) const {
+    const auto sensor = trajectory_.poseAt(t, [](int) { return Pose3::Identity(); });
+    if (!sensor) return std::nullopt;
+    return *sensor * config_.lidar_extrinsic.inverse();
+}
+
 SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional<Pose3>& odom_base) {
     ++stats_.sweeps;
     SlamUpdate u;
+    const TrackingState before = state_;
     // Motion prior from the robot's odometry, turned into sensor motion
     std::optional<Pose3> prior;
-    if (odom_base && last_odom_base_ && odom_base->matrix().allFinite()) {
+    if (odom_base && last_odom_base_ && odom_base->matrix().allFinite() && last_odom_base_->matrix().allFinite()) {
         const Pose3& E = config_.lidar_extrinsic;
         prior = E.inverse() * (last_odom_base_->inverse() * *odom_base) * E;
     }
@@ -54,33 +70,61 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
     u.note = r.note;
     u.fitness = r.fitness;
 
-    // Lost: relocalize against the loaded map, or start a fresh local map when mapping
-    // On a fixed map, floor and ceiling match anywhere: a sweep that stays poor is as lost
-    const bool poor = r.state == TrackingState::Lost ||
-                      (mode_ == SlamMode::Localization && r.state == TrackingState::Degraded && !r.frame.empty());
-    lost_sweeps_ = poor ? lost_sweeps_ + 1 : 0;
-    const bool lost = r.state == TrackingState::Lost || lost_sweeps_ >= 2;
+    // Unusable input (empty, invalid, out of order, frozen) for a while: tracking is lost
+    skip_streak_ = r.frame.empty() ? skip_streak_ + 1 : 0;
+    if (skip_streak_ >= config_.lost_after_skips) {
+        state_ = TrackingState::Lost;
+        u.note = "No usable LiDAR data for " + std::to_string(skip_streak_) + " sweeps (" + r.note +
+                 "); check the LiDAR. Tracking resumes when good sweeps arrive.";
+        if (mode_ == SlamMode::Localization) relocalize_now_ = true;
+    }
+
+    // Lost: relocalize against the loaded map (localization) or the own keyframes (mapping)
+    // Floor and ceiling match almost anywhere: a sweep that stays poor is as lost
+    const bool poor = r.state == TrackingState::Lost || (r.state == TrackingState::Degraded && !r.frame.empty());
+    lost_sweeps_ = poor ? lost_sweeps_ + 1 : (r.frame.empty() ? lost_sweeps_ : 0);
+    const bool lost = r.state == TrackingState::Lost || lost_sweeps_ >= (mode_ == SlamMode::Localization ? 2 : 3);
     if ((lost || relocalize_now_) && !r.frame.empty()) {
+        state_ = TrackingState::Lost;
+        const bool due = relocalize_now_ || (std::max(0, lost_sweeps_ - 2) % std::max(1, config_.relocalize_every)) == 0;
         if (mode_ == SlamMode::Localization) {
-            if (relocalize_now_ || (lost_sweeps_ - 2) % std::max(1, config_.relocalize_every) == 0) {
+            u.note = "Tracking lost: looking for the robot on the loaded map.";
+            if (due) {
                 relocalize_now_ = false;
                 u.relocalized = tryRelocalize(r.frame, r.stamp);
             }
-        } else {
+        } else if (due) {
             relocalize_now_ = false;
-            odometry_.resetTo(odometry_.pose(), true);
-            u.note = "tracking lost: mapping continues on a new local map";
+            u.note = "Tracking lost: looking for the robot on the map built so far.";
+            u.relocalized = relocalizeInOwnMap(r.frame);
+            // Only a real loss (not a poor stretch the odometry still tracks) starts over
+            if (!u.relocalized && r.state == TrackingState::Lost && ++mapping_tries_ >= config_.mapping_relocalize_tries) {
+                // Somewhere new: map on, joined to the old map only by a weak edge until a loop
+                odometry_.resetTo(odometry_.pose(), true);
+                chain_broken_ = !keyframes_.empty();
+                if (chain_broken_) ++stats_.map_breaks, break_paths_.push_back(path_length_);
+                mapping_tries_ = 0;
+                lost_sweeps_ = 0;
+                u.note = "Tracking lost: mapping continues on a new local map; drive back to a mapped place to join it up.";
+            }
         }
     }
-    if (u.relocalized) state_ = TrackingState::Ok;
+    if (u.relocalized) {
+        last_odom_pose_ = odometry_.pose();
+        state_ = TrackingState::Ok;
+        lost_sweeps_ = 0;
+        mapping_tries_ = 0;
+        u.note = "Relocalized: tracking again.";
+    }
+    if (state_ == TrackingState::Lost && before != TrackingState::Lost) ++stats_.tracking_lost;
 
-    if (r.accepted) {
+    if (r.accepted && !u.relocalized) {
         const int kf = static_cast<int>(keyframes_.size()) - 1;
         trajectory_.add(r.stamp, r.pose, kf);
         path_length_ += (last_odom_pose_.inverse() * r.pose).translation().norm();
         last_odom_pose_ = r.pose;
         if (mode_ == SlamMode::Mapping && (r.state == TrackingState::Ok || keyframes_.empty())) {
-            bool need = keyframes_.empty();
+            bool need = keyframes_.empty() || chain_broken_ || relocalized_edge_;
             if (!need) {
                 const Pose3 d = keyframes_.back().odom_pose.inverse() * r.pose;
                 need = d.translation().norm() > config_.keyframe_distance ||
@@ -89,10 +133,9 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
             if (need) {
                 addKeyframe(r);
                 u.keyframe_added = true;
-                if (config_.loop_closure) u.loop_closed = tryLoopClosure();
             }
         }
-    } else {
+    } else if (!r.accepted) {
         ++stats_.skipped;
     }
     u.processed = r.accepted;
@@ -109,7 +152,9 @@ void SlamSystem::addKeyframe(const OdometryResult& r) {
     k.stamp = r.stamp;
     k.odom_pose = r.pose;
     k.path_length = path_length_;
-    k.cloud = voxelDownsample(r.frame, config_.keyframe_voxel);
+    const double r2 = config_.keyframe_max_range * config_.keyframe_max_range;
+    for (const auto& p : voxelDownsample(r.frame, config_.keyframe_voxel))
+        if (p.squaredNorm() <= r2) k.cloud.push_back(p);
     const Pose3 map_pose = keyframes_.empty() ? r.pose : correction(k.id - 1) * r.pose;
     graph_.addNode(map_pose);
     if (k.id > 0) {
@@ -117,176 +162,92 @@ void SlamSystem::addKeyframe(const OdometryResult& r) {
         e.from = k.id - 1;
         e.to = k.id;
         e.measurement = keyframes_.back().odom_pose.inverse() * r.pose;
-        e.information = information(config_.odom_sigma_t, config_.odom_sigma_r);
+        e.information = chain_broken_ ? information(config_.break_sigma_t, config_.break_sigma_r)
+                        : relocalized_edge_ ? information(config_.loop_sigma_t, config_.loop_sigma_r)
+                                            : information(config_.odom_sigma_t, config_.odom_sigma_r);
         graph_.addEdge(e);
     }
-    point_map_.add(transformed(k.cloud, map_pose));
+    chain_broken_ = relocalized_edge_ = false;
     keyframes_.push_back(std::move(k));
     stats_.keyframes = keyframes_.size();
+    Keyframe& added = keyframes_.back();
+    const ScanContext descriptor = loops_.describe(added.cloud, map_pose);
+    bool closed = false;
+    if (config_.loop_closure) closed = tryLoopClosure(descriptor);
+    dropRedundantCloud(added);
+    if (!added.cloud.empty()) loops_.remember(added.id, descriptor);
+    if (closed)
+        rebuildPointMap();
+    else
+        point_map_.add(transformed(added.cloud, graph_.pose(added.id)));
 }
 
-bool SlamSystem::tryLoopClosure() {
+void SlamSystem::dropRedundantCloud(Keyframe& k) {
+    if (keyframes_.size() < 2) return;
+    const Pose3& pose = graph_.pose(k.id);
+    const double d2 = config_.keyframe_redundant_distance * config_.keyframe_redundant_distance;
+    for (const Keyframe& o : keyframes_) {
+        if (o.id >= k.id - 1) break;  // the previous keyframe is never "older" enough to stand in
+        if (o.cloud.empty()) continue;
+        const Pose3 d = graph_.pose(o.id).inverse() * pose;
+        if (d.translation().squaredNorm() < d2 && Eigen::AngleAxisd(d.rotation()).angle() < config_.keyframe_redundant_angle) {
+            Points().swap(k.cloud);
+            return;
+        }
+    }
+}
+
+bool SlamSystem::tryLoopClosure(const ScanContext& descriptor) {
     const Keyframe& cur = keyframes_.back();
-    const Pose3 cur_pose = graph_.pose(cur.id);
-    int best = -1;
-    double best_d = config_.loop_search_radius;
-    for (const Keyframe& k : keyframes_) {
-        if (cur.path_length - k.path_length < config_.loop_min_travel) break;
-        const double d = (graph_.pose(k.id).translation() - cur_pose.translation()).norm();
-        if (d < best_d) best_d = d, best = k.id;
+    if (cur.path_length - last_loop_path_ < config_.loop.cooldown) return false;
+    for (const LoopCandidate& c : loops_.candidates(keyframes_, graph_, cur.id, descriptor)) {
+        ++stats_.loop_candidates;
+        const double from = keyframes_[static_cast<std::size_t>(c.target)].path_length;
+        const bool across_break = std::any_of(break_paths_.begin(), break_paths_.end(), [&](double b) { return b >= from; });
+        const LoopCheck check = loops_.verify(keyframes_, graph_, cur.id, c, !across_break);
+        if (check.verdict == LoopVerdict::PoorMatch) ++stats_.loops_poor_match;
+        if (check.verdict == LoopVerdict::NoOverlap) ++stats_.loops_no_overlap;
+        if (check.verdict == LoopVerdict::Inconsistent) ++stats_.loops_inconsistent;
+        if (check.verdict == LoopVerdict::Degenerate) ++stats_.loops_degenerate;
+        if (check.verdict != LoopVerdict::Accepted) continue;
+        PoseGraphEdge e;
+        e.from = c.target;
+        e.to = cur.id;
+        e.measurement = check.measurement;
+        e.loop = true;
+        e.information = information(config_.loop_sigma_t, config_.loop_sigma_r);
+        graph_.addEdge(e);
+        const OptimizeReport rep = graph_.optimize();
+        stats_.loops_rejected += rep.rejected_loops;
+        if (!graph_.edges().back().active) continue;
+        ++stats_.loops_accepted;
+        if (c.by_descriptor) ++stats_.loops_by_descriptor;
+        last_loop_path_ = cur.path_length;
+        return true;
     }
-    if (best < 0) return false;
-    // Target: the candidate's neighbourhood, in the candidate's frame
-    VoxelHashMap target({0.2, 20, 100.0});
-    const Pose3 cand_inv = graph_.pose(best).inverse();
-    const int n = static_cast<int>(keyframes_.size());
-    for (int j = std::max(0, best - config_.loop_submap_half); j <= std::min(n - 1, best + config_.loop_submap_half); ++j) {
-        if (cur.path_length - keyframes_[static_cast<std::size_t>(j)].path_length < config_.loop_min_travel) continue;
-        target.addPoints(transformed(keyframes_[static_cast<std::size_t>(j)].cloud, cand_inv * graph_.pose(j)));
-    }
-    const PlaceMatch m = verifyPlace(cur.cloud, target, cand_inv * cur_pose, config_.place);
-    if (!m.accepted) return false;
-    PoseGraphEdge e;
-    e.from = best;
-    e.to = cur.id;
-    e.measurement = m.pose;
-    e.loop = true;
-    e.information = information(config_.loop_sigma_t, config_.loop_sigma_r);
-    graph_.addEdge(e);
-    const OptimizeReport rep = graph_.optimize();
-    stats_.loops_rejected += rep.rejected_loops;
-    const bool kept = graph_.edges().back().active;
-    if (kept) ++stats_.loops_accepted;
-    rebuildPointMap();
-    return kept;
+    return false;
 }
 
 void SlamSystem::rebuildPointMap() {
     point_map_.clear();
-    for (const Keyframe& k : keyframes_) point_map_.add(transformed(k.cloud, graph_.pose(k.id)));
+    for (const Keyframe& k : keyframes_)
+        if (!k.cloud.empty()) point_map_.add(transformed(k.cloud, graph_.pose(k.id)));
 }
 
-bool SlamSystem::tryRelocalize(const Points& frame, Timestamp) {
-    if (!place_map_ || loaded_places_.empty()) return false;
-    const PlaceMatch m = relocalize(voxelDownsample(frame, 0.3), *place_map_, loaded_places_, config_.place);
-    if (!m.accepted) return false;
-    odometry_.resetTo(m.pose, false);
-    ++stats_.relocalizations;
-    return true;
-}
-
-std::vector<Pose3> SlamSystem::keyframePoses() const {
-    std::vector<Pose3> out;
-    const Pose3 Einv = config_.lidar_extrinsic.inverse();
-    if (mode_ == SlamMode::Localization)
-        for (const Pose3& p : loaded_places_) out.push_back(p * Einv);
-    else
-        for (const Keyframe& k : keyframes_) out.push_back(graph_.pose(k.id) * Einv);
-    return out;
-}
-
-// Clouds and sensor poses the grid and OctoMap are built from. Localization mode has no
-// keyframe clouds: each saved place sees the loaded points within range.
-static void mapSources(const std::vector<Keyframe>& kfs, const PoseGraph& graph,
-                       const std::vector<Eigen::Vector3f>& loaded, const std::vector<Pose3>& places, double range,
-                       std::vector<Points>& storage, std::vector<const Points*>& clouds, std::vector<Pose3>& poses) {
-    if (!kfs.empty()) {
-        for (const Keyframe& k : kfs) {
-            clouds.push_back(&k.cloud);
-            poses.push_back(graph.pose(k.id));
-        }
-        return;
+SlamMapSizes SlamSystem::mapSizes() const {
+    SlamMapSizes s;
+    s.keyframes = keyframes_.size();
+    for (const Keyframe& k : keyframes_) {
+        s.keyframe_clouds += k.cloud.empty() ? 0 : 1;
+        s.keyframe_points += k.cloud.size();
     }
-    storage.resize(places.size());
-    for (std::size_t i = 0; i < places.size(); ++i) {
-        const Pose3 inv = places[i].inverse();
-        for (const auto& p : loaded) {
-            const Eigen::Vector3d q = inv * p.cast<double>();
-            if (q.squaredNorm() < range * range) storage[i].push_back(q);
-        }
-    }
-    for (std::size_t i = 0; i < places.size(); ++i) {
-        clouds.push_back(&storage[i]);
-        poses.push_back(places[i]);
-    }
-}
-
-OccupancyGrid SlamSystem::occupancyGrid() const {
-    std::vector<Points> storage;
-    std::vector<const Points*> clouds;
-    std::vector<Pose3> poses;
-    static const std::vector<Keyframe> none;
-    mapSources(mode_ == SlamMode::Mapping ? keyframes_ : none, graph_, loaded_points_, loaded_places_,
-               config_.grid.max_range, storage, clouds, poses);
-    OccupancyGrid g = buildOccupancyGrid(clouds, poses, config_.grid);
-    g.version = point_map_.version();
-    g.stamp = trajectory_.empty() ? Timestamp{} : trajectory_.end();
-    return g;
-}
-
-std::unique_ptr<octomap::OcTree> SlamSystem::octoMap() const {
-    std::vector<Points> storage;
-    std::vector<const Points*> clouds;
-    std::vector<Pose3> poses;
-    static const std::vector<Keyframe> none;
-    mapSources(mode_ == SlamMode::Mapping ? keyframes_ : none, graph_, loaded_points_, loaded_places_,
-               config_.octomap.max_range, storage, clouds, poses);
-    return buildOctoMap(clouds, poses, config_.octomap);
-}
-
-bool SlamSystem::saveMap(const std::filesystem::path& dir, std::string* error) const {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) {
-        if (error) *error = "Cannot create the map folder " + dir.string() + ": " + ec.message();
-        return false;
-    }
-    if (!writePcd(dir / "map.pcd", point_map_.points(), error)) return false;
-    SavedGraph g;
-    g.lidar_extrinsic = config_.lidar_extrinsic;
-    if (mode_ == SlamMode::Mapping) {
-        g.graph = graph_;
-        for (const Keyframe& k : keyframes_) g.stamps.push_back(k.stamp);
-    } else {
-        for (const Pose3& p : loaded_places_) g.graph.addNode(p);
-    }
-    if (!writeGraphJson(dir / "graph.json", g, error)) return false;
-    const auto tree = octoMap();
-    if (!tree->writeBinary((dir / "map.bt").string())) {
-        if (error) *error = "Writing " + (dir / "map.bt").string() + " failed (disk full?).";
-        return false;
-    }
-    return true;
-}
-
-bool SlamSystem::loadMap(const std::filesystem::path& dir, std::string* error) {
-    std::vector<Eigen::Vector3f> points;
-    SavedGraph g;
-    if (!readPcd(dir / "map.pcd", points, error) || !readGraphJson(dir / "graph.json", g, error)) return false;
-    if (points.empty()) {
-        if (error) *error = "The map in " + dir.string() + " has no points; map the site again.";
-        return false;
-    }
-    mode_ = SlamMode::Localization;
-    config_.lidar_extrinsic = g.lidar_extrinsic;
-    keyframes_.clear();
-    graph_.clear();
-    trajectory_.clear();
-    loaded_points_ = std::move(points);
-    loaded_places_.clear();
-    for (std::size_t i = 0; i < g.graph.size(); ++i) loaded_places_.push_back(g.graph.pose(static_cast<int>(i)));
-    Points map_points;
-    map_points.reserve(loaded_points_.size());
-    for (const auto& p : loaded_points_) map_points.push_back(p.cast<double>());
-    odometry_ = LidarOdometry(config_.odometry);
-    odometry_.setStaticMap(map_points);
-    odometry_.resetTo(config_.lidar_extrinsic, false);
-    place_map_ = std::make_shared<VoxelHashMap>(odometry_.map());
-    point_map_.clear();
-    point_map_.add(map_points);
-    last_odom_base_.reset();
-    state_ = TrackingState::Initializing;
-    return true;
+    s.point_map_voxels = point_map_.size();
+    s.local_map_voxels = odometry_.map().voxelCount();
+    s.local_map_points = odometry_.map().pointCount();
+    s.trajectory_samples = trajectory_.size();
+    s.graph_edges = graph_.edges().size();
+    s.descriptors = loops_.descriptors().size();
+    return s;
 }
 
 void LatestSweepSlot::put(PointCloud sweep, std::optional<Pose3> odom_base) {

@@ -13,6 +13,7 @@
 
 #include "core/slam/keyframe.hpp"
 #include "core/slam/lidar_odometry.hpp"
+#include "core/slam/loop_closure.hpp"
 #include "core/slam/occupancy_grid.hpp"
 #include "core/slam/occupancy_grid_builder.hpp"
 #include "core/slam/octomap_builder.hpp"
@@ -43,6 +44,17 @@ struct SlamConfig {
     GridConfig grid;
     OctoMapConfig octomap;
     int relocalize_every = 5;                    // sweeps between relocalization tries when lost
+    // Loop closure details; its search_radius, min_travel and submap_half are taken from
+    // loop_search_radius, loop_min_travel and loop_submap_half above.
+    LoopConfig loop;
+    // Memory stays bounded on long runs: keyframe clouds are range-capped, and a keyframe
+    // taken where an older one already holds a cloud keeps only its pose.
+    double keyframe_max_range = 20.0;            // m
+    double keyframe_redundant_distance = 0.75;   // m
+    double keyframe_redundant_angle = 0.6;       // rad
+    int lost_after_skips = 10;                   // unusable sweeps in a row before tracking is lost
+    int mapping_relocalize_tries = 3;            // mapping mode: tries against the own map, then a new local map
+    double break_sigma_t = 10.0, break_sigma_r = 1.0;  // edge across a lost stretch that was not relocalized
 };
 
 struct SlamUpdate {
@@ -61,6 +73,19 @@ struct SlamUpdate {
 struct SlamStats {
     std::size_t sweeps = 0, skipped = 0, keyframes = 0;
     int loops_accepted = 0, loops_rejected = 0, relocalizations = 0;
+    // Loop candidates checked, and why the failing ones failed (loops_rejected counts the
+    // pose graph's rejections of loops that passed these checks)
+    int loop_candidates = 0, loops_poor_match = 0, loops_no_overlap = 0, loops_inconsistent = 0, loops_degenerate = 0;
+    int loops_by_descriptor = 0;   // accepted loops found by Scan Context (not by proximity)
+    int tracking_lost = 0;         // times tracking was lost
+    int map_breaks = 0;            // mapping mode: lost stretches bridged by a weak edge
+};
+
+// How big the maps are (for memory checks on long runs).
+struct SlamMapSizes {
+    std::size_t keyframes = 0, keyframe_clouds = 0, keyframe_points = 0;
+    std::size_t point_map_voxels = 0, local_map_voxels = 0, local_map_points = 0;
+    std::size_t trajectory_samples = 0, graph_edges = 0, descriptors = 0;
 };
 
 class SlamSystem {
@@ -76,6 +101,8 @@ public:
     Pose3 currentPose() const;
     // Base pose (map frame) at any time covered by the processed sweeps, interpolated.
     std::optional<Pose3> poseAt(Timestamp t) const;
+    // The same from the odometry alone, without loop-closure corrections (for comparisons).
+    std::optional<Pose3> odometryPoseAt(Timestamp t) const;
 
     // Maps (mapping mode: built so far; localization mode: the loaded one).
     PointMapDelta mapDelta(std::uint64_t since_version) const { return point_map_.deltaSince(since_version); }
@@ -83,6 +110,8 @@ public:
     OccupancyGrid occupancyGrid() const;
     std::unique_ptr<octomap::OcTree> octoMap() const;
     std::vector<Pose3> keyframePoses() const;  // base, map frame
+    SlamMapSizes mapSizes() const;
+    const PoseGraph& poseGraph() const { return graph_; }
 
     // Writes map.pcd, map.bt and graph.json into `dir` (created if missing).
     bool saveMap(const std::filesystem::path& dir, std::string* error) const;
@@ -95,9 +124,13 @@ public:
 private:
     Pose3 correction(int keyframe) const;
     void addKeyframe(const OdometryResult& r);
-    bool tryLoopClosure();
+    bool tryLoopClosure(const ScanContext& descriptor);
     void rebuildPointMap();
     bool tryRelocalize(const Points& frame, Timestamp stamp);
+    bool relocalizeInOwnMap(const Points& frame);
+    bool relocalizeByDescriptor(const Points& frame, const std::vector<Pose3>& places, const VoxelHashMap& map,
+                                Pose3& found) const;
+    void dropRedundantCloud(Keyframe& k);
 
     SlamConfig config_;
     SlamMode mode_ = SlamMode::Mapping;
@@ -113,6 +146,14 @@ private:
     Pose3 last_odom_pose_ = Pose3::Identity();
     bool relocalize_now_ = false;
     int lost_sweeps_ = 0;
+    int skip_streak_ = 0;
+    int mapping_tries_ = 0;
+    bool chain_broken_ = false;     // mapping: the next keyframe edge crosses a lost stretch
+    bool relocalized_edge_ = false; // mapping: the next keyframe edge comes from a relocalization
+    double last_loop_path_ = -1e9;
+    std::vector<double> break_paths_;  // path length at each map break
+    LoopDetector loops_;
+    std::vector<ScanContext> loaded_descriptors_;  // per loaded place (empty when not saved)
     // Localization mode: the loaded map
     std::vector<Eigen::Vector3f> loaded_points_;
     std::vector<Pose3> loaded_places_;  // sensor poses of the saved keyframes

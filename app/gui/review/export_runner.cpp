@@ -1,5 +1,8 @@
 #include "app/gui/review/export_runner.hpp"
 
+#include <QDir>
+#include <QFileInfo>
+#include <QTemporaryFile>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace sitewalk::gui {
@@ -19,9 +22,41 @@ void ExportRunner::cancel() {
     if (cancel_) cancel_->store(true);
 }
 
+QString ExportRunner::folderProblem(const QString& out_file) {
+    const QString folder = QFileInfo(out_file).absolutePath();
+    if (!QDir().mkpath(folder))
+        return tr("The folder %1 does not exist and cannot be made here. Choose another folder for the export.")
+            .arg(folder);
+    // A real write is the only reliable test (read-only mounts, ACLs, root on a read-only stick).
+    QTemporaryFile probe(folder + "/.sitewalk-export-XXXXXX");
+    if (!probe.open())
+        return tr("SiteWalk cannot write into the folder %1 (%2). Choose a folder you can write to, such as your "
+                  "Documents folder or a USB drive, and export again.")
+            .arg(folder, probe.errorString());
+    return {};
+}
+
+QString ExportRunner::plainError(const QString& out_file, const std::string& what) {
+    // The exporter's write failures ("Could not write ...") mean the disk is full or the
+    // file is too big for it; anything else is passed on as it is.
+    if (what.rfind("Could not write", 0) == 0)
+        return tr("The export could not be written to %1: the disk is full (or the file is too big for it). Free "
+                  "some space or choose another drive, then export again.")
+            .arg(out_file);
+    if (what.rfind("Cannot write", 0) == 0) return folderProblem(out_file).isEmpty()
+                                                        ? QString::fromStdString(what)
+                                                        : folderProblem(out_file);
+    return QString::fromStdString(what);
+}
+
 bool ExportRunner::start(const QString& dir, core::review::ExportFormat format, const QString& out_file) {
     if (running()) return false;
     out_ = out_file;
+    if (const QString problem = folderProblem(out_file); !problem.isEmpty()) {
+        // Said the same way as a failed export, on the next turn of the event loop.
+        QMetaObject::invokeMethod(this, [this, problem] { emit finished(out_, problem); }, Qt::QueuedConnection);
+        return true;
+    }
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     // The destructor waits for the job, so `this` outlives it; queued calls to a deleted
     // object are dropped by Qt.
@@ -43,7 +78,7 @@ bool ExportRunner::start(const QString& dir, core::review::ExportFormat format, 
         } catch (const core::review::ExportCancelled&) {
             return ExportRunner::tr("The export was cancelled.");
         } catch (const std::exception& e) {
-            return QString::fromStdString(e.what());
+            return plainError(QString::fromStdString(out_s), e.what());
         }
     }));
     return true;

@@ -6,6 +6,7 @@
 #include <QString>
 #include <atomic>
 #include <memory>
+#include <string>
 
 #include "core/review/exporter.hpp"
 
@@ -21,6 +22,11 @@ public:
     bool start(const QString& inspection_dir, core::review::ExportFormat format, const QString& out_file);
     bool running() const { return watcher_.isRunning(); }
     void cancel();
+
+    // A plain sentence when `out_file`'s folder can't be made or written, else empty.
+    static QString folderProblem(const QString& out_file);
+    // The exporter's error as a user should read it (disk full, folder not writable).
+    static QString plainError(const QString& out_file, const std::string& what);
 
 signals:
     void progress(int percent);

@@ -139,6 +139,7 @@ ReviewPanel::ReviewPanel(QWidget* parent) : QWidget(parent) {
 
     runner_ = new ExportRunner(this);
     connect(runner_, &ExportRunner::progress, progress_, &QProgressBar::setValue);
+    connect(runner_, &ExportRunner::progress, this, &ReviewPanel::exportProgress);
     connect(cancel_, &QPushButton::clicked, runner_, &ExportRunner::cancel);
     connect(runner_, &ExportRunner::finished, this, [this](const QString& out, const QString& error) {
         cancel_->hide();
@@ -410,9 +411,18 @@ void ReviewPanel::redo() {
 void ReviewPanel::exportWithDialog(ExportFormat format) {
     if (!store_) return;
     const QString suggested = dir_ + "/exports/report" + QString::fromLatin1(core::review::formatExtension(format));
-    const QString out = QFileDialog::getSaveFileName(this, tr("Export the inspection"), suggested);
-    if (!out.isEmpty()) startExport(format, out);
+    const QString filters[5] = {tr("PDF report (*.pdf)"), tr("HTML page (*.html)"), tr("Markdown (*.md)"),
+                                tr("JSON trace (*.json)"), tr("CSV checklist (*.csv)")};
+    QString out = QFileDialog::getSaveFileName(this, tr("Export the inspection"), suggested,
+                                               filters[static_cast<int>(format)]);
+    if (out.isEmpty()) return;
+    const QString ext = QString::fromLatin1(core::review::formatExtension(format));
+    if (!out.endsWith(ext, Qt::CaseInsensitive)) out += ext;
+    startExport(format, out);
 }
+
+void ReviewPanel::cancelExport() { runner_->cancel(); }
+bool ReviewPanel::exporting() const { return runner_->running(); }
 
 bool ReviewPanel::startExport(ExportFormat format, const QString& out_file) {
     if (!store_ || runner_->running()) return false;

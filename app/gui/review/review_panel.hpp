@@ -71,6 +71,8 @@ public slots:
     // Asks for a file name, then exports; startExport does it without asking.
     void exportWithDialog(core::review::ExportFormat format);
     bool startExport(core::review::ExportFormat format, const QString& out_file);
+    void cancelExport();
+    bool exporting() const;
     void reload();
 
 signals:
@@ -80,6 +82,7 @@ signals:
     void findingsChanged();
     void frameVerdictChanged(core::Id frame_id);
     void exportFinished(const QString& out_file, const QString& error);
+    void exportProgress(int percent);
 
 protected:
     void changeEvent(QEvent* event) override;

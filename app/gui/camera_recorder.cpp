@@ -1,0 +1,117 @@
+#include "app/gui/camera_recorder.hpp"
+
+#include <QBuffer>
+#include <exception>
+#include <span>
+
+#include "core/store/inspection_store.hpp"
+
+namespace sitewalk::gui {
+CameraRecorder::CameraRecorder(QObject* parent) : QObject(parent) {}
+CameraRecorder::~CameraRecorder() = default;
+
+bool CameraRecorder::due(std::optional<qint64> last_us, qint64 t_us, double fps) {
+    if (!last_us) return true;
+    const double interval_us = 1e6 / (fps > 0 ? fps : 1.0);
+    // A 2 ms tolerance: camera clocks jitter, and 30 fps frames rarely land exactly on the rate.
+    return static_cast<double>(t_us - *last_us) >= interval_us - 2000.0;
+}
+
+QImage CameraRecorder::toImage(const QVideoFrame& frame) {
+    if (!frame.isValid()) return {};
+    QImage image = frame.toImage();
+    if (image.isNull()) return {};
+    return image.format() == QImage::Format_RGB32 || image.format() == QImage::Format_RGB888
+               ? image
+               : image.convertToFormat(QImage::Format_RGB32);
+}
+
+void CameraRecorder::begin(const QString& dir, const QString& camera_name, const CameraRecorderConfig& config) {
+    finish();
+    config_ = config;
+    core::InspectionInfo info;
+    info.site = tr("Walk-through with %1").arg(camera_name).toStdString();
+    info.source_kind = "camera";
+    info.source = camera_name.toStdString();
+    info.robot = "none (on foot)";
+    info.started_at = core::wallNow();
+    try {
+        store_ = core::InspectionStore::create(dir.toStdString(), info);
+    } catch (const std::exception& e) {
+        emit failed(tr("Cannot create the inspection folder for the walk-through: %1 Choose a folder you can "
+                       "write to, with free space.")
+                        .arg(QString::fromUtf8(e.what())));
+        return;
+    }
+    dir_ = dir;
+    source_ = QStringLiteral("camera:") + camera_name;
+    start_wall_ = info.started_at;
+    clock_.start();
+    first_us_.reset();
+    last_kept_us_.reset();
+    last_preview_us_.reset();
+    stored_ = 0;
+    write_failed_ = false;
+    emit started(dir);
+}
+
+qint64 CameraRecorder::frameTimeUs(const QVideoFrame& frame) {
+    // The camera's own time stamps when it gives them, else when the frame arrived.
+    return frame.startTime() >= 0 ? frame.startTime() : clock_.nsecsElapsed() / 1000;
+}
+
+void CameraRecorder::offerFrame(const QVideoFrame& frame) {
+    if (!store_ || write_failed_ || !frame.isValid()) return;
+    const qint64 t = frameTimeUs(frame);
+    if (!first_us_) first_us_ = t;
+    const bool keep = due(last_kept_us_, t, config_.fps);
+    const bool show = due(last_preview_us_, t, config_.preview_hz);
+    if (!keep && !show) return;
+    QImage image = toImage(frame);
+    if (image.isNull()) return;
+    if (show) {
+        last_preview_us_ = t;
+        emit preview(image.width() > config_.preview_width
+                         ? image.scaledToWidth(config_.preview_width, Qt::FastTransformation)
+                         : image);
+    }
+    if (!keep) return;
+    last_kept_us_ = t;
+    if (config_.max_width > 0 && image.width() > config_.max_width)
+        image = image.scaledToWidth(config_.max_width, Qt::SmoothTransformation);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "JPG", config_.jpeg_quality)) return;
+    core::FrameRecord rec;
+    rec.index = stored_;
+    rec.stamp = core::Timestamp{start_wall_.ns + (t - *first_us_) * 1000};
+    rec.width = image.width();
+    rec.height = image.height();
+    rec.source = source_.toStdString();
+    try {
+        rec.index = store_->nextFrameIndex();
+        store_->addFrame(rec, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                                                            static_cast<std::size_t>(bytes.size())));
+    } catch (const std::exception& e) {
+        write_failed_ = true;  // e.g. the disk is full: stop, keep what is stored
+        emit failed(tr("The walk-through stopped storing frames: %1 The %2 frame(s) stored so far are kept.")
+                        .arg(QString::fromUtf8(e.what()))
+                        .arg(stored_));
+        return;
+    }
+    ++stored_;
+    emit frameStored(stored_);
+}
+
+void CameraRecorder::finish() {
+    if (!store_) return;
+    try {
+        store_->setEnded(core::wallNow());
+    } catch (const std::exception&) {
+    }
+    store_.reset();
+    emit finished(dir_, stored_);
+}
+
+}  // namespace sitewalk::gui

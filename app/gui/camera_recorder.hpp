@@ -1,0 +1,71 @@
+#pragma once
+// The frame handling of a walk-through with a camera on the laptop: video frames from a
+// QVideoSink (the real camera's, or a test's) are sampled at the configured rate, encoded
+// as JPEG and stored as the frames of a new inspection; a small preview goes to the
+// camera panel about ten times a second.
+//
+// Threads: lives on a worker thread of its own (moveToThread); connect a sink's
+// videoFrameChanged to offerFrame (queued). Its signals go to the GUI thread.
+#include <QElapsedTimer>
+#include <QImage>
+#include <QObject>
+#include <QString>
+#include <QVideoFrame>
+#include <memory>
+#include <optional>
+
+#include "core/types/time.hpp"
+
+namespace sitewalk::core {
+class InspectionStore;
+}
+
+namespace sitewalk::gui {
+
+struct CameraRecorderConfig {
+    double fps = 1.0;          // frames stored per second (the analysis frame rate)
+    int jpeg_quality = 88;
+    int max_width = 1280;      // wider frames are scaled down before storing
+    double preview_hz = 10.0;  // previews per second for the camera panel
+    int preview_width = 640;
+};
+
+class CameraRecorder : public QObject {
+    Q_OBJECT
+public:
+    explicit CameraRecorder(QObject* parent = nullptr);
+    ~CameraRecorder() override;
+
+    // Whether a frame at time `t_us` is due given the last kept one (the sampling rule).
+    static bool due(std::optional<qint64> last_us, qint64 t_us, double fps);
+    // A video frame as an image (null when it cannot be converted).
+    static QImage toImage(const QVideoFrame& frame);
+
+public slots:
+    // Creates the inspection in `dir` (absent or empty). Emits started or failed.
+    void begin(const QString& dir, const QString& camera_name, const sitewalk::gui::CameraRecorderConfig& config);
+    void offerFrame(const QVideoFrame& frame);
+    // Closes the inspection; emits finished.
+    void finish();
+
+signals:
+    void started(const QString& dir);
+    void failed(const QString& message);
+    void frameStored(int frames);
+    void preview(const QImage& image);
+    void finished(const QString& dir, int frames);
+
+private:
+    qint64 frameTimeUs(const QVideoFrame& frame);
+
+    CameraRecorderConfig config_;
+    std::unique_ptr<core::InspectionStore> store_;
+    QString dir_, source_;
+    core::Timestamp start_wall_;
+    QElapsedTimer clock_;
+    std::optional<qint64> first_us_, last_kept_us_, last_preview_us_;
+    int stored_ = 0;
+    bool write_failed_ = false;
+};
+
+}  // namespace sitewalk::gui
