@@ -1,4 +1,5 @@
 // sitewalk-cli bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
+//                        [--odometry-only [--trace]]
 // Runs the simulator's sequences through SlamSystem and, in the same run, PCL's GICP
 // frame-to-frame as the baseline; prints accuracy (ATE, RTE), per-sweep cost on one core
 // (thread CPU time), dropped sweeps under real-time arrival, loop closure's effect on the
@@ -149,6 +150,40 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops) {
     return f;
 }
 
+// LidarOdometry alone (no keyframes or loops), with an optional per-sweep trace on stderr:
+// where the time goes and where the error comes from.
+Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, bool trace) {
+    slam::LidarOdometry odom;
+    odom.resetTo(data.extrinsic, true);
+    const Pose3 Einv = data.extrinsic.inverse();
+    std::vector<double> ms;
+    Trajectories t;
+    Pose3 gt0inv = Pose3::Identity();
+    for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
+        const double t0 = threadMs();
+        const auto r = odom.registerSweep(data.sweeps[k]);
+        const double cost = threadMs() - t0;
+        ms.push_back(cost);
+        if (!r.accepted && t.est.empty()) continue;
+        if (t.est.empty()) gt0inv = seq.gtBasePoseAt(r.stamp).inverse();
+        const Pose3 gt = gt0inv * seq.gtBasePoseAt(r.stamp), est = r.pose * Einv;
+        t.est.push_back(est);
+        t.gt.push_back(gt);
+        if (trace)
+            std::fprintf(stderr, "%4zu t=%7.2f %-12s fit=%.2f it=%2d ms=%6.1f err=%.3f gt=(%.2f %.2f %.1f)%s%s\n", k,
+                         r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, cost,
+                         (est.translation() - gt.translation()).norm(), gt.translation().x(), gt.translation().y(),
+                         std::atan2(gt.linear()(1, 0), gt.linear()(0, 0)) * 57.3, r.note.empty() ? "" : " ",
+                         r.note.c_str());
+    }
+    Figures f;
+    f.sweeps = data.sweeps.size();
+    f.median_ms = percentile(ms, 0.5);
+    f.p95_ms = percentile(ms, 0.95);
+    accuracy(t, f);
+    return f;
+}
+
 Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
     using Cloud = pcl::PointCloud<pcl::PointXYZ>;
     Scheduler sched;
@@ -215,6 +250,8 @@ nlohmann::json toJson(const Figures& f) {
 int benchSlam(const QStringList& args) {
     const bool json = args.contains("--json");
     const bool gicp = !args.contains("--no-gicp");
+    const bool odometry_only = args.contains("--odometry-only");
+    const bool trace = args.contains("--trace");
     double max_seconds = 240;
     QStringList names = {"A", "B", "C", "corridor"};
     for (int i = 0; i + 1 < args.size(); ++i) {
@@ -236,6 +273,13 @@ int benchSlam(const QStringList& args) {
             data.extrinsic = seq.lidarExtrinsic();
             while (auto s = seq.next()) data.sweeps.push_back(std::move(s->sweep.cloud));
             entry["points_per_sweep"] = data.sweeps.empty() ? 0 : data.sweeps.front().size();
+            if (odometry_only) {
+                entry["odometry"] = toJson(runOdometry(seq, data, trace));
+                out["sequences"][name.toStdString()] = entry;
+                if (!json) std::printf("%s: %s\n", name.toUtf8().constData(), entry.dump().c_str());
+                std::fflush(stdout);
+                continue;
+            }
             const Figures ours = runSlam(seq, data, true);
             entry["sitewalk"] = toJson(ours);
             if (name == "corridor") {

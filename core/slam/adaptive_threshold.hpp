@@ -9,7 +9,8 @@ struct ThresholdConfig {
     double initial = 1.0;      // m, until enough motion has been seen
     double min_motion = 0.05;  // m: smaller steps tell nothing about the model error
     double lever = 10.0;       // m: typical range, turns a rotation error into a displacement
-    double floor = 0.1;        // m: never tighter (a tight kernel ignores real motion)
+    double floor = 0.2;        // m: never tighter: a tighter kernel (sigma / 3) lets far walls
+                               // fall out as outliers after a little drift, and yaw then slides
 };
 
 class AdaptiveThreshold {

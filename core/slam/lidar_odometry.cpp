@@ -1,5 +1,6 @@
 #include "core/slam/lidar_odometry.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <functional>
 
@@ -24,6 +25,7 @@ static Points transformed(const Points& points, const Pose3& T) {
 static VoxelMapConfig mapConfig(const OdometryConfig& c) {
     return {c.voxel_size, c.max_points_per_voxel, c.preprocess.max_range};
 }
+
 
 LidarOdometry::LidarOdometry(const OdometryConfig& config)
     : config_(config), map_(mapConfig(config)), threshold_(config.threshold) {}
@@ -76,70 +78,92 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const std::
     last_fingerprint_ = fp;
     if (started_) newest_stamp_ = sweep.stamp;
     if (frozen) return skip("the sensor sent the same sweep again (frozen?)", TrackingState::Degraded);
-    const FilteredSweep filtered = filterSweep(sweep, config_.preprocess);
-    if (static_cast<int>(filtered.points.size()) < config_.min_points)
+    // Range filter and the fine (map) voxel grid in one pass, times relative to the middle
+    FilteredSweep fine = filterAndDownsample(sweep, config_.preprocess, config_.voxel_size * config_.map_voxel_factor);
+    if (static_cast<int>(fine.points.size()) < config_.min_points)
         return skip("too few valid points in the sweep", started_ ? TrackingState::Degraded : state_);
+    const double mid = midTime(fine);
+    for (double& t : fine.times) t -= mid;
+    if (!config_.deskew) std::fill(fine.times.begin(), fine.times.end(), 0.0);
+    const FilteredSweep source = voxelDownsample(fine, config_.voxel_size * config_.source_voxel_factor);
 
     // Motion guess: external odometry when given, else constant velocity
-    const Timestamp stamp = sweep.stamp + midTime(filtered);
-    double dt = started_ ? stamp - last_stamp_ : 0.0;
+    const Timestamp stamp = sweep.stamp + mid;
+    const double dt = started_ ? stamp - last_stamp_ : 0.0;
     if (dt > config_.max_gap) velocity_.setZero();
     Pose3 motion = exp(velocity_ * dt);
-    if (prior_motion && prior_motion->matrix().allFinite()) motion = *prior_motion;
+    Vector6d twist_guess = velocity_;
+    if (prior_motion && prior_motion->matrix().allFinite()) {
+        motion = *prior_motion;
+        if (dt > 1e-3) twist_guess = log(motion) / dt;
+    }
     const Pose3 predicted = pose_ * motion;
-    Vector6d deskew_velocity = velocity_;
-    if (prior_motion && dt > 1e-3) deskew_velocity = log(motion) / dt;
-    const Points deskewed = config_.deskew ? deskew(filtered, deskew_velocity, midTime(filtered)) : filtered.points;
 
     OdometryResult r;
     r.stamp = stamp;
-    r.valid_points = filtered.points.size();
-    r.frame = voxelDownsample(deskewed, config_.voxel_size * config_.map_voxel_factor);
-    const Points source = voxelDownsample(r.frame, config_.voxel_size * config_.source_voxel_factor);
+    r.valid_points = fine.points.size();
     last_stamp_ = stamp;
     newest_stamp_ = sweep.stamp;
 
-    // The first sweep starts the map
+    // The first sweep starts the map (deskewed with the guess: usually standing still)
     if (!started_ && !static_map_) {
         started_ = true;
+        r.frame = deskewPoints(fine.points, fine.times, twist_guess);
         map_.addPoints(transformed(r.frame, pose_));
         state_ = TrackingState::Ok;
         r.accepted = true;
         r.state = state_;
         r.pose = pose_;
-        r.fitness = 1.0;
+        r.fitness = r.raw_fitness = 1.0;
         return r;
     }
     started_ = true;
 
-    // Register; if the guess was poor, retry wide from "no motion" and from the guess
+    // Register pose and in-sweep twist; if the guess was poor, retry wide from the guess and
+    // from "no motion", then tighten again
+    SweepIcpConfig icp_cfg = config_.sweep_icp;
+    icp_cfg.solve_twist = icp_cfg.solve_twist && config_.deskew;
     const double sigma = threshold_.sigma();
-    const double max_corr = 3.0 * sigma;
-    const double kernel = sigma / 3.0;
-    IcpResult icp = alignToMap(source, map_, predicted, max_corr, kernel, max_corr > 0.5 * config_.voxel_size,
-                               config_.icp);
-    if (icp.fitness < config_.ok_fitness) {
-        const double wide = std::max(1.0, max_corr);
+    const double max_corr = 3.0 * sigma, kernel = sigma / 3.0;
+    auto judged = [&](const SweepIcpResult& x) {
+        return x.structure_points >= config_.min_structure_points ? x.structure_fitness : x.fitness;
+    };
+    SweepIcpResult icp =
+        alignSweep(source.points, source.times, map_, predicted, twist_guess, max_corr, kernel, icp_cfg);
+    if (judged(icp) < config_.ok_fitness) {
+        const double wide = std::max(config_.retry_distance, max_corr);
+        SweepIcpConfig wide_cfg = icp_cfg;
+        wide_cfg.wide = true;
+        wide_cfg.max_iterations = std::max(30, icp_cfg.max_iterations);
         for (const Pose3& guess : {predicted, pose_}) {
-            IcpResult alt = alignToMap(source, map_, guess, wide, wide / 3.0, true, config_.icp);
-            alt = alignToMap(source, map_, alt.pose, max_corr, kernel, max_corr > 0.5 * config_.voxel_size, config_.icp);
-            if (alt.fitness > icp.fitness) icp = alt;
+            SweepIcpResult alt =
+                alignSweep(source.points, source.times, map_, guess, twist_guess, wide, wide / 3.0, wide_cfg);
+            alt = alignSweep(source.points, source.times, map_, alt.pose, alt.twist, max_corr, kernel, icp_cfg);
+            if (judged(alt) > judged(icp)) icp = alt;
         }
     }
+    double fitness = judged(icp);
     const Pose3 step = pose_.inverse() * icp.pose;
-    if (dt > 1e-3 && step.translation().norm() / dt > config_.max_speed) icp.fitness = 0;
-    r.fitness = icp.fitness;
+    if (dt > 1e-3 && step.translation().norm() / dt > config_.max_speed) fitness = 0;
+    r.fitness = fitness;
+    r.raw_fitness = icp.fitness;
     r.rmse = icp.rmse;
     r.iterations = icp.iterations;
+    r.sweep_twist = icp.twist;
 
-    // Tracking state
-    if (icp.fitness >= config_.ok_fitness) {
+    // Tracking state (a view of nothing but floor cannot tell x, y or yaw: degraded)
+    const bool floor_only = icp.structure_points < config_.min_structure_points;
+    if (fitness >= config_.ok_fitness && !floor_only) {
         state_ = TrackingState::Ok;
         bad_in_row_ = 0;
-    } else if (icp.fitness >= config_.lost_fitness) {
+    } else if (fitness >= config_.ok_fitness) {
         state_ = TrackingState::Degraded;
         bad_in_row_ = 0;
-        r.note = "few points match the map";
+        r.note = "little but the floor in view";
+    } else if (fitness >= config_.lost_fitness) {
+        state_ = TrackingState::Degraded;
+        bad_in_row_ = 0;
+        r.note = floor_only ? "little but the floor in view" : "few points match the map";
     } else {
         ++bad_in_row_;
         state_ = bad_in_row_ >= config_.lost_after ? TrackingState::Lost : TrackingState::Degraded;
@@ -147,21 +171,23 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const std::
     }
     r.state = state_;
 
-    if (icp.fitness < config_.lost_fitness) {
+    if (fitness < config_.lost_fitness) {
         // Not believed: coast on the prediction, then stop
         pose_ = predicted;
         if (state_ == TrackingState::Lost) velocity_.setZero();
         r.pose = pose_;
         r.velocity = velocity_;
+        r.frame = deskewPoints(fine.points, fine.times, twist_guess);
         return r;
     }
-    if (icp.fitness >= config_.ok_fitness) threshold_.update(predicted.inverse() * icp.pose, step);
+    if (fitness >= config_.ok_fitness) threshold_.update(predicted.inverse() * icp.pose, step);
     if (dt > 1e-3) velocity_ = log(step) / dt;
     pose_ = icp.pose;
     r.accepted = true;
     r.pose = pose_;
     r.velocity = velocity_;
-    if (!static_map_ && icp.fitness >= config_.grow_fitness) {
+    r.frame = deskewPoints(fine.points, fine.times, icp.twist);
+    if (!static_map_ && fitness >= config_.grow_fitness) {
         map_.addPoints(transformed(r.frame, pose_));
         map_.removeFarFrom(pose_.translation());
     }

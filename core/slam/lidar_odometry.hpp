@@ -8,6 +8,7 @@
 #include "core/slam/adaptive_threshold.hpp"
 #include "core/slam/preprocessing.hpp"
 #include "core/slam/registration.hpp"
+#include "core/slam/sweep_registration.hpp"
 #include "core/slam/voxel_hash_map.hpp"
 #include "core/types/point_cloud.hpp"
 #include "core/types/pose.hpp"
@@ -33,6 +34,9 @@ struct OdometryConfig {
     int min_points = 100;            // fewer valid points: the sweep is skipped
     double max_gap = 1.0;            // s: a longer gap forgets the velocity
     double max_speed = 4.0;          // m/s: faster estimated motion is not believed
+    SweepIcpConfig sweep_icp;        // the registration used (pose + in-sweep twist)
+    std::size_t min_structure_points = 150;  // fewer non-floor points: judged on all points
+    double retry_distance = 1.0;     // m: correspondence bound of the wide retry after a poor match
 };
 
 struct OdometryResult {
@@ -41,8 +45,10 @@ struct OdometryResult {
     Timestamp stamp;                 // the time `pose` refers to: the middle of the sweep
     Pose3 pose = Pose3::Identity();  // sensor pose at `stamp`, odometry frame
     Vector6d velocity = Vector6d::Zero();  // body twist per second
-    double fitness = 0;
+    double fitness = 0;              // share of points matching the map, floor excluded when possible
+    double raw_fitness = 0;          // share of all points matching the map
     double rmse = 0;
+    Vector6d sweep_twist = Vector6d::Zero();  // twist solved across this sweep (deskew)
     int iterations = 0;
     std::size_t valid_points = 0;
     Points frame;                    // deskewed, map-resolution points, sensor frame at `stamp`

@@ -2,11 +2,51 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <tsl/robin_set.h>
 
 #include "core/slam/voxel.hpp"
 
 namespace sitewalk::core::slam {
+
+static double timeOf(const PointCloud& cloud, std::size_t i, bool has_times) {
+    const double t = has_times ? static_cast<double>(cloud.time_offset[i]) : 0.0;
+    return (!std::isfinite(t) || t < -1.0 || t > 1.0) ? 0.0 : t;
+}
+
+FilteredSweep filterAndDownsample(const PointCloud& cloud, const PreprocessConfig& config, double voxel_size) {
+    FilteredSweep out;
+    const double inv = 1.0 / voxel_size;
+    tsl::robin_set<Voxel, VoxelHash> seen;
+    seen.reserve(cloud.size() / 2);
+    out.points.reserve(cloud.size() / 3);
+    out.times.reserve(cloud.size() / 3);
+    const bool has_times = cloud.hasTimes();
+    const double min2 = config.min_range * config.min_range, max2 = config.max_range * config.max_range;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const Eigen::Vector3d p = cloud.points[i].cast<double>();
+        if (!p.allFinite()) continue;
+        const double r2 = p.squaredNorm();
+        if (r2 < min2 || r2 > max2) continue;
+        if (!seen.insert(toVoxel(p, inv)).second) continue;
+        out.points.push_back(p);
+        out.times.push_back(timeOf(cloud, i, has_times));
+    }
+    return out;
+}
+
+FilteredSweep voxelDownsample(const FilteredSweep& sweep, double voxel_size) {
+    const double inv = 1.0 / voxel_size;
+    tsl::robin_set<Voxel, VoxelHash> seen;
+    seen.reserve(sweep.points.size() / 2);
+    FilteredSweep out;
+    for (std::size_t i = 0; i < sweep.points.size(); ++i)
+        if (seen.insert(toVoxel(sweep.points[i], inv)).second) {
+            out.points.push_back(sweep.points[i]);
+            out.times.push_back(i < sweep.times.size() ? sweep.times[i] : 0.0);
+        }
+    return out;
+}
 
 FilteredSweep filterSweep(const PointCloud& cloud, const PreprocessConfig& config) {
     FilteredSweep out;
@@ -19,10 +59,8 @@ FilteredSweep filterSweep(const PointCloud& cloud, const PreprocessConfig& confi
         if (!p.allFinite()) continue;
         const double r2 = p.squaredNorm();
         if (r2 < min2 || r2 > max2) continue;
-        double t = has_times ? static_cast<double>(cloud.time_offset[i]) : 0.0;
-        if (!std::isfinite(t) || t < -1.0 || t > 1.0) t = 0.0;
         out.points.push_back(p);
-        out.times.push_back(t);
+        out.times.push_back(timeOf(cloud, i, has_times));
     }
     return out;
 }

@@ -33,5 +33,9 @@ Points deskew(const FilteredSweep& sweep, const Vector6d& velocity, double t_ref
 
 // One point per occupied voxel (the first one seen, which keeps real measurements).
 Points voxelDownsample(const Points& points, double voxel_size);
+// The same, keeping each kept point's time.
+FilteredSweep voxelDownsample(const FilteredSweep& sweep, double voxel_size);
+// filterSweep and voxelDownsample in one pass over a full sweep (no copy of every point).
+FilteredSweep filterAndDownsample(const PointCloud& cloud, const PreprocessConfig& config, double voxel_size);
 
 }  // namespace sitewalk::core::slam

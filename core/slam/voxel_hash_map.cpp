@@ -18,20 +18,22 @@ std::size_t VoxelHashMap::pointCount() const {
     return n;
 }
 
-void VoxelHashMap::fitPlane(Bucket& b) {
+void VoxelHashMap::fitPlane(Bucket& b) const {
+    b.fitted = b.samples;
     b.planar = false;
-    if (b.points.size() < 5) return;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : b.points) mean += p;
-    mean /= static_cast<double>(b.points.size());
-    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-    for (const auto& p : b.points) C += (p - mean) * (p - mean).transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    const double n = b.samples;
+    const Eigen::Vector3d m = b.sum / n;
+    b.mean = b.origin + m;
+    if (b.samples < 6) return;
+    const Eigen::Matrix3d C = b.scatter / n - m * m.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(C);
     const Eigen::Vector3d ev = es.eigenvalues();  // ascending
     // Planar: thin in one direction, spread in the two others
-    if (ev(1) <= 0 || ev(0) > 0.1 * ev(1)) return;
-    b.normal = es.eigenvectors().col(0);
-    b.planar = true;
+    const double thick2 = config_.max_plane_thickness * config_.max_plane_thickness;
+    if (ev(1) <= 0 || ev(0) > 0.2 * ev(1) || ev(0) > thick2) return;
+    b.normal = es.eigenvectors().col(0).normalized();
+    b.planar = b.normal.allFinite();
 }
 
 void VoxelHashMap::addPoints(const Points& points) {
@@ -44,11 +46,23 @@ void VoxelHashMap::addPoints(const Points& points) {
             Bucket b;
             b.points.reserve(cap);
             b.points.push_back(p);
+            b.origin = p;
+            b.samples = 1;
             voxels_.emplace(v, std::move(b));
             changed.insert(v);
             continue;
         }
         Bucket& b = it.value();
+        if (b.samples < config_.max_plane_samples) {
+            const Eigen::Vector3d d = p - b.origin;
+            b.sum += d;
+            b.scatter.noalias() += d * d.transpose();
+            ++b.samples;
+            // Refit while young, then each time the statistics grew by a quarter
+            if (b.samples < 12 || b.samples >= b.fitted + std::max(4, b.fitted / 4) ||
+                b.samples == config_.max_plane_samples)
+                changed.insert(v);
+        }
         if (b.points.size() >= cap) continue;
         bool crowded = false;
         for (const auto& q : b.points)
@@ -56,10 +70,7 @@ void VoxelHashMap::addPoints(const Points& points) {
                 crowded = true;
                 break;
             }
-        if (!crowded) {
-            b.points.push_back(p);
-            changed.insert(v);
-        }
+        if (!crowded) b.points.push_back(p);
     }
     for (const Voxel& v : changed) fitPlane(voxels_.find(v).value());
 }
@@ -112,6 +123,49 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, bool wide, Neighbor& out) c
     out.normal = bucket->normal;
     out.planar = bucket->planar;
     out.dist2 = best2;
+    return true;
+}
+
+void VoxelHashMap::answer(const Bucket& b, const Eigen::Vector3d& q, Neighbor& out) {
+    out.normal = b.normal;
+    out.planar = b.planar;
+    if (b.planar) {
+        const double e = b.normal.dot(q - b.mean);
+        out.point = b.mean;
+        out.dist2 = e * e;
+        return;
+    }
+    double best2 = std::numeric_limits<double>::max();
+    for (const auto& p : b.points) {
+        const double d2 = (p - q).squaredNorm();
+        if (d2 < best2) {
+            best2 = d2;
+            out.point = p;
+        }
+    }
+    out.dist2 = best2;
+}
+
+bool VoxelHashMap::match(const Eigen::Vector3d& q, Neighbor& out) const {
+    const Eigen::Vector3d s = q * inv_size_;
+    const Voxel c(static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
+                  static_cast<int>(std::floor(s.z())));
+    if (const auto it = voxels_.find(c); it != voxels_.end()) {
+        answer(it->second, q, out);
+        return true;
+    }
+    // Empty voxel: the occupied neighbour (of the 7 nearest) whose mean is closest
+    const Voxel side((s.x() - c.x() < 0.5) ? -1 : 1, (s.y() - c.y() < 0.5) ? -1 : 1, (s.z() - c.z() < 0.5) ? -1 : 1);
+    const Bucket* best = nullptr;
+    double best2 = std::numeric_limits<double>::max();
+    for (int m = 1; m < 8; ++m) {
+        const auto it = voxels_.find(c + Voxel((m & 1) ? side.x() : 0, (m & 2) ? side.y() : 0, (m & 4) ? side.z() : 0));
+        if (it == voxels_.end()) continue;
+        const double d2 = (it->second.mean - q).squaredNorm();
+        if (d2 < best2) best2 = d2, best = &it->second;
+    }
+    if (!best) return false;
+    answer(*best, q, out);
     return true;
 }
 

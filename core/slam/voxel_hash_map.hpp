@@ -1,6 +1,8 @@
 #pragma once
 // The local map ICP registers against: a few points per voxel in a hash table, kept
-// bounded by dropping voxels far from the sensor. Not thread-safe; one owner.
+// bounded by dropping voxels far from the sensor. Each voxel also keeps the running mean
+// and scatter of the points fed to it, so a planar voxel answers a query with its plane in
+// one lookup (point-to-plane, noise averaged over many sweeps). Not thread-safe; one owner.
 #include <Eigen/Core>
 #include <tsl/robin_map.h>
 #include <vector>
@@ -14,6 +16,8 @@ struct VoxelMapConfig {
     double voxel_size = 0.2;       // m
     int max_points_per_voxel = 20;
     double max_distance = 30.0;    // m from the sensor; farther voxels are dropped
+    int max_plane_samples = 200;   // points a voxel's plane statistics average at most
+    double max_plane_thickness = 0.03;  // m: thicker voxels are not planes (corners, clutter)
 };
 
 class VoxelHashMap {
@@ -27,7 +31,7 @@ public:
     const VoxelMapConfig& config() const { return config_; }
 
     // Points in the map frame; a voxel takes a point while it has room and the point is not
-    // too close to one it already holds.
+    // too close to one it already holds. Every point feeds the voxel's plane statistics.
     void addPoints(const Points& points);
     void removeFarFrom(const Eigen::Vector3d& origin);
 
@@ -40,17 +44,29 @@ public:
     // Nearest map point to `q`. The narrow search looks at the 2x2x2 voxels nearest q (exact
     // within half a voxel); the wide one at all 27 around it.
     bool nearest(const Eigen::Vector3d& q, bool wide, Neighbor& out) const;
+
+    // Fast correspondence for ICP: the voxel holding `q` (else the nearest occupied one of
+    // the 2x2x2 block around it). Planar voxel: `point` is the plane's mean, `dist2` the
+    // squared point-to-plane distance. Otherwise the nearest stored point of that voxel.
+    bool match(const Eigen::Vector3d& q, Neighbor& out) const;
+
     Points points() const;
 
 private:
     struct Bucket {
         std::vector<Eigen::Vector3d> points;
+        Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // statistics are relative to it
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+        int samples = 0, fitted = 0;
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
         Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
         bool planar = false;
     };
     void scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket, const Eigen::Vector3d*& best,
                     double& best2) const;
-    static void fitPlane(Bucket& b);
+    void fitPlane(Bucket& b) const;
+    static void answer(const Bucket& b, const Eigen::Vector3d& q, Neighbor& out);
 
     VoxelMapConfig config_;
     double inv_size_;

@@ -108,5 +108,59 @@ TEST_F(OdometryBadInput, a_sweep_from_elsewhere_is_reported_as_not_ok_without_cr
     EXPECT_NE(last, TrackingState::Ok);
 }
 
+TEST_F(OdometryBadInput, broken_time_stamps_inside_a_sweep_do_not_break_tracking) {
+    ASSERT_TRUE(odom.registerSweep(sweepAt(0.0)).accepted);
+    PointCloud s = sweepAt(0.1);
+    for (std::size_t i = 0; i < s.size(); i += 3)
+        s.time_offset[i] = i % 2 ? std::numeric_limits<float>::quiet_NaN() : -1e9f;
+    const auto r = odom.registerSweep(s);
+    EXPECT_TRUE(r.accepted);
+    EXPECT_LT(r.pose.translation().norm(), 0.05);
+}
+
+TEST_F(OdometryBadInput, a_sudden_jump_is_not_reported_as_ok_and_tracking_resumes) {
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(odom.registerSweep(sweepAt(0.1 * k)).accepted);
+    // The robot is carried 1.5 m and turned 40 degrees between two sweeps
+    auto moved = [](double) {
+        Pose3 T = still(0);
+        T.translation() += Eigen::Vector3d(1.5, -0.8, 0);
+        T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        return T;
+    };
+    std::vector<TrackingState> states;
+    for (int k = 3; k < 10; ++k) {
+        const auto r = odom.registerSweep(test::simulateSweep(scene, moved, 0.1 * k, ScanPattern{}, rng));
+        EXPECT_TRUE(r.pose.matrix().allFinite());
+        states.push_back(r.state);
+    }
+    // Either the wide retry found the new pose, or the jump is flagged; never silently wrong
+    const Pose3 truth = still(0).inverse() * moved(0);
+    const double err = (odom.pose().translation() - truth.translation()).norm();
+    if (err > 0.1) EXPECT_NE(states.back(), TrackingState::Ok) << err;
+    else EXPECT_EQ(states.back(), TrackingState::Ok);
+}
+
+TEST(LidarOdometry, a_bare_floor_is_flagged_not_trusted) {
+    // Only a floor in view: x, y and yaw are unobservable
+    SyntheticScene floor;
+    floor.boxes.push_back({{-50, -50, 0}, {50, 50, 10}, true});
+    floor.boxes[0].hi.z() = 1000;  // no ceiling within range
+    auto walk = [](double t) {
+        Pose3 T = Pose3::Identity();
+        T.translation() = Eigen::Vector3d(0.5 * t, 0, 0.45);
+        return T;
+    };
+    ScanPattern low;
+    low.max_elevation_deg = -5;  // every ray hits the floor
+    std::mt19937 rng(2);
+    LidarOdometry odom;
+    OdometryResult r;
+    for (int k = 0; k < 5; ++k) r = odom.registerSweep(test::simulateSweep(floor, walk, 0.1 * k, low, rng));
+    EXPECT_TRUE(r.pose.matrix().allFinite());
+    EXPECT_NEAR(r.pose.translation().z(), 0.0, 0.05);  // height is still observed
+    EXPECT_EQ(r.state, TrackingState::Degraded);
+    EXPECT_EQ(r.note, "little but the floor in view");
+}
+
 }  // namespace
 }  // namespace sitewalk::core::slam

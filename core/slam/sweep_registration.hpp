@@ -1,0 +1,52 @@
+#pragma once
+// Registration of a whole sweep against the voxel map, motion during the sweep included:
+// the sensor pose at the sweep's middle and its constant twist across the sweep are solved
+// together (12 unknowns, Gauss-Newton), so gait pitch and roll that change from one sweep to
+// the next are undone by the data, not guessed from the previous sweep. Point-to-plane where
+// the map voxel is planar, point-to-point elsewhere, Geman-McClure kernel. Pure function.
+#include <vector>
+
+#include "core/slam/voxel_hash_map.hpp"
+#include "core/types/pose.hpp"
+
+namespace sitewalk::core::slam {
+
+struct SweepIcpConfig {
+    int max_iterations = 12;
+    double convergence = 5e-4;       // stop when the update is smaller (m, rad, m/s, rad/s scaled)
+    double quality_distance = 0.1;   // m: a point closer than this to the map counts as matched
+    int min_correspondences = 30;
+    bool solve_twist = false;        // true: also solve the in-sweep twist (experimental: less
+                                     // accurate than the constant-velocity deskew on the gait so far)
+    double point_sigma = 0.02;       // m: expected residual of a good match
+    double twist_sigma_t = 0.3;      // m/s: how far the in-sweep twist may stray from its guess
+    double twist_sigma_r = 0.5;      // rad/s
+    double pose_sigma_t = 2.0;       // m: weak pull to the initial guess (keeps flat scenes solvable)
+    double pose_sigma_r = 1.0;       // rad
+    bool wide = false;               // search 27 voxels per point (recovery from a poor guess; slower)
+    double horizontal_normal_z = 0.9;  // |n.z| above: a floor/ceiling match (constrains z, roll, pitch only)
+};
+
+struct SweepIcpResult {
+    Pose3 pose = Pose3::Identity();      // sensor pose at the reference time (t = 0)
+    Vector6d twist = Vector6d::Zero();   // body twist per second across the sweep
+    int iterations = 0;
+    int correspondences = 0;
+    double fitness = 0;            // share of points within quality_distance of the map
+    double structure_fitness = 0;  // the same, floor and ceiling matches left out
+    std::size_t structure_points = 0;  // points not matched to a floor or ceiling
+    double rmse = 0;               // m, over matched points
+    bool converged = false;
+};
+
+// `points` in the sensor frame at their own firing times `times` (s, relative to the
+// reference time). `max_distance` bounds correspondences, `kernel` is the robust scale (m).
+SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times, const VoxelHashMap& map,
+                          const Pose3& initial, const Vector6d& twist_guess, double max_distance, double kernel,
+                          const SweepIcpConfig& config);
+
+// Moves points into the sensor frame at time 0 for the body twist `twist` (per second):
+// the same model alignSweep uses (pose tables in 128 time bins).
+Points deskewPoints(const Points& points, const std::vector<double>& times, const Vector6d& twist);
+
+}  // namespace sitewalk::core::slam

@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/slam/preprocessing.hpp"
+#include "core/slam/sweep_registration.hpp"
+#include "core/slam/voxel_hash_map.hpp"
+#include "synthetic_scene.hpp"
+
+namespace sitewalk::core::slam {
+namespace {
+
+using test::ScanPattern;
+using test::SyntheticScene;
+
+Points wall(double x, int n, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(0.0, 2.0);
+    std::normal_distribution<double> noise(0.0, 0.005);
+    Points out;
+    for (int i = 0; i < n; ++i) out.emplace_back(x + noise(rng), u(rng), u(rng));
+    return out;
+}
+
+TEST(VoxelHashMap, a_planar_voxel_answers_with_its_plane_distance) {
+    std::mt19937 rng(3);
+    VoxelHashMap map({0.5, 20, 30.0});
+    map.addPoints(wall(0.1, 4000, rng));
+    VoxelHashMap::Neighbor nn;
+    ASSERT_TRUE(map.match({0.13, 0.7, 0.9}, nn));
+    EXPECT_TRUE(nn.planar);
+    EXPECT_NEAR(std::abs(nn.normal.x()), 1.0, 0.02);
+    EXPECT_NEAR(std::sqrt(nn.dist2), 0.03, 0.005);  // noise averaged out of the plane
+    // Stored points stay bounded per voxel
+    EXPECT_LE(map.pointCount(), map.voxelCount() * 20);
+    EXPECT_FALSE(map.match({5, 5, 5}, nn));
+}
+
+TEST(VoxelHashMap, far_voxels_are_dropped) {
+    std::mt19937 rng(4);
+    VoxelHashMap map({0.5, 20, 10.0});
+    map.addPoints(wall(0.0, 500, rng));
+    map.addPoints(wall(20.0, 500, rng));
+    const std::size_t both = map.voxelCount();
+    map.removeFarFrom(Eigen::Vector3d::Zero());
+    EXPECT_LT(map.voxelCount(), both);
+    VoxelHashMap::Neighbor nn;
+    EXPECT_FALSE(map.match({20.0, 1, 1}, nn));
+    EXPECT_TRUE(map.match({0.0, 1, 1}, nn));
+}
+
+// A sweep taken while the sensor turns and pitches: alignSweep recovers both the pose
+// offset and the twist across the sweep that a constant-velocity deskew would miss.
+TEST(SweepRegistration, recovers_pose_and_in_sweep_twist) {
+    const SyntheticScene scene = SyntheticScene::room();
+    const Eigen::Vector3d w(0.1, 0.4, 0.5), v(0.3, 0.1, 0.05);  // rad/s, m/s (body)
+    Vector6d twist;
+    twist << v, w;
+    Pose3 base = Pose3::Identity();
+    base.translation() = Eigen::Vector3d(0.5, 0.3, 1.0);
+    auto traj = [&](double t) { return base * exp((t - 0.05) * twist); };
+    std::mt19937 rng(5);
+    // Map from a still sensor at the reference pose
+    VoxelHashMap map({0.3, 20, 30.0});
+    ScanPattern pattern;
+    for (int k = 0; k < 3; ++k) {
+        const PointCloud still = test::simulateSweep(scene, [&](double) { return base; }, 0.0, pattern, rng);
+        Points pts;
+        for (const auto& p : still.points) pts.push_back(base * p.cast<double>());
+        map.addPoints(pts);
+    }
+    const PointCloud sweep = test::simulateSweep(scene, traj, 0.0, pattern, rng);
+    FilteredSweep f = voxelDownsample(filterSweep(sweep, {}), 0.3);
+    for (double& t : f.times) t -= 0.05;
+    Pose3 guess = base;
+    guess.translation() += Eigen::Vector3d(0.08, -0.05, 0.02);
+    guess.linear() = guess.linear() * expSO3({0.0, 0.0, 0.03});
+    SweepIcpConfig cfg;
+    cfg.solve_twist = true;
+    cfg.max_iterations = 30;
+    const SweepIcpResult r = alignSweep(f.points, f.times, map, guess, Vector6d::Zero(), 0.5, 0.1, cfg);
+    EXPECT_LT((r.pose.translation() - base.translation()).norm(), 0.01);
+    EXPECT_LT(logSO3(r.pose.linear().transpose() * base.linear()).norm(), 0.006);
+    EXPECT_LT((r.twist.tail<3>() - w).norm(), 0.15) << r.twist.transpose();
+    EXPECT_GT(r.fitness, 0.9);
+    EXPECT_GT(r.structure_fitness, 0.9);
+}
+
+TEST(SweepRegistration, empty_input_returns_the_guess) {
+    VoxelHashMap map;
+    Pose3 guess = Pose3::Identity();
+    guess.translation().x() = 1;
+    const SweepIcpResult r = alignSweep({}, {}, map, guess, Vector6d::Zero(), 1.0, 0.3, {});
+    EXPECT_TRUE(r.pose.isApprox(guess));
+    EXPECT_EQ(r.fitness, 0);
+}
+
+}  // namespace
+}  // namespace sitewalk::core::slam
