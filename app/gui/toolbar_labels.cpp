@@ -90,6 +90,8 @@ void ToolbarLabels::refit() {
     // A tool bar keeps the button sizes it measured for the old words or font, so after a
     // language or font switch some labels were cut ("N…a"): give it fresh buttons, keeping
     // each button's name and minimum size (the emergency stop's style hangs on its name).
+    refit_pending_ = false;
+    refitting_ = true;
     const QList<QAction*> actions = bar_->actions();
     QHash<QAction*, std::pair<QString, QSize>> kept;
     for (QAction* a : actions)
@@ -102,6 +104,14 @@ void ToolbarLabels::refit() {
             w->setMinimumSize(kept[a].second);
         }
     }
+    refitting_ = false;
+}
+
+void ToolbarLabels::scheduleRefit() {
+    // Many font and style events arrive for one theme switch: one refit after them all.
+    if (refit_pending_ || refitting_) return;
+    refit_pending_ = true;
+    QMetaObject::invokeMethod(this, &ToolbarLabels::refit, Qt::QueuedConnection);
 }
 
 bool ToolbarLabels::eventFilter(QObject* watched, QEvent* event) {
@@ -109,7 +119,7 @@ bool ToolbarLabels::eventFilter(QObject* watched, QEvent* event) {
     if (watched == bar_ && event->type() == QEvent::LanguageChange)
         QMetaObject::invokeMethod(this, &ToolbarLabels::apply, Qt::QueuedConnection);
     if (watched == bar_ && (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange))
-        QMetaObject::invokeMethod(this, &ToolbarLabels::refit, Qt::QueuedConnection);
+        scheduleRefit();
     return QObject::eventFilter(watched, event);
 }
 

@@ -23,6 +23,7 @@ public:
     ToolbarLabels(QToolBar* bar, std::initializer_list<std::pair<QAction*, Label>> actions);
     void apply();
     void refit();
+    void scheduleRefit();
     static QString text(Label label);
 
 protected:
@@ -31,6 +32,7 @@ protected:
 private:
     QToolBar* bar_;
     std::vector<std::pair<QPointer<QAction>, Label>> actions_;
+    bool refit_pending_ = false, refitting_ = false;
 };
 
 }  // namespace sitewalk::gui

@@ -94,7 +94,8 @@ TEST_P(ToolbarAt1366, shows_every_main_action_without_the_overflow_menu) {
     QApplication::processEvents();
     ASSERT_EQ(w.languages()->language(), QString(language));
     auto* bar = w.safetyBar();
-    test::waitFor([] { return false; }, 100);  // let the layout settle
+    // The bar lays its buttons out again after a language or font switch: let it settle.
+    test::waitFor([&] { return hiddenActions(bar).isEmpty(); }, 3000);
     EXPECT_LE(w.width(), 1366);
     const QStringList hidden = hiddenActions(bar);
     if (!hidden.isEmpty()) {
