@@ -3,6 +3,7 @@
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 add_library(sitewalk_gui STATIC
+  ai_worker.cpp ai_worker.hpp
   app_settings.cpp app_settings.hpp
   autonomy_worker.cpp autonomy_worker.hpp
   camera_panel.cpp camera_panel.hpp
@@ -15,11 +16,14 @@ add_library(sitewalk_gui STATIC
   link_factory.cpp link_factory.hpp
   main_window.cpp main_window.hpp
   main_window_session.cpp
+  main_window_live.cpp
   map_accumulator.cpp map_accumulator.hpp
   map_scene.cpp map_scene.hpp
   map_view.cpp map_view.hpp
+  mission_control.cpp mission_control.hpp
   media_sources.cpp media_sources.hpp
   mission_panel.cpp mission_panel.hpp
+  mission_worker.cpp mission_worker.hpp
   ollama_probe.cpp ollama_probe.hpp
   orbit_camera.cpp orbit_camera.hpp
   render_worker.cpp render_worker.hpp
@@ -27,6 +31,7 @@ add_library(sitewalk_gui STATIC
   robot_worker.cpp robot_worker.hpp
   saved_map.cpp saved_map.hpp
   settings_dialog.cpp settings_dialog.hpp
+  sim_route.cpp sim_route.hpp
   start_dialog.cpp start_dialog.hpp
   status_indicators.cpp status_indicators.hpp
   teleop.cpp teleop.hpp

@@ -1,7 +1,13 @@
 #pragma once
-// The autonomy side of the console on its own QThread: turns sweeps + odometry into the
-// display map (newest sweep wins when it falls behind; nothing queues without bound) and
-// publishes the map at most twice a second. SLAM and the mission executor plug in here.
+// The mapping side of the console on its own QThread: runs SLAM (core/slam SlamSystem) on
+// the LiDAR sweeps. Newest sweep wins when SLAM falls behind (the drops are counted and
+// shown); nothing queues without bound. It publishes, at most twice a second, the SLAM
+// point map and the localization state, after every sweep the map <- odom correction (so
+// the GUI and the mission worker place the robot's 50 Hz odometry in the SLAM map), and
+// every two seconds the global costmap the navigation plans on.
+// Threads: offerSweep() and mapFromOdom() from any thread; everything else runs on the
+// worker's thread (queued calls).
+#include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
 #include <atomic>
@@ -9,8 +15,10 @@
 #include <mutex>
 #include <vector>
 
-#include "app/gui/map_accumulator.hpp"
 #include "app/gui/robot_worker.hpp"
+#include "core/nav/costmap.hpp"
+#include "core/nav/global_costmap.hpp"
+#include "core/slam/slam_system.hpp"
 
 namespace sitewalk::gui {
 
@@ -18,33 +26,60 @@ class AutonomyWorker : public QObject {
     Q_OBJECT
 public:
     explicit AutonomyWorker(QObject* parent = nullptr);
+    ~AutonomyWorker() override;
 
-    // Any thread: keeps only the newest sweep and schedules its processing.
-    void offerSweep(std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom_pose,
+    // Any thread: keeps only the newest sweep and schedules its processing. `odom_base`:
+    // the robot's odometry (odom <- base) when the sweep arrived; `lidar_extrinsic`: base <- lidar.
+    void offerSweep(std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom_base,
                     const core::Pose3& lidar_extrinsic);
     int droppedSweeps() const { return dropped_.load(); }
+    int processedSweeps() const { return processed_.load(); }
+    // Any thread: the latest map <- odom correction (identity before the first sweep).
+    core::Pose3 mapFromOdom() const;
+    // Worker thread (tests): the SLAM state now.
+    core::slam::TrackingState trackingState() const { return state_; }
+
+    // Plain words for a tracking state ("tracking", "degraded", "lost", "relocalized", ...).
+    static QString stateText(core::slam::TrackingState state, bool relocalized);
 
 public slots:
+    // Forgets the map: the next sweep starts a new one.
     void reset();
 
 signals:
     void mapUpdated(std::shared_ptr<const std::vector<Eigen::Vector3f>> points);
+    // What the status bar shows: "tracking", "lost (12 sweeps dropped)", ...
     void localizationChanged(const QString& state);
+    // After every processed sweep. `tracking` is false while SLAM is lost or starting.
+    void mapFromOdomChanged(const sitewalk::core::Pose3& map_from_odom, bool tracking);
+    void costmapUpdated(std::shared_ptr<const sitewalk::core::nav::Costmap2D> global);
 
 private:
     void processLatest();
     void publish();
+    void rebuildCostmap();
 
-    std::mutex mutex_;
+    mutable std::mutex mutex_;  // guards pending_*, map_from_odom_
     std::shared_ptr<const core::PointCloud> pending_;
-    core::Pose3 pending_pose_ = core::Pose3::Identity(), extrinsic_ = core::Pose3::Identity();
+    core::Pose3 pending_odom_ = core::Pose3::Identity(), pending_extrinsic_ = core::Pose3::Identity();
+    core::Pose3 map_from_odom_ = core::Pose3::Identity();
     std::atomic<bool> scheduled_{false};
-    std::atomic<int> dropped_{0};
-    MapAccumulator map_;
-    std::uint64_t published_version_ = 0;
+    std::atomic<int> dropped_{0}, processed_{0};
+
+    // Worker thread only
+    std::unique_ptr<core::slam::SlamSystem> slam_;
+    core::Pose3 extrinsic_ = core::Pose3::Identity();
+    core::slam::TrackingState state_ = core::slam::TrackingState::Initializing;
+    bool relocalized_ = false;
+    std::vector<Eigen::Vector3f> points_;
+    std::uint64_t map_version_ = 0, published_version_ = ~0ULL, costmap_version_ = ~0ULL;
+    QString published_state_;
+    core::nav::GlobalCostmapBuilder costmap_builder_;
+    QElapsedTimer costmap_clock_;
     QTimer* publish_timer_ = nullptr;
 };
 
 }  // namespace sitewalk::gui
 
 Q_DECLARE_METATYPE(std::shared_ptr<const std::vector<Eigen::Vector3f>>)
+Q_DECLARE_METATYPE(std::shared_ptr<const sitewalk::core::nav::Costmap2D>)

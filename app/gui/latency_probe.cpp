@@ -1,6 +1,10 @@
 #include "app/gui/latency_probe.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 
 namespace sitewalk::gui {
 
@@ -10,19 +14,41 @@ LatencyProbe::LatencyProbe(int period_ms, QObject* parent) : QObject(parent), pe
     connect(&timer_, &QTimer::timeout, this, &LatencyProbe::tick);
 }
 
+qint64 LatencyProbe::runQueueWaitNs() {
+#ifdef __linux__
+    // "<ns on cpu> <ns waiting on a run queue> <timeslices>"; read with plain POSIX calls
+    // (a few microseconds), since this runs 100-200 times a second.
+    const int fd = ::open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return -1;
+    char buf[96];
+    const ssize_t n = ::read(fd, buf, sizeof buf - 1);
+    ::close(fd);
+    if (n <= 0) return -1;
+    buf[n] = 0;
+    long long on_cpu = 0, waiting = 0;
+    if (std::sscanf(buf, "%lld %lld", &on_cpu, &waiting) != 2) return -1;
+    return waiting;
+#else
+    return -1;
+#endif
+}
+
 void LatencyProbe::start() {
     reset();
     clock_.start();
     last_ns_ = 0;
+    last_wait_ns_ = runQueueWaitNs();
+    has_schedstat_ = last_wait_ns_ >= 0;
     timer_.start();
 }
 
 void LatencyProbe::stop() { timer_.stop(); }
 
 void LatencyProbe::reset() {
-    worst_ms_ = total_ms_ = 0;
+    worst_ms_ = total_ms_ = worst_own_ms_ = waited_ms_ = 0;
     samples_ = 0;
     if (clock_.isValid()) last_ns_ = clock_.nsecsElapsed();
+    last_wait_ns_ = runQueueWaitNs();
 }
 
 void LatencyProbe::tick() {
@@ -30,7 +56,15 @@ void LatencyProbe::tick() {
     // Lateness beyond the period is time the event loop could not run.
     const double late = std::max(0.0, (now - last_ns_) * 1e-6 - period_ms_);
     last_ns_ = now;
+    double waited = 0;
+    if (has_schedstat_) {
+        const qint64 wait = runQueueWaitNs();
+        if (wait >= 0 && last_wait_ns_ >= 0) waited = (wait - last_wait_ns_) * 1e-6;
+        last_wait_ns_ = wait;
+    }
+    waited_ms_ += waited;
     worst_ms_ = std::max(worst_ms_, late);
+    worst_own_ms_ = std::max(worst_own_ms_, std::max(0.0, late - waited));
     total_ms_ += late;
     ++samples_;
 }

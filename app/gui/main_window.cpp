@@ -22,6 +22,7 @@
 #include "app/gui/language.hpp"
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/map_view.hpp"
+#include "app/gui/mission_control.hpp"
 #include "app/gui/mission_panel.hpp"
 #include "app/gui/ollama_probe.hpp"
 #include "app/gui/robot_panel.hpp"
@@ -111,6 +112,7 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
         }
     });
     ollama_->setPeriodic(15000);
+    wireLive();  // run/pause/stop, click-to-goal, recording and live analysis
 
     latency_ = new LatencyProbe(10, this);
     latency_->start();
@@ -386,6 +388,7 @@ void MainWindow::applySettings(const AppSettings& settings) {
     if (language_changed && !languages_->setLanguage(settings_.language))
         say(tr("No translation for language \"%1\"; keeping the current one.").arg(settings_.language));
     ollama_->setEndpoint(QUrl(settings_.ollama_endpoint));
+    if (mission_control_) mission_control_->setSettings(settings_);
 }
 
 }  // namespace sitewalk::gui

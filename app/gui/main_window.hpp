@@ -31,6 +31,7 @@ class MediaSources;
 class LanguageManager;
 class LatencyProbe;
 class MapView;
+class MissionControl;
 class MissionPanel;
 class OllamaProbe;
 class RobotPanel;
@@ -69,6 +70,8 @@ public:
     const InspectionSnapshot& snapshot() const { return snapshot_; }
     const AppSettings& settings() const { return settings_; }
     LanguageManager* languages() const { return languages_; }
+    // The live mission: SLAM, navigation, recording and analysis.
+    MissionControl* missionControl() const { return mission_control_; }
     // Video import and the laptop-camera walk-through; their progress and the export's.
     MediaSources* mediaSources() const { return media_; }
     JobProgress* jobProgress() const { return jobs_; }
@@ -111,6 +114,8 @@ private:
     void retranslate();
     void wirePanels();
     void onSnapshot(InspectionSnapshot snapshot);
+    void wireLive();  // main_window_live.cpp
+    void onLiveSnapshot(InspectionSnapshot snapshot, bool with_report);
     void selectFrame(core::Id frame_id);
     void selectFinding(core::Id finding_id, int entry_number);
     void startRobot(const StartChoice& choice);
@@ -161,6 +166,8 @@ private:
     bool first_show_ = true, restored_layout_ = false;
     core::Id selected_finding_ = 0;
     QWidget* review_ = nullptr;
+    MissionControl* mission_control_ = nullptr;
+    QAction* retry_analysis_ = nullptr;
     MediaSources* media_ = nullptr;
     JobProgress *jobs_ = nullptr, *export_jobs_ = nullptr;
     QMenu* export_menu_ = nullptr;

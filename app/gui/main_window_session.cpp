@@ -17,6 +17,7 @@
 #include "app/gui/map_view.hpp"
 #include "app/gui/media_sources.hpp"
 #include "app/gui/walk_through.hpp"
+#include "app/gui/mission_control.hpp"
 #include "app/gui/mission_panel.hpp"
 #include "app/gui/ollama_probe.hpp"
 #include "app/gui/robot_panel.hpp"
@@ -95,6 +96,7 @@ void MainWindow::wirePanels() {
     });
     connect(teleop_, &QAction::toggled, this, [this](bool on) {
         teleop_keys_.releaseAll();
+        if (on && robot_) robot_->rearm();  // turning teleop on is the operator's go after a stop
         on ? teleop_timer_.start() : teleop_timer_.stop();
         if (!on) sendTeleop();
         say(on ? tr("Keyboard teleop on: hold Shift and use W/A/S/D, Q/E.") : tr("Keyboard teleop off."));
@@ -107,7 +109,6 @@ void MainWindow::wirePanels() {
                               "map, camera, per-frame verdicts and a traceable report.</p><p>Build %2</p>")
                                .arg(QString::fromUtf8(app::kVersion), QString::fromUtf8(app::kGitHash)));
     });
-    for (auto* a : {run_, pause_, stop_route_}) a->setEnabled(false);  // until a mission executor is wired
 
     connect(timeline_, &VerdictTimeline::frameSelected, this, &MainWindow::selectFrame);
     connect(findings_, &FindingsPanel::findingSelected, this, &MainWindow::selectFinding);
@@ -313,13 +314,6 @@ void MainWindow::startRobot(const StartChoice& choice) {
         v.index = -1;
         camera_->showFrame(img, v, true);
     });
-    AutonomyWorker* autonomy = autonomy_;
-    const core::Pose3 extrinsic = lidar_extrinsic_;
-    connect(robot_, &RobotWorker::sweepReceived, autonomy_,
-            [autonomy, extrinsic](std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& pose) {
-                autonomy->offerSweep(std::move(sweep), pose, extrinsic);
-            },
-            Qt::DirectConnection);  // offerSweep is thread-safe; newest sweep wins
     connect(robot_, &RobotWorker::alarm, this, [this](const QString& text) { say(tr("Robot alarm: %1").arg(text)); });
     connect(robot_, &RobotWorker::commandFailed, this,
             [this](const QString& what, const QString& why) { say(tr("%1 failed: %2").arg(what, why)); });
@@ -329,6 +323,7 @@ void MainWindow::startRobot(const StartChoice& choice) {
     });
     map_->clearAll();
     QMetaObject::invokeMethod(autonomy_, &AutonomyWorker::reset, Qt::QueuedConnection);
+    mission_control_->attachRobot(robot_, choice);  // sweeps to SLAM, frames to analysis, mission commands
     indicators_->setLink(tr("connecting…"), false);
     robot_thread_->start();
     QMetaObject::invokeMethod(robot_, &RobotWorker::connectLink, Qt::QueuedConnection);
@@ -338,6 +333,7 @@ void MainWindow::startRobot(const StartChoice& choice) {
 
 void MainWindow::stopRobot() {
     if (!robot_thread_) return;
+    mission_control_->detachRobot();
     QMetaObject::invokeMethod(robot_, &RobotWorker::disconnectLink, Qt::QueuedConnection);
     robot_thread_->quit();
     robot_thread_->wait();  // the worker is deleted on finished
@@ -354,7 +350,7 @@ void MainWindow::onRobotState(const robot::RobotState& state) {
     indicators_->setBattery(state.battery_percent);
     indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_name_, QString::fromUtf8(robot::toString(state.health))),
                          state.health == robot::LinkHealth::Ok);
-    const core::Pose2 p = core::toPose2(state.odom_pose);
+    const core::Pose2 p = core::toPose2(mission_control_->toMap(state.odom_pose));  // in the SLAM map
     map_->setRobotPose(p);
     map_->appendTrajectory({p.x, p.y, 0});
 }
@@ -374,6 +370,7 @@ void MainWindow::sendTeleop() {
 }
 
 void MainWindow::emergencyStop() {
+    mission_control_->emergencyStop();  // no mission command leaves after this
     teleop_->setChecked(false);
     teleop_keys_.releaseAll();
     if (!robot_) {

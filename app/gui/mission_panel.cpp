@@ -1,5 +1,6 @@
 #include "app/gui/mission_panel.hpp"
 
+#include <QCheckBox>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -20,23 +21,42 @@ MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     run_ = new QPushButton(this);
     pause_ = new QPushButton(this);
+    resume_ = new QPushButton(this);
     stop_ = new QPushButton(this);
     delete_ = new QPushButton(this);
+    retry_ = new QPushButton(this);
+    retry_->setObjectName("retryAnalysis");
+    retry_->hide();
+    repeat_ = new QCheckBox(this);
+    repeat_->setObjectName("repeatRoute");
+    run_->setObjectName("runRoute");
+    pause_->setObjectName("pauseRoute");
+    resume_->setObjectName("resumeRoute");
+    stop_->setObjectName("stopRoute");
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
     progress_->setValue(0);
     status_ = new QLabel(this);
+    status_->setObjectName("missionStatus");
     status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto* buttons = new QHBoxLayout;
-    for (auto* b : {run_, pause_, stop_, delete_}) buttons->addWidget(b);
+    for (auto* b : {run_, pause_, resume_, stop_, delete_}) buttons->addWidget(b);
+    auto* options = new QHBoxLayout;
+    options->addWidget(repeat_);
+    options->addStretch(1);
+    options->addWidget(retry_);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(table_, 1);
     layout->addLayout(buttons);
+    layout->addLayout(options);
     layout->addWidget(progress_);
     layout->addWidget(status_);
     connect(run_, &QPushButton::clicked, this, &MissionPanel::runRequested);
     connect(pause_, &QPushButton::clicked, this, &MissionPanel::pauseRequested);
+    connect(resume_, &QPushButton::clicked, this, &MissionPanel::resumeRequested);
     connect(stop_, &QPushButton::clicked, this, &MissionPanel::stopRequested);
+    connect(retry_, &QPushButton::clicked, this, &MissionPanel::retryRequested);
     connect(delete_, &QPushButton::clicked, this, [this] {
         if (table_->currentRow() >= 0) emit deleteRequested(table_->currentRow());
     });
@@ -51,7 +71,7 @@ MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
         };
         emit waypointEdited(row, num(0), num(1), num(2));
     });
-    setRunning(false);
+    setRunState(RunState::Idle);
     retranslate();
 }
 
@@ -59,8 +79,13 @@ void MissionPanel::retranslate() {
     table_->setHorizontalHeaderLabels({tr("x (m)"), tr("y (m)"), tr("heading (°)")});
     run_->setText(tr("&Run route"));
     pause_->setText(tr("&Pause"));
+    resume_->setText(tr("Res&ume"));
     stop_->setText(tr("S&top route"));
     delete_->setText(tr("&Delete"));
+    repeat_->setText(tr("Re&peat the route until stopped"));
+    repeat_->setToolTip(tr("Walk the route again and again (a patrol) until you stop it"));
+    retry_->setText(tr("Retry analysis (%n frame(s))", nullptr, waiting_));
+    retry_->setToolTip(tr("Send the frames that wait or failed to the AI stages again"));
     if (status_->text().isEmpty()) status_->setText(tr("Add waypoints on the map (Waypoints tool), then run the route."));
 }
 
@@ -82,7 +107,7 @@ void MissionPanel::showWaypoints(const WaypointList& list) {
             table_->setItem(i, c, new QTableWidgetItem(QString::number(values[c], 'f', c == 2 ? 0 : 2)));
     }
     filling_ = false;
-    run_->setEnabled(!list.empty() && stop_->isEnabled() == false);
+    setRunState(state_);
 }
 
 void MissionPanel::setProgress(int reached, int total, const QString& status) {
@@ -91,10 +116,23 @@ void MissionPanel::setProgress(int reached, int total, const QString& status) {
     status_->setText(status);
 }
 
-void MissionPanel::setRunning(bool running) {
-    run_->setEnabled(!running && table_->rowCount() > 0);
-    pause_->setEnabled(running);
-    stop_->setEnabled(running);
+void MissionPanel::setRunState(RunState state) {
+    state_ = state;
+    run_->setEnabled(state == RunState::Idle && table_->rowCount() > 0);
+    pause_->setEnabled(state == RunState::Running);
+    resume_->setEnabled(state == RunState::Paused);
+    stop_->setEnabled(state != RunState::Idle);
+    delete_->setEnabled(state == RunState::Idle);
+}
+
+bool MissionPanel::repeat() const { return repeat_->isChecked(); }
+void MissionPanel::setRepeat(bool on) { repeat_->setChecked(on); }
+QString MissionPanel::statusText() const { return status_->text(); }
+
+void MissionPanel::setAnalysisWaiting(int waiting) {
+    waiting_ = waiting;
+    retry_->setVisible(waiting > 0);
+    retranslate();
 }
 
 }  // namespace sitewalk::gui

@@ -1,10 +1,12 @@
 #pragma once
 // The mission: the route's waypoints as a table (edited on the map or here), run / pause /
-// stop, and the mission's progress. GUI thread only.
+// resume / stop, repeat the route until stopped, the mission's progress in plain words, and
+// a retry for frames whose analysis could not run. GUI thread only.
 #include <QWidget>
 
 #include "app/gui/waypoint_list.hpp"
 
+class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -19,13 +21,29 @@ public:
 
     void showWaypoints(const WaypointList& list);
     void setProgress(int reached, int total, const QString& status);
-    void setRunning(bool running);
+    // Idle: run enabled (with waypoints); Running: pause and stop; Paused: resume and stop.
+    enum class RunState { Idle, Running, Paused };
+    void setRunState(RunState state);
+    void setRunning(bool running) { setRunState(running ? RunState::Running : RunState::Idle); }
+    RunState runState() const { return state_; }
+    bool repeat() const;
+    void setRepeat(bool on);
+    // Shows the retry button (with how many frames wait) or hides it (waiting 0).
+    void setAnalysisWaiting(int waiting);
+    QString statusText() const;
     QTableWidget* table() const { return table_; }
+    QPushButton* runButton() const { return run_; }
+    QPushButton* pauseButton() const { return pause_; }
+    QPushButton* resumeButton() const { return resume_; }
+    QPushButton* stopButton() const { return stop_; }
+    QPushButton* retryButton() const { return retry_; }
 
 signals:
     void runRequested();
     void pauseRequested();
+    void resumeRequested();
     void stopRequested();
+    void retryRequested();
     void waypointSelected(int index);
     void waypointEdited(int index, double x, double y, double yaw_deg);
     void deleteRequested(int index);
@@ -37,9 +55,12 @@ private:
     void retranslate();
 
     QTableWidget* table_;
-    QPushButton *run_, *pause_, *stop_, *delete_;
+    QPushButton *run_, *pause_, *resume_, *stop_, *delete_, *retry_;
+    QCheckBox* repeat_;
     QProgressBar* progress_;
     QLabel* status_;
+    RunState state_ = RunState::Idle;
+    int waiting_ = 0;
     bool filling_ = false;
 };
 

@@ -1,6 +1,7 @@
 #include "app/gui/robot_worker.hpp"
 
 #include <QCoreApplication>
+#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace sitewalk::gui {
@@ -9,6 +10,7 @@ RobotWorker::RobotWorker(RobotLinkFactory factory) : factory_(std::move(factory)
     qRegisterMetaType<sitewalk::robot::RobotState>();
     qRegisterMetaType<std::shared_ptr<const sitewalk::core::PointCloud>>();
     qRegisterMetaType<sitewalk::core::Pose3>();
+    qRegisterMetaType<std::shared_ptr<const sitewalk::robot::CameraFrame>>();
 }
 
 RobotWorker::~RobotWorker() {
@@ -44,18 +46,20 @@ void RobotWorker::connectLink() {
         last_state_ns_ = now;
         emit stateChanged(s);
     };
-    listener.on_camera = [this](const robot::CameraFrame& f) {
+    robot::RobotLink* raw = link_.get();
+    listener.on_camera = [this, raw](const robot::CameraFrame& f) {
+        emit cameraFrameArrived(std::make_shared<const robot::CameraFrame>(f), raw->latestState().odom_pose);
         // Drop frames while one is still being decoded: the newest wins.
         if (camera_busy_.exchange(true)) return;
         QImage img = QImage::fromData(f.image.bytes.data(), static_cast<int>(f.image.bytes.size()));
         camera_busy_ = false;
         if (!img.isNull()) emit cameraImage(img, f.image.stamp.ns);
     };
-    robot::RobotLink* raw = link_.get();
     listener.on_sweep = [this, raw](const core::PointCloud& c) {
         auto copy = std::make_shared<const core::PointCloud>(c);
-        const core::Pose3 pose = raw->latestState().odom_pose * raw->lidarExtrinsic();
-        emit sweepReceived(std::move(copy), pose);
+        const core::Pose3 odom = raw->latestState().odom_pose, extrinsic = raw->lidarExtrinsic();
+        emit sweepReceived(copy, odom * extrinsic);
+        emit sweepArrived(std::move(copy), odom, extrinsic);
     };
     listener.on_alarm = [this](const std::string& text) { emit alarm(QString::fromStdString(text)); };
     link_->setListener(std::move(listener));
@@ -80,11 +84,19 @@ void RobotWorker::disconnectLink() {
 }
 
 void RobotWorker::report(const char* what, const robot::CommandResult& r) {
-    if (!r.ok) emit commandFailed(tr(what), QString::fromStdString(r.message));
+    if (r.ok) return;
+    // A mission or teleop sends 10-20 commands a second: say the same failure once, not 20 times.
+    const QString why = QString::fromStdString(r.message);
+    const qint64 now = core::steadyNow().ns;
+    if (why == last_failure_ && now - last_failure_ns_ < 3'000'000'000LL) return;
+    last_failure_ = why;
+    last_failure_ns_ = now;
+    emit commandFailed(tr(what), why);
 }
 
 void RobotWorker::move(double vx, double vy, double yaw_rate) {
-    if (link_) report(QT_TR_NOOP("Move"), link_->move({vx, vy, yaw_rate}));
+    if (!link_ || halted_) return;
+    report(QT_TR_NOOP("Move"), link_->move({vx, vy, yaw_rate}));
 }
 
 void RobotWorker::stopMove() {
@@ -92,12 +104,14 @@ void RobotWorker::stopMove() {
 }
 
 void RobotWorker::emergencyStop() {
+    halted_ = true;
     if (!link_) return;
     link_->stopMove();
     report(QT_TR_NOOP("Emergency stop"), link_->damp());
 }
 
 void RobotWorker::emergencyStopNow() {
+    halted_ = true;
     std::shared_ptr<robot::RobotLink> link;
     {
         const std::lock_guard lock(link_mutex_);
@@ -115,7 +129,13 @@ void RobotWorker::emergencyStopNow() {
 }
 
 void RobotWorker::standUp() {
-    if (link_) report(QT_TR_NOOP("Stand up"), link_->standUp());
+    rearm();
+    if (!link_) return;
+    report(QT_TR_NOOP("Stand up"), link_->standUp());
+    // A Go2 that stood up holds its joints locked; balance stand (once up) lets it walk.
+    QTimer::singleShot(1500, this, [this] {
+        if (link_) report(QT_TR_NOOP("Balance stand"), link_->balanceStand());
+    });
 }
 
 void RobotWorker::lieDown() {

@@ -34,8 +34,12 @@ public slots:
     void setSpeedLimit(double linear_m_s, double yaw_rad_s);
 
 public:
-    // Any thread: damps the robot at once on a pool thread, not behind queued work.
+    // Any thread: damps the robot at once on a pool thread, not behind queued work. From
+    // then on move() is refused until rearm() (an explicit operator action: stand up,
+    // teleop on, run a route), so no velocity already queued can follow the stop.
     void emergencyStopNow();
+    void rearm() { halted_ = false; }
+    bool halted() const { return halted_.load(); }
 
 signals:
     void emergencyStopDone(bool ok, const QString& message);
@@ -47,6 +51,14 @@ signals:
     // `sensor_pose`: the LiDAR's pose in the odometry frame when the sweep arrived.
     void sweepReceived(std::shared_ptr<const sitewalk::core::PointCloud> sweep,
                        const sitewalk::core::Pose3& sensor_pose);
+    // The same sweep with the robot's odometry (odom <- base) when it arrived and the
+    // LiDAR's mount (base <- lidar), for SLAM. Emitted on the link's thread.
+    void sweepArrived(std::shared_ptr<const sitewalk::core::PointCloud> sweep, const sitewalk::core::Pose3& odom_base,
+                      const sitewalk::core::Pose3& lidar_extrinsic);
+    // The camera frame as sent (JPEG and what the source knows), with the odometry when it
+    // arrived; emitted on the link's thread, for recording.
+    void cameraFrameArrived(std::shared_ptr<const sitewalk::robot::CameraFrame> frame,
+                            const sitewalk::core::Pose3& odom_base);
     void alarm(const QString& text);
     void commandFailed(const QString& what, const QString& why);
 
@@ -58,6 +70,9 @@ private:
     mutable std::mutex link_mutex_;           // guards link_ for emergencyStopNow()
     std::atomic<qint64> last_state_ns_{0};
     std::atomic<bool> camera_busy_{false};
+    std::atomic<bool> halted_{false};
+    QString last_failure_;        // worker thread: the same failure is reported once per 3 s
+    qint64 last_failure_ns_ = 0;
 };
 
 }  // namespace sitewalk::gui
@@ -65,3 +80,4 @@ private:
 Q_DECLARE_METATYPE(sitewalk::robot::RobotState)
 Q_DECLARE_METATYPE(std::shared_ptr<const sitewalk::core::PointCloud>)
 Q_DECLARE_METATYPE(sitewalk::core::Pose3)
+Q_DECLARE_METATYPE(std::shared_ptr<const sitewalk::robot::CameraFrame>)

@@ -12,3 +12,18 @@ sitewalk_add_gtest(sitewalk_gui_field_tests
   SOURCES media_sources_test.cpp map_layers_test.cpp export_menu_test.cpp field_use_test.cpp
   LIBS sitewalk_gui Qt6::Test opencv_core opencv_imgproc opencv_videoio
   TIMEOUT 120)
+
+# The live workers driven directly: navigation on a synthetic map, SLAM on a room of walls,
+# the analysis against the test Ollama server (in process, real socket).
+sitewalk_add_gtest(sitewalk_gui_worker_tests
+  SOURCES mission_worker_test.cpp ai_worker_test.cpp
+  LIBS sitewalk_gui sitewalk_test_fake_ollama Qt6::Test
+  TIMEOUT 180)
+
+# End to end: scene A, the fake-ollama program, the route, a finding traced (needs X: xvfb-run).
+sitewalk_add_gtest(sitewalk_gui_e2e_tests
+  SOURCES live_mission_test.cpp
+  LIBS sitewalk_gui Qt6::Test
+  LABELS integration
+  TIMEOUT 240)
+add_dependencies(sitewalk_gui_e2e_tests fake-ollama)

@@ -190,12 +190,15 @@ TEST(MainWindow, gui_thread_does_not_stall_during_a_simulated_mission) {
     probe.start();
     test::waitFor([] { return false; }, 4000);
     probe.stop();
-    std::printf("[ latency ] GUI event loop during a simulated mission: worst stall %.1f ms, mean %.2f ms, %d samples, %d frames rendered\n",
-                probe.worstMs(), probe.meanMs(), probe.samples(), w.mapView()->view()->framesRendered());
+    std::printf("[ latency ] GUI event loop during a simulated mission: worst stall %.1f ms (GUI thread's own %.1f ms, "
+                "%.0f ms waiting for a CPU), mean %.2f ms, %d samples, %d frames rendered\n",
+                probe.worstMs(), probe.worstOwnMs(), probe.waitedForCpuMs(), probe.meanMs(), probe.samples(),
+                w.mapView()->view()->framesRendered());
     EXPECT_GT(probe.samples(), 100);
-    // 50 ms is the product's bound; a shared CI machine gets slack unless asked to be strict.
-    const double bound = qEnvironmentVariableIsSet("SITEWALK_STRICT_LATENCY") ? 50.0 : 400.0;
-    EXPECT_LT(probe.worstMs(), bound);
+    // 50 ms is the product's bound for the GUI thread's own work; time the thread waited for
+    // a CPU held by other processes (a shared machine) is not ours. Strict: the whole stall.
+    EXPECT_LT(probe.worstOwnMs(), 50.0);
+    EXPECT_LT(probe.worstMs(), qEnvironmentVariableIsSet("SITEWALK_STRICT_LATENCY") ? 50.0 : 400.0);
 }
 
 TEST(MainWindow, switches_to_spanish_and_back_without_losing_the_open_work) {

@@ -1,0 +1,208 @@
+#include "app/gui/ai_worker.hpp"
+
+#include <QDateTime>
+#include <QLoggingCategory>
+#include <QRegularExpression>
+#include <nlohmann/json.hpp>
+
+Q_LOGGING_CATEGORY(lcAiWorker, "sitewalk.gui.ai")
+
+namespace sitewalk::gui {
+
+AiWorker::AiWorker(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<AiWorkerOptions>();
+    qRegisterMetaType<FrameVerdict>();
+}
+
+AiWorker::~AiWorker() { close(); }
+
+void AiWorker::configure(const AiWorkerOptions& options) { options_ = options; }
+
+void AiWorker::setMapFromOdom(const core::Pose3& map_from_odom) {
+    const std::lock_guard lock(intake_mutex_);
+    map_from_odom_ = map_from_odom;
+}
+
+void AiWorker::offerFrame(std::shared_ptr<const robot::CameraFrame> frame, const core::Pose3& odom_base) {
+    if (!frame || frame->image.bytes.empty()) return;
+    core::Pose3 pose;
+    {
+        const std::lock_guard lock(intake_mutex_);
+        const double t = frame->image.stamp.seconds();
+        const double period = options_.frame_rate > 0 ? 1.0 / options_.frame_rate : 1.0;
+        const bool burst = burst_.load() > 0;
+        if (!burst && !(recording_ && t - last_taken_s_ >= period * 0.95)) return;
+        if (burst) --burst_;
+        last_taken_s_ = t;
+        pose = map_from_odom_ * odom_base;
+    }
+    QMetaObject::invokeMethod(this, [this, frame = std::move(frame), pose] { store(frame, pose); }, Qt::QueuedConnection);
+}
+
+QString AiWorker::inspectionDir() const {
+    return store_ ? QString::fromStdString(store_->dir().string()) : QString();
+}
+
+bool AiWorker::ensureStore(const robot::CameraFrame& first) {
+    if (store_) return true;
+    QString label = options_.label;
+    label.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "-");
+    const QString stem = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + "-" + label;
+    std::filesystem::path dir = options_.inspections / stem.toStdString();
+    for (int n = 2; std::filesystem::exists(dir); ++n) dir = options_.inspections / (stem + QString("-%1").arg(n)).toStdString();
+    core::InspectionInfo info = options_.info;
+    info.started_at = core::wallNow();
+    if (info.settings_json.empty() || info.settings_json == "{}")
+        info.settings_json = nlohmann::json{{"analysis", options_.session.settings.toJson()},
+                                            {"frame_rate", options_.frame_rate},
+                                            {"ollama", options_.session.ollama.endpoint.toString().toStdString()}}
+                                 .dump();
+    try {
+        store_ = core::InspectionStore::create(dir, info);
+    } catch (const std::exception& e) {
+        emit problem(tr("The inspection could not be created in %1: %2. Frames are not being recorded; "
+                        "check the folder in the settings or free some disk space.")
+                         .arg(QString::fromStdString(dir.string()), QString::fromUtf8(e.what())));
+        return false;
+    }
+    t0_ = first.image.stamp.seconds();
+    emit inspectionCreated(QString::fromStdString(store_->dir().string()));
+    return true;
+}
+
+void AiWorker::store(std::shared_ptr<const robot::CameraFrame> frame, core::Pose3 pose) {
+    if (!ensureStore(*frame)) return;
+    core::FrameRecord rec;
+    rec.index = store_->nextFrameIndex();
+    rec.stamp = frame->image.stamp;
+    rec.width = frame->image.width;
+    rec.height = frame->image.height;
+    rec.pose = pose;
+    rec.source = options_.info.source_kind == "simulator" ? "sim:" + options_.info.source : options_.info.source_kind;
+    if (frame->gt_unsafe) rec.gt_label = *frame->gt_unsafe ? "unsafe" : "safe";
+    rec.gt_hazards = frame->gt_visible_hazards;
+    try {
+        rec.id = store_->addFrame(rec, frame->image.bytes, "jpg");
+    } catch (const std::exception& e) {
+        emit problem(tr("A frame could not be saved: %1").arg(QString::fromUtf8(e.what())));
+        return;
+    }
+    order_.push_back(rec.id);
+    emit frameStored(verdictFor(rec, t0_, std::nullopt, std::nullopt));
+    if (ensureSession()) session_->pipeline().enqueueFrame(rec.id);
+    emitQueue();
+}
+
+bool AiWorker::ensureSession() {
+    if (session_ && !session_ended_) return true;
+    if (stalled_) return false;  // waits for retry()
+    session_context_.reset();
+    session_.reset();
+    try {
+        session_ = std::make_unique<ai::stages::AnalysisSession>(*store_, options_.session);
+    } catch (const std::exception& e) {
+        stalled_ = true;
+        emit problem(tr("The analysis cannot start: %1").arg(QString::fromUtf8(e.what())));
+        emit stalledChanged(true, waiting());
+        return false;
+    }
+    session_ended_ = false;
+    session_context_ = std::make_unique<QObject>();
+    auto& p = session_->pipeline();
+    connect(&p, &ai::stages::AnalysisPipeline::frameDone, session_context_.get(),
+            [this](qint64 id, const QString& status, const QString&, int) { onFrameDone(id, status); });
+    connect(&p, &ai::stages::AnalysisPipeline::frameSkipped, session_context_.get(), [this](qint64 id, const QString&) {
+        skipped_.insert(id);
+        emitQueue();
+    });
+    connect(&p, &ai::stages::AnalysisPipeline::reportReady, session_context_.get(), [this](qint64 report_id) {
+        report_wanted_ = false;
+        emit reportReady(inspectionDir(), report_id);
+    });
+    connect(&p, &ai::stages::AnalysisPipeline::message, session_context_.get(),
+            [](const QString& m) { qCInfo(lcAiWorker) << m; });
+    connect(&p, &ai::stages::AnalysisPipeline::finished, session_context_.get(),
+            [this](bool ok, const QString& message) { onFinished(ok, message); });
+    session_->start();
+    return !session_ended_;
+}
+
+void AiWorker::onFrameDone(qint64 frame_id, const QString& status) {
+    done_.insert(frame_id);
+    const auto frame = store_->frame(frame_id);
+    if (!frame) return;
+    const auto assessment = store_->latestAssessment(frame_id);
+    emit frameAnalysed(verdictFor(*frame, t0_, assessment, store_->override_(frame_id)));
+    if (status == QLatin1String("failed"))
+        emit problem(tr("Frame %1 could not be analysed: %2. It is marked failed; Mission ▸ Retry analysis tries again.")
+                         .arg(frame->index + 1)
+                         .arg(assessment ? QString::fromStdString(assessment->reason) : tr("no answer")));
+    emitQueue();
+}
+
+void AiWorker::onFinished(bool ok, const QString& message) {
+    session_ended_ = true;
+    qCInfo(lcAiWorker) << "analysis finished" << ok << message;
+    if (ok) return;
+    if (message.contains(QLatin1String("cancelled"), Qt::CaseInsensitive) && !stalled_) return;
+    // Ollama down, a model missing, ...: every waiting frame stays pending until retry().
+    stalled_ = true;
+    const int n = waiting();
+    emit problem(tr("The analysis stopped: %1 %n frame(s) wait for analysis; they are kept and analysed when you "
+                    "retry (Mission ▸ Retry analysis) or when Ollama answers again.", nullptr, n)
+                     .arg(message));
+    emit stalledChanged(true, n);
+}
+
+int AiWorker::waiting() const {
+    int n = 0;
+    for (core::Id id : order_) n += !done_.count(id) && !skipped_.count(id);
+    return n;
+}
+
+void AiWorker::finishInput() {
+    if (!store_) return;
+    report_wanted_ = true;
+    if (ensureSession()) session_->pipeline().finish();
+}
+
+void AiWorker::retry() {
+    if (!store_) return;
+    stalled_ = false;
+    session_ended_ = true;  // a fresh session: the old one accepts no more frames
+    if (!ensureSession()) return;
+    emit stalledChanged(false, 0);
+    // Every frame without a final verdict: never analysed, or failed before.
+    int queued = 0;
+    for (core::Id id : order_) {
+        if (skipped_.count(id)) continue;
+        const auto a = store_->latestAssessment(id);
+        if (a && a->status != "failed") continue;
+        done_.erase(id);
+        session_->pipeline().enqueueFrame(id);
+        ++queued;
+    }
+    qCInfo(lcAiWorker) << "retry:" << queued << "frame(s) queued again";
+    if (report_wanted_) session_->pipeline().finish();
+    emitQueue();
+}
+
+void AiWorker::close() {
+    session_context_.reset();
+    session_.reset();
+    if (store_) store_->setEnded(core::wallNow());
+    store_.reset();
+    order_.clear();
+    done_.clear();
+    skipped_.clear();
+    stalled_ = session_ended_ = report_wanted_ = false;
+    t0_ = -1;
+}
+
+void AiWorker::emitQueue() {
+    int done = 0;
+    for (core::Id id : order_) done += done_.count(id) || skipped_.count(id);
+    emit queueChanged(done, static_cast<int>(order_.size()));
+}
+
+}  // namespace sitewalk::gui

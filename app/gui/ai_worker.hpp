@@ -1,0 +1,106 @@
+#pragma once
+// The live analysis on its own QThread: records the camera frames of a mission into a new
+// inspection (at the configured frame rate, with the robot's SLAM pose) and runs each
+// through the four AI stages (ai/stages AnalysisSession) against the configured Ollama.
+// When the input ends (the mission is over) the report stage (B4) runs.
+//
+// No frame is lost when Ollama is down or a reply is malformed: the frame is stored first;
+// a frame whose analysis could not run stays pending (and one whose reply stayed invalid is
+// marked failed), and retry() runs the analysis again on every frame without a verdict.
+//
+// Threads: offerFrame() from any thread (the link's); the slots run on the worker's thread,
+// which owns the inspection store and the session.
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <set>
+
+#include "ai/stages/analysis_session.hpp"
+#include "app/gui/verdict.hpp"
+#include "core/store/inspection_store.hpp"
+#include "robot/link/robot_link.hpp"
+
+namespace sitewalk::gui {
+
+struct AiWorkerOptions {
+    ai::stages::SessionOptions session;
+    double frame_rate = 1.0;             // frames per second (robot clock) kept while recording
+    std::filesystem::path inspections;   // parent folder of new inspections
+    QString label = QStringLiteral("live");  // folder name suffix ("sim-A", "go2")
+    core::InspectionInfo info;           // site, source, robot ...
+};
+
+class AiWorker : public QObject {
+    Q_OBJECT
+public:
+    explicit AiWorker(QObject* parent = nullptr);
+    ~AiWorker() override;
+
+    // Any thread: a camera frame with the odometry at its arrival. Kept when recording (at
+    // the frame rate) or when a burst capture asked for it; the rest is dropped here.
+    void offerFrame(std::shared_ptr<const robot::CameraFrame> frame, const core::Pose3& odom_base);
+    // Any thread.
+    void setRecording(bool on) { recording_ = on; }
+    void captureBurst(int frames) { burst_ += frames; }
+    void setMapFromOdom(const core::Pose3& map_from_odom);
+
+    // Worker thread (tests, diagnostics)
+    QString inspectionDir() const;
+    int storedFrames() const { return static_cast<int>(order_.size()); }
+
+public slots:
+    void configure(const sitewalk::gui::AiWorkerOptions& options);
+    // No more frames for now: write the report once every frame is analysed.
+    void finishInput();
+    // Runs the analysis again on every frame without a verdict (and writes the report if it
+    // was asked for).
+    void retry();
+    // Ends the inspection (the next recorded frame starts a new one).
+    void close();
+
+signals:
+    void inspectionCreated(const QString& dir);
+    void frameStored(const sitewalk::gui::FrameVerdict& pending);
+    void frameAnalysed(const sitewalk::gui::FrameVerdict& verdict);
+    // Frames with a final answer (verdict or skipped as a near-duplicate) of all stored.
+    void queueChanged(int done, int total);
+    void reportReady(const QString& dir, qint64 report_id);
+    // A problem a user should know about, in plain words with what to do.
+    void problem(const QString& text);
+    // True while frames wait because the analysis stopped (Ollama down, models missing).
+    void stalledChanged(bool stalled, int waiting);
+
+private:
+    void store(std::shared_ptr<const robot::CameraFrame> frame, core::Pose3 odom_base);
+    bool ensureStore(const robot::CameraFrame& first);
+    bool ensureSession();
+    void onFrameDone(qint64 frame_id, const QString& status);
+    void onFinished(bool ok, const QString& message);
+    void emitQueue();
+    int waiting() const;
+
+    AiWorkerOptions options_;
+    std::unique_ptr<core::InspectionStore> store_;
+    std::unique_ptr<ai::stages::AnalysisSession> session_;
+    std::unique_ptr<QObject> session_context_;  // owns the connections to the session's pipeline
+    bool session_ended_ = false, report_wanted_ = false, stalled_ = false;
+    double t0_ = -1;
+    std::vector<core::Id> order_;              // stored frames, capture order
+    std::set<core::Id> done_;                  // verdict or failed
+    std::set<core::Id> skipped_;               // near-duplicates the selection skipped
+
+    // Frame intake (any thread)
+    std::atomic<bool> recording_{false};
+    std::atomic<int> burst_{0};
+    std::mutex intake_mutex_;
+    double last_taken_s_ = -1e18;
+    core::Pose3 map_from_odom_ = core::Pose3::Identity();
+};
+
+}  // namespace sitewalk::gui
+
+Q_DECLARE_METATYPE(sitewalk::gui::AiWorkerOptions)
+Q_DECLARE_METATYPE(sitewalk::gui::FrameVerdict)

@@ -1,0 +1,84 @@
+// MainWindow: the live mission (SLAM, navigation, recording and analysis) through
+// MissionControl, and the live inspection it records, read back for traces and findings.
+#include <QAction>
+#include <QMenu>
+
+#include "app/gui/findings_panel.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/map_view.hpp"
+#include "app/gui/mission_control.hpp"
+#include "app/gui/ollama_probe.hpp"
+#include "app/gui/robot_panel.hpp"
+#include "app/gui/verdict_timeline.hpp"
+#ifdef SITEWALK_HAVE_REVIEW_PANEL
+#include "app/gui/review/review_panel.hpp"
+#endif
+
+namespace sitewalk::gui {
+
+void MainWindow::wireLive() {
+    MissionControlPanels panels;
+    panels.map = map_;
+    panels.mission = mission_;
+    panels.timeline = timeline_;
+    panels.indicators = indicators_;
+    panels.autonomy = autonomy_;
+    panels.say = [this](const QString& text) { say(text); };
+    mission_control_ = new MissionControl(std::move(panels), this);
+    retry_analysis_ = new QAction(this);
+    retry_analysis_->setObjectName("retryAnalysisAction");
+    mission_menu_->addSeparator();
+    mission_menu_->addAction(retry_analysis_);
+    mission_control_->bindActions(run_, pause_, stop_route_, retry_analysis_);
+    mission_control_->setSettings(settings_);
+    mission_control_->setSpeedLimit(robot_panel_->speedLimit());
+    connect(robot_panel_, &RobotPanel::speedLimitChanged, mission_control_, &MissionControl::setSpeedLimit);
+    connect(ollama_, &OllamaProbe::statusChanged, mission_control_, [this](OllamaProbe::Status s, const QStringList&) {
+        if (s == OllamaProbe::Status::Ok) mission_control_->ollamaAvailable();
+    });
+    // The live inspection: read it back (on the reader's thread) once it exists, and again
+    // when its report is written, so findings trace like those of a past inspection.
+    connect(mission_control_, &MissionControl::inspectionStarted, this, [this](const QString& dir) {
+        reader_->open(dir.toStdString(), [this](InspectionSnapshot s) { onLiveSnapshot(std::move(s), false); });
+    });
+    connect(mission_control_, &MissionControl::reportReady, this, [this](const QString&) {
+        reader_->refresh([this](InspectionSnapshot s) { onLiveSnapshot(std::move(s), true); });
+    });
+}
+
+void MainWindow::onLiveSnapshot(InspectionSnapshot s, bool with_report) {
+    if (!s.error.isEmpty()) {
+        say(s.error);
+        return;
+    }
+    // Live verdicts may be newer than what was read: keep a verdict over a pending one.
+    std::unordered_map<core::Id, Verdict> shown;
+    for (const auto& v : timeline_->frames()) shown[v.frame_id] = v.verdict;
+    for (const auto& v : s.verdicts) {
+        const auto it = shown.find(v.frame_id);
+        if (it == shown.end() || v.verdict != Verdict::Pending || it->second == Verdict::Pending)
+            timeline_->upsertFrame(v);
+    }
+    snapshot_ = std::move(s);
+    findings_->setFindings(snapshot_.findings,
+                           snapshot_.report ? QString::fromStdString(snapshot_.report->rendered_text) : QString());
+    std::unordered_map<core::Id, Eigen::Vector3d> where;
+    for (const auto& f : snapshot_.frames)
+        if (f.pose) where[f.id] = f.pose->translation();
+    std::vector<FindingMarker> markers;
+    for (const auto& f : snapshot_.findings)
+        for (core::Id id : f.frame_ids)
+            if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false});
+    map_->setFindingMarkers(markers);
+#ifdef SITEWALK_HAVE_REVIEW_PANEL
+    if (auto* review = qobject_cast<ReviewPanel*>(review_); review && with_report) {
+        if (!review->setInspection(QString::fromStdString(snapshot_.dir.string())))
+            say(tr("The report can be read but not edited: %1").arg(review->lastError()));
+    }
+#else
+    (void)with_report;
+#endif
+    retranslate();
+}
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,380 @@
+#include "app/gui/mission_control.hpp"
+
+#include <QAction>
+#include <QEvent>
+#include <QTimer>
+#include <QFutureWatcher>
+#include <QThread>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "app/common/user_paths.hpp"
+#include "app/gui/autonomy_worker.hpp"
+#include "app/gui/map_view.hpp"
+#include "app/gui/mission_panel.hpp"
+#include "app/gui/robot_worker.hpp"
+#include "app/gui/sim_route.hpp"
+#include "app/gui/status_indicators.hpp"
+#include "app/gui/verdict_timeline.hpp"
+
+namespace sitewalk::gui {
+
+using core::nav::MissionEvent;
+using core::nav::MissionState;
+
+namespace {
+bool active(MissionState s) { return s == MissionState::Running || s == MissionState::Paused; }
+}  // namespace
+
+MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
+    : QObject(parent), panels_(std::move(panels)) {
+    mission_thread_ = new QThread(this);
+    mission_thread_->setObjectName("sitewalk-mission");
+    mission_ = new MissionWorker;
+    mission_->moveToThread(mission_thread_);
+    connect(mission_thread_, &QThread::finished, mission_, &QObject::deleteLater);
+    ai_thread_ = new QThread(this);
+    ai_thread_->setObjectName("sitewalk-ai");
+    ai_ = new AiWorker;
+    ai_->moveToThread(ai_thread_);
+    connect(ai_thread_, &QThread::finished, ai_, &QObject::deleteLater);
+
+    connect(mission_, &MissionWorker::progress, this, &MissionControl::onProgress);
+    connect(mission_, &MissionWorker::note, this, &MissionControl::onNote);
+    connect(mission_, &MissionWorker::pathChanged, this,
+            [this](const std::vector<Eigen::Vector3d>& path) { panels_.map->setPlannedPath(path); });
+
+    AutonomyWorker* autonomy = panels_.autonomy;
+    AiWorker* ai = ai_;
+    connect(autonomy, &AutonomyWorker::mapFromOdomChanged, this,
+            [this](const core::Pose3& correction, bool) { map_from_odom_ = correction; });
+    connect(autonomy, &AutonomyWorker::mapFromOdomChanged, mission_, &MissionWorker::setMapFromOdom);
+    connect(autonomy, &AutonomyWorker::mapFromOdomChanged, autonomy,
+            [ai](const core::Pose3& correction, bool) { ai->setMapFromOdom(correction); }, Qt::DirectConnection);
+    connect(autonomy, &AutonomyWorker::costmapUpdated, mission_, &MissionWorker::setGlobalCostmap);
+
+    connect(ai_, &AiWorker::frameStored, this, [this](const FrameVerdict& v) { panels_.timeline->upsertFrame(v); });
+    connect(ai_, &AiWorker::frameAnalysed, this, [this](const FrameVerdict& v) { panels_.timeline->upsertFrame(v); });
+    connect(ai_, &AiWorker::queueChanged, this, [this](int done, int total) { panels_.indicators->setQueue(done, total); });
+    connect(ai_, &AiWorker::problem, this, [this](const QString& text) { panels_.say(text); });
+    connect(ai_, &AiWorker::stalledChanged, this, [this](bool stalled, int waiting) {
+        waiting_ = stalled ? waiting : 0;
+        panels_.mission->setAnalysisWaiting(waiting_);
+        updateActions();
+    });
+    connect(ai_, &AiWorker::inspectionCreated, this, [this](const QString& dir) {
+        inspection_dir_ = dir;
+        emit inspectionStarted(dir);
+    });
+    connect(ai_, &AiWorker::reportReady, this, [this](const QString& dir, qint64) {
+        panels_.say(tr("The report is written: its findings are in the Report panel."));
+        emit reportReady(dir);
+    });
+
+    connect(panels_.mission, &MissionPanel::runRequested, this, &MissionControl::runRoute);
+    connect(panels_.mission, &MissionPanel::pauseRequested, this, &MissionControl::pauseOrResume);
+    connect(panels_.mission, &MissionPanel::resumeRequested, this, &MissionControl::pauseOrResume);
+    connect(panels_.mission, &MissionPanel::stopRequested, this, &MissionControl::stopRoute);
+    connect(panels_.mission, &MissionPanel::retryRequested, this, &MissionControl::retryAnalysis);
+    connect(panels_.map, &MapView::goalRequested, this, &MissionControl::goTo);
+    connect(panels_.map, &MapView::waypointsChanged, this, &MissionControl::updateActions);
+
+    panels_.mission->installEventFilter(this);
+    mission_thread_->start();
+    ai_thread_->start();
+}
+
+MissionControl::~MissionControl() {
+    for (auto& c : robot_connections_) disconnect(c);
+    ai_thread_->quit();
+    ai_thread_->wait();
+    mission_thread_->quit();
+    mission_thread_->wait();
+}
+
+void MissionControl::bindActions(QAction* run, QAction* pause, QAction* stop, QAction* retry) {
+    run_ = run;
+    pause_ = pause;
+    stop_ = stop;
+    retry_ = retry;
+    connect(run_, &QAction::triggered, this, &MissionControl::runRoute);
+    connect(pause_, &QAction::triggered, this, &MissionControl::pauseOrResume);
+    connect(stop_, &QAction::triggered, this, &MissionControl::stopRoute);
+    if (retry_) connect(retry_, &QAction::triggered, this, &MissionControl::retryAnalysis);
+    updateActions();
+}
+
+void MissionControl::setSettings(const AppSettings& settings) { settings_ = settings; }
+
+void MissionControl::setSpeedLimit(double linear_m_s) {
+    QMetaObject::invokeMethod(mission_, [w = mission_, linear_m_s] { w->setSpeedLimit(linear_m_s, 1.0); },
+                              Qt::QueuedConnection);
+}
+
+bool MissionControl::missionActive() const { return active(progress_.state); }
+
+AiWorkerOptions MissionControl::aiOptions(const StartChoice& choice) const {
+    AiWorkerOptions o;
+    o.session.ollama.endpoint = QUrl(settings_.ollama_endpoint);
+    auto& models = o.session.settings.models;
+    models.caption = settings_.model_b1.toStdString();
+    models.rules = settings_.model_b2.toStdString();
+    models.assess = settings_.model_b3.toStdString();
+    models.report = settings_.model_b4.toStdString();
+    for (auto it = settings_.severity_threshold.begin(); it != settings_.severity_threshold.end(); ++it)
+        o.session.settings.severity.per_category[it.key().toStdString()] = it.value();
+    o.frame_rate = settings_.frame_rate > 0 ? settings_.frame_rate : 1.0;
+    o.inspections = (inspections_dir_.isEmpty() ? app::defaultInspectionsDir() : inspections_dir_).toStdString();
+    if (choice.kind == StartChoice::Kind::Go2) {
+        o.label = QStringLiteral("go2");
+        o.info.site = "Go2 on " + choice.go2_interface.toStdString();
+        o.info.source_kind = "go2";
+        o.info.source = choice.go2_interface.toStdString();
+        o.info.robot = "Unitree Go2 EDU";
+    } else {
+        const std::string scene = choice.scene.isEmpty() ? "A" : choice.scene.toStdString();
+        o.label = QStringLiteral("sim-%1").arg(QString::fromStdString(scene));
+        o.info.site = "Scene " + scene + " (simulated)";
+        o.info.source_kind = "simulator";
+        o.info.source = scene;
+        o.info.robot = "Unitree Go2 EDU (simulated)";
+    }
+    return o;
+}
+
+void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) {
+    detachRobot();
+    robot_ = robot;
+    AutonomyWorker* autonomy = panels_.autonomy;
+    MissionWorker* mission = mission_;
+    AiWorker* ai = ai_;
+    auto& c = robot_connections_;
+    // Sweeps and frames go straight from the link's thread to the workers (newest wins there).
+    c << connect(robot, &RobotWorker::sweepArrived, autonomy,
+                 [autonomy, mission](std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom,
+                                     const core::Pose3& extrinsic) {
+                     mission->offerSweep(sweep, odom, extrinsic);
+                     autonomy->offerSweep(std::move(sweep), odom, extrinsic);
+                 },
+                 Qt::DirectConnection);
+    c << connect(robot, &RobotWorker::cameraFrameArrived, ai,
+                 [ai](std::shared_ptr<const robot::CameraFrame> f, const core::Pose3& odom) { ai->offerFrame(std::move(f), odom); },
+                 Qt::DirectConnection);
+    c << connect(robot, &RobotWorker::stateChanged, mission_, &MissionWorker::setRobotState);
+    c << connect(robot, &RobotWorker::stateChanged, this, [this](const robot::RobotState& s) { robot_mode_ = s.mode; });
+    // Commands from the mission thread run on the robot's thread.
+    c << connect(mission_, &MissionWorker::command, robot,
+                 [robot](double vx, double vy, double yaw_rate) { robot->move(vx, vy, yaw_rate); });
+    c << connect(mission_, &MissionWorker::stopRequested, robot, [robot] { robot->stopMove(); });
+
+    robot_mode_ = robot::RobotMode::Unknown;
+    map_from_odom_ = core::Pose3::Identity();
+    inspection_dir_.clear();
+    waiting_ = 0;
+    panels_.mission->setAnalysisWaiting(0);
+    panels_.timeline->setFrames({});
+    panels_.indicators->setQueue(0, 0);
+    QMetaObject::invokeMethod(mission_, &MissionWorker::reset, Qt::QueuedConnection);
+    const AiWorkerOptions options = aiOptions(choice);
+    QMetaObject::invokeMethod(ai_, [ai, options] {
+        ai->close();
+        ai->configure(options);
+    }, Qt::QueuedConnection);
+
+    // The simulator knows its scene's route: offer it as the waypoints (in the SLAM map frame).
+    scene_route_.reset();
+    if (choice.kind == StartChoice::Kind::Simulator) {
+        const std::string scene = choice.scene.toStdString();
+        auto* watcher = new QFutureWatcher<std::optional<core::nav::Mission>>(this);
+        connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
+            watcher->deleteLater();
+            const auto route = watcher->result();
+            if (!route || !robot_ || !panels_.map->waypoints().empty()) return;
+            scene_route_ = route;
+            for (const auto& w : route->waypoints) panels_.map->waypoints().add(w.pose);
+            panels_.map->refreshWaypoints();
+            setStatus(tr("The scene's inspection route is loaded (%n waypoint(s)); press Run route (F5).", nullptr,
+                         static_cast<int>(route->waypoints.size())));
+        });
+        watcher->setFuture(QtConcurrent::run([scene]() -> std::optional<core::nav::Mission> {
+            try {
+                return simulatorRoute(scene);
+            } catch (const std::exception&) {
+                return std::nullopt;  // the link reports a broken scene itself
+            }
+        }));
+    }
+    updateActions();
+}
+
+void MissionControl::detachRobot() {
+    if (!robot_ && robot_connections_.isEmpty()) return;
+    mission_->haltNow();
+    QMetaObject::invokeMethod(mission_, &MissionWorker::abort, Qt::QueuedConnection);
+    ai_->setRecording(false);
+    for (auto& c : robot_connections_) disconnect(c);
+    robot_connections_.clear();
+    robot_ = nullptr;
+    progress_ = {};
+    panels_.mission->setRunState(MissionPanel::RunState::Idle);
+    panels_.map->setPlannedPath({});
+    updateActions();
+}
+
+core::nav::Mission MissionControl::routeMission() const {
+    const auto& poses = panels_.map->waypoints().poses();
+    core::nav::Mission m;
+    // The scene's own route keeps its headings and pauses while the operator has not edited it.
+    bool same = scene_route_ && scene_route_->waypoints.size() == poses.size();
+    for (std::size_t i = 0; same && i < poses.size(); ++i)
+        same = scene_route_->waypoints[i].pose.distanceTo(poses[i]) < 1e-6;
+    if (same) {
+        m = *scene_route_;
+    } else {
+        m.name = "route";
+        for (const auto& p : poses) m.waypoints.push_back({p, false, {}, {}});
+    }
+    m.loops = panels_.mission->repeat() ? 0 : 1;
+    return m;
+}
+
+void MissionControl::runRoute() {
+    if (!robot_) {
+        setStatus(tr("Connect a robot first (Robot ▸ Connect), then run the route."), true);
+        return;
+    }
+    if (panels_.map->waypoints().empty()) {
+        setStatus(tr("The route has no waypoints: add some on the map with the Waypoints tool (W)."), true);
+        return;
+    }
+    if (missionActive()) return;
+    if (robot_mode_ == robot::RobotMode::Damping || robot_mode_ == robot::RobotMode::LieDown) {
+        setStatus(tr("The robot is not standing (emergency stop or lying down): stand it up (Ctrl+Up), then run the "
+                     "route again."),
+                  true);
+        return;
+    }
+    robot_->rearm();
+    const core::nav::Mission m = routeMission();
+    QMetaObject::invokeMethod(mission_, [w = mission_, m] { w->startMission(m); }, Qt::QueuedConnection);
+}
+
+void MissionControl::pauseOrResume() {
+    if (progress_.state == MissionState::Running)
+        QMetaObject::invokeMethod(mission_, &MissionWorker::pause, Qt::QueuedConnection);
+    else if (progress_.state == MissionState::Paused)
+        QMetaObject::invokeMethod(mission_, &MissionWorker::resume, Qt::QueuedConnection);
+}
+
+void MissionControl::stopRoute() { QMetaObject::invokeMethod(mission_, &MissionWorker::abort, Qt::QueuedConnection); }
+
+void MissionControl::goTo(const core::Pose2& goal) {
+    if (!robot_) return;  // the window says to connect a robot
+    if (robot_mode_ == robot::RobotMode::Damping || robot_mode_ == robot::RobotMode::LieDown) {
+        setStatus(tr("The robot is not standing: stand it up (Ctrl+Up) before sending it to a goal."), true);
+        return;
+    }
+    robot_->rearm();
+    QMetaObject::invokeMethod(mission_, [w = mission_, goal] { w->goTo(goal, true); }, Qt::QueuedConnection);
+}
+
+void MissionControl::retryAnalysis() {
+    QMetaObject::invokeMethod(ai_, &AiWorker::retry, Qt::QueuedConnection);
+    setStatus(tr("Analysing the waiting frames again…"), true);
+}
+
+void MissionControl::ollamaAvailable() {
+    if (waiting_ > 0) retryAnalysis();
+}
+
+void MissionControl::emergencyStop() {
+    mission_->haltNow();  // atomic: the very next control cycle sends nothing
+    QMetaObject::invokeMethod(mission_, &MissionWorker::abort, Qt::QueuedConnection);
+    ai_->setRecording(false);
+}
+
+void MissionControl::onProgress(const MissionProgress& p) {
+    const bool was_active = active(progress_.state);
+    progress_ = p;
+    const bool now_active = active(p.state);
+    panels_.mission->setRunState(p.state == MissionState::Running  ? MissionPanel::RunState::Running
+                                 : p.state == MissionState::Paused ? MissionPanel::RunState::Paused
+                                                                   : MissionPanel::RunState::Idle);
+    ai_->setRecording(p.state == MissionState::Running);
+    const int total = p.goal ? 1 : p.total;
+    const int reached = p.state == MissionState::Succeeded ? total : std::min(p.reached, total);
+    panels_.mission->setProgress(reached, total, panels_.mission->statusText());
+    if (was_active && !now_active) {
+        panels_.map->setGoal(std::nullopt);
+        // The input of this mission is complete: the report stage runs over its frames.
+        QMetaObject::invokeMethod(ai_, &AiWorker::finishInput, Qt::QueuedConnection);
+        emit missionFinished(p.state == MissionState::Succeeded, panels_.mission->statusText());
+    }
+    updateActions();
+}
+
+void MissionControl::onNote(const MissionNote& n) {
+    using T = MissionEvent::Type;
+    const int wp = n.waypoint + 1, total = progress_.goal ? 1 : progress_.total;
+    switch (n.type) {
+        case T::Started:
+            setStatus(progress_.goal ? tr("Going to the goal.") : tr("Route started."));
+            break;
+        case T::PathPlanned:
+        case T::Replanned:
+            if (progress_.goal) setStatus(tr("On the way to the goal."));
+            else setStatus(tr("On the way to waypoint %1 of %2.").arg(wp).arg(total));
+            break;
+        case T::WaypointReached:
+            if (!progress_.goal) setStatus(tr("Reached waypoint %1 of %2.").arg(wp).arg(total));
+            break;
+        case T::CaptureFrame: ai_->captureBurst(1); break;
+        case T::RecoveryStarted:
+            setStatus(tr("The way to waypoint %1 is blocked; trying to get free (%2).").arg(wp).arg(n.message), true);
+            break;
+        case T::LocalizationLost:
+            setStatus(tr("Localization lost: the robot stopped and waits for SLAM to find its place."), true);
+            break;
+        case T::LocalizationRestored: setStatus(tr("Localization is back; the route goes on."), true); break;
+        case T::Paused: setStatus(tr("Route paused. Resume (F6) goes on from here."), true); break;
+        case T::Resumed: setStatus(tr("Route resumed.")); break;
+        case T::LoopCompleted:
+            if (!progress_.goal && progress_.loops != 1)
+                setStatus(tr("Route completed %n time(s); walking it again.", nullptr, progress_.loops_done + 1));
+            break;
+        case T::Succeeded:
+            setStatus(progress_.goal ? tr("Goal reached.") : tr("Route complete: every waypoint reached."), true);
+            break;
+        case T::Failed: setStatus(tr("The mission failed: %1").arg(n.message), true); break;
+        case T::Aborted: setStatus(tr("Route stopped."), true); break;
+        case T::ActionStarted:
+        case T::ActionFinished:
+        case T::ClearCostmaps: break;
+    }
+}
+
+void MissionControl::setStatus(const QString& text, bool tell) {
+    panels_.mission->setProgress(std::min(progress_.reached, std::max(1, progress_.total)), progress_.total, text);
+    if (tell) panels_.say(text);
+}
+
+void MissionControl::updateActions() {
+    const bool has_route = !panels_.map->waypoints().empty();
+    if (run_) run_->setEnabled(robot_ && has_route && !missionActive());
+    if (pause_) {
+        pause_->setEnabled(missionActive());
+        pause_->setText(progress_.state == MissionState::Paused ? tr("&Resume route") : tr("&Pause route"));
+    }
+    if (stop_) stop_->setEnabled(missionActive());
+    if (retry_) {
+        retry_->setText(tr("Retry &analysis of waiting frames"));
+        retry_->setEnabled(waiting_ > 0);
+    }
+}
+
+bool MissionControl::eventFilter(QObject* watched, QEvent* event) {
+    // The window retranslates its actions on a language switch; ours follow right after.
+    if (event->type() == QEvent::LanguageChange) QTimer::singleShot(0, this, &MissionControl::updateActions);
+    return QObject::eventFilter(watched, event);
+}
+
+}  // namespace sitewalk::gui

@@ -1,0 +1,112 @@
+#pragma once
+// The live side of the console, on the GUI thread: wires the robot worker, the SLAM
+// (autonomy) worker, the mission worker and the AI worker (each on its own thread) to the
+// panels. Run / pause / resume / stop / repeat the route, click-to-goal, the planned path
+// and progress on the map, plain-words mission messages, the emergency stop for everything
+// at once, frames recorded during the mission and analysed live (timeline, analysis queue),
+// and a retry for frames whose analysis could not run.
+// GUI thread only; it owns the mission and AI threads.
+#include <QObject>
+#include <QPointer>
+#include <functional>
+#include <optional>
+
+#include "app/gui/ai_worker.hpp"
+#include "app/gui/app_settings.hpp"
+#include "app/gui/mission_worker.hpp"
+#include "app/gui/start_dialog.hpp"
+
+class QAction;
+class QThread;
+
+namespace sitewalk::gui {
+
+class AutonomyWorker;
+class MapView;
+class MissionPanel;
+class RobotWorker;
+class StatusIndicators;
+class VerdictTimeline;
+
+struct MissionControlPanels {
+    MapView* map = nullptr;
+    MissionPanel* mission = nullptr;
+    VerdictTimeline* timeline = nullptr;
+    StatusIndicators* indicators = nullptr;
+    AutonomyWorker* autonomy = nullptr;          // lives on its own thread
+    std::function<void(const QString&)> say;     // the status bar
+};
+
+class MissionControl : public QObject {
+    Q_OBJECT
+public:
+    MissionControl(MissionControlPanels panels, QObject* parent);
+    ~MissionControl() override;
+
+    // The window's Run / Pause / Stop actions (F5, F6, Shift+F5); Retry analysis.
+    void bindActions(QAction* run, QAction* pause, QAction* stop, QAction* retry = nullptr);
+    void setSettings(const AppSettings& settings);
+    // The robot panel's speed limit (m/s) for the mission's controller.
+    void setSpeedLimit(double linear_m_s);
+    // Where new inspections go (default: the user's inspections folder).
+    void setInspectionsDir(const QString& dir) { inspections_dir_ = dir; }
+
+    // A robot worker was made (before its thread starts) / is going away.
+    void attachRobot(RobotWorker* robot, const StartChoice& choice);
+    void detachRobot();
+
+    // The robot's odometry pose placed in the SLAM map.
+    core::Pose3 toMap(const core::Pose3& odom_base) const { return map_from_odom_ * odom_base; }
+    const MissionProgress& progress() const { return progress_; }
+    bool missionActive() const;
+    int analysisWaiting() const { return waiting_; }
+    QString analysisDir() const { return inspection_dir_; }
+    AiWorker* aiWorker() const { return ai_; }
+
+public slots:
+    void runRoute();
+    void pauseOrResume();
+    void stopRoute();
+    void goTo(const sitewalk::core::Pose2& goal);
+    void retryAnalysis();
+    // At once, from the GUI thread: no mission command leaves after this; the route stops.
+    void emergencyStop();
+    // Ollama answered again: frames that wait are analysed.
+    void ollamaAvailable();
+
+signals:
+    // A live inspection folder was created (the first recorded frame) / got its report.
+    void inspectionStarted(const QString& dir);
+    void reportReady(const QString& dir);
+    void missionFinished(bool ok, const QString& message);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void onProgress(const MissionProgress& p);
+    void onNote(const MissionNote& note);
+    void updateActions();
+    void setStatus(const QString& text, bool tell = false);
+    core::nav::Mission routeMission() const;
+    AiWorkerOptions aiOptions(const StartChoice& choice) const;
+
+    MissionControlPanels panels_;
+    AppSettings settings_;
+    QString inspections_dir_;
+    QThread* mission_thread_;
+    MissionWorker* mission_;
+    QThread* ai_thread_;
+    AiWorker* ai_;
+    QPointer<RobotWorker> robot_;
+    QList<QMetaObject::Connection> robot_connections_;
+    core::Pose3 map_from_odom_ = core::Pose3::Identity();
+    robot::RobotMode robot_mode_ = robot::RobotMode::Unknown;
+    MissionProgress progress_;
+    std::optional<core::nav::Mission> scene_route_;  // the simulator scene's route, as loaded
+    QString inspection_dir_;
+    int waiting_ = 0;
+    QAction *run_ = nullptr, *pause_ = nullptr, *stop_ = nullptr, *retry_ = nullptr;
+};
+
+}  // namespace sitewalk::gui
