@@ -85,9 +85,8 @@ TEST_F(SlamBadInput, a_frozen_sensor_is_reported_lost_and_tracking_resumes_when_
     EXPECT_LT(error(u, test::roomTrajectory), 0.12);
 }
 
-// Needs the odometry to notice a wrong match (the reworked LidarOdometry in progress does;
-// the one on main before it keeps a wrong pose as Ok). Enable when that lands.
-TEST_F(SlamBadInput, DISABLED_a_kidnap_while_mapping_is_reported_lost_then_relocalized_on_the_own_map) {
+// The odometry must notice the wrong match (poor fitness, wide retry) for this to pass.
+TEST_F(SlamBadInput, a_kidnap_while_mapping_is_reported_lost_then_relocalized_on_the_own_map) {
     map(40);
     // Carried back to where it was 3 s ago, turned a quarter turn: a sudden large motion
     const double t_kidnap = 4.0;
