@@ -18,7 +18,9 @@ function(sitewalk_add_gtest name)
   endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}"
-    ENVIRONMENT "SITEWALK_DATA_DIR=${PROJECT_SOURCE_DIR};SITEWALK_BINARY_DIR=${PROJECT_BINARY_DIR}")
+    # One variable per property: a ';' inside ENVIRONMENT would split the property list here.
+    ENVIRONMENT "SITEWALK_DATA_DIR=${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT_MODIFICATION "SITEWALK_BINARY_DIR=set:${PROJECT_BINARY_DIR}")
 endfunction()
 
 foreach(part core robot ai app packaging)

@@ -15,8 +15,7 @@ namespace fs = std::filesystem;
 
 TEST(NavCli, an_unreachable_goal_ends_the_mission_as_failed_with_the_reason_in_the_json) {
     if (auto why = sitewalk::robot::sim::CameraRenderer::displayProblem()) FAIL() << *why;
-    const char* bin_dir = std::getenv("SITEWALK_BINARY_DIR");
-    ASSERT_NE(bin_dir, nullptr) << "run through ctest (it sets SITEWALK_BINARY_DIR)";
+    const fs::path bin_dir = SITEWALK_BINARY_DIR;  // the build tree this test was built in
     const fs::path cli = fs::path(bin_dir) / "app/cli/sitewalk-cli";
     ASSERT_TRUE(fs::exists(cli)) << cli << " is not built: build the sitewalk-cli target first";
     const fs::path dir = fs::temp_directory_path() / ("sitewalk_nav_cli_" + std::to_string(::getpid()));
