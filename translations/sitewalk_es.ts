@@ -5,29 +5,29 @@
     <name>sitewalk::gui::AiWorker</name>
     <message>
         <source>The inspection could not be created in %1: %2. Frames are not being recorded; check the folder in the settings or free some disk space.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pudo crear la inspección en %1: %2. No se están guardando fotogramas; revise la carpeta en la configuración o libere espacio en el disco.</translation>
     </message>
     <message>
         <source>A frame could not be saved: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pudo guardar un fotograma: %1</translation>
     </message>
     <message>
         <source>The analysis cannot start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>El análisis no puede empezar: %1</translation>
     </message>
     <message>
         <source>Frame %1 could not be analysed: %2. It is marked failed; Mission ▸ Retry analysis tries again.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pudo analizar el fotograma %1: %2. Queda marcado como fallido; Misión ▸ Reintentar análisis lo intenta de nuevo.</translation>
     </message>
     <message>
         <source>no answer</source>
-        <translation type="unfinished"></translation>
+        <translation>sin respuesta</translation>
     </message>
     <message numerus="yes">
         <source>The analysis stopped: %1 %n frame(s) wait for analysis; they are kept and analysed when you retry (Mission ▸ Retry analysis) or when Ollama answers again.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>El análisis se detuvo: %1 %n fotograma espera el análisis; se conserva y se analiza cuando lo reintente (Misión ▸ Reintentar análisis) o cuando Ollama vuelva a responder.</numerusform>
+            <numerusform>El análisis se detuvo: %1 %n fotogramas esperan el análisis; se conservan y se analizan cuando lo reintente (Misión ▸ Reintentar análisis) o cuando Ollama vuelva a responder.</numerusform>
         </translation>
     </message>
 </context>
@@ -35,29 +35,29 @@
     <name>sitewalk::gui::AutonomyWorker</name>
     <message>
         <source>relocalized</source>
-        <translation type="unfinished"></translation>
+        <translation>relocalizado</translation>
     </message>
     <message>
         <source>starting</source>
-        <translation type="unfinished"></translation>
+        <translation>iniciando</translation>
     </message>
     <message>
         <source>tracking</source>
-        <translation type="unfinished"></translation>
+        <translation>siguiendo</translation>
     </message>
     <message>
         <source>degraded</source>
-        <translation type="unfinished"></translation>
+        <translation>degradado</translation>
     </message>
     <message>
         <source>lost</source>
-        <translation type="unfinished"></translation>
+        <translation>perdido</translation>
     </message>
     <message numerus="yes">
         <source>%1 (%n sweep(s) dropped)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 (%n barrido descartado)</numerusform>
+            <numerusform>%1 (%n barridos descartados)</numerusform>
         </translation>
     </message>
 </context>
@@ -911,109 +911,109 @@ Ollama: %5</translation>
     <name>sitewalk::gui::MissionControl</name>
     <message>
         <source>The report is written: its findings are in the Report panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>El informe está escrito: sus hallazgos están en el panel Informe.</translation>
     </message>
     <message numerus="yes">
         <source>The scene&apos;s inspection route is loaded (%n waypoint(s)); press Run route (F5).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>La ruta de inspección de la escena está cargada (%n punto de paso); pulse Ejecutar ruta (F5).</numerusform>
+            <numerusform>La ruta de inspección de la escena está cargada (%n puntos de paso); pulse Ejecutar ruta (F5).</numerusform>
         </translation>
     </message>
     <message>
         <source>Connect a robot first (Robot ▸ Connect), then run the route.</source>
-        <translation type="unfinished"></translation>
+        <translation>Conecte primero un robot (Robot ▸ Conectar) y luego ejecute la ruta.</translation>
     </message>
     <message>
         <source>The route has no waypoints: add some on the map with the Waypoints tool (W).</source>
-        <translation type="unfinished"></translation>
+        <translation>La ruta no tiene puntos de paso: añada algunos en el mapa con la herramienta Puntos de paso (W).</translation>
     </message>
     <message>
         <source>The robot is not standing (emergency stop or lying down): stand it up (Ctrl+Up), then run the route again.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot no está de pie (parada de emergencia o tumbado): levántelo (Ctrl+Arriba) y vuelva a ejecutar la ruta.</translation>
     </message>
     <message>
         <source>The robot is not standing: stand it up (Ctrl+Up) before sending it to a goal.</source>
-        <translation type="unfinished"></translation>
+        <translation>El robot no está de pie: levántelo (Ctrl+Arriba) antes de enviarlo a un destino.</translation>
     </message>
     <message>
         <source>Analysing the waiting frames again…</source>
-        <translation type="unfinished"></translation>
+        <translation>Analizando de nuevo los fotogramas en espera…</translation>
     </message>
     <message>
         <source>Going to the goal.</source>
-        <translation type="unfinished"></translation>
+        <translation>Yendo al destino.</translation>
     </message>
     <message>
         <source>Route started.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruta iniciada.</translation>
     </message>
     <message>
         <source>On the way to the goal.</source>
-        <translation type="unfinished"></translation>
+        <translation>En camino al destino.</translation>
     </message>
     <message>
         <source>On the way to waypoint %1 of %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>En camino al punto de paso %1 de %2.</translation>
     </message>
     <message>
         <source>Reached waypoint %1 of %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punto de paso %1 de %2 alcanzado.</translation>
     </message>
     <message>
         <source>The way to waypoint %1 is blocked; trying to get free (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>El camino al punto de paso %1 está bloqueado; intentando liberarse (%2).</translation>
     </message>
     <message>
         <source>Localization lost: the robot stopped and waits for SLAM to find its place.</source>
-        <translation type="unfinished"></translation>
+        <translation>Localización perdida: el robot se detuvo y espera a que el SLAM encuentre su posición.</translation>
     </message>
     <message>
         <source>Localization is back; the route goes on.</source>
-        <translation type="unfinished"></translation>
+        <translation>La localización ha vuelto; la ruta continúa.</translation>
     </message>
     <message>
         <source>Route paused. Resume (F6) goes on from here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruta en pausa. Reanudar (F6) continúa desde aquí.</translation>
     </message>
     <message>
         <source>Route resumed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruta reanudada.</translation>
     </message>
     <message numerus="yes">
         <source>Route completed %n time(s); walking it again.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Ruta completada %n vez; recorriéndola de nuevo.</numerusform>
+            <numerusform>Ruta completada %n veces; recorriéndola de nuevo.</numerusform>
         </translation>
     </message>
     <message>
         <source>Goal reached.</source>
-        <translation type="unfinished"></translation>
+        <translation>Destino alcanzado.</translation>
     </message>
     <message>
         <source>Route complete: every waypoint reached.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruta completa: todos los puntos de paso alcanzados.</translation>
     </message>
     <message>
         <source>The mission failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>La misión falló: %1</translation>
     </message>
     <message>
         <source>Route stopped.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruta detenida.</translation>
     </message>
     <message>
         <source>&amp;Resume route</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Reanudar ruta</translation>
     </message>
     <message>
         <source>&amp;Pause route</source>
-        <translation type="unfinished">&amp;Pausar ruta</translation>
+        <translation>&amp;Pausar ruta</translation>
     </message>
     <message>
         <source>Retry &amp;analysis of waiting frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Reintentar &amp;análisis de los fotogramas en espera</translation>
     </message>
 </context>
 <context>
@@ -1052,26 +1052,26 @@ Ollama: %5</translation>
     </message>
     <message>
         <source>Res&amp;ume</source>
-        <translation type="unfinished"></translation>
+        <translation>Rea&amp;nudar</translation>
     </message>
     <message>
         <source>Re&amp;peat the route until stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Re&amp;petir la ruta hasta detenerla</translation>
     </message>
     <message>
         <source>Walk the route again and again (a patrol) until you stop it</source>
-        <translation type="unfinished"></translation>
+        <translation>Recorrer la ruta una y otra vez (una ronda) hasta que la detenga</translation>
     </message>
     <message numerus="yes">
         <source>Retry analysis (%n frame(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Reintentar análisis (%n fotograma)</numerusform>
+            <numerusform>Reintentar análisis (%n fotogramas)</numerusform>
         </translation>
     </message>
     <message>
         <source>Send the frames that wait or failed to the AI stages again</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviar de nuevo a las etapas de IA los fotogramas en espera o fallidos</translation>
     </message>
 </context>
 <context>
@@ -1376,7 +1376,7 @@ Ollama: %5</translation>
     </message>
     <message>
         <source>Balance stand</source>
-        <translation type="unfinished"></translation>
+        <translation>De pie en equilibrio</translation>
     </message>
 </context>
 <context>
