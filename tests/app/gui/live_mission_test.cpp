@@ -69,7 +69,7 @@ struct FakeOllamaProcess {
 // is sometimes "unreachable"; with only the first three waypoints the fake sees no hazard.
 // Run it with --gtest_also_run_disabled_tests.
 TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findings_that_trace_to_rules_clauses_image_and_map) {
-    if (!test::haveDisplay()) GTEST_SKIP() << "the simulated camera renders with VTK: run under xvfb-run";
+    SITEWALK_REQUIRE_DISPLAY();  // the simulated camera renders with VTK
     test::app();
     FakeOllamaProcess ollama;
     ASSERT_TRUE(ollama.start()) << "fake-ollama did not start";

@@ -99,6 +99,7 @@ TEST(VoxelLayer, reads_the_occupied_leaves_of_an_octomap_file) {
 }
 
 TEST(SavedMap, finds_the_map_through_the_store_records_or_by_name) {
+    test::app();  // ctest runs each test in its own process: the inspection's fonts need a QApplication
     auto insp = test::makeInspection(20);
     const auto pts = wallPoints();
     std::string err;
@@ -194,7 +195,7 @@ TEST(MapView, a_past_inspection_shows_its_saved_map_markers_and_voxels_on_reques
 
 TEST(MapView, voxels_come_from_the_live_map_when_there_is_no_octomap) {
     test::app();
-    if (!test::haveDisplay()) GTEST_SKIP() << "needs an X display for VTK";
+    SITEWALK_REQUIRE_DISPLAY();
     MapView map;
     map.resize(640, 480);
     map.show();
