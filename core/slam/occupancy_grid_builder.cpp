@@ -18,14 +18,20 @@ OccupancyGrid buildOccupancyGrid(const std::vector<const Points*>& clouds, const
     std::vector<int> hits(grid.cells.size(), 0);
     std::vector<bool> seen_free(grid.cells.size(), false);
     const double r2 = config.max_range * config.max_range;
-    const double zlo = config.floor_z + config.min_height, zhi = config.floor_z + config.max_height;
+    // The floor is taken under each keyframe (the robot stands on it), not at one height for
+    // the whole map: SLAM's height drifts a few centimetres, and the band is only 8 cm above it.
+    const double z0 = sensor_poses.front().translation().z();
+    auto floorOf = [&](std::size_t k) { return config.floor_z + (sensor_poses[k].translation().z() - z0); };
+    auto bandLow = [&](std::size_t k, const Eigen::Vector3d& ps) {
+        return floorOf(k) + config.min_height + config.floor_slope * ps.head<2>().norm();
+    };
 
     // Obstacles first, so rays stop at them
     for (std::size_t k = 0; k < clouds.size(); ++k)
         for (const auto& ps : *clouds[k]) {
             if (ps.squaredNorm() > r2) continue;
             const Eigen::Vector3d p = sensor_poses[k] * ps;
-            if (p.z() < zlo || p.z() > zhi) continue;
+            if (p.z() < bandLow(k, ps) || p.z() > floorOf(k) + config.max_height) continue;
             if (auto c = grid.worldToCell(p.x(), p.y())) ++hits[grid.index(c->x(), c->y())];
         }
     auto occupied = [&](int cx, int cy) { return hits[grid.index(cx, cy)] >= config.min_hits; };
@@ -39,7 +45,7 @@ OccupancyGrid buildOccupancyGrid(const std::vector<const Points*>& clouds, const
             const Eigen::Vector3d& ps = (*clouds[k])[i];
             if (ps.squaredNorm() > r2) continue;
             const Eigen::Vector3d p = sensor_poses[k] * ps;
-            if (p.z() > zhi) continue;  // ceiling returns say nothing about the floor below
+            if (p.z() > floorOf(k) + config.max_height) continue;  // ceiling returns say nothing about the floor below
             const auto pc = grid.worldToCell(p.x(), p.y());
             if (!pc) continue;
             int x = oc->x(), y = oc->y();
@@ -54,7 +60,7 @@ OccupancyGrid buildOccupancyGrid(const std::vector<const Points*>& clouds, const
                 if (e2 <= dx) err += dx, y += sy;
             }
             // A floor return's own cell is free too
-            if (p.z() < zlo && !occupied(x, y)) seen_free[grid.index(x, y)] = true;
+            if (p.z() < bandLow(k, ps) && !occupied(x, y)) seen_free[grid.index(x, y)] = true;
         }
     }
     for (std::size_t i = 0; i < grid.cells.size(); ++i) {

@@ -15,6 +15,9 @@ struct GridConfig {
     double min_height = 0.08;     // m above floor: lower things are stepped over
     double max_height = 0.50;     // m above floor: the Go2 standing is ~0.40 m tall
     double max_range = 8.0;       // m: farther points neither clear nor block
+    // The band's lower edge rises this much per metre of range, so a pose whose pitch is a
+    // degree off does not lift the far floor into the band.
+    double floor_slope = 0.015;
     int min_hits = 1;             // band points in a cell before it is an obstacle
 };
 
