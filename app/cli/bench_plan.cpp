@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "app/cli/thread_clock.hpp"
 #include "app/cli/bench.hpp"
 #include "core/nav/grid_planner.hpp"
 #include "core/nav/path_smoother.hpp"
@@ -24,11 +25,7 @@ namespace {
 
 using namespace core::nav;
 
-double threadCpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
-}
+double threadCpuSeconds() { return threadCpuMs() * 1e-3; }
 
 double percentile(std::vector<double> v, double q) {
     if (v.empty()) return 0;

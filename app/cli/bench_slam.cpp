@@ -19,6 +19,7 @@
 #include <sys/resource.h>
 #include <vector>
 
+#include "app/cli/thread_clock.hpp"
 #include "app/cli/bench.hpp"
 #include "app/cli/bench_slam_backend.hpp"
 #include "core/slam/slam_system.hpp"
@@ -33,11 +34,6 @@ namespace sim = robot::sim;
 
 namespace {
 
-double threadMs() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
@@ -124,9 +120,9 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops) {
     for (const auto& sweep : data.sweeps) {
         const double arrival = sweep.stamp.seconds() + 0.1;  // a sweep is whole at its end
         if (!sched.admit(arrival)) continue;
-        const double t0 = threadMs();
+        const double t0 = threadCpuMs();
         const auto u = system.processSweep(sweep);
-        const double cost = threadMs() - t0;
+        const double cost = threadCpuMs() - t0;
         sched.ran(arrival, cost);
         ms.push_back(cost);
         if (u.processed) stamps.push_back(u.stamp);
@@ -160,9 +156,9 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, bool trace)
     Trajectories t;
     Pose3 gt0inv = Pose3::Identity();
     for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
-        const double t0 = threadMs();
+        const double t0 = threadCpuMs();
         const auto r = odom.registerSweep(data.sweeps[k]);
-        const double cost = threadMs() - t0;
+        const double cost = threadCpuMs() - t0;
         ms.push_back(cost);
         if (!r.accepted && t.est.empty()) continue;
         if (t.est.empty()) gt0inv = seq.gtBasePoseAt(r.stamp).inverse();
@@ -197,7 +193,7 @@ Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
         const auto& sweep = data.sweeps[k];
         const double arrival = sweep.stamp.seconds() + 0.1;
         if (!sched.admit(arrival)) continue;
-        const double t0 = threadMs();
+        const double t0 = threadCpuMs();
         Cloud::Ptr raw(new Cloud), cloud(new Cloud);
         raw->reserve(sweep.size());
         for (const auto& p : sweep.points)
@@ -222,7 +218,7 @@ Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
             pose = pose * last_step;
         }
         previous = cloud;
-        const double cost = threadMs() - t0;
+        const double cost = threadCpuMs() - t0;
         sched.ran(arrival, cost);
         ms.push_back(cost);
         const Pose3 gt = seq.gtBasePoseAt(sweep.stamp);

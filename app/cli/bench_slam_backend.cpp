@@ -1,4 +1,5 @@
 #include "app/cli/bench_slam_backend.hpp"
+#include "app/cli/thread_clock.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -25,11 +26,6 @@ namespace sim = robot::sim;
 
 namespace {
 
-double threadMs() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
@@ -138,12 +134,12 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
     nlohmann::json j;
     slam::SlamSystem loc;
     std::string error;
-    const double t0 = threadMs();
+    const double t0 = threadCpuMs();
     if (!loc.loadMap(dir, &error)) {
         j["error"] = error;
         return j;
     }
-    j["load_ms"] = threadMs() - t0;
+    j["load_ms"] = threadCpuMs() - t0;
     const double cut_s = 40, jump_s = 150, end_s = 80;
     sim::SimSequenceConfig before_cfg;
     before_cfg.sim.seed = 11;
@@ -171,9 +167,9 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
         }
         if (!s) break;
         const sim::SimSequence& truth = kidnapped ? after : before;
-        const double c0 = threadMs();
+        const double c0 = threadCpuMs();
         const slam::SlamUpdate u = loc.processSweep(s->sweep.cloud);
-        const double cost = threadMs() - c0;
+        const double cost = threadCpuMs() - c0;
         const double since = s->sweep.cloud.stamp.seconds() - cut.seconds();
         if (u.relocalized) reloc_ms.push_back(cost);
         if (kidnapped && lost_at < 0 && u.state == slam::TrackingState::Lost) lost_at = since, lost_note = u.note;
@@ -210,9 +206,9 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s) {
     with.system = std::make_unique<slam::SlamSystem>(c);
     std::size_t k = 0;
     while (auto s = seq.next()) {
-        const double t0 = threadMs();
+        const double t0 = threadCpuMs();
         const slam::SlamUpdate u = with.system->processSweep(s->sweep.cloud);
-        with.ms.push_back(threadMs() - t0);
+        with.ms.push_back(threadCpuMs() - t0);
         if (u.processed) with.stamps.push_back(u.stamp);
         if (++k % 500 == 0)
             std::fprintf(stderr, "loop closure run: %zu sweeps, %.0f%% of the route, %d loops\n", k, 100 * s->progress,
@@ -225,18 +221,18 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s) {
     j["end_drift_ratio"] = b > 0 ? a / b : 0.0;
     if (with.stamps.empty()) return j;
     // Maps of the loop-closed run: build cost and size, then the files
-    double t0 = threadMs();
+    double t0 = threadCpuMs();
     const auto tree = with.system->octoMap();
-    j["octomap"] = {{"build_ms", threadMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
+    j["octomap"] = {{"build_ms", threadCpuMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
                     {"memory_mb", static_cast<double>(tree->memoryUsage()) / 1048576.0}};
-    t0 = threadMs();
+    t0 = threadCpuMs();
     const slam::OccupancyGrid grid = with.system->occupancyGrid();
-    j["occupancy_grid"] = {{"build_ms", threadMs() - t0}, {"width", grid.width}, {"height", grid.height}};
+    j["occupancy_grid"] = {{"build_ms", threadCpuMs() - t0}, {"width", grid.width}, {"height", grid.height}};
     const auto dir = std::filesystem::temp_directory_path() / ("sitewalk_bench_map_" + std::to_string(::getpid()));
     std::string error;
-    t0 = threadMs();
+    t0 = threadCpuMs();
     if (with.system->saveMap(dir, &error)) {
-        j["saved_map"] = {{"save_ms", threadMs() - t0}, {"bytes", folderBytes(dir)}};
+        j["saved_map"] = {{"save_ms", threadCpuMs() - t0}, {"bytes", folderBytes(dir)}};
         j["localization_with_kidnap"] = kidnapRun(scene, dir, seq.gtBasePoseAt(with.stamps.front()));
     } else {
         j["saved_map"] = {{"error", error}};
@@ -262,9 +258,9 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s)
     Pose3 map_in_world = Pose3::Identity();
     auto& samples = j["samples"] = nlohmann::json::array();
     while (auto s = seq.next()) {
-        const double t0 = threadMs();
+        const double t0 = threadCpuMs();
         const slam::SlamUpdate u = system.processSweep(s->sweep.cloud);
-        ms.push_back(threadMs() - t0);
+        ms.push_back(threadCpuMs() - t0);
         if (u.processed && t_first < 0) t_first = u.stamp.seconds(), map_in_world = seq.gtBasePoseAt(u.stamp);
         const double sim_s = s->sweep.cloud.stamp.seconds() - 1.0;
         if (sim_s < next_report) continue;
@@ -291,9 +287,9 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s)
     j["peak_rss_mb"] = peak;
     j["loops"] = loopStats(system.stats());
     j["map"] = sizesJson(system);
-    const double t0 = threadMs();
+    const double t0 = threadCpuMs();
     const auto tree = system.octoMap();
-    j["octomap"] = {{"build_ms", threadMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
+    j["octomap"] = {{"build_ms", threadCpuMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
                     {"memory_mb", static_cast<double>(tree->memoryUsage()) / 1048576.0}};
     return j;
 }

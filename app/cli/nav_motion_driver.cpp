@@ -1,4 +1,5 @@
 #include "app/cli/nav_motion_driver.hpp"
+#include "app/cli/thread_clock.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,11 +17,6 @@ using namespace core::nav;
 
 namespace {
 
-double threadMs() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
 
 // Where in a sweep (0 first firing, 1 last) the time t falls.
 double sweepFraction(const core::PointCloud& cloud, core::Timestamp t) {
@@ -107,9 +103,9 @@ void NavMotionDriver::onSweep(const robot::sim::LidarSweep& sweep) {
         return;
     }
     // SLAM on the sweep, with the robot's odometry as the motion prior.
-    const double t0 = threadMs();
+    const double t0 = threadCpuMs();
     const core::slam::SlamUpdate u = slam_->processSweep(sweep.cloud, sweep.odom_end);
-    slam_ms_.push_back(threadMs() - t0);
+    slam_ms_.push_back(threadCpuMs() - t0);
     tracking_ = u.state != core::slam::TrackingState::Lost && u.state != core::slam::TrackingState::Initializing;
     if (u.state == core::slam::TrackingState::Initializing) tracking_ = u.processed;
     if (u.state == core::slam::TrackingState::Lost) ++stats_.slam_lost_sweeps;
