@@ -4,7 +4,13 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network Sql Concurrent Test)
 if(SITEWALK_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets LinguistTools)
+  # The console's laptop-camera walk-through needs it; say which package to install.
   find_package(Qt6 6.4 QUIET COMPONENTS Multimedia)
+  if(NOT TARGET Qt6::Multimedia)
+    message(FATAL_ERROR "Qt 6 Multimedia not found: install the Debian package "
+                        "qt6-multimedia-dev (scripts/setup.sh does), or configure with "
+                        "-DSITEWALK_BUILD_GUI=OFF for the CLI only.")
+  endif()
 endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

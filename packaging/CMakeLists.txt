@@ -29,4 +29,8 @@ set(CPACK_DEBIAN_PACKAGE_SUGGESTS "ollama")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_PACKAGE_FILE_NAME "sitewalk_${PROJECT_VERSION}+git${SITEWALK_GIT_HASH}_amd64")
+# ...and cpack renames it with the hash at packaging time (a tree configured once and
+# built many times would otherwise name every package after the first commit).
+configure_file(cpack_project_config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cpack_project_config.cmake @ONLY)
+set(CPACK_PROJECT_CONFIG_FILE ${CMAKE_CURRENT_BINARY_DIR}/cpack_project_config.cmake)
 include(CPack)
