@@ -48,10 +48,7 @@ add_library(sitewalk_gui STATIC
   walk_through.cpp walk_through.hpp
   waypoint_list.cpp waypoint_list.hpp
 )
-# The laptop camera (walk-through on foot) needs Qt Multimedia: Debian's qt6-multimedia-dev.
-if(NOT TARGET Qt6::Multimedia)
-  message(FATAL_ERROR "Qt 6 Multimedia not found: install the Debian package qt6-multimedia-dev (scripts/setup.sh does).")
-endif()
+# Qt6::Multimedia (the laptop camera) is checked in cmake/SitewalkDependencies.cmake.
 target_link_libraries(sitewalk_gui PUBLIC sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version
                       sitewalk_app_common
                       Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network Qt6::Concurrent Qt6::Multimedia
