@@ -93,6 +93,35 @@ constexpr std::array<char32_t, 32> kCp1252High = {
     0x20AC, 0, 0x201A, 0x0192, 0x201E, 0x2026, 0x2020, 0x2021, 0x02C6, 0x2030, 0x0160,
     0x2039, 0x0152, 0, 0x017D, 0, 0, 0x2018, 0x2019, 0x201C, 0x201D, 0x2022, 0x2013,
     0x2014, 0x02DC, 0x2122, 0x0161, 0x203A, 0x0153, 0, 0x017E, 0x0178};
+// Symbols models and inspectors type that Windows-1252 lacks, spelled in characters it has
+// (a report reading "<= 2 m" beats one reading "? 2 m"). nullptr: no good spelling.
+const char* spelledOut(char32_t cp) {
+    switch (cp) {
+        case 0x2010: case 0x2011: case 0x2012: case 0x2212: return "-";   // hyphens, minus
+        case 0x2015: return "\x97";                                       // horizontal bar
+        case 0x2009: case 0x200A: case 0x202F: case 0x2002: case 0x2003: return " ";
+        case 0x200B: case 0xFEFF: return "";                               // zero-width
+        case 0x2032: return "'";
+        case 0x2033: return "\"";
+        case 0x2264: return "<=";
+        case 0x2265: return ">=";
+        case 0x2260: return "!=";
+        case 0x2248: return "~";
+        case 0x2192: return "->";
+        case 0x2190: return "<-";
+        case 0x2194: return "<->";
+        case 0x21D2: return "=>";
+        case 0x2713: case 0x2714: return "OK";
+        case 0x2717: case 0x2718: return "X";
+        case 0x26A0: return "(!)";
+        case 0x2116: return "No.";
+        case 0x2103: return "\xB0" "C";
+        case 0x2109: return "\xB0" "F";
+        case 0xFB01: return "fi";
+        case 0xFB02: return "fl";
+        default: return nullptr;
+    }
+}
 }  // namespace
 
 std::string base64Encode(std::span<const std::uint8_t> bytes) {
@@ -160,7 +189,12 @@ std::string toWinAnsi(std::string_view utf8) {
                     break;
                 }
             }
-            if (cp == 0x2010 || cp == 0x2011 || cp == 0x2212) mapped = '-';
+            if (mapped == '?') {
+                if (const char* spelled = spelledOut(cp)) {
+                    out += spelled;
+                    continue;
+                }
+            }
             out += mapped;
         }
     }

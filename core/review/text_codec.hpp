@@ -22,7 +22,8 @@ std::string base64Encode(std::span<const std::uint8_t> bytes);
 // Returns false when `text` is not base64.
 bool base64Decode(std::string_view text, std::vector<std::uint8_t>& out);
 
-// UTF-8 to Windows-1252 (PDF WinAnsiEncoding). Characters it lacks become '?';
+// UTF-8 to Windows-1252 (PDF WinAnsiEncoding). Common symbols it lacks are spelled out
+// (≤ → "<=", → → "->", thin spaces → " ", ✓ → "OK"); anything else it lacks becomes '?';
 // invalid UTF-8 bytes become '?' too. Control characters become spaces.
 std::string toWinAnsi(std::string_view utf8);
 

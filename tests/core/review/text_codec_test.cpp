@@ -46,6 +46,18 @@ TEST(WinAnsi, maps_latin1_and_typographic_quotes_and_replaces_the_rest) {
     EXPECT_EQ(toWinAnsi("bad \xFF byte"), "bad ? byte");
 }
 
+TEST(WinAnsi, spells_out_common_symbols_the_code_page_lacks) {
+    EXPECT_EQ(toWinAnsi("height \xE2\x89\xA4 2 m"), "height <= 2 m");          // ≤
+    EXPECT_EQ(toWinAnsi("\xE2\x89\xA5 6 ft"), ">= 6 ft");                        // ≥
+    EXPECT_EQ(toWinAnsi("B16 \xE2\x86\x92 rule"), "B16 -> rule");                // →
+    EXPECT_EQ(toWinAnsi("\xE2\x88\x92" "3.5"), "-3.5");                          // minus sign
+    EXPECT_EQ(toWinAnsi("1926\xE2\x80\xAF" "451"), "1926 451");                  // narrow nbsp
+    EXPECT_EQ(toWinAnsi("\xE2\x9C\x93 done"), "OK done");                        // ✓
+    EXPECT_EQ(toWinAnsi("30 \xE2\x84\x83"), "30 \xB0" "C");                      // ℃
+    EXPECT_EQ(toWinAnsi("\xEF\xBB\xBFtext"), "text");                             // BOM
+    EXPECT_EQ(toWinAnsi("\xE2\x98\x83"), "?");                                   // ☃ stays '?'
+}
+
 TEST(FixedNumber, ignores_locale_and_never_prints_minus_zero) {
     EXPECT_EQ(fixed(3.14159, 2), "3.14");
     EXPECT_EQ(fixed(-0.0001, 1), "0.0");
