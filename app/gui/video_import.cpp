@@ -5,6 +5,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <filesystem>
 #include <functional>
+#include <utility>
 
 #include "ai/video/frame_extractor.hpp"
 #include "core/store/inspection_store.hpp"
@@ -100,10 +101,12 @@ bool VideoImportJob::start(const QString& video, const QString& inspection_dir, 
     video_ = video;
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     auto cancel = cancel_;
+    const int cancel_after = std::exchange(cancel_after_, 0);
     // The destructor waits for the job, so `this` outlives it.
-    watcher_.setFuture(QtConcurrent::run([this, cancel, video, inspection_dir, fps] {
+    watcher_.setFuture(QtConcurrent::run([this, cancel, cancel_after, video, inspection_dir, fps] {
         int last = -1;
-        auto report = [this, &last](int done, int total) {
+        auto report = [this, &last, cancel, cancel_after](int done, int total) {
+            if (cancel_after > 0 && done >= cancel_after) cancel->store(true);
             if (done == last) return;
             last = done;
             QMetaObject::invokeMethod(this, [this, done, total] { emit progress(done, total); }, Qt::QueuedConnection);

@@ -36,6 +36,10 @@ public:
     bool start(const QString& video, const QString& inspection_dir, double fps);
     bool running() const { return watcher_.isRunning(); }
     void cancel();
+    // The next import cancels itself once `frames` frames are stored, exactly as if Cancel
+    // were pressed right then (0 = never). For tests: a cancel sent from the GUI thread races
+    // the decoder, which may finish a short video first.
+    void cancelAfterFrames(int frames) { cancel_after_ = frames; }
 
     // The message for a result (used by finished; public for tests).
     static QString describe(const VideoImportResult& r, const QString& video);
@@ -47,6 +51,7 @@ signals:
 private:
     QFutureWatcher<VideoImportResult> watcher_;
     std::shared_ptr<std::atomic<bool>> cancel_;
+    int cancel_after_ = 0;
     QString video_;
 };
 

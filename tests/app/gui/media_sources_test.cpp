@@ -166,20 +166,29 @@ TEST(VideoImport, cancelling_keeps_what_was_decoded) {
     VideoImportJob job;
     QSignalSpy done(&job, &VideoImportJob::finished);
     QSignalSpy progress(&job, &VideoImportJob::progress);
+    // Cancel once five frames are in: on the decoder's own thread, so the cancel cannot
+    // arrive after the 150 frames are done.
+    job.cancelAfterFrames(5);
     ASSERT_TRUE(job.start(QString::fromStdString(avi.string()), tmp.filePath("insp"), 25.0));
-    // Cancel once a few frames are in.
-    ASSERT_TRUE(test::waitFor([&] { return progress.count() >= 3 || done.count() > 0; }, 20000));
-    job.cancel();
     ASSERT_TRUE(test::waitFor([&] { return done.count() > 0; }, 20000));
     const auto r = done[0][0].value<VideoImportResult>();
-    if (!r.cancelled) GTEST_SKIP() << "the import finished before the cancel arrived";
-    EXPECT_LT(r.frames, 150);
-    EXPECT_TRUE(r.message.contains("cancelled"));
-    if (r.frames > 0) {
-        EXPECT_EQ(core::InspectionStore::open(r.inspection_dir.toStdString(), core::InspectionStore::Mode::ReadOnly)
-                      ->frameCount(),
-                  r.frames);
-    }
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_EQ(r.frames, 5);
+    EXPECT_GT(progress.count(), 0);
+    EXPECT_TRUE(r.message.contains("cancelled")) << r.message.toStdString();
+    EXPECT_TRUE(r.message.contains("5 frame")) << r.message.toStdString();
+    ASSERT_FALSE(r.inspection_dir.isEmpty()) << "the decoded frames are kept";
+    EXPECT_EQ(core::InspectionStore::open(r.inspection_dir.toStdString(), core::InspectionStore::Mode::ReadOnly)
+                  ->frameCount(),
+              5);
+
+    // The hook is for one import: the next one runs to the end.
+    QSignalSpy done2(&job, &VideoImportJob::finished);
+    ASSERT_TRUE(job.start(QString::fromStdString(avi.string()), tmp.filePath("insp2"), 25.0));
+    ASSERT_TRUE(test::waitFor([&] { return done2.count() > 0; }, 20000));
+    const auto all = done2[0][0].value<VideoImportResult>();
+    EXPECT_FALSE(all.cancelled);
+    EXPECT_GT(all.frames, 100);
 }
 
 TEST(VideoImport, the_window_imports_with_progress_and_the_timeline_shows_the_frames) {
