@@ -12,3 +12,9 @@ sitewalk_target_options(sitewalk_test_fake_ollama)
 add_executable(fake-ollama fake_ollama_main.cpp)
 target_link_libraries(fake-ollama PRIVATE sitewalk_test_fake_ollama)
 sitewalk_target_options(fake-ollama)
+
+# The fake's hazard detector (synthetic frames and the simulator's small cues).
+sitewalk_add_gtest(sitewalk_fake_ollama_tests
+  SOURCES fake_replies_test.cpp
+  LIBS sitewalk_test_fake_ollama Qt6::Core opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(sitewalk_fake_ollama_tests PRIVATE ${OpenCV_INCLUDE_DIRS})

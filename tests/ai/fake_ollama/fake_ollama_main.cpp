@@ -1,11 +1,14 @@
 // fake-ollama --port P [--script FILE]: the test-only Ollama stand-in as a program, for
 // end-to-end runs of sitewalk-cli and the GUI. Prints "listening on http://127.0.0.1:P".
+// fake-ollama --classify IMAGE...: prints the hazard its default replies see in each image
+// (to check the crude detector against a mission's frames and their ground truth).
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFile>
 #include <cstdio>
 
 #include "tests/ai/fake_ollama/fake_ollama_server.hpp"
+#include "tests/ai/fake_ollama/fake_replies.hpp"
 
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
@@ -14,7 +17,23 @@ int main(int argc, char** argv) {
     p.addHelpOption();
     p.addOption({"port", "Port on 127.0.0.1 (0 = any free port).", "P", "11434"});
     p.addOption({"script", "JSON script of models and reply rules.", "FILE"});
+    p.addOption({"classify", "Print the hazard the default replies see in each image given, then exit."});
+    p.addPositionalArgument("images", "With --classify: JPEG or PNG files.", "[IMAGE...]");
     p.process(app);
+    if (p.isSet("classify")) {
+        int status = 0;
+        for (const QString& path : p.positionalArguments()) {
+            QFile f(path);
+            if (!f.open(QIODevice::ReadOnly)) {
+                std::fprintf(stderr, "fake-ollama: cannot read %s\n", qPrintable(path));
+                status = 2;
+                continue;
+            }
+            const auto hazard = sitewalk::test::hazardInImage(f.readAll().toBase64().toStdString());
+            std::printf("%s %s\n", qPrintable(path), hazard ? hazard->category.c_str() : "none");
+        }
+        return status;
+    }
 
     sitewalk::test::FakeScript script = sitewalk::test::FakeScript::defaults();
     if (p.isSet("script")) {

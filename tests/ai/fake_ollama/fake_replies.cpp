@@ -13,11 +13,19 @@ namespace sitewalk::test {
 
 using nlohmann::json;
 
-std::optional<FakeHazard> hazardInImage(const std::string& base64_image) {
-    const QByteArray raw = QByteArray::fromBase64(QByteArray::fromStdString(base64_image));
-    const cv::Mat bytes(1, static_cast<int>(raw.size()), CV_8UC1, const_cast<char*>(raw.constData()));
-    const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
-    if (img.empty()) return std::nullopt;
+namespace {
+
+const FakeHazard kLadder{"falls", "A portable ladder leans against a machine; its base is not secured and "
+                                  "its top is not tied off.", "1926.1053(b)(6)"};
+const FakeHazard kDebris{"housekeeping", "Loose bricks and debris are scattered across the walkway where "
+                                         "people walk.", "1926.25(a)"};
+const FakeHazard kCordInWater{"electrical", "An extension cord runs through a puddle of water on the floor; no "
+                                            "GFCI is visible.", "1926.405(a)(2)"};
+const FakeHazard kNoHardHat{"ppe", "A worker stands near an open edge without a hard hat.", "1926.100(a)"};
+
+// A large, strongly coloured region (the synthetic frames of the unit tests): its hue
+// decides the hazard.
+std::optional<FakeHazard> strongColour(const cv::Mat& img) {
     cv::Mat small, hsv;
     cv::resize(img, small, cv::Size(64, 48), 0, 0, cv::INTER_AREA);
     cv::cvtColor(small, hsv, cv::COLOR_BGR2HSV);
@@ -35,16 +43,46 @@ std::optional<FakeHazard> hazardInImage(const std::string& base64_image) {
     const int total = hsv.rows * hsv.cols;
     const int best = std::max({warm, yellow, blue, green});
     if (best < total / 40) return std::nullopt;
-    if (best == yellow)
-        return FakeHazard{"falls", "A portable ladder leans against a machine; its base is not secured and "
-                                   "its top is not tied off.", "1926.1053(b)(6)"};
-    if (best == warm)
-        return FakeHazard{"housekeeping", "Loose bricks and debris are scattered across the walkway where "
-                                          "people walk.", "1926.25(a)"};
-    if (best == blue)
-        return FakeHazard{"electrical", "An extension cord runs through a puddle of water on the floor; no "
-                                        "GFCI is visible.", "1926.405(a)(2)"};
-    return FakeHazard{"ppe", "A worker stands near an open edge without a hard hat.", "1926.100(a)"};
+    if (best == yellow) return kLadder;
+    if (best == warm) return kDebris;
+    if (best == blue) return kCordInWater;
+    return kNoHardHat;
+}
+
+// The small cues of the simulator's scenes, which cover well under 1 % of a frame a few
+// metres away: standing water (a puddle's flat slate-blue surface, hue ~105, saturation
+// ~115, value ~90 under the scene's light: neither the saturated blue water jug nor a
+// worker's dark trousers) in the lower part of the view, and brick-red blocks. Measured on
+// scene A's route against the simulator's ground truth: water counts 35-390 px of the
+// 128x72 thumbnail where a cord in water is visible (A4, A5) and 0-5 px elsewhere (once
+// ~40 px just after A5 leaves the view).
+std::optional<FakeHazard> sceneCue(const cv::Mat& img) {
+    cv::Mat small, hsv;
+    cv::resize(img, small, cv::Size(128, 72), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(small, hsv, cv::COLOR_BGR2HSV);
+    int water = 0, brick = 0;
+    for (int y = hsv.rows * 2 / 5; y < hsv.rows; ++y)  // the floor: below the horizon
+        for (int x = 0; x < hsv.cols; ++x) {
+            const auto p = hsv.at<cv::Vec3b>(y, x);
+            const int h = p[0], s = p[1], v = p[2];
+            if (h >= 98 && h <= 112 && s >= 95 && s <= 140 && v >= 75 && v <= 110) ++water;
+            if (h <= 8 && s >= 160 && v >= 70 && v <= 130) ++brick;
+        }
+    const int total = hsv.rows * hsv.cols;
+    if (water * 250 >= total) return kCordInWater;  // 0.4 % (37 px)
+    if (brick * 400 >= total) return kDebris;       // 0.25 % (23 px)
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<FakeHazard> hazardInImage(const std::string& base64_image) {
+    const QByteArray raw = QByteArray::fromBase64(QByteArray::fromStdString(base64_image));
+    const cv::Mat bytes(1, static_cast<int>(raw.size()), CV_8UC1, const_cast<char*>(raw.constData()));
+    const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    if (img.empty()) return std::nullopt;
+    if (auto hazard = strongColour(img)) return hazard;
+    return sceneCue(img);
 }
 
 static std::string allText(const json& messages) {

@@ -1,0 +1,89 @@
+// The fake server's crude hazard detector: large saturated regions (the unit tests'
+// synthetic frames) and the small cues of the simulator's scenes (standing water, bricks),
+// without calling a look-alike or a plain site a hazard.
+#include <gtest/gtest.h>
+
+#include <QByteArray>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "tests/ai/fake_ollama/fake_replies.hpp"
+
+using sitewalk::test::hazardInImage;
+
+namespace {
+
+// A grey site at 640x360 (floor below, wall above) with some grey texture.
+cv::Mat site() {
+    cv::Mat img(360, 640, CV_8UC3, cv::Scalar(112, 118, 117));
+    img(cv::Rect(0, 0, 640, 150)).setTo(cv::Scalar(128, 136, 136));
+    for (int i = 0; i < 30; ++i)
+        cv::rectangle(img, cv::Rect((i * 71) % 600, (i * 37) % 320, 20, 20), cv::Scalar(90 + i, 92 + i, 95 + i), cv::FILLED);
+    return img;
+}
+
+std::string base64(const cv::Mat& img) {
+    std::vector<std::uint8_t> jpg;
+    cv::imencode(".jpg", img, jpg, {cv::IMWRITE_JPEG_QUALITY, 88});
+    return QByteArray(reinterpret_cast<const char*>(jpg.data()), static_cast<int>(jpg.size())).toBase64().toStdString();
+}
+
+std::string category(const cv::Mat& img) {
+    const auto h = hazardInImage(base64(img));
+    return h ? h->category : "none";
+}
+
+// An ellipse covering about `fraction` of the frame, centred at (x, y).
+void blob(cv::Mat& img, int x, int y, double fraction, const cv::Scalar& bgr) {
+    const double area = fraction * img.cols * img.rows;
+    const int a = static_cast<int>(std::sqrt(area * 3 / CV_PI)), b = std::max(1, a / 3);
+    cv::ellipse(img, {x, y}, {a, b}, 0, 0, 360, bgr, cv::FILLED);
+}
+
+const cv::Scalar kPuddle(91, 70, 49);   // the simulator's puddle on the floor (BGR)
+const cv::Scalar kJug(126, 55, 18);     // the saturated blue water container (a look-alike)
+const cv::Scalar kBrick(21, 30, 93);    // brick red in the scene's light
+
+}  // namespace
+
+TEST(FakeHazardDetector, a_plain_site_shows_no_hazard) { EXPECT_EQ(category(site()), "none"); }
+
+TEST(FakeHazardDetector, a_small_puddle_on_the_floor_reads_as_a_cord_in_water) {
+    cv::Mat img = site();
+    blob(img, 330, 270, 0.01, kPuddle);
+    EXPECT_EQ(category(img), "electrical");
+}
+
+TEST(FakeHazardDetector, the_same_colour_above_the_horizon_or_too_small_is_not_water) {
+    cv::Mat high = site();
+    blob(high, 330, 60, 0.01, kPuddle);
+    EXPECT_EQ(category(high), "none");
+    cv::Mat tiny = site();
+    blob(tiny, 330, 270, 0.001, kPuddle);
+    EXPECT_EQ(category(tiny), "none");
+}
+
+TEST(FakeHazardDetector, a_small_saturated_blue_jug_is_not_water) {
+    cv::Mat img = site();
+    blob(img, 500, 250, 0.012, kJug);
+    EXPECT_EQ(category(img), "none");
+}
+
+TEST(FakeHazardDetector, brick_red_on_the_floor_reads_as_debris) {
+    cv::Mat img = site();
+    blob(img, 200, 250, 0.006, kBrick);
+    EXPECT_EQ(category(img), "housekeeping");
+}
+
+TEST(FakeHazardDetector, a_large_saturated_region_decides_by_its_hue) {
+    cv::Mat yellow = site(), red = site(), blue = site();
+    cv::rectangle(yellow, cv::Rect(200, 100, 200, 150), cv::Scalar(20, 210, 230), cv::FILLED);
+    cv::rectangle(red, cv::Rect(200, 100, 200, 150), cv::Scalar(20, 40, 220), cv::FILLED);
+    cv::rectangle(blue, cv::Rect(200, 100, 200, 150), cv::Scalar(220, 80, 20), cv::FILLED);
+    EXPECT_EQ(category(yellow), "falls");
+    EXPECT_EQ(category(red), "housekeeping");
+    EXPECT_EQ(category(blue), "electrical");
+}
+
+TEST(FakeHazardDetector, what_is_no_image_shows_nothing) { EXPECT_FALSE(hazardInImage("bm90IGFuIGltYWdl").has_value()); }
