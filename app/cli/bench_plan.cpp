@@ -10,11 +10,11 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "app/cli/thread_clock.hpp"
+#include "app/common/load_average.hpp"
 #include "app/cli/bench.hpp"
 #include "core/nav/grid_planner.hpp"
 #include "core/nav/path_smoother.hpp"
@@ -24,6 +24,7 @@ namespace sitewalk::cli {
 namespace {
 
 using namespace core::nav;
+using app::loadAverage;
 
 double threadCpuSeconds() { return threadCpuMs() * 1e-3; }
 
@@ -48,13 +49,6 @@ Costmap2D randomGrid(int n, double fraction, std::uint32_t seed) {
             m.set(n - 1 - dx, n - 1 - dy, kFreeCost);
         }
     return m;
-}
-
-double loadAverage() {
-    std::ifstream in("/proc/loadavg");
-    double l = -1;
-    in >> l;
-    return l;
 }
 
 }  // namespace
