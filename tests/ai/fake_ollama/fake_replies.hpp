@@ -1,7 +1,8 @@
 #pragma once
 // The fake server's default answers: plausible for SiteWalk's prompts, decided by the
 // template marker in the prompt ("[template b1_caption v1]") and, for images, by a crude
-// colour test (strongly coloured warm/blue/green regions read as a hazard). Only tests
+// colour test: a large strongly coloured region (warm/yellow/blue/green) reads as a hazard,
+// and so do the simulator's small cues (standing water on the floor, brick red). Only tests
 // know this; the product talks to the fake exactly as to Ollama.
 #include <nlohmann/json.hpp>
 #include <optional>

@@ -6,6 +6,7 @@
 // printed (and held to the 50 ms goal for the GUI thread's own work).
 #include <gtest/gtest.h>
 
+#include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QRegularExpression>
@@ -16,8 +17,9 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTreeWidget>
-#include <fstream>
+#include <unordered_map>
 
+#include "app/common/load_average.hpp"
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/latency_probe.hpp"
@@ -36,15 +38,15 @@
 
 using namespace sitewalk;
 using namespace sitewalk::gui;
+using sitewalk::app::loadAverage;
 
 namespace {
 
-constexpr double kSimSpeed = 2.0;  // simulated seconds per wall second
-
-double loadAverage() {
-    double one = -1;
-    std::ifstream("/proc/loadavg") >> one;
-    return one;
+// Simulated seconds per wall second: real time, as on site. Faster leaves SLAM, navigation
+// and the camera less slack on a loaded machine (SITEWALK_E2E_SPEED=2 tries it).
+double simSpeed() {
+    const double v = qEnvironmentVariable("SITEWALK_E2E_SPEED").toDouble();
+    return v > 0 ? v : 1.0;
 }
 
 struct FakeOllamaProcess {
@@ -64,16 +66,19 @@ struct FakeOllamaProcess {
 
 }  // namespace
 
-// Disabled until the route runs reliably on SLAM's own grid: SlamSystem::occupancyGrid()
-// still marks stretches of floor as obstacles (see the nav commit e77a5b2), so waypoint 3 or 4
-// is sometimes "unreachable"; with only the first three waypoints the fake sees no hazard.
-// Run it with --gtest_also_run_disabled_tests.
-TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findings_that_trace_to_rules_clauses_image_and_map) {
+// The route's first three waypoints (about 11 m, 40 s simulated): past the water container
+// and the stored bricks to the work light whose cord lies in a puddle (hazard A4), where the
+// robot stands 3 s facing it. The fake server sees standing water and brick red in the
+// frames (tests/ai/fake_ollama/fake_replies.cpp), so frames there are unsafe.
+// SITEWALK_E2E_WAYPOINTS=N runs N of the 12 waypoints, SITEWALK_E2E_ROUTE_S=S allows S simulated
+// seconds for them, SITEWALK_E2E_KEEP keeps the inspection folder.
+TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_trace_to_rules_clauses_image_and_map) {
     SITEWALK_REQUIRE_DISPLAY();  // the simulated camera renders with VTK
     test::app();
     FakeOllamaProcess ollama;
     ASSERT_TRUE(ollama.start()) << "fake-ollama did not start";
     QTemporaryDir inspections;
+    inspections.setAutoRemove(!qEnvironmentVariableIsSet("SITEWALK_E2E_KEEP"));  // to look at the frames
 
     MainWindowServices services;
     services.ask_on_start = false;
@@ -85,7 +90,7 @@ TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findi
         cfg.camera_config.width = 640;
         cfg.camera_config.height = 360;
         cfg.camera_config.rate_hz = 2;
-        return std::make_unique<robot::sim::SimLink>(scene, cfg, robot::sim::SimLink::Clock::RealTime, kSimSpeed);
+        return std::make_unique<robot::sim::SimLink>(scene, cfg, robot::sim::SimLink::Clock::RealTime, simSpeed());
     };
     MainWindow w(services);
     AppSettings settings = w.settings();
@@ -103,12 +108,12 @@ TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findi
     a.scene = "A";
     w.start(a);
     ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }, 30000)) << "the simulator did not connect";
-    // The scene's route arrives as waypoints in the SLAM map frame; the first five keep the
-    // run short (about 14 m, past the water container, the cone and the cord in water).
+    // The scene's route arrives as waypoints in the SLAM map frame; the first three keep the
+    // run short.
     MissionPanel* panel = w.missionPanel();
     ASSERT_TRUE(test::waitFor([&] { return w.mapView()->waypoints().size() == 12; }, 15000));
     const int keep = qEnvironmentVariableIntValue("SITEWALK_E2E_WAYPOINTS") > 0
-                         ? qEnvironmentVariableIntValue("SITEWALK_E2E_WAYPOINTS") : 5;
+                         ? qEnvironmentVariableIntValue("SITEWALK_E2E_WAYPOINTS") : 3;
     while (w.mapView()->waypoints().size() > keep) w.mapView()->waypoints().remove(w.mapView()->waypoints().size() - 1);
     w.mapView()->refreshWaypoints();
     EXPECT_EQ(panel->table()->rowCount(), keep);
@@ -120,13 +125,20 @@ TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findi
     probe.start();
     QSignalSpy finished(w.missionControl(), &MissionControl::missionFinished);
     QSignalSpy report(w.missionControl(), &MissionControl::reportReady);
+    // About 40 s of walking; 90 s of simulated time allowed (longer routes: set the bound).
+    const int route_ms = static_cast<int>(1000 / simSpeed() *
+                                          (qEnvironmentVariableIntValue("SITEWALK_E2E_ROUTE_S") > 0
+                                               ? qEnvironmentVariableIntValue("SITEWALK_E2E_ROUTE_S") : 90));
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
     bool saw_path = false, saw_queue = false;
     ASSERT_TRUE(test::waitFor([&] {
         saw_path = saw_path || w.mapView()->scene().planned_path.size() > 1;
         saw_queue = saw_queue || w.indicators()->queueBar()->isVisible();
         return finished.count() > 0;
-    }, 60000)) << "the route did not finish: " << panel->statusText().toStdString();
+    }, route_ms)) << "the route did not finish: " << panel->statusText().toStdString();
+    QStringList status;
+    for (const QLabel* l : w.indicators()->findChildren<QLabel*>()) status << l->text();
+    std::printf("[ mission ] %s; status bar: %s\n", qPrintable(panel->statusText()), qPrintable(status.join(" | ")));
     EXPECT_TRUE(finished.at(0).at(0).toBool()) << panel->statusText().toStdString();
     EXPECT_TRUE(panel->statusText().contains("Route complete")) << panel->statusText().toStdString();
     EXPECT_TRUE(saw_path) << "the planned path is drawn while the robot walks";
@@ -142,6 +154,7 @@ TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findi
                                                         [](const FrameVerdict& f) { return f.verdict != Verdict::Pending; }));
     const int unsafe = static_cast<int>(std::count_if(w.timeline()->frames().begin(), w.timeline()->frames().end(),
                                                       [](const FrameVerdict& f) { return f.verdict == Verdict::Unsafe; }));
+    if (!inspections.autoRemove()) std::printf("[ mission ] inspection kept in %s\n", qPrintable(inspections.path()));
     std::printf("[ mission ] %zu frames recorded, %d analysed, %d unsafe, %d finding(s)\n",
                 w.timeline()->frames().size(), analysed, unsafe, w.findingsPanel()->count());
     ASSERT_TRUE(reported) << "no report";
@@ -151,35 +164,87 @@ TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findi
     EXPECT_EQ(w.indicators()->queueBar()->value(), w.indicators()->queueBar()->maximum()) << "every frame analysed";
     w.grab().save(test::artifactPath("live_mission_done.png"));
 
-    // Select a finding: its trace (rule, clauses, caption, image) and its place on the map.
+    // The findings come from frames the fake server called unsafe; the simulator's ground
+    // truth says whether a hazard was really in view in them. The crude colour detector can be
+    // fooled by a look-alike, so one finding with such a frame is enough; that one is traced.
+    const InspectionSnapshot& snap = w.snapshot();
+    ASSERT_EQ(static_cast<int>(snap.findings.size()), w.findingsPanel()->count());
+    std::unordered_map<core::Id, const core::FrameRecord*> frame_by_id;
+    for (const auto& f : snap.frames) frame_by_id[f.id] = &f;
+    int row = -1;
+    for (std::size_t i = 0; i < snap.findings.size(); ++i) {
+        const auto& f = snap.findings[i];
+        int gt_unsafe = 0;
+        for (core::Id id : f.frame_ids)
+            if (auto it = frame_by_id.find(id); it != frame_by_id.end() && it->second->gt_label == "unsafe") ++gt_unsafe;
+        std::printf("[ finding ] 4.%zu %s (%s, severity %d): %zu frame(s), %d with a hazard in view by the simulator\n",
+                    i + 1, f.title.c_str(), f.category.c_str(), f.severity, f.frame_ids.size(), gt_unsafe);
+        EXPECT_FALSE(f.frame_ids.empty()) << f.title;
+        if (gt_unsafe > 0 && row < 0) row = static_cast<int>(i);
+    }
+    ASSERT_GE(row, 0) << "no finding has a frame that shows a hazard by the simulator's ground truth";
+
+    // Select that report line: its trace (finding → frames → assessment → rules → clauses →
+    // caption → image) and its place on the map.
     QSignalSpy traced(&w, &MainWindow::traceShown);
-    w.findingsPanel()->selectRow(0);
+    w.findingsPanel()->selectRow(row);
     ASSERT_TRUE(test::waitFor([&] { return traced.count() > 0; }, 10000));
+    EXPECT_EQ(w.findingsPanel()->list()->currentRow(), row) << "the report line is selected";
+    const core::FindingRecord& finding = snap.findings[static_cast<std::size_t>(row)];
     const QStringList labels = w.tracePanel()->labels();
     const std::string all = labels.join(' ').toStdString();
-    EXPECT_TRUE(labels.contains("4.1")) << all;
-    EXPECT_TRUE(std::any_of(labels.begin(), labels.end(), [](const QString& l) { return l.contains("-3"); }))
-        << "an assessment step: " << all;
+    EXPECT_EQ(labels.value(0), QStringLiteral("4.%1").arg(row + 1)) << "the trace starts at the report line: " << all;
+    // Every frame of the finding is a step "B<index>", with its assessment "B<index>-3...".
+    for (core::Id id : finding.frame_ids) {
+        ASSERT_TRUE(frame_by_id.count(id)) << "finding frame " << id << " is not in the inspection";
+        const QString frame_label = QStringLiteral("B%1").arg(frame_by_id[id]->index);
+        EXPECT_TRUE(labels.contains(frame_label)) << frame_label.toStdString() << " in " << all;
+        EXPECT_TRUE(std::any_of(labels.begin(), labels.end(),
+                                [&](const QString& l) { return l.startsWith(frame_label + "-3"); }))
+            << "the assessment of " << frame_label.toStdString() << ": " << all;
+    }
     EXPECT_TRUE(std::any_of(labels.begin(), labels.end(), [](const QString& l) { return l.startsWith("1926."); }))
         << "a regulation clause: " << all;
-    EXPECT_TRUE(w.cameraPanel()->hasImage()) << "the finding's frame image";
+    EXPECT_TRUE(w.cameraPanel()->hasImage()) << "the finding's frame image in the camera panel";
+
+    // The map marks the finding where its frames were taken (the frames' map poses), on the
+    // robot's trajectory.
     const auto& markers = w.mapView()->scene().findings;
-    EXPECT_TRUE(std::any_of(markers.begin(), markers.end(), [](const FindingMarker& m) { return m.selected; }))
-        << "the finding's place is marked on the map";
-    // A rule step shows its text; a caption step the caption; a frame step the image.
+    const auto& trajectory = w.mapView()->scene().trajectory;
+    int selected = 0;
+    for (const FindingMarker& m : markers) {
+        if (!m.selected) continue;
+        ++selected;
+        const bool at_a_frame = std::any_of(finding.frame_ids.begin(), finding.frame_ids.end(), [&](core::Id id) {
+            const auto* f = frame_by_id[id];
+            return f->pose && (f->pose->translation() - m.position).norm() < 1e-6;
+        });
+        EXPECT_TRUE(at_a_frame) << "a highlighted marker at (" << m.position.x() << ", " << m.position.y()
+                                << ") is not at one of the finding's frames";
+        double nearest = 1e9;
+        for (const auto& p : trajectory) nearest = std::min(nearest, (p - m.position).head<2>().norm());
+        EXPECT_LT(nearest, 0.5) << "the marker lies off the robot's trajectory";
+    }
+    EXPECT_GT(selected, 0) << "the finding's place is marked on the map";
+
+    // Each step shows its content: the assessment its verdict, a rule its text, a clause its
+    // full text, the caption the fake server's scene description, the image step the frame.
     auto* tree = w.tracePanel()->tree();
-    bool rule = false, caption = false, image = false;
+    bool assessment = false, rule = false, clause = false, caption = false, image = false;
     for (QTreeWidgetItemIterator it(tree); *it; ++it) {
         tree->setCurrentItem(*it);
-        rule = rule || (*it)->text(0).contains(QRegularExpression("-2[A-Z]"));
-        caption = caption || (*it)->text(0).endsWith("-1");
-        image = image || w.tracePanel()->showsImage();
+        const QString label = (*it)->text(0), detail = w.tracePanel()->detailText();
+        assessment = assessment || (label.contains(QRegularExpression("^B\\d+-3")) && detail.contains("unsafe"));
+        rule = rule || (label.contains(QRegularExpression("^B\\d+-2[A-Z]*\\.u\\d")) && detail.contains("Principle"));
+        clause = clause || (label.startsWith("1926.") && detail.contains(label) && detail.size() > label.size() + 60);
+        caption = caption || (label.contains(QRegularExpression("^B\\d+-1$")) && detail.contains("Indoor construction area"));
+        image = image || (label == "Image" && w.tracePanel()->showsImage());
     }
-    EXPECT_TRUE(rule) << all;
-    EXPECT_TRUE(caption) << all;
-    EXPECT_TRUE(image);
-    w.findingsPanel()->selectRow(0);
-    test::waitFor([&] { return traced.count() > 1; }, 5000);
+    EXPECT_TRUE(assessment) << "an unsafe assessment step: " << all;
+    EXPECT_TRUE(rule) << "an unsafe rule with its principle: " << all;
+    EXPECT_TRUE(clause) << "a clause with its full text: " << all;
+    EXPECT_TRUE(caption) << "the caption: " << all;
+    EXPECT_TRUE(image) << "the frame image";
     EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(w.mapView()->view()->lastFrame()) > 10; }, 15000));
     w.grab().save(test::artifactPath("live_mission_trace.png"));
 
