@@ -137,6 +137,7 @@ int runMission(const QStringList& args) {
             o.lidar_extrinsic = mission.world().lidarExtrinsic();
             o.start_pose = mission.world().gtBasePose();  // where the robot is put down on the site
             o.mission = nav_mission;
+            o.watch_collisions = true;  // the report says whether the true footprint touched the scene
             if (p.isSet("save-mission")) {
                 try {
                     core::nav::saveMission(nav_mission ? *nav_mission : NavMotionDriver::routeMission(*scene),
@@ -249,12 +250,17 @@ int runMission(const QStringList& args) {
                              {"sweeps", st.sweeps},
                              {"replans", st.replans},
                              {"recoveries", st.recoveries},
-                             {"localization_lost", st.localization_lost}};
+                             {"localization_lost", st.localization_lost},
+                             {"collided", st.collision_cycles > 0},
+                             {"collision_cycles", st.collision_cycles}};
+            if (st.first_collision)
+                n["first_collision"] = {{"x", st.first_collision->x}, {"y", st.first_collision->y}};
             if (p.isSet("slam") || p.isSet("slam-map"))
                 n["slam"] = {{"pose_error_rms_m", st.pose_error_rms}, {"pose_error_max_m", st.pose_error_max},
                              {"pose_error_final_m", st.pose_error_final}, {"yaw_error_max_rad", st.yaw_error_max},
                              {"pose_samples", st.pose_samples}, {"lost_sweeps", st.slam_lost_sweeps},
-                             {"cpu_ms_per_sweep_median", st.slam_cpu_ms_median}, {"map_rebuilds", st.map_rebuilds}};
+                             {"cpu_ms_per_sweep_median", st.slam_cpu_ms_median}, {"map_rebuilds", st.map_rebuilds},
+                             {"map_rebuild_cpu_ms_median", st.map_rebuild_cpu_ms_median}};
             j_out["navigation"] = n;
         }
         if (outcome)
@@ -292,6 +298,12 @@ int runMission(const QStringList& args) {
                 std::printf("  %s: %d, %s: %d, %s: %d\n", qPrintable(tr("replans")), st.replans,
                             qPrintable(tr("recoveries")), st.recoveries, qPrintable(tr("localization lost")),
                             st.localization_lost);
+                if (st.first_collision)
+                    std::printf("  %s (%.2f, %.2f), %d %s\n", qPrintable(tr("The footprint touched the scene first at")),
+                                st.first_collision->x, st.first_collision->y, st.collision_cycles,
+                                qPrintable(tr("control cycles in contact")));
+                else
+                    std::printf("  %s\n", qPrintable(tr("No collision: the footprint never touched the scene.")));
                 if (st.pose_samples > 0)
                     std::printf("  %s: RMS %.2f m, max %.2f m, final %.2f m, yaw max %.2f rad (%.0f ms CPU per sweep)\n",
                                 qPrintable(tr("SLAM pose error")), st.pose_error_rms, st.pose_error_max,

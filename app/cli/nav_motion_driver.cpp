@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "core/nav/footprint.hpp"
 #include "core/nav/occupancy_transform.hpp"
 #include "core/slam/occupancy_grid_builder.hpp"
 #include "core/slam/slam_system.hpp"
@@ -27,7 +28,8 @@ double sweepFraction(const core::PointCloud& cloud, core::Timestamp t) {
 }
 
 // SLAM's x, y and heading with the height, roll and pitch the robot itself knows (IMU and
-// legs): a degree of SLAM pitch would lift the floor 9 cm at 5 m, into the obstacle band.
+// legs), for the local costmap: it takes one floor height for the whole sweep, and a degree
+// of SLAM pitch would lift the floor 9 cm at 5 m, into the obstacle band.
 core::Pose3 levelled(const core::Pose2& planar, const core::Pose3& odom) {
     const Eigen::Matrix3d R = odom.rotation();
     const double odom_yaw = std::atan2(R(1, 0), R(0, 0));
@@ -83,8 +85,13 @@ NavMotionDriver::NavMotionDriver(const robot::sim::Scene& scene, NavDriverOption
     if (options_.localization == NavLocalization::Slam) {
         core::slam::SlamConfig cfg;
         cfg.lidar_extrinsic = options_.lidar_extrinsic;
+        // The floor in the SLAM map frame (the base where mapping started).
+        cfg.grid.floor_z = (options_.start_pose.inverse() * Eigen::Vector3d(0, 0, floor_z_)).z();
+        cfg.grid.floor_slope = options_.slam_grid_floor_slope;
         slam_ = std::make_unique<core::slam::SlamSystem>(cfg);
     }
+    if (options_.watch_collisions)
+        truth_ = costmapFromOccupancy(robot::sim::sceneOccupancy(scene, 0.025));
     const Mission route = options_.mission ? *options_.mission : routeMission(scene);
     reached_at_.assign(route.waypoints.size(), -1.0);
     exec_.start(route);
@@ -133,35 +140,17 @@ void NavMotionDriver::onSweep(const robot::sim::LidarSweep& sweep) {
                       floor_z_);
         have_local_ = true;
     }
-    if (options_.slam_map && u.keyframe_added) {
-        core::slam::Points thin;
-        thin.reserve(sweep.cloud.points.size() / 4 + 1);
-        for (std::size_t i = 0; i < sweep.cloud.points.size(); i += 4)
-            if (sweep.cloud.points[i].allFinite()) thin.push_back(sweep.cloud.points[i].cast<double>());
-        kf_clouds_.push_back(std::move(thin));
-        kf_odom_.push_back(odom_at_slam_);
-    }
     if (options_.slam_map && (u.keyframe_added || u.loop_closed)) rebuildGlobalFromSlam(u.stamp.seconds());
 }
 
 void NavMotionDriver::rebuildGlobalFromSlam(double now_s) {
     if (now_s - last_rebuild_s_ < options_.map_rebuild_period) return;
     last_rebuild_s_ = now_s;
-    const std::vector<core::Pose3> poses = slam_->keyframePoses();
-    const std::size_t n = std::min(poses.size(), kf_clouds_.size());
-    if (n == 0) return;
-    std::vector<const core::slam::Points*> clouds;
-    std::vector<core::Pose3> sensors;
-    for (std::size_t i = 0; i < n; ++i) {
-        clouds.push_back(&kf_clouds_[i]);
-        const core::Pose2 planar = core::toPose2(options_.start_pose * poses[i]);
-        sensors.push_back(levelled(planar, kf_odom_[i]) * options_.lidar_extrinsic);
-    }
-    core::slam::GridConfig cfg;
-    cfg.floor_z = floor_z_;  // scene frame
-    const core::slam::OccupancyGrid grid = core::slam::buildOccupancyGrid(clouds, sensors, cfg);
+    const double t0 = threadCpuMs();
+    const core::slam::OccupancyGrid grid = slam_->occupancyGrid();  // SLAM map frame
     if (grid.empty()) return;
-    global_ = global_builder_.build(transformGrid(grid, core::Pose2{0, 0, 0}, site_, 0.05));
+    global_ = global_builder_.build(transformGrid(grid, core::toPose2(options_.start_pose), site_, 0.05));
+    rebuild_ms_.push_back(threadCpuMs() - t0);
     ++stats_.map_rebuilds;
 }
 
@@ -172,6 +161,10 @@ std::optional<core::Pose2> NavMotionDriver::slamPoseNow(const core::Pose3& odom_
 }
 
 robot::VelocityCommand NavMotionDriver::update(const Input& in) {
+    if (truth_ && footprintCollides(*truth_, Footprint{}, in.pose)) {
+        if (!stats_.first_collision) stats_.first_collision = in.pose;
+        ++stats_.collision_cycles;
+    }
     ExecutorInput input;
     input.now = in.stamp;
     if (slam_) input.pose = in.state ? slamPoseNow(in.state->odom_pose) : std::nullopt;
@@ -232,6 +225,7 @@ robot::sim::DriveOutcome NavMotionDriver::outcome() const {
 NavDriverStats NavMotionDriver::stats() const {
     NavDriverStats s = stats_;
     s.slam_cpu_ms_median = median(slam_ms_);
+    s.map_rebuild_cpu_ms_median = median(rebuild_ms_);
     s.pose_samples = static_cast<int>(pose_err_.size());
     double se = 0;
     for (double e : pose_err_) se += e * e;

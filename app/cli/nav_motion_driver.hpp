@@ -5,12 +5,12 @@
 // the simulator's ground truth (default) or SLAM: core/slam's SlamSystem runs on the sweeps
 // and the executor gets its pose (carried forward between sweeps by the robot's odometry);
 // while SLAM reports tracking lost the executor gets no pose and the robot stands. The global
-// costmap is the scene's ground-truth occupancy, or with `slam_map` an occupancy grid of
-// SLAM's keyframes (unknown space allowed): the keyframe sweeps placed at SLAM's keyframe
-// poses (loop closures move them) with the height, roll and pitch the robot measures, since
-// a few centimetres of SLAM height error put the floor into the obstacle band (SlamSystem's
-// own occupancyGrid() does that today). The SLAM map frame is the base where mapping
-// started; `start_pose` (where the robot was put down on the site) ties it to the scene.
+// costmap is the scene's ground-truth occupancy, or with `slam_map` SlamSystem's own
+// occupancy grid (keyframes at their loop-corrected poses, the floor taken under each
+// keyframe; unknown space allowed). The SLAM map frame is the base where mapping started;
+// `start_pose` (where the robot was put down on the site) ties it to the scene.
+// With `watch_collisions` the true footprint is checked against the scene's geometry every
+// cycle (the simulator's ground truth; the robot does not use it), for the CLI's report.
 // Runs on the mission's thread; the outcome says which waypoints were reached and why not.
 #include <memory>
 #include <optional>
@@ -42,7 +42,12 @@ struct NavDriverOptions {
     core::Pose3 lidar_extrinsic = core::Pose3::Identity();  // base <- lidar
     core::Pose3 start_pose = core::Pose3::Identity();       // scene <- base at the start
     double map_rebuild_period = 2.0;               // s between global costmaps from SLAM's grid
+    // How fast the grid's obstacle band rises with range (m per m). SLAM's pitch drifts a
+    // degree or so on a walk (its height ~9 cm in the first 20 s of scene A), and at core's
+    // 1.5 cm/m the LiDAR's floor rings 3-4 m ahead became obstacles (scene A seed 1, B seed 2).
+    double slam_grid_floor_slope = 0.03;
     std::optional<core::nav::Mission> mission;     // what to run; default: the scene's route
+    bool watch_collisions = false;                 // count cycles the true footprint touches the scene
 };
 
 // What the CLI reports besides the outcome.
@@ -57,6 +62,10 @@ struct NavDriverStats {
     double pose_error_rms = 0, pose_error_max = 0, pose_error_final = 0, yaw_error_max = 0;
     int pose_samples = 0;
     int map_rebuilds = 0;
+    double map_rebuild_cpu_ms_median = 0;  // SLAM grid + costmap, thread CPU time
+    // With watch_collisions: control cycles the true footprint touched the scene's geometry.
+    int collision_cycles = 0;
+    std::optional<core::Pose2> first_collision;
 };
 
 class NavMotionDriver : public robot::sim::MotionDriver {
@@ -100,9 +109,8 @@ private:
     core::Pose3 odom_at_slam_;         // robot odometry at slam_stamp_
     double last_rebuild_s_ = -1e9;
     std::size_t keyframes_at_rebuild_ = 0;
-    std::vector<double> slam_ms_, pose_err_;
-    std::vector<core::slam::Points> kf_clouds_;  // sensor frame, thinned
-    std::vector<core::Pose3> kf_odom_;           // robot odometry at each keyframe
+    std::vector<double> slam_ms_, pose_err_, rebuild_ms_;
+    std::optional<core::nav::Costmap2D> truth_;  // watch_collisions: the scene at 2.5 cm
 };
 
 }  // namespace sitewalk::cli

@@ -18,8 +18,10 @@ bool RouteRecorder::addPose(const Pose2& pose) {
     last_pose_ = pose;
     if (!mission_.waypoints.empty()) {
         const Pose2& prev = mission_.waypoints.back().pose;
-        const bool moved = prev.distanceTo(pose) > config_.min_distance;
-        const bool turned = config_.min_turn > 0 && std::abs(wrapAngle(pose.yaw - prev.yaw)) > config_.min_turn;
+        const double travel = prev.distanceTo(pose);
+        const bool moved = travel > config_.min_distance;
+        const bool turned = config_.min_turn > 0 && std::abs(wrapAngle(pose.yaw - prev.yaw)) > config_.min_turn &&
+                            travel >= config_.min_turn_travel;
         if (!moved && !turned) return false;
     }
     mission_.waypoints.push_back({pose, false, {}, {}});

@@ -9,6 +9,9 @@ namespace sitewalk::core::nav {
 struct RouteRecorderConfig {
     double min_distance = 1.0;  // m between recorded waypoints
     double min_turn = 0.0;      // rad; 0 = turning alone never records
+    // A turn records only once the robot has also moved this far since the last waypoint,
+    // so spinning on the spot does not stack waypoints on one place.
+    double min_turn_travel = 0.0;  // m
 };
 
 class RouteRecorder {

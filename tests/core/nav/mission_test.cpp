@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -88,6 +89,21 @@ TEST(RouteRecorder, appends_a_waypoint_each_time_the_robot_moved_far_enough) {
     EXPECT_TRUE(m.waypoints.back().use_yaw);
     EXPECT_FALSE(rec.recording());
     EXPECT_FALSE(rec.addPose({9, 9, 0}));
+}
+
+TEST(RouteRecorder, a_turn_records_the_corner_but_spinning_on_the_spot_does_not) {
+    RouteRecorder rec({1.0, M_PI / 4, 0.3});
+    rec.start();
+    EXPECT_TRUE(rec.addPose({0, 0, 0}));
+    for (int i = 1; i <= 8; ++i) EXPECT_FALSE(rec.addPose({0.02, 0, i * M_PI / 8}));  // a full spin, 2 cm off
+    EXPECT_FALSE(rec.addPose({0.5, 0.0, 0.0}));           // 0.5 m straight on
+    EXPECT_TRUE(rec.addPose({0.6, 0.0, M_PI / 2}));       // turns left at 0.6 m: the corner
+    EXPECT_FALSE(rec.addPose({0.6, 0.5, M_PI / 2}));
+    EXPECT_TRUE(rec.addPose({0.6, 1.7, M_PI / 2}));       // > 1 m after the corner
+    const Mission m = rec.finish();
+    ASSERT_EQ(m.waypoints.size(), 3u);
+    EXPECT_NEAR(m.waypoints[1].pose.x, 0.6, 1e-9);
+    EXPECT_NEAR(m.waypoints[1].pose.y, 0.0, 1e-9);
 }
 
 TEST(RouteRecorder, puts_an_action_where_the_robot_is_now) {
