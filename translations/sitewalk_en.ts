@@ -1011,6 +1011,55 @@ Ollama: %5</source>
         <source>Retry &amp;analysis of waiting frames</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>A route is being recorded: stop the recording (Ctrl+R) before running it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording waits for SLAM to place the robot on the map; keep it still a moment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording the route: %n waypoint(s) so far. Press Stop recording (Ctrl+R) when done.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Connect a robot first (Robot ▸ Connect), then record the route while you drive it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A route is running: stop it (Shift+F5) before recording a new one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording makes a new route. Replace the %n waypoint(s) of the current route? (Save it first with Save route… to keep it.)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Record a new route</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording the route: drive the robot with keyboard teleop (Ctrl+T, then hold Shift with W/A/S/D, Q/E). A waypoint is added every %1 m and at each turn. Press Stop recording (Ctrl+R) when done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording stopped: no waypoint was recorded (the robot&apos;s position was not known yet).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Route recorded: %n waypoint(s). Move them on the map or edit the table, save the route (Save route…) or run it (F5).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::MissionPanel</name>
@@ -1043,10 +1092,6 @@ Ollama: %5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Add waypoints on the map (Waypoints tool), then run the route.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Res&amp;ume</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1067,6 +1112,35 @@ Ollama: %5</source>
     </message>
     <message>
         <source>Send the frames that wait or failed to the AI stages again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record route</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drive the robot with keyboard teleop (Ctrl+T) and a waypoint is added every few metres and at each turn; press again to stop. Shortcut: Ctrl+R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a waypoint every</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
+        <comment>metres</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance the robot walks between two recorded waypoints</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add waypoints on the map (Waypoints tool) or record them while driving (Record route), then run the route.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

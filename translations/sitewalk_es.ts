@@ -1015,6 +1015,55 @@ Ollama: %5</translation>
         <source>Retry &amp;analysis of waiting frames</source>
         <translation>Reintentar &amp;análisis de los fotogramas en espera</translation>
     </message>
+    <message>
+        <source>A route is being recorded: stop the recording (Ctrl+R) before running it.</source>
+        <translation>Se está grabando una ruta: detenga la grabación (Ctrl+R) antes de ejecutarla.</translation>
+    </message>
+    <message>
+        <source>Recording waits for SLAM to place the robot on the map; keep it still a moment.</source>
+        <translation>La grabación espera a que el SLAM sitúe al robot en el mapa; manténgalo quieto un momento.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording the route: %n waypoint(s) so far. Press Stop recording (Ctrl+R) when done.</source>
+        <translation>
+            <numerusform>Grabando la ruta: %n punto de ruta hasta ahora. Pulse Detener grabación (Ctrl+R) al terminar.</numerusform>
+            <numerusform>Grabando la ruta: %n puntos de ruta hasta ahora. Pulse Detener grabación (Ctrl+R) al terminar.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Connect a robot first (Robot ▸ Connect), then record the route while you drive it.</source>
+        <translation>Conecte primero un robot (Robot ▸ Conectar) y después grabe la ruta mientras lo conduce.</translation>
+    </message>
+    <message>
+        <source>A route is running: stop it (Shift+F5) before recording a new one.</source>
+        <translation>Hay una ruta en marcha: deténgala (Mayús+F5) antes de grabar otra.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recording makes a new route. Replace the %n waypoint(s) of the current route? (Save it first with Save route… to keep it.)</source>
+        <translation>
+            <numerusform>Grabar crea una ruta nueva. ¿Sustituir el %n punto de ruta de la ruta actual? (Guárdela antes con Guardar ruta… para conservarla.)</numerusform>
+            <numerusform>Grabar crea una ruta nueva. ¿Sustituir los %n puntos de ruta de la ruta actual? (Guárdela antes con Guardar ruta… para conservarla.)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Record a new route</source>
+        <translation>Grabar una ruta nueva</translation>
+    </message>
+    <message>
+        <source>Recording the route: drive the robot with keyboard teleop (Ctrl+T, then hold Shift with W/A/S/D, Q/E). A waypoint is added every %1 m and at each turn. Press Stop recording (Ctrl+R) when done.</source>
+        <translation>Grabando la ruta: conduzca el robot con la teleoperación por teclado (Ctrl+T y luego mantenga Mayús con W/A/S/D, Q/E). Se añade un punto de ruta cada %1 m y en cada giro. Pulse Detener grabación (Ctrl+R) al terminar.</translation>
+    </message>
+    <message>
+        <source>Recording stopped: no waypoint was recorded (the robot&apos;s position was not known yet).</source>
+        <translation>Grabación detenida: no se grabó ningún punto de ruta (aún no se conocía la posición del robot).</translation>
+    </message>
+    <message numerus="yes">
+        <source>Route recorded: %n waypoint(s). Move them on the map or edit the table, save the route (Save route…) or run it (F5).</source>
+        <translation>
+            <numerusform>Ruta grabada: %n punto de ruta. Muévalo en el mapa o edite la tabla, guarde la ruta (Guardar ruta…) o ejecútela (F5).</numerusform>
+            <numerusform>Ruta grabada: %n puntos de ruta. Muévalos en el mapa o edite la tabla, guarde la ruta (Guardar ruta…) o ejecútela (F5).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::MissionPanel</name>
@@ -1047,10 +1096,6 @@ Ollama: %5</translation>
         <translation>&amp;Eliminar</translation>
     </message>
     <message>
-        <source>Add waypoints on the map (Waypoints tool), then run the route.</source>
-        <translation>Añada puntos de ruta en el mapa (herramienta Puntos de ruta) y después ejecute la ruta.</translation>
-    </message>
-    <message>
         <source>Res&amp;ume</source>
         <translation>Rea&amp;nudar</translation>
     </message>
@@ -1072,6 +1117,35 @@ Ollama: %5</translation>
     <message>
         <source>Send the frames that wait or failed to the AI stages again</source>
         <translation>Enviar de nuevo a las etapas de IA los fotogramas en espera o fallidos</translation>
+    </message>
+    <message>
+        <source>Stop recording</source>
+        <translation>Detener grabación</translation>
+    </message>
+    <message>
+        <source>Record route</source>
+        <translation>Grabar ruta</translation>
+    </message>
+    <message>
+        <source>Drive the robot with keyboard teleop (Ctrl+T) and a waypoint is added every few metres and at each turn; press again to stop. Shortcut: Ctrl+R</source>
+        <translation>Conduzca el robot con la teleoperación por teclado (Ctrl+T) y se añade un punto de ruta cada pocos metros y en cada giro; pulse de nuevo para detener. Atajo: Ctrl+R</translation>
+    </message>
+    <message>
+        <source>a waypoint every</source>
+        <translation>un punto de ruta cada</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <comment>metres</comment>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Distance the robot walks between two recorded waypoints</source>
+        <translation>Distancia que camina el robot entre dos puntos de ruta grabados</translation>
+    </message>
+    <message>
+        <source>Add waypoints on the map (Waypoints tool) or record them while driving (Record route), then run the route.</source>
+        <translation>Añada puntos de ruta en el mapa (herramienta Puntos de ruta) o grábelos mientras conduce (Grabar ruta) y después ejecute la ruta.</translation>
     </message>
 </context>
 <context>

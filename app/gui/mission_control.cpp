@@ -4,6 +4,7 @@
 #include <QEvent>
 #include <QTimer>
 #include <QFutureWatcher>
+#include <QMessageBox>
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -46,7 +47,10 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
     AutonomyWorker* autonomy = panels_.autonomy;
     AiWorker* ai = ai_;
     connect(autonomy, &AutonomyWorker::mapFromOdomChanged, this,
-            [this](const core::Pose3& correction, bool) { map_from_odom_ = correction; });
+            [this](const core::Pose3& correction, bool tracking) {
+                map_from_odom_ = correction;
+                map_tracking_ = tracking;
+            });
     connect(autonomy, &AutonomyWorker::mapFromOdomChanged, mission_, &MissionWorker::setMapFromOdom);
     connect(autonomy, &AutonomyWorker::mapFromOdomChanged, autonomy,
             [ai](const core::Pose3& correction, bool) { ai->setMapFromOdom(correction); }, Qt::DirectConnection);
@@ -75,6 +79,7 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
     connect(panels_.mission, &MissionPanel::resumeRequested, this, &MissionControl::pauseOrResume);
     connect(panels_.mission, &MissionPanel::stopRequested, this, &MissionControl::stopRoute);
     connect(panels_.mission, &MissionPanel::retryRequested, this, &MissionControl::retryAnalysis);
+    connect(panels_.mission, &MissionPanel::recordToggled, this, &MissionControl::setRecording);
     connect(panels_.map, &MapView::goalRequested, this, &MissionControl::goTo);
     connect(panels_.map, &MapView::waypointsChanged, this, &MissionControl::updateActions);
 
@@ -160,7 +165,7 @@ void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) 
                  [ai](std::shared_ptr<const robot::CameraFrame> f, const core::Pose3& odom) { ai->offerFrame(std::move(f), odom); },
                  Qt::DirectConnection);
     c << connect(robot, &RobotWorker::stateChanged, mission_, &MissionWorker::setRobotState);
-    c << connect(robot, &RobotWorker::stateChanged, this, [this](const robot::RobotState& s) { robot_mode_ = s.mode; });
+    c << connect(robot, &RobotWorker::stateChanged, this, &MissionControl::onRobotState);
     // Commands from the mission thread run on the robot's thread.
     c << connect(mission_, &MissionWorker::command, robot,
                  [robot](double vx, double vy, double yaw_rate) { robot->move(vx, vy, yaw_rate); });
@@ -168,6 +173,8 @@ void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) 
 
     robot_mode_ = robot::RobotMode::Unknown;
     map_from_odom_ = core::Pose3::Identity();
+    map_tracking_ = false;
+    robot_map_pose_.reset();
     inspection_dir_.clear();
     waiting_ = 0;
     panels_.mission->setAnalysisWaiting(0);
@@ -188,7 +195,7 @@ void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) 
         connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
             watcher->deleteLater();
             const auto route = watcher->result();
-            if (!route || !robot_ || !panels_.map->waypoints().empty()) return;
+            if (!route || !robot_ || recording_ || !panels_.map->waypoints().empty()) return;
             scene_route_ = route;
             for (const auto& w : route->waypoints) panels_.map->waypoints().add(w.pose);
             panels_.map->refreshWaypoints();
@@ -208,6 +215,7 @@ void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) 
 
 void MissionControl::detachRobot() {
     if (!robot_ && robot_connections_.isEmpty()) return;
+    if (recording_) stopRecording();  // what was recorded stays
     mission_->haltNow();
     QMetaObject::invokeMethod(mission_, &MissionWorker::abort, Qt::QueuedConnection);
     ai_->setRecording(false);
@@ -247,6 +255,10 @@ void MissionControl::runRoute() {
         return;
     }
     if (missionActive()) return;
+    if (recording_) {
+        setStatus(tr("A route is being recorded: stop the recording (Ctrl+R) before running it."), true);
+        return;
+    }
     if (robot_mode_ == robot::RobotMode::Damping || robot_mode_ == robot::RobotMode::LieDown) {
         setStatus(tr("The robot is not standing (emergency stop or lying down): stand it up (Ctrl+Up), then run the "
                      "route again."),
@@ -352,6 +364,85 @@ void MissionControl::onNote(const MissionNote& n) {
     }
 }
 
+void MissionControl::onRobotState(const robot::RobotState& state) {
+    robot_mode_ = state.mode;
+    // Only poses SLAM has placed: before it tracks, the odometry's frame is not the map's.
+    if (!map_tracking_) {
+        robot_map_pose_.reset();
+        if (recording_ && !told_waiting_)
+            setStatus(tr("Recording waits for SLAM to place the robot on the map; keep it still a moment."), true);
+        told_waiting_ = recording_;
+        return;
+    }
+    told_waiting_ = false;
+    robot_map_pose_ = core::toPose2(toMap(state.odom_pose));
+    if (!recording_ || !recorder_.addPose(*robot_map_pose_)) return;
+    panels_.map->waypoints().add(*robot_map_pose_);
+    panels_.map->refreshWaypoints();
+    setStatus(tr("Recording the route: %n waypoint(s) so far. Press Stop recording (Ctrl+R) when done.", nullptr,
+                 panels_.map->waypoints().size()));
+}
+
+void MissionControl::setRecording(bool on) {
+    if (on == recording_) {
+        panels_.mission->setRecording(recording_);
+        return;
+    }
+    on ? startRecording() : stopRecording();
+    panels_.mission->setRecording(recording_);
+    updateActions();
+}
+
+void MissionControl::startRecording() {
+    if (!robot_) {
+        setStatus(tr("Connect a robot first (Robot ▸ Connect), then record the route while you drive it."), true);
+        return;
+    }
+    if (missionActive()) {
+        setStatus(tr("A route is running: stop it (Shift+F5) before recording a new one."), true);
+        return;
+    }
+    WaypointList& list = panels_.map->waypoints();
+    if (!list.empty()) {
+        const QString question =
+            tr("Recording makes a new route. Replace the %n waypoint(s) of the current route? (Save it first with "
+               "Save route… to keep it.)", nullptr, list.size());
+        const bool yes = panels_.confirm ? panels_.confirm(question)
+                                         : QMessageBox::question(panels_.mission, tr("Record a new route"), question) ==
+                                               QMessageBox::Yes;
+        if (!yes) return;
+    }
+    list.clear();
+    scene_route_.reset();
+    core::nav::RouteRecorderConfig cfg = recorder_config_;
+    cfg.min_distance = panels_.mission->recordSpacing();
+    recorder_ = core::nav::RouteRecorder(cfg);
+    recorder_.start("recorded route");
+    recording_ = true;
+    if (robot_map_pose_ && recorder_.addPose(*robot_map_pose_)) list.add(*robot_map_pose_);  // where it stands now
+    panels_.map->refreshWaypoints();
+    setStatus(tr("Recording the route: drive the robot with keyboard teleop (Ctrl+T, then hold Shift with W/A/S/D, "
+                 "Q/E). A waypoint is added every %1 m and at each turn. Press Stop recording (Ctrl+R) when done.")
+                  .arg(cfg.min_distance, 0, 'f', 1),
+              true);
+}
+
+void MissionControl::stopRecording() {
+    const std::size_t shown = recorder_.mission().waypoints.size();
+    const core::nav::Mission m = recorder_.finish();
+    recording_ = false;
+    // The list already holds what was recorded (and any edit made meanwhile): add the end.
+    WaypointList& list = panels_.map->waypoints();
+    for (std::size_t i = shown; i < m.waypoints.size(); ++i) list.add(m.waypoints[i].pose);
+    panels_.map->refreshWaypoints();
+    if (list.empty())
+        setStatus(tr("Recording stopped: no waypoint was recorded (the robot's position was not known yet)."), true);
+    else
+        setStatus(tr("Route recorded: %n waypoint(s). Move them on the map or edit the table, save the route (Save "
+                     "route…) or run it (F5).", nullptr, list.size()),
+                  true);
+}
+
 void MissionControl::setStatus(const QString& text, bool tell) {
     panels_.mission->setProgress(std::min(progress_.reached, std::max(1, progress_.total)), progress_.total, text);
     if (tell) panels_.say(text);
@@ -359,7 +450,7 @@ void MissionControl::setStatus(const QString& text, bool tell) {
 
 void MissionControl::updateActions() {
     const bool has_route = !panels_.map->waypoints().empty();
-    if (run_) run_->setEnabled(robot_ && has_route && !missionActive());
+    if (run_) run_->setEnabled(robot_ && has_route && !missionActive() && !recording_);
     if (pause_) {
         pause_->setEnabled(missionActive());
         pause_->setText(progress_.state == MissionState::Paused ? tr("&Resume route") : tr("&Pause route"));

@@ -4,7 +4,10 @@
 // panels. Run / pause / resume / stop / repeat the route, click-to-goal, the planned path
 // and progress on the map, plain-words mission messages, the emergency stop for everything
 // at once, frames recorded during the mission and analysed live (timeline, analysis queue),
-// and a retry for frames whose analysis could not run.
+// and a retry for frames whose analysis could not run. Recording a route: while the
+// inspector drives by teleop, the robot's map poses (from the robot worker's state, queued to
+// this thread) go to a RouteRecorder and each new waypoint appears on the map at once;
+// stopping leaves the route to edit, save and run.
 // GUI thread only; it owns the mission and AI threads.
 #include <QObject>
 #include <QPointer>
@@ -15,6 +18,7 @@
 #include "app/gui/app_settings.hpp"
 #include "app/gui/mission_worker.hpp"
 #include "app/gui/start_dialog.hpp"
+#include "core/nav/route_recorder.hpp"
 
 class QAction;
 class QThread;
@@ -35,6 +39,8 @@ struct MissionControlPanels {
     StatusIndicators* indicators = nullptr;
     AutonomyWorker* autonomy = nullptr;          // lives on its own thread
     std::function<void(const QString&)> say;     // the status bar
+    // Asks the inspector a yes/no question (default: a message box over the mission panel).
+    std::function<bool(const QString&)> confirm;
 };
 
 class MissionControl : public QObject {
@@ -46,7 +52,7 @@ public:
     // The window's Run / Pause / Stop actions (F5, F6, Shift+F5); Retry analysis.
     void bindActions(QAction* run, QAction* pause, QAction* stop, QAction* retry = nullptr);
     void setSettings(const AppSettings& settings);
-    // The robot panel's speed limit (m/s) for the mission's controller.
+    // The robot panel's speed limit (m/s) for the mission's controller, at once (also mid-mission).
     void setSpeedLimit(double linear_m_s);
     // Where new inspections go (default: the user's inspections folder).
     void setInspectionsDir(const QString& dir) { inspections_dir_ = dir; }
@@ -62,6 +68,12 @@ public:
     int analysisWaiting() const { return waiting_; }
     QString analysisDir() const { return inspection_dir_; }
     AiWorker* aiWorker() const { return ai_; }
+    bool recording() const { return recording_; }
+    // SLAM places the robot in its map now (poses are recorded only then).
+    bool mapTracking() const { return map_tracking_; }
+    // The recorder's settings; the distance comes from the panel's box when recording starts.
+    core::nav::RouteRecorderConfig recorderConfig() const { return recorder_config_; }
+    void setRecorderConfig(const core::nav::RouteRecorderConfig& config) { recorder_config_ = config; }
 
 public slots:
     void runRoute();
@@ -73,6 +85,9 @@ public slots:
     void emergencyStop();
     // Ollama answered again: frames that wait are analysed.
     void ollamaAvailable();
+    // Record route on / off (the panel's toggle and Ctrl+R). Starting replaces the route
+    // (after asking, when it has waypoints); stopping keeps what was recorded.
+    void setRecording(bool on);
 
 signals:
     // A live inspection folder was created (the first recorded frame) / got its report.
@@ -86,6 +101,9 @@ protected:
 private:
     void onProgress(const MissionProgress& p);
     void onNote(const MissionNote& note);
+    void onRobotState(const robot::RobotState& state);
+    void startRecording();
+    void stopRecording();
     void updateActions();
     void setStatus(const QString& text, bool tell = false);
     core::nav::Mission routeMission() const;
@@ -106,6 +124,10 @@ private:
     std::optional<core::nav::Mission> scene_route_;  // the simulator scene's route, as loaded
     QString inspection_dir_;
     int waiting_ = 0;
+    core::nav::RouteRecorderConfig recorder_config_{1.0, 0.7854, 0.3};  // 1 m, 45° turns after 0.3 m
+    core::nav::RouteRecorder recorder_;
+    bool recording_ = false, map_tracking_ = false, told_waiting_ = false;
+    std::optional<core::Pose2> robot_map_pose_;  // the newest, in the SLAM map
     QAction *run_ = nullptr, *pause_ = nullptr, *stop_ = nullptr, *retry_ = nullptr;
 };
 

@@ -1,12 +1,14 @@
 #include "app/gui/mission_panel.hpp"
 
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QShortcut>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -33,6 +35,23 @@ MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
     pause_->setObjectName("pauseRoute");
     resume_->setObjectName("resumeRoute");
     stop_->setObjectName("stopRoute");
+    record_ = new QPushButton(this);
+    record_->setObjectName("recordRoute");
+    record_->setCheckable(true);
+    spacing_ = new QDoubleSpinBox(this);
+    spacing_->setObjectName("recordSpacing");
+    spacing_->setRange(0.3, 10.0);
+    spacing_->setSingleStep(0.5);
+    spacing_->setDecimals(1);
+    spacing_->setValue(1.0);
+    spacing_label_ = new QLabel(this);
+    spacing_label_->setBuddy(spacing_);
+    // Ctrl+R anywhere in the window: the inspector's hands are on the keyboard, driving.
+    auto* record_key = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_R), this);
+    record_key->setContext(Qt::WindowShortcut);
+    connect(record_key, &QShortcut::activated, this, [this] {
+        if (record_->isEnabled()) record_->click();
+    });
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
     progress_->setValue(0);
@@ -42,6 +61,11 @@ MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
     status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto* buttons = new QHBoxLayout;
     for (auto* b : {run_, pause_, resume_, stop_, delete_}) buttons->addWidget(b);
+    auto* recording = new QHBoxLayout;
+    recording->addWidget(record_);
+    recording->addWidget(spacing_label_);
+    recording->addWidget(spacing_);
+    recording->addStretch(1);
     auto* options = new QHBoxLayout;
     options->addWidget(repeat_);
     options->addStretch(1);
@@ -49,6 +73,7 @@ MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(table_, 1);
     layout->addLayout(buttons);
+    layout->addLayout(recording);
     layout->addLayout(options);
     layout->addWidget(progress_);
     layout->addWidget(status_);
@@ -57,6 +82,11 @@ MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
     connect(resume_, &QPushButton::clicked, this, &MissionPanel::resumeRequested);
     connect(stop_, &QPushButton::clicked, this, &MissionPanel::stopRequested);
     connect(retry_, &QPushButton::clicked, this, &MissionPanel::retryRequested);
+    connect(record_, &QPushButton::toggled, this, [this](bool on) {
+        if (filling_) return;
+        setRecording(on);
+        emit recordToggled(on);
+    });
     connect(delete_, &QPushButton::clicked, this, [this] {
         if (table_->currentRow() >= 0) emit deleteRequested(table_->currentRow());
     });
@@ -84,9 +114,17 @@ void MissionPanel::retranslate() {
     delete_->setText(tr("&Delete"));
     repeat_->setText(tr("Re&peat the route until stopped"));
     repeat_->setToolTip(tr("Walk the route again and again (a patrol) until you stop it"));
+    record_->setText(recording_ ? tr("Stop recording") : tr("Record route"));
+    record_->setToolTip(tr("Drive the robot with keyboard teleop (Ctrl+T) and a waypoint is added every few metres "
+                           "and at each turn; press again to stop. Shortcut: Ctrl+R"));
+    spacing_label_->setText(tr("a waypoint every"));
+    spacing_->setSuffix(tr(" m", "metres"));
+    spacing_->setToolTip(tr("Distance the robot walks between two recorded waypoints"));
     retry_->setText(tr("Retry analysis (%n frame(s))", nullptr, waiting_));
     retry_->setToolTip(tr("Send the frames that wait or failed to the AI stages again"));
-    if (status_->text().isEmpty()) status_->setText(tr("Add waypoints on the map (Waypoints tool), then run the route."));
+    if (status_->text().isEmpty())
+        status_->setText(tr("Add waypoints on the map (Waypoints tool) or record them while driving (Record route), "
+                            "then run the route."));
 }
 
 void MissionPanel::changeEvent(QEvent* event) {
@@ -118,12 +156,28 @@ void MissionPanel::setProgress(int reached, int total, const QString& status) {
 
 void MissionPanel::setRunState(RunState state) {
     state_ = state;
-    run_->setEnabled(state == RunState::Idle && table_->rowCount() > 0);
+    run_->setEnabled(state == RunState::Idle && table_->rowCount() > 0 && !recording_);
     pause_->setEnabled(state == RunState::Running);
     resume_->setEnabled(state == RunState::Paused);
     stop_->setEnabled(state != RunState::Idle);
-    delete_->setEnabled(state == RunState::Idle);
+    delete_->setEnabled(state == RunState::Idle && !recording_);
+    record_->setEnabled(state == RunState::Idle || recording_);
+    spacing_->setEnabled(!recording_);
 }
+
+void MissionPanel::setRecording(bool on) {
+    recording_ = on;
+    if (record_->isChecked() != on) {
+        filling_ = true;  // no recordToggled for a state the control already knows
+        record_->setChecked(on);
+        filling_ = false;
+    }
+    setRunState(state_);
+    retranslate();
+}
+
+double MissionPanel::recordSpacing() const { return spacing_->value(); }
+void MissionPanel::setRecordSpacing(double metres) { spacing_->setValue(metres); }
 
 bool MissionPanel::repeat() const { return repeat_->isChecked(); }
 void MissionPanel::setRepeat(bool on) { repeat_->setChecked(on); }

@@ -189,16 +189,15 @@ void MissionWorker::abort() {
 }
 
 void MissionWorker::setSpeedLimit(double linear, double yaw_rate) {
-    // The running mission keeps its controller; the next mission or goal gets the new limits
-    // (the link clamps every command to the same limits at once anyway).
+    // At once, also mid-mission: the controller's next cycle keeps to the new limits
+    // (clamped to what the robot accepts).
     config_.controller.max_linear = linear;
     config_.controller.max_yaw_rate = yaw_rate;
+    exec_.setSpeedLimits(linear, yaw_rate);
 }
 
 void MissionWorker::applyConfig() {
-    const ControllerConfig& now = exec_.config().controller;
-    if (now.max_linear != config_.controller.max_linear || now.max_yaw_rate != config_.controller.max_yaw_rate)
-        exec_ = MissionExecutor(config_);
+    exec_.setSpeedLimits(config_.controller.max_linear, config_.controller.max_yaw_rate);
 }
 
 void MissionWorker::reset() {

@@ -62,7 +62,7 @@ public slots:
     void pause();
     void resume();
     void abort();
-    // Top speed of the controller (the robot panel's limit), m/s and rad/s.
+    // Top speed of the controller (the robot panel's limit), m/s and rad/s; at once, also mid-mission.
     void setSpeedLimit(double linear, double yaw_rate);
     void reset();
 

@@ -27,3 +27,11 @@ sitewalk_add_gtest(sitewalk_gui_e2e_tests
   LABELS integration
   TIMEOUT 240)
 add_dependencies(sitewalk_gui_e2e_tests fake-ollama)
+
+# Recording a route while driving the simulated robot by teleop (scene A, needs X: xvfb-run);
+# save/load and a run with the speed limit changed mid-mission.
+sitewalk_add_gtest(sitewalk_gui_route_tests
+  SOURCES route_recording_test.cpp
+  LIBS sitewalk_gui Qt6::Test
+  LABELS integration
+  TIMEOUT 240)

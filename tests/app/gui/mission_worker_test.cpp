@@ -133,6 +133,31 @@ TEST(MissionWorker, walks_a_route_to_its_end_on_a_free_map_reporting_each_waypoi
     EXPECT_GE(h.stops, 1) << "the robot is told to stand still at the end";
 }
 
+TEST(MissionWorker, a_speed_limit_changed_mid_mission_holds_from_the_next_cycle_without_restarting_the_route) {
+    test::app();
+    Harness h(freeMap());
+    double top = 0;
+    QObject::connect(&h.worker, &MissionWorker::command,
+                     [&top](double vx, double vy, double) { top = std::max(top, std::hypot(vx, vy)); });
+    h.worker.setSpeedLimit(0.5, 1.0);
+    h.worker.startMission(route({{4.0, 0.0}}));
+    h.run(3);
+    EXPECT_GT(top, 0.4);
+    EXPECT_LE(top, 0.5 + 1e-9);
+    h.worker.setSpeedLimit(0.1, 0.5);  // the robot panel's slider, while it walks
+    EXPECT_DOUBLE_EQ(h.worker.executor().config().controller.max_linear, 0.1);
+    top = 0;
+    h.run(3);
+    EXPECT_LE(top, 0.1 + 1e-9);
+    EXPECT_GT(top, 0.05) << "it keeps walking";
+    EXPECT_EQ(h.last.state, MissionState::Running);
+    EXPECT_EQ(h.count(MissionEvent::Type::Started), 1) << "the route was not restarted";
+    h.worker.setSpeedLimit(5.0, 9.0);  // more than the Go2 takes: clamped
+    EXPECT_DOUBLE_EQ(h.worker.executor().config().controller.max_linear, 1.0);
+    h.run(60);
+    EXPECT_EQ(h.last.state, MissionState::Succeeded);
+}
+
 TEST(MissionWorker, says_which_waypoint_is_unreachable_and_where_in_plain_words) {
     test::app();
     auto map = freeMap();
