@@ -1,5 +1,8 @@
 // sitewalk-cli bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
-//                        [--odometry-only [--trace]]
+//                        [--lidar-only] [--trace] [--odometry-only]
+// By default SlamSystem gets the robot's leg odometry/IMU with each sweep, as the console and
+// the navigation driver give it; the LiDAR-alone figures are printed beside them
+// (`sitewalk_lidar_only`), or alone with --lidar-only. --trace prints every sweep's error.
 // Runs the simulator's sequences through SlamSystem and, in the same run, PCL's GICP
 // frame-to-frame as the baseline; prints accuracy (ATE, RTE), per-sweep cost on one core
 // (thread CPU time), dropped sweeps under real-time arrival, loop closure's effect on the
@@ -17,6 +20,8 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
 #include <sys/resource.h>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "app/cli/thread_clock.hpp"
@@ -39,6 +44,18 @@ double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
     return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)))];
+}
+
+// One trace line's error part: position error in the true base frame (along, left, up) and
+// the heading error (deg).
+std::string errorText(const Pose3& est, const Pose3& gt) {
+    const Eigen::Vector3d d = gt.linear().transpose() * (est.translation() - gt.translation());
+    const Eigen::Matrix3d R = gt.linear().transpose() * est.linear();
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "err=%.3f (%+.3f %+.3f %+.3f) rpy(%+.2f %+.2f %+.2f)", d.norm(), d.x(), d.y(),
+                  d.z(), std::atan2(R(2, 1), R(2, 2)) * 57.2958, -std::asin(std::clamp(R(2, 0), -1.0, 1.0)) * 57.2958,
+                  std::atan2(R(1, 0), R(0, 0)) * 57.2958);
+    return buf;
 }
 
 struct Sample {
@@ -104,12 +121,34 @@ struct Scheduler {
 
 struct SequenceData {
     std::vector<core::PointCloud> sweeps;
-    std::vector<Pose3> gt_start;  // world <- base at each sweep's first firing
+    std::vector<std::pair<Timestamp, Pose3>> odom;  // the robot's odometry at the state rate
     Pose3 extrinsic = Pose3::Identity();
-    const sim::SimSequence* seq = nullptr;
+
+    // The robot's odometry at `t`, interpolated between state samples (not between a sweep's
+    // first and last firing: across 0.1 s that chord cuts the 2 Hz gait's pitch and bob by 20 %;
+    // nor the simulator's odom_start, which is unset (height 0) for the very first sweep)
+    Pose3 odomAt(Timestamp t) const {
+        auto it = std::lower_bound(odom.begin(), odom.end(), t, [](const auto& s, Timestamp v) { return s.first < v; });
+        if (it == odom.begin()) return odom.front().second;
+        if (it == odom.end()) return odom.back().second;
+        const auto& a = *(it - 1);
+        const double u = double(t.ns - a.first.ns) / double(std::max<std::int64_t>(1, it->first.ns - a.first.ns));
+        return core::interpolate(a.second, it->second, u);
+    }
+    // At sweep k's first firing (u = 0), its middle (0.5: the time its pose refers to), its last (1)
+    Pose3 odomInSweep(std::size_t k, double u) const {
+        const auto& offsets = sweeps[k].time_offset;
+        const float last = offsets.empty() ? 0.f : *std::max_element(offsets.begin(), offsets.end());
+        return odomAt(sweeps[k].stamp + u * static_cast<double>(last));
+    }
+    Pose3 odomAtMiddle(std::size_t k) const { return odomInSweep(k, 0.5); }
 };
 
-Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops) {
+// What the odometry is given besides the sweep: nothing (LiDAR alone), or the robot's leg
+// odometry + IMU as the console and the navigation driver pass it.
+enum class Inputs { LidarOnly, WithOdometry };
+
+Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inputs inputs, bool trace = false) {
     slam::SlamConfig cfg;
     cfg.lidar_extrinsic = data.extrinsic;
     cfg.loop_closure = loops;
@@ -117,15 +156,28 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops) {
     Scheduler sched;
     std::vector<double> ms;
     std::vector<Timestamp> stamps;
-    for (const auto& sweep : data.sweeps) {
+    for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
+        const auto& sweep = data.sweeps[k];
         const double arrival = sweep.stamp.seconds() + 0.1;  // a sweep is whole at its end
         if (!sched.admit(arrival)) continue;
         const double t0 = threadCpuMs();
-        const auto u = system.processSweep(sweep);
+        const auto u = inputs == Inputs::WithOdometry
+                           ? system.processSweep(sweep, data.odomAtMiddle(k), data.odomInSweep(k, 0), data.odomInSweep(k, 1))
+                           : system.processSweep(sweep);
         const double cost = threadCpuMs() - t0;
         sched.ran(arrival, cost);
         ms.push_back(cost);
         if (u.processed) stamps.push_back(u.stamp);
+        if (trace && !stamps.empty()) {
+            // Live pose (what the robot uses now) against the truth, and the odometry's own
+            const Pose3 gt = seq.gtBasePoseAt(stamps.front()).inverse() * seq.gtBasePoseAt(u.stamp);
+            const auto odo = system.odometryPoseAt(u.stamp);
+            std::fprintf(stderr, "%5.2f %-12s fit=%.2f ms=%6.1f %s odo_%s%s%s%s%s%s\n", u.stamp.seconds(),
+                         slam::toString(u.state), u.fitness, cost, errorText(u.pose, gt).c_str(),
+                         odo ? errorText(*odo, gt).c_str() : "-", u.keyframe_added ? " KF" : "",
+                         u.loop_closed ? " LOOP" : "", u.relocalized ? " RELOC" : "", u.note.empty() ? "" : " ",
+                         u.note.c_str());
+        }
     }
     Figures f;
     f.sweeps = data.sweeps.size();
@@ -148,27 +200,34 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops) {
 
 // LidarOdometry alone (no keyframes or loops), with an optional per-sweep trace on stderr:
 // where the time goes and where the error comes from.
-Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, bool trace) {
+Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inputs, bool trace) {
     slam::LidarOdometry odom;
     odom.resetTo(data.extrinsic, true);
-    const Pose3 Einv = data.extrinsic.inverse();
+    const Pose3& E = data.extrinsic;
     std::vector<double> ms;
     Trajectories t;
     Pose3 gt0inv = Pose3::Identity();
     for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
         const double t0 = threadCpuMs();
-        const auto r = odom.registerSweep(data.sweeps[k]);
+        slam::MotionHints hints;
+        if (inputs == Inputs::WithOdometry) {
+            const Pose3 mid = data.odomAtMiddle(k);
+            if (k > 0) hints.motion = E.inverse() * (data.odomAtMiddle(k - 1).inverse() * mid) * E;
+            hints.sweep_motion = E.inverse() * (data.odomInSweep(k, 0).inverse() * data.odomInSweep(k, 1)) * E;
+            hints.up = (mid.linear() * E.linear()).transpose() * Eigen::Vector3d::UnitZ();
+        }
+        const auto r = odom.registerSweep(data.sweeps[k], hints);
         const double cost = threadCpuMs() - t0;
         ms.push_back(cost);
         if (!r.accepted && t.est.empty()) continue;
         if (t.est.empty()) gt0inv = seq.gtBasePoseAt(r.stamp).inverse();
-        const Pose3 gt = gt0inv * seq.gtBasePoseAt(r.stamp), est = r.pose * Einv;
+        const Pose3 gt = gt0inv * seq.gtBasePoseAt(r.stamp), est = r.pose * E.inverse();
         t.est.push_back(est);
         t.gt.push_back(gt);
         if (trace)
-            std::fprintf(stderr, "%4zu t=%7.2f %-12s fit=%.2f it=%2d ms=%6.1f err=%.3f gt=(%.2f %.2f %.1f)%s%s\n", k,
+            std::fprintf(stderr, "%4zu t=%7.2f %-12s fit=%.2f it=%2d ms=%6.1f %s gt=(%.2f %.2f %.1f)%s%s\n", k,
                          r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, cost,
-                         (est.translation() - gt.translation()).norm(), gt.translation().x(), gt.translation().y(),
+                         errorText(est, gt).c_str(), gt.translation().x(), gt.translation().y(),
                          std::atan2(gt.linear()(1, 0), gt.linear()(0, 0)) * 57.3, r.note.empty() ? "" : " ",
                          r.note.c_str());
     }
@@ -248,6 +307,7 @@ int benchSlam(const QStringList& args) {
     const bool gicp = !args.contains("--no-gicp");
     const bool odometry_only = args.contains("--odometry-only");
     const bool trace = args.contains("--trace");
+    const Inputs inputs = args.contains("--lidar-only") ? Inputs::LidarOnly : Inputs::WithOdometry;
     double max_seconds = 240;
     QStringList names = {"A", "B", "C", "corridor"};
     for (int i = 0; i + 1 < args.size(); ++i) {
@@ -259,6 +319,10 @@ int benchSlam(const QStringList& args) {
     out["benchmark"] = "slam";
     out["cpu_time"] = "thread CPU time per sweep, one core";
     out["gicp_voxel_m"] = 0.2;
+    out["inputs"] = inputs == Inputs::WithOdometry
+                        ? "LiDAR + the robot's leg odometry/IMU as motion prior (as the console and nav pass it); "
+                          "sitewalk_lidar_only: LiDAR alone"
+                        : "LiDAR alone";
     for (const QString& name : names) {
         nlohmann::json entry;
         try {
@@ -267,19 +331,24 @@ int benchSlam(const QStringList& args) {
             sim::SimSequence seq(sim::loadSceneShared(name.toStdString()), cfg);
             SequenceData data;
             data.extrinsic = seq.lidarExtrinsic();
-            while (auto s = seq.next()) data.sweeps.push_back(std::move(s->sweep.cloud));
+            while (auto s = seq.next()) {
+                data.sweeps.push_back(std::move(s->sweep.cloud));
+                for (const auto& st : s->states) data.odom.emplace_back(st.stamp, st.odom_pose);
+            }
             entry["points_per_sweep"] = data.sweeps.empty() ? 0 : data.sweeps.front().size();
             if (odometry_only) {
-                entry["odometry"] = toJson(runOdometry(seq, data, trace));
+                entry["odometry"] = toJson(runOdometry(seq, data, inputs, trace));
                 out["sequences"][name.toStdString()] = entry;
                 if (!json) std::printf("%s: %s\n", name.toUtf8().constData(), entry.dump().c_str());
                 std::fflush(stdout);
                 continue;
             }
-            const Figures ours = runSlam(seq, data, true);
+            const Figures ours = runSlam(seq, data, true, inputs, trace);
             entry["sitewalk"] = toJson(ours);
+            if (inputs == Inputs::WithOdometry)
+                entry["sitewalk_lidar_only"] = toJson(runSlam(seq, data, true, Inputs::LidarOnly));
             if (name == "corridor") {
-                const Figures no_loops = runSlam(seq, data, false);
+                const Figures no_loops = runSlam(seq, data, false, inputs);
                 entry["without_loop_closure"] = toJson(no_loops);
                 entry["loop_closure_drift_ratio"] = no_loops.end_drift > 0 ? ours.end_drift / no_loops.end_drift : 0.0;
             }

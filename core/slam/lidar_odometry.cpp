@@ -34,6 +34,7 @@ void LidarOdometry::setStaticMap(const Points& map_points) {
     map_.clear();
     map_.addPoints(map_points);
     static_map_ = !map_points.empty();
+    frame_up_.reset();  // another frame
 }
 
 void LidarOdometry::resetTo(const Pose3& pose, bool clear_local_map) {
@@ -71,6 +72,14 @@ OdometryResult LidarOdometry::skip(std::string why, TrackingState state) {
 }
 
 OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const std::optional<Pose3>& prior_motion) {
+    MotionHints hints;
+    hints.motion = prior_motion;
+    return registerSweep(sweep, hints);
+}
+
+OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const MotionHints& hints) {
+    const std::optional<Pose3>& prior_motion = hints.motion;
+    const std::optional<Pose3>& prior_sweep_motion = hints.sweep_motion;
     // Reject what cannot be used without touching the state
     if (started_ && sweep.stamp <= newest_stamp_) return skip("sweep older than the previous one", state_);
     const std::size_t fp = fingerprint(sweep);
@@ -97,7 +106,19 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const std::
         motion = *prior_motion;
         if (dt > 1e-3) twist_guess = log(motion) / dt;
     }
+    if (prior_sweep_motion && prior_sweep_motion->matrix().allFinite() && !fine.times.empty()) {
+        const auto [lo, hi] = std::minmax_element(fine.times.begin(), fine.times.end());
+        if (*hi - *lo > 1e-3) twist_guess = log(*prior_sweep_motion) / (*hi - *lo);
+    }
     const Pose3 predicted = pose_ * motion;
+    // Gravity: the first "up" fixes it in the odometry frame (a loaded map's frame is not known)
+    std::optional<GravityPrior> gravity;
+    if (hints.up && hints.up->allFinite() && hints.up->norm() > 0.5 && !static_map_ && config_.gravity_share > 0) {
+        const Eigen::Vector3d up = hints.up->normalized();
+        if (!frame_up_) frame_up_ = (predicted.linear() * up).normalized();
+        gravity = GravityPrior{up, *frame_up_, config_.gravity_share};
+    }
+    const GravityPrior* g = gravity ? &*gravity : nullptr;
 
     OdometryResult r;
     r.stamp = stamp;
@@ -129,7 +150,7 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const std::
         return x.structure_points >= config_.min_structure_points ? x.structure_fitness : x.fitness;
     };
     SweepIcpResult icp =
-        alignSweep(source.points, source.times, map_, predicted, twist_guess, max_corr, kernel, icp_cfg);
+        alignSweep(source.points, source.times, map_, predicted, twist_guess, max_corr, kernel, icp_cfg, g);
     if (judged(icp) < config_.ok_fitness) {
         const double wide = std::max(config_.retry_distance, max_corr);
         SweepIcpConfig wide_cfg = icp_cfg;
@@ -137,8 +158,8 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const std::
         wide_cfg.max_iterations = std::max(30, icp_cfg.max_iterations);
         for (const Pose3& guess : {predicted, pose_}) {
             SweepIcpResult alt =
-                alignSweep(source.points, source.times, map_, guess, twist_guess, wide, wide / 3.0, wide_cfg);
-            alt = alignSweep(source.points, source.times, map_, alt.pose, alt.twist, max_corr, kernel, icp_cfg);
+                alignSweep(source.points, source.times, map_, guess, twist_guess, wide, wide / 3.0, wide_cfg, g);
+            alt = alignSweep(source.points, source.times, map_, alt.pose, alt.twist, max_corr, kernel, icp_cfg, g);
             if (judged(alt) > judged(icp)) icp = alt;
         }
     }

@@ -37,6 +37,17 @@ struct OdometryConfig {
     SweepIcpConfig sweep_icp;        // the registration used (pose + in-sweep twist)
     std::size_t min_structure_points = 150;  // fewer non-floor points: judged on all points
     double retry_distance = 1.0;     // m: correspondence bound of the wide retry after a poor match
+    double gravity_share = 0.5;      // share of the roll/pitch information given to the IMU's "up" (0: ignore it)
+};
+
+// What the robot's other sensors (leg odometry, IMU) say about one sweep; all optional.
+struct MotionHints {
+    std::optional<Pose3> motion;        // sensor motion since the previous sweep (replaces constant velocity)
+    std::optional<Pose3> sweep_motion;  // sensor motion from the sweep's first to its last firing (deskew)
+    // "Up" (against gravity) in the sensor frame at the sweep's middle. Mapping only: the first
+    // one ties "up" in the odometry frame, later ones keep roll and pitch from drifting
+    // (a corridor tells pitch poorly, and a few tenths of a degree become centimetres per metre).
+    std::optional<Eigen::Vector3d> up;
 };
 
 struct OdometryResult {
@@ -62,6 +73,7 @@ public:
     // `prior_motion`: sensor motion since the previous sweep from another source (leg
     // odometry / IMU), used instead of the constant-velocity guess when given.
     OdometryResult registerSweep(const PointCloud& sweep, const std::optional<Pose3>& prior_motion = std::nullopt);
+    OdometryResult registerSweep(const PointCloud& sweep, const MotionHints& hints);
 
     // Localization mode: register against a fixed map (odometry frame = map frame) that is
     // never changed. An empty map returns to mapping behaviour.
@@ -92,6 +104,7 @@ private:
     std::size_t last_fingerprint_ = 0;
     TrackingState state_ = TrackingState::Initializing;
     int bad_in_row_ = 0;
+    std::optional<Eigen::Vector3d> frame_up_;  // "up" in the odometry frame, from the first hint
 };
 
 }  // namespace sitewalk::core::slam

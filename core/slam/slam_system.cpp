@@ -55,6 +55,11 @@ std::optional<Pose3> SlamSystem::odometryPoseAt(Timestamp t) const {
 }
 
 SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional<Pose3>& odom_base) {
+    return processSweep(sweep, odom_base, std::nullopt, std::nullopt);
+}
+
+SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional<Pose3>& odom_base,
+                                    const std::optional<Pose3>& odom_first, const std::optional<Pose3>& odom_last) {
     ++stats_.sweeps;
     SlamUpdate u;
     const TrackingState before = state_;
@@ -64,7 +69,15 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
         const Pose3& E = config_.lidar_extrinsic;
         prior = E.inverse() * (last_odom_base_->inverse() * *odom_base) * E;
     }
-    const OdometryResult r = odometry_.registerSweep(sweep, prior);
+    MotionHints hints;
+    hints.motion = prior;
+    const Pose3& E = config_.lidar_extrinsic;
+    if (odom_first && odom_last && odom_first->matrix().allFinite() && odom_last->matrix().allFinite())
+        hints.sweep_motion = E.inverse() * (odom_first->inverse() * *odom_last) * E;
+    // The odometry frame's z is up (the robot's IMU levels it)
+    if (odom_base && odom_base->matrix().allFinite() && mode_ == SlamMode::Mapping)
+        hints.up = (odom_base->linear() * E.linear()).transpose() * Eigen::Vector3d::UnitZ();
+    const OdometryResult r = odometry_.registerSweep(sweep, hints);
     if (r.accepted || !r.frame.empty()) last_odom_base_ = odom_base;
     state_ = r.state;
     u.note = r.note;

@@ -65,7 +65,7 @@ Points deskewPoints(const Points& points, const std::vector<double>& times, cons
 
 SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times, const VoxelHashMap& map,
                           const Pose3& initial, const Vector6d& twist_guess, double max_distance, double kernel,
-                          const SweepIcpConfig& config) {
+                          const SweepIcpConfig& config, const GravityPrior* gravity) {
     using Mat12 = Eigen::Matrix<double, 12, 12>;
     using Vec12 = Eigen::Matrix<double, 12, 1>;
     SweepIcpResult result;
@@ -146,6 +146,18 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
         // Priors: the pose stays near the guess when the scene cannot tell, the twist near its guess
         Vec12 dev;
         dev << log(T * initial.inverse()), twist - twist_guess;
+        // Gravity: residual R * up_sensor - up_map, d/d(rotation) = -[v]x (left perturbation);
+        // weighted as a share of what the points say about roll and pitch
+        if (gravity && gravity->share > 0 && gravity->share < 1) {
+            const Eigen::Vector3d v = T.linear() * gravity->up_sensor;
+            Eigen::Matrix3d Jg;
+            Jg << 0, v.z(), -v.y(), -v.z(), 0, v.x(), v.y(), -v.x(), 0;  // -[v]x
+            const Eigen::Matrix3d JtJ = Jg.transpose() * Jg;  // I - v v^T: roll and pitch only
+            const double points_info = (H.block<3, 3>(3, 3) * JtJ).trace() / 2.0;
+            const double w = gravity->share / (1.0 - gravity->share) * points_info;
+            H.block<3, 3>(3, 3) += w * JtJ;
+            g.segment<3>(3) += w * Jg.transpose() * (v - gravity->up_map);
+        }
         H.diagonal() += prior;
         g += prior.cwiseProduct(dev);
         Vec12 dx = Vec12::Zero();

@@ -39,11 +39,18 @@ struct SweepIcpResult {
     bool converged = false;
 };
 
+// "Up" from the IMU: pulls roll and pitch (never yaw) towards it.
+struct GravityPrior {
+    Eigen::Vector3d up_sensor = Eigen::Vector3d::UnitZ();  // unit, sensor frame at the reference time
+    Eigen::Vector3d up_map = Eigen::Vector3d::UnitZ();     // unit, map frame
+    double share = 0.5;  // of the roll/pitch information: 0 ignores the IMU, near 1 trusts only it
+};
+
 // `points` in the sensor frame at their own firing times `times` (s, relative to the
 // reference time). `max_distance` bounds correspondences, `kernel` is the robust scale (m).
 SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times, const VoxelHashMap& map,
                           const Pose3& initial, const Vector6d& twist_guess, double max_distance, double kernel,
-                          const SweepIcpConfig& config);
+                          const SweepIcpConfig& config, const GravityPrior* gravity = nullptr);
 
 // Moves points into the sensor frame at time 0 for the body twist `twist` (per second):
 // the same model alignSweep uses (pose tables in 128 time bins).

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,6 +39,42 @@ TEST(LidarOdometry, tracks_a_walk_through_a_room_within_six_centimetres) {
     const WalkResult run = walkRoom(60, {});
     EXPECT_LT(run.worst, 0.06);
     EXPECT_EQ(run.state, TrackingState::Ok);
+}
+
+// The robot's own odometry and IMU, here taken from the true trajectory: the motion since the
+// previous sweep, the motion across the sweep (deskew) and "up" in the sensor frame.
+MotionHints trueHints(double t, double period, bool first) {
+    const double mid = t + 0.5 * period, last = t + period * (899.0 / 900.0);
+    MotionHints h;
+    if (!first) h.motion = test::roomTrajectory(mid - 0.1).inverse() * test::roomTrajectory(mid);
+    h.sweep_motion = test::roomTrajectory(t).inverse() * test::roomTrajectory(last);
+    h.up = test::roomTrajectory(mid).linear().transpose() * Eigen::Vector3d::UnitZ();
+    return h;
+}
+
+TEST(LidarOdometry, the_robots_odometry_and_imu_tighten_tracking_to_three_centimetres) {
+    const SyntheticScene scene = SyntheticScene::room();
+    std::mt19937 rng(1);
+    LidarOdometry odom;
+    double t0 = -1, worst = 0, worst_tilt = 0;
+    for (int k = 0; k < 60; ++k) {
+        const double t = 0.1 * k;
+        const auto r = odom.registerSweep(test::simulateSweep(scene, test::roomTrajectory, t, ScanPattern{}, rng),
+                                          trueHints(t, 0.1, k == 0));
+        ASSERT_TRUE(r.accepted) << k << " " << r.note;
+        if (t0 < 0) t0 = r.stamp.seconds();
+        const Pose3 truth = test::roomTrajectory(t0).inverse() * test::roomTrajectory(r.stamp.seconds());
+        worst = std::max(worst, (r.pose.translation() - truth.translation()).norm());
+        // Tilt error: the angle between the estimated and the true "up"
+        const Eigen::Vector3d up_est = r.pose.linear().transpose() * test::roomTrajectory(t0).linear().transpose() *
+                                       Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d up_true = truth.linear().transpose() * test::roomTrajectory(t0).linear().transpose() *
+                                        Eigen::Vector3d::UnitZ();
+        worst_tilt = std::max(worst_tilt, std::acos(std::clamp(up_est.dot(up_true), -1.0, 1.0)));
+    }
+    EXPECT_LT(worst, 0.03);
+    EXPECT_LT(worst_tilt, 0.2 * 3.14159 / 180);
+    EXPECT_EQ(odom.state(), TrackingState::Ok);
 }
 
 class OdometryBadInput : public ::testing::Test {
