@@ -74,8 +74,10 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
     const Pose3& E = config_.lidar_extrinsic;
     if (odom_first && odom_last && odom_first->matrix().allFinite() && odom_last->matrix().allFinite())
         hints.sweep_motion = E.inverse() * (odom_first->inverse() * *odom_last) * E;
-    // The odometry frame's z is up (the robot's IMU levels it)
-    if (odom_base && odom_base->matrix().allFinite() && mode_ == SlamMode::Mapping)
+    // The odometry frame's z is up (the robot's IMU levels it). Only from callers that give the
+    // sweep's first/last odometry, so odom_base is known to be at the sweep's middle: a pose
+    // from the sweep's end is off by up to a degree of gait pitch.
+    if (hints.sweep_motion && odom_base && odom_base->matrix().allFinite() && mode_ == SlamMode::Mapping)
         hints.up = (odom_base->linear() * E.linear()).transpose() * Eigen::Vector3d::UnitZ();
     const OdometryResult r = odometry_.registerSweep(sweep, hints);
     if (r.accepted || !r.frame.empty()) last_odom_base_ = odom_base;

@@ -97,7 +97,8 @@ public:
     // The same with the odometry at the sweep's first and last firing as well (odom <- base):
     // the motion during the sweep then deskews it (the gait pitches the body several degrees
     // per second, which the velocity of the previous sweeps does not predict). The odometry
-    // frame must be level (z up, as the robot's IMU keeps it): its roll and pitch hold the map's.
+    // frame must be level (z up, as the robot's IMU keeps it): its roll and pitch hold the map's,
+    // and `odom_base` must then be at the sweep's middle (SlamUpdate::stamp).
     SlamUpdate processSweep(const PointCloud& sweep, const std::optional<Pose3>& odom_base,
                             const std::optional<Pose3>& odom_first, const std::optional<Pose3>& odom_last);
 
