@@ -150,7 +150,7 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
     after_cfg.max_duration_s = end_s - cut_s + jump_s;
     sim::SimSequence before(sim::loadSceneShared(scene), before_cfg), after(sim::loadSceneShared(scene), after_cfg);
     const Timestamp cut = Timestamp::fromSeconds(1.0 + cut_s);
-    std::vector<double> err_before, err_after, reloc_ms;
+    std::vector<double> err_before, err_after, reloc_ms, reloc_err;
     double lost_at = -1, recovered_at = -1;
     std::string lost_note;
     const std::uint64_t version = loc.mapVersion();
@@ -172,11 +172,14 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
         const double cost = threadCpuMs() - c0;
         const double since = s->sweep.cloud.stamp.seconds() - cut.seconds();
         if (u.relocalized) reloc_ms.push_back(cost);
-        if (kidnapped && lost_at < 0 && u.state == slam::TrackingState::Lost) lost_at = since, lost_note = u.note;
+        // A relocalization within the sweep that noticed the loss reports Ok: it counts as noticed
+        if (kidnapped && lost_at < 0 && (u.state == slam::TrackingState::Lost || u.relocalized))
+            lost_at = since, lost_note = u.note;
         if (kidnapped && lost_at >= 0 && recovered_at < 0 && u.relocalized) recovered_at = since;
         if (!u.processed) continue;
         const Pose3 gt = map_in_world.inverse() * truth.gtBasePoseAt(u.stamp);
         const double e = (u.pose.translation() - gt.translation()).norm();
+        if (u.relocalized) reloc_err.push_back(e);
         if (!kidnapped) err_before.push_back(e);
         if (recovered_at >= 0 && since > recovered_at + 1.0) err_after.push_back(e);
     }
@@ -187,6 +190,7 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
     j["lost_note"] = lost_note;
     j["relocalized_after_s"] = recovered_at;
     j["relocalization_ms"] = reloc_ms;
+    j["relocalization_error_m"] = reloc_err;  // pose error right after each relocalization
     j["localization_error_after_m"] = {{"median", percentile(err_after, 0.5)}, {"p95", percentile(err_after, 0.95)}};
     j["map_unchanged"] = loc.mapVersion() == version;
     j["relocalizations"] = loc.stats().relocalizations;
@@ -194,13 +198,14 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
 }
 
 // One run; its trajectory with and without the loop-closure corrections.
-nlohmann::json loopClosureRun(const std::string& scene, double max_s) {
+nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotropic_loops) {
     nlohmann::json j;
     sim::SimSequenceConfig cfg;
     cfg.max_duration_s = max_s;
     sim::SimSequence seq(sim::loadSceneShared(scene), cfg);
     slam::SlamConfig c;
     c.lidar_extrinsic = seq.lidarExtrinsic();
+    c.loop.geometric_information = !isotropic_loops;
     // Without loop closure = the same run's odometry without the pose graph's corrections
     Run with;
     with.system = std::make_unique<slam::SlamSystem>(c);
@@ -307,7 +312,7 @@ nlohmann::json benchSlamBackend(const QStringList& args) {
     }
     nlohmann::json out;
     try {
-        if (!args.contains("--no-loop-run")) out["loop_closure"] = loopClosureRun(scene, max_s);
+        if (!args.contains("--no-loop-run")) out["loop_closure"] = loopClosureRun(scene, max_s, args.contains("--isotropic-loops"));
         if (long_minutes > 0) out["long_run"] = longRun(scene, long_minutes, every);
     } catch (const std::exception& e) {
         out["error"] = e.what();

@@ -36,7 +36,7 @@ ScanContext LoopDetector::describe(const Points& cloud, const Pose3& map_pose) c
     return makeScanContext(levelled(cloud, map_pose), config_.descriptor);
 }
 
-double translationConstraint(const Points& source, const VoxelHashMap& map, const Pose3& pose, double distance) {
+Eigen::Matrix3d translationStructure(const Points& source, const VoxelHashMap& map, const Pose3& pose, double distance) {
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     int n = 0;
     VoxelHashMap::Neighbor nb;
@@ -45,8 +45,21 @@ double translationConstraint(const Points& source, const VoxelHashMap& map, cons
         H += nb.normal * nb.normal.transpose();
         ++n;
     }
-    if (n == 0) return 0;
-    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(H / n).eigenvalues()(0);
+    return n ? Eigen::Matrix3d(H / n) : Eigen::Matrix3d::Zero();
+}
+
+double translationConstraint(const Points& source, const VoxelHashMap& map, const Pose3& pose, double distance) {
+    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(translationStructure(source, map, pose, distance)).eigenvalues()(0);
+}
+
+Matrix6d loopInformation(const Eigen::Matrix3d& structure, double sigma_t, double sigma_r, double floor) {
+    // Surfaces facing every way give eigenvalues of about 1/3 each: full information there
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(structure);
+    const Eigen::Vector3d share = (3.0 * es.eigenvalues().cwiseMax(0.0)).cwiseMin(1.0).cwiseMax(floor);
+    Matrix6d I = Matrix6d::Zero();
+    I.topLeftCorner<3, 3>() = es.eigenvectors() * share.asDiagonal() * es.eigenvectors().transpose() / (sigma_t * sigma_t);
+    I.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() / (sigma_r * sigma_r);
+    return I;
 }
 
 void LoopDetector::remember(int keyframe, ScanContext descriptor) {
@@ -89,12 +102,17 @@ std::vector<LoopCandidate> LoopDetector::candidates(const std::vector<Keyframe>&
 
 LoopCheck LoopDetector::verify(const std::vector<Keyframe>& kfs, const PoseGraph& graph, int current,
                                const LoopCandidate& cand, bool check_drift) const {
+    return verify(kfs, graph, current, kfs[static_cast<std::size_t>(current)].cloud, cand, check_drift);
+}
+
+LoopCheck LoopDetector::verify(const std::vector<Keyframe>& kfs, const PoseGraph& graph, int current, const Points& cloud,
+                               const LoopCandidate& cand, bool check_drift) const {
     LoopCheck check;
     check.candidate = cand;
     const Keyframe& cur = kfs[static_cast<std::size_t>(current)];
     const Keyframe& tgt = kfs[static_cast<std::size_t>(cand.target)];
     // Target: the candidate's neighbourhood, in the candidate's sensor frame
-    VoxelHashMap submap({0.2, 20, 1e9});
+    VoxelHashMap submap({0.2, 6, 1e9});
     const Pose3 tgt_inv = graph.pose(cand.target).inverse();
     const int n = static_cast<int>(kfs.size());
     for (int j = std::max(0, cand.target - config_.submap_half); j <= std::min(n - 1, cand.target + config_.submap_half); ++j) {
@@ -102,18 +120,21 @@ LoopCheck LoopDetector::verify(const std::vector<Keyframe>& kfs, const PoseGraph
         if (cur.path_length - k.path_length < config_.min_travel || k.cloud.empty()) continue;
         submap.addPoints(transformed(k.cloud, tgt_inv * graph.pose(j)));
     }
-    const PlaceMatch m = verifyPlace(cur.cloud, submap, cand.guess, place_);
+    const PlaceMatch m = verifyPlace(cloud, submap, cand.guess, place_);
     check.measurement = m.pose;
     check.fitness = m.fitness;
     check.rmse = m.rmse;
     if (!m.accepted) return check;
-    check.constraint = translationConstraint(cur.cloud, submap, m.pose, IcpConfig{}.quality_distance);
+    const Eigen::Matrix3d structure = translationStructure(cloud, submap, m.pose, IcpConfig{}.quality_distance);
+    check.constraint = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(structure).eigenvalues()(0);
+    const Eigen::Matrix3d R = m.pose.rotation();
+    check.translation_structure = R.transpose() * structure * R;
     if (check.constraint < config_.min_constraint) {
         check.verdict = LoopVerdict::Degenerate;
         return check;
     }
     // Both ways: the candidate's own cloud must also lie on the aligned sweep
-    check.overlap = overlapShare(tgt.cloud, cur.cloud, m.pose, IcpConfig{}.quality_distance);
+    check.overlap = overlapShare(tgt.cloud, cloud, m.pose, IcpConfig{}.quality_distance);
     if (check.overlap < config_.min_overlap) {
         check.verdict = LoopVerdict::NoOverlap;
         return check;

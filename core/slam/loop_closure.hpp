@@ -29,6 +29,9 @@ struct LoopConfig {
     double drift_floor_r = 0.1;    // rad
     double drift_rate_r = 0.01;    // rad per m travelled
     double cooldown = 2.0;         // m travelled after an accepted loop before the next search
+    // Loop edge information follows the match's geometry (weak along a corridor's axis)
+    // instead of being the same in every direction.
+    bool geometric_information = true;
 };
 
 struct LoopCandidate {
@@ -47,6 +50,9 @@ struct LoopCheck {
     Pose3 measurement = Pose3::Identity();  // target sensor <- current sensor, from ICP
     double fitness = 0, rmse = 0, overlap = 0, constraint = 0;
     double correction_t = 0, correction_r = 0;  // how far the loop moves the estimate
+    // Mean n n^T of the matched plane normals, in the current sensor frame: which translation
+    // directions the match pins down (a corridor leaves its axis nearly free).
+    Eigen::Matrix3d translation_structure = Eigen::Matrix3d::Identity() / 3.0;
 };
 
 class LoopDetector {
@@ -57,12 +63,17 @@ public:
     ScanContext describe(const Points& cloud, const Pose3& map_pose) const;
     // Keyframes that may be loop targets later (those that keep their cloud).
     void remember(int keyframe, ScanContext descriptor);
+    // A keyframe that no longer keeps its cloud is no loop target any more.
+    void forget(int keyframe) { db_.remove(keyframe); }
     // Candidates for keyframe `current` (the newest, described by `query`), best first.
     std::vector<LoopCandidate> candidates(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
                                           const ScanContext& query) const;
     // `check_drift` false: the chain between the two crosses a lost stretch, so any
     // correction is plausible.
     LoopCheck verify(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current,
+                     const LoopCandidate& candidate, bool check_drift = true) const;
+    // The same with the current keyframe's cloud given (it may no longer hold it).
+    LoopCheck verify(const std::vector<Keyframe>& keyframes, const PoseGraph& graph, int current, const Points& cloud,
                      const LoopCandidate& candidate, bool check_drift = true) const;
     const ScanContextDatabase& descriptors() const { return db_; }
     const LoopConfig& config() const { return config_; }
@@ -78,6 +89,14 @@ private:
 // of the mean n n^T over points matched to planar voxels (about 1/3 when surfaces face every
 // way, near 0 in a featureless corridor where ICP can slide along it).
 double translationConstraint(const Points& source, const VoxelHashMap& map, const Pose3& pose, double distance);
+// The matrix behind it: mean n n^T over the matched planar points (map frame); zero if none.
+Eigen::Matrix3d translationStructure(const Points& source, const VoxelHashMap& map, const Pose3& pose, double distance);
+
+// Information of a loop edge from its match: rotation from sigma_r; translation from
+// sigma_t in the directions the match pins down, fading to `floor` (share of full
+// information) along the directions it leaves free. `structure` is in the current sensor
+// frame (LoopCheck::translation_structure).
+Matrix6d loopInformation(const Eigen::Matrix3d& structure, double sigma_t, double sigma_r, double floor);
 
 // Overlap of two clouds: share of `a`'s points within `distance` of `b` placed at `b_in_a`.
 double overlapShare(const Points& a, const Points& b, const Pose3& b_in_a, double distance);

@@ -15,6 +15,11 @@ struct OctoMapConfig {
     double max_range = 8.0;   // m
 };
 
+// Inserts more keyframes into `tree` (then updates its inner nodes): a map kept up to date
+// as keyframes arrive costs one keyframe each, not a rebuild.
+void insertIntoOctoMap(octomap::OcTree& tree, const std::vector<const Points*>& clouds,
+                       const std::vector<Pose3>& sensor_poses, const OctoMapConfig& config);
+
 std::unique_ptr<octomap::OcTree> buildOctoMap(const std::vector<const Points*>& clouds,
                                               const std::vector<Pose3>& sensor_poses, const OctoMapConfig& config);
 

@@ -26,8 +26,11 @@ PlaceMatch verifyPlace(const Points& source, const VoxelHashMap& map, const Pose
     icp.max_iterations = 20;
     Pose3 T = guess;
     IcpResult r;
+    const Points coarse = config.coarse_voxel > 0 ? voxelDownsample(source, config.coarse_voxel) : source;
+    const Points middle = config.coarse_voxel > 0 ? voxelDownsample(source, 0.6 * config.coarse_voxel) : source;
     for (const double d : {1.0, 0.5, 0.25, 0.15}) {
-        r = alignToMap(source, map, T, d, d / 3.0, true, icp);
+        // Fine stages: the 2x2x2 voxels nearest each point hold its match within d
+        r = alignToMap(d > 0.3 ? coarse : d > 0.2 ? middle : source, map, T, d, d / 3.0, d > 0.3, icp);
         T = r.pose;
     }
     return judge(r, config);

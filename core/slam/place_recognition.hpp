@@ -15,6 +15,7 @@ struct PlaceConfig {
     double max_rmse = 0.08;     // m
     int yaw_steps = 8;          // headings tried per place when relocalizing
     int max_source_points = 600;  // the coarse search uses this many points
+    double coarse_voxel = 0.3;    // m: verifyPlace's wide first stages run on the sweep thinned to this
 };
 
 struct PlaceMatch {
@@ -24,7 +25,8 @@ struct PlaceMatch {
     bool accepted = false;
 };
 
-// ICP from `guess` with a shrinking correspondence distance (1 m down to 0.15 m).
+// ICP from `guess` with a shrinking correspondence distance (1 m down to 0.15 m); the wide
+// stages use the thinned sweep, the fine ones every point.
 PlaceMatch verifyPlace(const Points& source, const VoxelHashMap& map, const Pose3& guess, const PlaceConfig& config);
 
 // Tries every place x heading (position from `places`, yaw steps around z), keeps the best.

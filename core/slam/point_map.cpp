@@ -16,6 +16,14 @@ void PointMap::clear() {
     reset_version_ = version_;
 }
 
+void PointMap::replaceWith(PointMap&& other) {
+    ++version_;
+    reset_version_ = version_;
+    voxels_ = std::move(other.voxels_);
+    other.voxels_.clear();
+    for (auto it = voxels_.begin(); it != voxels_.end(); ++it) it.value().version = version_;
+}
+
 PointMapDelta PointMap::deltaSince(std::uint64_t since) const {
     PointMapDelta d;
     d.from_version = since;

@@ -28,6 +28,8 @@ public:
     std::size_t add(const Points& points);
     // Starts over (after a loop closure moves keyframes); the next delta is a reset.
     void clear();
+    // Takes `other`'s points (a map rebuilt elsewhere); the next delta is a reset.
+    void replaceWith(PointMap&& other);
     std::uint64_t version() const { return version_; }
     std::size_t size() const { return voxels_.size(); }
     double voxelSize() const { return voxel_size_; }

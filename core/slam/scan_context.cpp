@@ -74,6 +74,11 @@ ScanContextMatch compareScanContexts(const ScanContext& q, const ScanContext& ca
 
 void ScanContextDatabase::add(int id, ScanContext descriptor) { entries_.push_back({id, std::move(descriptor)}); }
 
+void ScanContextDatabase::remove(int id) {
+    entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [id](const Entry& e) { return e.id == id; }),
+                   entries_.end());
+}
+
 const ScanContext* ScanContextDatabase::find(int id) const {
     for (const Entry& e : entries_)
         if (e.id == id) return &e.descriptor;

@@ -49,6 +49,7 @@ class ScanContextDatabase {
 public:
     explicit ScanContextDatabase(const ScanContextConfig& config = {}) : config_(config) {}
     void add(int id, ScanContext descriptor);
+    void remove(int id);
     void clear() { entries_.clear(); }
     std::size_t size() const { return entries_.size(); }
     const ScanContext* find(int id) const;

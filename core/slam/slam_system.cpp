@@ -7,12 +7,6 @@
 
 namespace sitewalk::core::slam {
 
-static Points transformed(const Points& points, const Pose3& T) {
-    Points out(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) out[i] = T * points[i];
-    return out;
-}
-
 static Matrix6d information(double sigma_t, double sigma_r) {
     Matrix6d I = Matrix6d::Zero();
     I.diagonal() << Eigen::Vector3d::Constant(1 / (sigma_t * sigma_t)), Eigen::Vector3d::Constant(1 / (sigma_r * sigma_r));
@@ -99,9 +93,11 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
     const bool poor = r.state == TrackingState::Lost || (r.state == TrackingState::Degraded && !r.frame.empty());
     lost_sweeps_ = poor ? lost_sweeps_ + 1 : (r.frame.empty() ? lost_sweeps_ : 0);
     const bool lost = r.state == TrackingState::Lost || lost_sweeps_ >= (mode_ == SlamMode::Localization ? 2 : 3);
-    if ((lost || relocalize_now_) && !r.frame.empty()) {
+    watchForKidnap(r);  // localization mode: may start a search (kidnap_search_, relocalize_now_)
+    if ((lost || relocalize_now_ || kidnap_search_) && !r.frame.empty()) {
         state_ = TrackingState::Lost;
-        const bool due = relocalize_now_ || (std::max(0, lost_sweeps_ - 2) % std::max(1, config_.relocalize_every)) == 0;
+        const bool due = relocalize_now_ ||
+                         (!kidnap_search_ && (std::max(0, lost_sweeps_ - 2) % std::max(1, config_.relocalize_every)) == 0);
         if (mode_ == SlamMode::Localization) {
             u.note = "Tracking lost: looking for the robot on the loaded map.";
             if (due) {
@@ -153,6 +149,7 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
     } else if (!r.accepted) {
         ++stats_.skipped;
     }
+    if (mode_ == SlamMode::Mapping) u.loop_closed = stepBackEnd();
     u.processed = r.accepted;
     u.state = state_;
     u.stamp = r.stamp;
@@ -187,14 +184,10 @@ void SlamSystem::addKeyframe(const OdometryResult& r) {
     stats_.keyframes = keyframes_.size();
     Keyframe& added = keyframes_.back();
     const ScanContext descriptor = loops_.describe(added.cloud, map_pose);
-    bool closed = false;
-    if (config_.loop_closure) closed = tryLoopClosure(descriptor);
+    if (config_.loop_closure) queueLoopSearch(added, descriptor);
     dropRedundantCloud(added);
     if (!added.cloud.empty()) loops_.remember(added.id, descriptor);
-    if (closed)
-        rebuildPointMap();
-    else
-        point_map_.add(transformed(added.cloud, graph_.pose(added.id)));
+    addToPointMap(added);
 }
 
 SlamMapSizes SlamSystem::mapSizes() const {

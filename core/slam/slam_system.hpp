@@ -4,6 +4,7 @@
 // (after loadMap): tracks against the saved map without changing it, relocalizes when lost.
 // Poses are of the robot base in the map frame (the base frame at the start of mapping).
 // Not thread-safe: one thread calls it; other threads hand sweeps over via LatestSweepSlot.
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -44,6 +45,10 @@ struct SlamConfig {
     GridConfig grid;
     OctoMapConfig octomap;
     int relocalize_every = 5;                    // sweeps between relocalization tries when lost
+    // Localization mode: a pose change faster than this between two sweeps is a kidnap (a
+    // corridor's saved map matches a sweep almost anywhere, so fitness alone misses it).
+    double jump_translation = 0.3, jump_speed = 1.5;  // m, plus m/s times the gap
+    double jump_rotation = 0.3, jump_turn_rate = 3.0; // rad, plus rad/s times the gap
     // Loop closure details; its search_radius, min_travel and submap_half are taken from
     // loop_search_radius, loop_min_travel and loop_submap_half above.
     LoopConfig loop;
@@ -52,6 +57,9 @@ struct SlamConfig {
     double keyframe_max_range = 20.0;            // m
     double keyframe_redundant_distance = 0.75;   // m
     double keyframe_redundant_angle = 0.6;       // rad
+    // Hard cap on the points all keyframe clouds hold together (24 bytes each): past it, the
+    // cloud of the keyframe with the nearest other cloud is dropped (it keeps its pose).
+    std::size_t keyframe_points_budget = 1000000;
     int lost_after_skips = 10;                   // unusable sweeps in a row before tracking is lost
     int mapping_relocalize_tries = 3;            // mapping mode: tries against the own map, then a new local map
     double break_sigma_t = 10.0, break_sigma_r = 1.0;  // edge across a lost stretch that was not relocalized
@@ -131,9 +139,25 @@ public:
 private:
     Pose3 correction(int keyframe) const;
     void addKeyframe(const OdometryResult& r);
-    bool tryLoopClosure(const ScanContext& descriptor);
-    void rebuildPointMap();
+    // Back end (slam_system_loops.cpp): a new keyframe's loop search waits in a queue and
+    // one candidate is checked per sweep, so no sweep pays for several ICP checks; after a
+    // loop the display map is rebuilt a bounded number of points per sweep, then swapped in.
+    struct PendingLoop {
+        int keyframe = -1;
+        Points cloud;  // kept until checked (a revisit keyframe drops its own)
+        ScanContext descriptor;
+        std::vector<LoopCandidate> candidates;
+        bool searched = false;
+    };
+    void queueLoopSearch(const Keyframe& k, const ScanContext& descriptor);
+    bool stepBackEnd();  // true when a loop closed
+    bool stepLoopClosure();
+    void stepMapRebuild();
+    void addToPointMap(const Keyframe& k);
+    void enforceCloudBudget();
     bool tryRelocalize(const Points& frame, Timestamp stamp);
+    void watchForKidnap(const OdometryResult& r);
+    bool placeLooksElsewhere(const Points& frame, const Pose3& pose) const;
     bool relocalizeInOwnMap(const Points& frame);
     bool relocalizeByDescriptor(const Points& frame, const std::vector<Pose3>& places, const VoxelHashMap& map,
                                 Pose3& found) const;
@@ -152,6 +176,9 @@ private:
     double path_length_ = 0;
     Pose3 last_odom_pose_ = Pose3::Identity();
     bool relocalize_now_ = false;
+    bool kidnap_search_ = false;    // localization: a jump was seen, searching the map until found
+    int search_sweeps_ = 0, place_checks_ = 0;
+    std::optional<OdometryResult> last_tracked_;  // localization: previous sweep (pose, stamp only)
     int lost_sweeps_ = 0;
     int skip_streak_ = 0;
     int mapping_tries_ = 0;
@@ -160,6 +187,13 @@ private:
     double last_loop_path_ = -1e9;
     std::vector<double> break_paths_;  // path length at each map break
     LoopDetector loops_;
+    std::deque<PendingLoop> loop_queue_;
+    PointMap rebuild_map_;               // the display map being rebuilt after a loop
+    int rebuild_next_ = -1, rebuild_end_ = 0;  // keyframes [next, end) still to add; -1: none
+    std::uint64_t graph_version_ = 0;    // bumped when a loop moves old keyframes
+    mutable std::unique_ptr<octomap::OcTree> octomap_cache_;  // mapping mode, grows with keyframes
+    mutable int octomap_inserted_ = 0;   // keyframes already in the cache
+    mutable std::uint64_t octomap_graph_version_ = 0;
     std::vector<ScanContext> loaded_descriptors_;  // per loaded place (empty when not saved)
     // Localization mode: the loaded map
     std::vector<Eigen::Vector3f> loaded_points_;

@@ -1,22 +1,25 @@
-// SlamSystem: loop closure on new keyframes, redundant keyframe clouds, the display map
-// after a loop.
+// SlamSystem's back end: loop searches queued per keyframe and checked one candidate per
+// sweep, redundant keyframe clouds, and the display map rebuilt a bounded slice per sweep
+// after a loop moved the keyframes.
 #include <algorithm>
 
 #include "core/slam/slam_system.hpp"
 
 namespace sitewalk::core::slam {
 
-static Points transformed(const Points& points, const Pose3& T) {
+namespace {
+
+Points transformed(const Points& points, const Pose3& T) {
     Points out(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = T * points[i];
     return out;
 }
 
-static Matrix6d information(double sigma_t, double sigma_r) {
-    Matrix6d I = Matrix6d::Zero();
-    I.diagonal() << Eigen::Vector3d::Constant(1 / (sigma_t * sigma_t)), Eigen::Vector3d::Constant(1 / (sigma_r * sigma_r));
-    return I;
-}
+constexpr std::size_t kMaxQueuedSearches = 8;       // older searches give way to newer ones
+constexpr std::size_t kRebuildPointsPerSweep = 60000;  // display map rebuild slice
+constexpr double kLoopInformationFloor = 0.05;    // share of information along a free direction
+
+}  // namespace
 
 void SlamSystem::dropRedundantCloud(Keyframe& k) {
     if (keyframes_.size() < 2) return;
@@ -33,41 +36,140 @@ void SlamSystem::dropRedundantCloud(Keyframe& k) {
     }
 }
 
-bool SlamSystem::tryLoopClosure(const ScanContext& descriptor) {
-    const Keyframe& cur = keyframes_.back();
-    if (cur.path_length - last_loop_path_ < config_.loop.cooldown) return false;
-    for (const LoopCandidate& c : loops_.candidates(keyframes_, graph_, cur.id, descriptor)) {
+void SlamSystem::queueLoopSearch(const Keyframe& k, const ScanContext& descriptor) {
+    if (k.cloud.empty()) return;
+    PendingLoop p;
+    p.keyframe = k.id;
+    p.cloud = k.cloud;
+    p.descriptor = descriptor;
+    loop_queue_.push_back(std::move(p));
+    while (loop_queue_.size() > kMaxQueuedSearches) loop_queue_.pop_front();
+}
+
+bool SlamSystem::stepBackEnd() {
+    const bool closed = config_.loop_closure && stepLoopClosure();
+    enforceCloudBudget();
+    stepMapRebuild();
+    return closed;
+}
+
+// Memory stays bounded however long the run and however the graph drifts: past the budget,
+// the cloud standing closest to another kept cloud goes (the newest few always stay).
+void SlamSystem::enforceCloudBudget() {
+    std::size_t total = 0;
+    for (const Keyframe& k : keyframes_) total += k.cloud.size();
+    bool dropped = false;
+    const int keep_newest = 2;  // a queued loop search holds its own copy of its cloud
+    while (total > config_.keyframe_points_budget) {
+        int victim = -1;
+        double best = 1e300;
+        const int n = static_cast<int>(keyframes_.size()) - keep_newest;
+        for (int i = 0; i < n; ++i) {
+            if (keyframes_[static_cast<std::size_t>(i)].cloud.empty()) continue;
+            const Eigen::Vector3d pi = graph_.pose(i).translation();
+            for (int j = 0; j < static_cast<int>(keyframes_.size()); ++j) {
+                if (j == i || keyframes_[static_cast<std::size_t>(j)].cloud.empty()) continue;
+                const double d = (graph_.pose(j).translation() - pi).squaredNorm();
+                if (d < best) best = d, victim = i;
+            }
+        }
+        if (victim < 0) break;
+        Keyframe& k = keyframes_[static_cast<std::size_t>(victim)];
+        total -= k.cloud.size();
+        Points().swap(k.cloud);
+        loops_.forget(victim);
+        dropped = true;
+    }
+    // The dropped clouds' points leave the display map with the next rebuild
+    if (dropped && rebuild_next_ < 0) {
+        rebuild_next_ = 0;
+        rebuild_end_ = static_cast<int>(keyframes_.size());
+        rebuild_map_ = PointMap(config_.display_voxel);
+    }
+}
+
+// One ICP check per call: the oldest queued keyframe's next candidate.
+bool SlamSystem::stepLoopClosure() {
+    while (!loop_queue_.empty()) {
+        PendingLoop& p = loop_queue_.front();
+        const Keyframe& cur = keyframes_[static_cast<std::size_t>(p.keyframe)];
+        if (cur.path_length - last_loop_path_ < config_.loop.cooldown) {
+            loop_queue_.pop_front();
+            continue;
+        }
+        if (!p.searched) {
+            // Candidates from the graph as it is now (an earlier loop may have moved it)
+            p.candidates = loops_.candidates(keyframes_, graph_, p.keyframe, p.descriptor);
+            std::reverse(p.candidates.begin(), p.candidates.end());  // best last: popped first
+            p.searched = true;
+        }
+        if (p.candidates.empty()) {
+            loop_queue_.pop_front();
+            continue;
+        }
+        const LoopCandidate c = p.candidates.back();
+        p.candidates.pop_back();
         ++stats_.loop_candidates;
+        // A candidate's guess came from the graph when it was searched; refresh its position
+        LoopCandidate fresh = c;
+        if (!c.by_descriptor) fresh.guess = graph_.pose(c.target).inverse() * graph_.pose(p.keyframe);
         const double from = keyframes_[static_cast<std::size_t>(c.target)].path_length;
         const bool across_break = std::any_of(break_paths_.begin(), break_paths_.end(), [&](double b) { return b >= from; });
-        const LoopCheck check = loops_.verify(keyframes_, graph_, cur.id, c, !across_break);
+        const LoopCheck check = loops_.verify(keyframes_, graph_, p.keyframe, p.cloud, fresh, !across_break);
         if (check.verdict == LoopVerdict::PoorMatch) ++stats_.loops_poor_match;
         if (check.verdict == LoopVerdict::NoOverlap) ++stats_.loops_no_overlap;
         if (check.verdict == LoopVerdict::Inconsistent) ++stats_.loops_inconsistent;
         if (check.verdict == LoopVerdict::Degenerate) ++stats_.loops_degenerate;
-        if (check.verdict != LoopVerdict::Accepted) continue;
+        if (check.verdict != LoopVerdict::Accepted) return false;
         PoseGraphEdge e;
         e.from = c.target;
-        e.to = cur.id;
+        e.to = p.keyframe;
         e.measurement = check.measurement;
         e.loop = true;
-        e.information = information(config_.loop_sigma_t, config_.loop_sigma_r);
+        e.information = config_.loop.geometric_information
+                            ? loopInformation(check.translation_structure, config_.loop_sigma_t, config_.loop_sigma_r,
+                                              kLoopInformationFloor)
+                            : loopInformation(Eigen::Matrix3d::Identity() / 3.0, config_.loop_sigma_t,
+                                              config_.loop_sigma_r, 1.0);
         graph_.addEdge(e);
         const OptimizeReport rep = graph_.optimize();
         stats_.loops_rejected += rep.rejected_loops;
-        if (!graph_.edges().back().active) continue;
+        ++graph_version_;  // the solve moved nodes even when it switched this loop off
+        rebuild_next_ = 0;
+        rebuild_end_ = static_cast<int>(keyframes_.size());
+        rebuild_map_ = PointMap(config_.display_voxel);
+        if (!graph_.edges().back().active) return false;
         ++stats_.loops_accepted;
         if (c.by_descriptor) ++stats_.loops_by_descriptor;
         last_loop_path_ = cur.path_length;
+        loop_queue_.pop_front();
         return true;
     }
     return false;
 }
 
-void SlamSystem::rebuildPointMap() {
-    point_map_.clear();
-    for (const Keyframe& k : keyframes_)
-        if (!k.cloud.empty()) point_map_.add(transformed(k.cloud, graph_.pose(k.id)));
+void SlamSystem::addToPointMap(const Keyframe& k) {
+    if (k.cloud.empty()) return;
+    const Points pts = transformed(k.cloud, graph_.pose(k.id));
+    point_map_.add(pts);
+    if (rebuild_next_ >= 0) rebuild_map_.add(pts);
+}
+
+// After a loop: the keyframes' clouds at their new poses go into a fresh map a slice per
+// sweep; the finished map replaces the shown one (viewers get one reset delta).
+void SlamSystem::stepMapRebuild() {
+    if (rebuild_next_ < 0) return;
+    std::size_t budget = kRebuildPointsPerSweep;
+    while (rebuild_next_ < rebuild_end_ && budget > 0) {
+        const Keyframe& k = keyframes_[static_cast<std::size_t>(rebuild_next_++)];
+        if (k.cloud.empty()) continue;
+        rebuild_map_.add(transformed(k.cloud, graph_.pose(k.id)));
+        budget -= std::min(budget, k.cloud.size());
+    }
+    if (rebuild_next_ < rebuild_end_) return;
+    point_map_.replaceWith(std::move(rebuild_map_));
+    rebuild_map_ = PointMap(config_.display_voxel);
+    rebuild_next_ = -1;
 }
 
 }  // namespace sitewalk::core::slam

@@ -58,6 +58,25 @@ OccupancyGrid SlamSystem::occupancyGrid() const {
 }
 
 std::unique_ptr<octomap::OcTree> SlamSystem::octoMap() const {
+    if (mode_ == SlamMode::Mapping) {
+        // Kept up to date with the keyframes since the last call; a loop moves them: rebuilt
+        if (!octomap_cache_ || octomap_graph_version_ != graph_version_ ||
+            octomap_inserted_ > static_cast<int>(keyframes_.size())) {
+            octomap_cache_ = std::make_unique<octomap::OcTree>(config_.octomap.resolution);
+            octomap_inserted_ = 0;
+            octomap_graph_version_ = graph_version_;
+        }
+        std::vector<const Points*> clouds;
+        std::vector<Pose3> poses;
+        for (; octomap_inserted_ < static_cast<int>(keyframes_.size()); ++octomap_inserted_) {
+            const Keyframe& k = keyframes_[static_cast<std::size_t>(octomap_inserted_)];
+            if (k.cloud.empty()) continue;
+            clouds.push_back(&k.cloud);
+            poses.push_back(graph_.pose(k.id));
+        }
+        if (!clouds.empty()) insertIntoOctoMap(*octomap_cache_, clouds, poses, config_.octomap);
+        return std::make_unique<octomap::OcTree>(*octomap_cache_);
+    }
     std::vector<Points> storage;
     std::vector<const Points*> clouds;
     std::vector<Pose3> poses;
@@ -115,6 +134,11 @@ bool SlamSystem::loadMap(const std::filesystem::path& dir, std::string* error) {
     for (std::size_t i = 0; i < g.graph.size(); ++i) loaded_places_.push_back(g.graph.pose(static_cast<int>(i)));
     loaded_descriptors_ = g.descriptors;
     loops_.clear();
+    loop_queue_.clear();
+    rebuild_next_ = -1;
+    rebuild_map_ = PointMap(config_.display_voxel);
+    octomap_cache_.reset();
+    octomap_inserted_ = 0;
     break_paths_.clear();
     chain_broken_ = relocalized_edge_ = relocalize_now_ = false;
     lost_sweeps_ = skip_streak_ = mapping_tries_ = 0;
@@ -129,6 +153,9 @@ bool SlamSystem::loadMap(const std::filesystem::path& dir, std::string* error) {
     point_map_.clear();
     point_map_.add(map_points);
     last_odom_base_.reset();
+    last_tracked_.reset();
+    kidnap_search_ = false;
+    search_sweeps_ = 0;
     state_ = TrackingState::Initializing;
     return true;
 }

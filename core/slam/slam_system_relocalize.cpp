@@ -5,6 +5,13 @@
 
 namespace sitewalk::core::slam {
 
+namespace {
+constexpr int kPlaceCheckEvery = 10;    // sweeps between place checks in localization mode
+constexpr double kPlaceNear = 2.0;      // m: saved places that count as "here"
+constexpr double kPlaceFar = 4.0;       // m: saved places that count as "elsewhere"
+constexpr double kPlaceMargin = 0.08;   // descriptor distance by which elsewhere must look better
+}  // namespace
+
 static Points transformed(const Points& points, const Pose3& T) {
     Points out(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = T * points[i];
@@ -61,6 +68,44 @@ bool SlamSystem::relocalizeInOwnMap(const Points& frame) {
     return false;
 }
 
+bool SlamSystem::placeLooksElsewhere(const Points& frame, const Pose3& pose) const {
+    const ScanContext q = loops_.describe(frame, pose);
+    double here = 1.0, elsewhere = 1.0;
+    for (std::size_t i = 0; i < loaded_places_.size() && i < loaded_descriptors_.size(); ++i) {
+        if (loaded_descriptors_[i].empty()) continue;
+        const double d = compareScanContexts(q, loaded_descriptors_[i]).distance;
+        const double away = (loaded_places_[i].translation() - pose.translation()).norm();
+        if (away < kPlaceNear) here = std::min(here, d);
+        else if (away > kPlaceFar) elsewhere = std::min(elsewhere, d);
+    }
+    return elsewhere + kPlaceMargin < here;
+}
+
+void SlamSystem::watchForKidnap(const OdometryResult& r) {
+    if (mode_ != SlamMode::Localization || !r.accepted) return;
+    if (last_tracked_ && !kidnap_search_) {
+        const double dt = r.stamp.seconds() - last_tracked_->stamp.seconds();
+        const Pose3 d = last_tracked_->pose.inverse() * r.pose;
+        const double moved = d.translation().norm(), turned = Eigen::AngleAxisd(d.rotation()).angle();
+        if (dt > 0 && dt < 2.0 &&
+            (moved > config_.jump_translation + config_.jump_speed * dt ||
+             turned > config_.jump_rotation + config_.jump_turn_rate * dt)) {
+            kidnap_search_ = true;
+            search_sweeps_ = 0;
+        }
+    }
+    // Every so often: does the sweep look more like a saved place elsewhere than like the
+    // saved places around the tracked pose? Then the tracked pose is doubtful: search.
+    if (!kidnap_search_ && !r.frame.empty() && ++place_checks_ % kPlaceCheckEvery == 0 && placeLooksElsewhere(r.frame, r.pose)) {
+        kidnap_search_ = true;
+        search_sweeps_ = 0;
+    }
+    last_tracked_.emplace();
+    last_tracked_->stamp = r.stamp;
+    last_tracked_->pose = r.pose;
+    if (kidnap_search_) relocalize_now_ = relocalize_now_ || search_sweeps_++ % std::max(1, config_.relocalize_every) == 0;
+}
+
 bool SlamSystem::tryRelocalize(const Points& frame, Timestamp) {
     if (!place_map_ || loaded_places_.empty()) return false;
     Pose3 found;
@@ -76,6 +121,8 @@ bool SlamSystem::tryRelocalize(const Points& frame, Timestamp) {
     }
     odometry_.resetTo(found, false);
     ++stats_.relocalizations;
+    kidnap_search_ = false;
+    last_tracked_.reset();  // the jump to the found pose is no kidnap
     return true;
 }
 
