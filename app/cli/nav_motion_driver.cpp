@@ -27,18 +27,6 @@ double sweepFraction(const core::PointCloud& cloud, core::Timestamp t) {
     return std::clamp((t - cloud.stamp) / double(span), 0.0, 1.0);
 }
 
-// SLAM's x, y and heading with the height, roll and pitch the robot itself knows (IMU and
-// legs), for the local costmap: it takes one floor height for the whole sweep, and a degree
-// of SLAM pitch would lift the floor 9 cm at 5 m, into the obstacle band.
-core::Pose3 levelled(const core::Pose2& planar, const core::Pose3& odom) {
-    const Eigen::Matrix3d R = odom.rotation();
-    const double odom_yaw = std::atan2(R(1, 0), R(0, 0));
-    core::Pose3 T = core::Pose3::Identity();
-    T.linear() = Eigen::AngleAxisd(planar.yaw - odom_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
-    T.translation() = Eigen::Vector3d(planar.x, planar.y, odom.translation().z());
-    return T;
-}
-
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
     std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
@@ -136,7 +124,7 @@ void NavMotionDriver::onSweep(const robot::sim::LidarSweep& sweep) {
         const core::Pose3 scene_from_odom = est * odom_at_slam_.inverse();
         const core::Pose2 first = core::toPose2(scene_from_odom * sweep.odom_start);
         const core::Pose2 last = core::toPose2(scene_from_odom * sweep.odom_end);
-        local_.update(sweep.cloud, levelled(first, sweep.odom_start) * ext, levelled(last, sweep.odom_end) * ext, last,
+        local_.update(sweep.cloud, levelledPose(first, sweep.odom_start) * ext, levelledPose(last, sweep.odom_end) * ext, last,
                       floor_z_);
         have_local_ = true;
     }

@@ -77,6 +77,9 @@ void AutonomyWorker::processLatest() {
         core::slam::SlamConfig config;
         config.lidar_extrinsic = extrinsic;
         config.grid.min_hits = 2;  // one stray point does not make a wall the route must avoid
+        // As the CLI's nav driver (app/cli/nav_motion_driver.hpp): SLAM's pitch drift puts
+        // floor rings 3-4 m out into the obstacle band at the default 1.5 cm/m.
+        config.grid.floor_slope = 0.03;
         extrinsic_ = extrinsic;
         slam_ = std::make_unique<core::slam::SlamSystem>(config);
         points_.clear();

@@ -97,9 +97,15 @@ void MissionWorker::tick(const robot::RobotState& state) {
         extrinsic = sweep_extrinsic_;
     }
     if (sweep && tracking_) {
-        const core::Pose3 map_from_sensor = map_from_odom_ * sweep_odom * extrinsic;
-        local_.update(*sweep, map_from_sensor, core::toPose2(map_from_odom_ * sweep_odom),
-                      core::slam::GridConfig{}.floor_z);
+        // SLAM's x, y and heading, the robot's own height, roll and pitch (as the CLI's nav
+        // driver): SLAM's pitch drift would otherwise lift the far floor into the band.
+        // The height stays SLAM's: the map frame's floor (floor_z) is SLAM's, not odometry's.
+        const core::Pose3 map_from_base = map_from_odom_ * sweep_odom;
+        const core::Pose2 planar = core::toPose2(map_from_base);
+        core::Pose3 level = core::nav::levelledPose(planar, sweep_odom);
+        level.translation().z() = map_from_base.translation().z();
+        const core::Pose3 map_from_sensor = level * extrinsic;
+        local_.update(*sweep, map_from_sensor, planar, core::slam::GridConfig{}.floor_z);
         have_local_ = true;
     }
     if (!global_) return;  // no map yet: the mission waits for the first one (about 2 s)

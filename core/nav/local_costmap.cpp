@@ -87,4 +87,13 @@ void LocalCostmap::clear() {
     obstacle_cells_ = 0;
 }
 
+Pose3 levelledPose(const Pose2& planar, const Pose3& odom) {
+    const Eigen::Matrix3d R = odom.rotation();
+    const double odom_yaw = std::atan2(R(1, 0), R(0, 0));
+    Pose3 T = Pose3::Identity();
+    T.linear() = Eigen::AngleAxisd(planar.yaw - odom_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
+    T.translation() = Eigen::Vector3d(planar.x, planar.y, odom.translation().z());
+    return T;
+}
+
 }  // namespace sitewalk::core::nav

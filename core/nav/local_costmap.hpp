@@ -50,4 +50,10 @@ private:
     int obstacle_cells_ = 0;
 };
 
+// SLAM's x, y and heading with the height, roll and pitch the robot itself knows (IMU and
+// legs), to place a sweep in the local costmap: the costmap takes one floor height for the
+// whole sweep, and one degree of SLAM pitch would lift the floor 9 cm at 5 m, into the
+// obstacle band.
+Pose3 levelledPose(const Pose2& planar, const Pose3& odom);
+
 }  // namespace sitewalk::core::nav
