@@ -105,7 +105,11 @@ void MissionWorker::tick(const robot::RobotState& state) {
         core::Pose3 level = core::nav::levelledPose(planar, sweep_odom);
         level.translation().z() = map_from_base.translation().z();
         const core::Pose3 map_from_sensor = level * extrinsic;
-        local_.update(*sweep, map_from_sensor, planar, core::slam::GridConfig{}.floor_z);
+        // The floor under the robot, from where SLAM has the base now: SLAM's height drifts
+        // 10-17 cm in 20-40 s on a flat floor, and a floor fixed at the start would then rise
+        // into the obstacle band all round the robot.
+        const double floor_z = map_from_base.translation().z() + core::slam::GridConfig{}.floor_z;
+        local_.update(*sweep, map_from_sensor, planar, floor_z);
         have_local_ = true;
     }
     if (!global_) return;  // no map yet: the mission waits for the first one (about 2 s)

@@ -72,12 +72,7 @@ struct FakeOllamaProcess {
 // frames (tests/ai/fake_ollama/fake_replies.cpp), so frames there are unsafe.
 // SITEWALK_E2E_WAYPOINTS=N runs N of the 12 waypoints, SITEWALK_E2E_ROUTE_S=S allows S simulated
 // seconds for them, SITEWALK_E2E_KEEP keeps the inspection folder.
-// DISABLED (session 3, lead): not reliable yet on 2 loaded cores. Lead's 3 runs after the
-// floor-slope fix (load 4-9): 2 x route complete with 2 findings traced but the GUI thread's
-// own stall 99-105 ms (over the 50 ms goal: find the GUI-thread work behind it), 1 x
-// "waypoint 3 unreachable: blocked at (9.66, 1.16)". Run by hand:
-// --gtest_also_run_disabled_tests. See docs/SESSION_NOTES.md (#8).
-TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findings_that_trace_to_rules_clauses_image_and_map) {
+TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_trace_to_rules_clauses_image_and_map) {
     SITEWALK_REQUIRE_DISPLAY();  // the simulated camera renders with VTK
     test::app();
     FakeOllamaProcess ollama;

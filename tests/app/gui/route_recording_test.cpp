@@ -200,8 +200,4 @@ static void recordAnL(bool run) {
 
 TEST(RouteRecording, driving_by_teleop_records_the_walked_path_which_saves_and_loads) { recordAnL(false); }
 
-// DISABLED (session 3, lead): running the just-recorded route fails on main 2-3 times in 3
-// ("waypoint 1 unreachable: blocked at (2.3, 2.2)", the robot's own position at the end of
-// the L, or "the goal is inside an obstacle" with SLAM's default floor slope). A real console
-// navigation bug, see docs/SESSION_NOTES.md (#6). Run by hand: --gtest_also_run_disabled_tests.
-TEST(RouteRecording, DISABLED_a_recorded_route_runs_and_takes_a_speed_limit_changed_mid_mission) { recordAnL(true); }
+TEST(RouteRecording, a_recorded_route_runs_and_takes_a_speed_limit_changed_mid_mission) { recordAnL(true); }
