@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/bench_stats.hpp"
 #include "app/cli/thread_clock.hpp"
 #include "app/cli/bench.hpp"
 #include "app/cli/bench_slam_backend.hpp"
@@ -40,11 +41,7 @@ namespace sim = robot::sim;
 namespace {
 
 
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)))];
-}
+double percentile(const std::vector<double>& v, double p) { return nearestRankPercentile(v, p); }
 
 // One trace line's error part: position error in the true base frame (along, left, up) and
 // the heading error (deg).

@@ -1,4 +1,5 @@
 #include "app/cli/bench_slam_backend.hpp"
+#include "app/cli/bench_stats.hpp"
 #include "app/cli/thread_clock.hpp"
 
 #include <algorithm>
@@ -27,11 +28,7 @@ namespace sim = robot::sim;
 namespace {
 
 
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), std::floor(p * static_cast<double>(v.size() - 1) + 0.5)))];
-}
+double percentile(const std::vector<double>& v, double p) { return nearestRankPercentile(v, p); }
 
 // Resident and peak resident memory of this process (MB), from /proc.
 std::pair<double, double> rssMb() {
