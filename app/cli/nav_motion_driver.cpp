@@ -97,9 +97,11 @@ void NavMotionDriver::onSweep(const robot::sim::LidarSweep& sweep) {
         have_local_ = true;
         return;
     }
-    // SLAM on the sweep, with the robot's odometry as the motion prior.
+    // SLAM on the sweep, with the robot's odometry as the motion prior, its motion across the
+    // sweep for deskew, and the IMU's "up" (the odometry frame is level) holding roll and pitch.
     const double t0 = threadCpuMs();
-    const core::slam::SlamUpdate u = slam_->processSweep(sweep.cloud, sweep.odom_end);
+    const core::slam::SlamUpdate u =
+        slam_->processSweep(sweep.cloud, sweep.odom_middle, sweep.odom_start, sweep.odom_end);
     slam_ms_.push_back(threadCpuMs() - t0);
     tracking_ = u.state != core::slam::TrackingState::Lost && u.state != core::slam::TrackingState::Initializing;
     if (u.state == core::slam::TrackingState::Initializing) tracking_ = u.processed;

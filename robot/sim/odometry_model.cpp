@@ -46,6 +46,10 @@ void OdometryModel::step(double dt, const Eigen::Vector2d& v, double yaw_rate, c
     yaw_drift_ += gyro_bias_.z() * dt;
     last_true_ = T;
     have_last_ = true;
+    settle(T);
+}
+
+void OdometryModel::settle(const core::Pose3& T) {
     height_ = T.translation().z();
     const Eigen::Matrix3d& R = T.linear();
     roll_ = std::atan2(R(2, 1), R(2, 2));

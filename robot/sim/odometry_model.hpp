@@ -28,6 +28,9 @@ public:
 
     // dt, true body velocity (vx, vy), true yaw rate; true body pose for the IMU terms.
     void step(double dt, const Eigen::Vector2d& v_body, double yaw_rate, const core::Pose3& true_base);
+    // Before the first step: the true height, roll and pitch of the robot standing still
+    // (otherwise pose() starts at height 0 and the first step looks like a 0.3 m jump).
+    void settle(const core::Pose3& true_base);
 
     const core::Pose2& planar() const { return odom_; }
     // The odometry frame pose with the true height, roll and pitch (the IMU knows those).

@@ -29,6 +29,7 @@ SimWorld::SimWorld(std::shared_ptr<const Scene> scene, SimConfig cfg)
     next_sweep_ = cfg_.start_time;
     next_state_ = cfg_.start_time;
     next_camera_ = cfg_.start_time;
+    odom_.settle(withFloor(motion_.basePose()));  // standing still: the IMU knows height and tilt
     history_.push_back({now(), withFloor(motion_.basePose()), odom_.pose()});
 }
 
@@ -143,6 +144,7 @@ void SimWorld::emitSweep() {
     };
     s.odom_start = odomAt(t0);
     s.odom_end = odomAt(t0 + last);
+    s.odom_middle = odomAt(t0 + 0.5 * last);
     if (sink_.on_sweep) sink_.on_sweep(s);
 }
 

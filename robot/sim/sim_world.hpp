@@ -54,6 +54,7 @@ struct LidarSweep {
     core::PointCloud cloud;              // sensor frame at each point's own time
     core::Pose3 gt_base_start, gt_base_end;   // world <- base at the sweep's first/last firing
     core::Pose3 odom_start, odom_end;         // odom <- base (legged odometry, drifting)
+    core::Pose3 odom_middle;                  // odom <- base half way through the sweep
 };
 
 // One camera frame: the RobotLink frame (JPEG + ground truth) plus poses.

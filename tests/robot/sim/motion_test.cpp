@@ -139,3 +139,19 @@ TEST(Odometry, drifts_from_the_truth_and_depends_on_the_seed) {
     // IMU: gravity on z while standing level-ish.
     EXPECT_NEAR(a->state().accel.z(), 9.81, 1.0);
 }
+
+TEST(Odometry, the_first_sweep_has_the_standing_robots_height_and_tilt_at_both_ends) {
+    auto w = world(3, /*lidar=*/true);
+    std::vector<LidarSweep> sweeps;
+    w->setSink({.on_state = {}, .on_sweep = [&](const LidarSweep& s) { sweeps.push_back(s); }, .on_camera = {}});
+    w->step(0.25);
+    ASSERT_GE(sweeps.size(), 1u);
+    const LidarSweep& s = sweeps.front();
+    // The odometry frame has the true height, roll and pitch (the IMU knows them) from the start:
+    // no 0.3 m jump inside the first sweep.
+    for (const sitewalk::core::Pose3* odom : {&s.odom_start, &s.odom_middle, &s.odom_end}) {
+        EXPECT_NEAR(odom->translation().z(), s.gt_base_start.translation().z(), 0.02);
+        EXPECT_LT((odom->linear().col(2) - s.gt_base_start.linear().col(2)).norm(), 0.02);
+    }
+    EXPECT_GT(s.gt_base_start.translation().z(), 0.2);  // the robot stands
+}
