@@ -21,6 +21,7 @@ add_library(sitewalk_gui STATIC
   map_scene.cpp map_scene.hpp
   map_view.cpp map_view.hpp
   mission_control.cpp mission_control.hpp
+  odometry_history.cpp odometry_history.hpp
   media_sources.cpp media_sources.hpp
   mission_panel.cpp mission_panel.hpp
   mission_worker.cpp mission_worker.hpp

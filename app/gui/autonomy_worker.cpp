@@ -1,6 +1,7 @@
 #include "app/gui/autonomy_worker.hpp"
 
 #include <QLoggingCategory>
+#include <algorithm>
 
 #include "core/nav/local_costmap.hpp"
 #include "core/nav/occupancy_transform.hpp"
@@ -14,6 +15,14 @@ using core::slam::TrackingState;
 namespace {
 constexpr int kPublishMs = 500;   // map and state to the GUI at most twice a second
 constexpr int kCostmapMs = 2000;  // global costmap rebuilt at most every two seconds
+
+// Where `t` falls in the sweep's firing span, 0..1 (0.5 without per-point times).
+double sweepFraction(const core::PointCloud& sweep, core::Timestamp t) {
+    if (!sweep.hasTimes()) return 0.5;
+    const auto [lo, hi] = std::minmax_element(sweep.time_offset.begin(), sweep.time_offset.end());
+    const double first = *lo, span = *hi - *lo;
+    return span > 0 ? std::clamp(((t - sweep.stamp) - first) / span, 0.0, 1.0) : 0.5;
+}
 }  // namespace
 
 AutonomyWorker::AutonomyWorker(QObject* parent) : QObject(parent) {
@@ -36,13 +45,14 @@ QString AutonomyWorker::stateText(TrackingState state, bool relocalized) {
 }
 
 void AutonomyWorker::offerSweep(std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom_base,
-                                const core::Pose3& lidar_extrinsic) {
+                                const core::Pose3& lidar_extrinsic, const SweepOdometry& motion) {
     {
         const std::lock_guard lock(mutex_);
         if (pending_) dropped_.fetch_add(1);  // SLAM is behind: the older sweep goes
         pending_ = std::move(sweep);
         pending_odom_ = odom_base;
         pending_extrinsic_ = lidar_extrinsic;
+        pending_motion_ = motion;
     }
     if (!scheduled_.exchange(true))
         QMetaObject::invokeMethod(this, &AutonomyWorker::processLatest, Qt::QueuedConnection);
@@ -57,12 +67,14 @@ void AutonomyWorker::processLatest() {
     scheduled_ = false;
     std::shared_ptr<const core::PointCloud> sweep;
     core::Pose3 odom, extrinsic;
+    SweepOdometry motion;
     {
         const std::lock_guard lock(mutex_);
         sweep = std::move(pending_);
         pending_.reset();
         odom = pending_odom_;
         extrinsic = pending_extrinsic_;
+        motion = pending_motion_;
     }
     if (!sweep) return;
     if (!publish_timer_) {
@@ -88,7 +100,17 @@ void AutonomyWorker::processLatest() {
     }
     QElapsedTimer clock;
     clock.start();
-    const core::slam::SlamUpdate u = slam_->processSweep(*sweep, odom);
+    // With the odometry at the sweep's firing times (as the CLI's nav driver): deskew by the
+    // robot's motion and the IMU's "up"; SLAM's pose is then at the sweep's middle, so the
+    // correction pairs it with the odometry at that time. Without: the old motion hint.
+    const bool with_odometry = motion.complete();
+    const core::slam::SlamUpdate u = with_odometry
+                                         ? slam_->processSweep(*sweep, motion.middle, motion.first, motion.last)
+                                         : slam_->processSweep(*sweep, odom);
+    if (with_odometry) {
+        with_odometry_.fetch_add(1);
+        odom = core::interpolate(*motion.first, *motion.last, sweepFraction(*sweep, u.stamp));
+    }
     processed_.fetch_add(1);
     state_ = u.state;
     if (u.relocalized) relocalized_ = true;
@@ -162,6 +184,7 @@ void AutonomyWorker::reset() {
     relocalized_ = false;
     dropped_ = 0;
     processed_ = 0;
+    with_odometry_ = 0;
     published_state_.clear();
     emit mapUpdated(std::make_shared<const std::vector<Eigen::Vector3f>>());
 }

@@ -29,9 +29,14 @@ public:
     ~AutonomyWorker() override;
 
     // Any thread: keeps only the newest sweep and schedules its processing. `odom_base`:
-    // the robot's odometry (odom <- base) when the sweep arrived; `lidar_extrinsic`: base <- lidar.
+    // the robot's odometry (odom <- base) when the sweep arrived; `lidar_extrinsic`: base <- lidar;
+    // `motion`: the odometry at the sweep's first, middle and last firing. With all three SLAM
+    // deskews by the robot's own motion and the IMU's "up" holds roll and pitch (the link's
+    // odometry frame is level); without, SLAM takes `odom_base` as a motion hint only.
     void offerSweep(std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom_base,
-                    const core::Pose3& lidar_extrinsic);
+                    const core::Pose3& lidar_extrinsic, const SweepOdometry& motion = {});
+    // How many sweeps SLAM took with the robot's odometry at their firing times.
+    int sweepsWithOdometry() const { return with_odometry_.load(); }
     int droppedSweeps() const { return dropped_.load(); }
     int processedSweeps() const { return processed_.load(); }
     // Any thread: the latest map <- odom correction (identity before the first sweep).
@@ -62,9 +67,10 @@ private:
     mutable std::mutex mutex_;  // guards pending_*, map_from_odom_
     std::shared_ptr<const core::PointCloud> pending_;
     core::Pose3 pending_odom_ = core::Pose3::Identity(), pending_extrinsic_ = core::Pose3::Identity();
+    SweepOdometry pending_motion_;
     core::Pose3 map_from_odom_ = core::Pose3::Identity();
     std::atomic<bool> scheduled_{false};
-    std::atomic<int> dropped_{0}, processed_{0};
+    std::atomic<int> dropped_{0}, processed_{0}, with_odometry_{0};
 
     // Worker thread only
     std::unique_ptr<core::slam::SlamSystem> slam_;

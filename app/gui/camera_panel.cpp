@@ -10,6 +10,8 @@ namespace sitewalk::gui {
 CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
     setMinimumSize(160, 120);
     setAccessibleName(tr("Camera"));
+    // paintEvent fills every pixel: the dock and window behind need no repaint per frame.
+    setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
 void CameraPanel::showFrame(const QImage& image, const FrameVerdict& verdict, bool live) {

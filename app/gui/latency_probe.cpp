@@ -45,7 +45,7 @@ void LatencyProbe::start() {
 void LatencyProbe::stop() { timer_.stop(); }
 
 void LatencyProbe::reset() {
-    worst_ms_ = total_ms_ = worst_own_ms_ = waited_ms_ = 0;
+    worst_ms_ = total_ms_ = worst_own_ms_ = worst_own_at_ms_ = waited_ms_ = 0;
     samples_ = 0;
     if (clock_.isValid()) last_ns_ = clock_.nsecsElapsed();
     last_wait_ns_ = runQueueWaitNs();
@@ -64,7 +64,10 @@ void LatencyProbe::tick() {
     }
     waited_ms_ += waited;
     worst_ms_ = std::max(worst_ms_, late);
-    worst_own_ms_ = std::max(worst_own_ms_, std::max(0.0, late - waited));
+    if (late - waited > worst_own_ms_) {
+        worst_own_ms_ = late - waited;
+        worst_own_at_ms_ = now * 1e-6;
+    }
     total_ms_ += late;
     ++samples_;
 }

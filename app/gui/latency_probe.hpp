@@ -24,6 +24,8 @@ public:
     int samples() const { return samples_; }
     // The worst lateness less the time the thread waited for a CPU in that interval.
     double worstOwnMs() const { return worst_own_ms_; }
+    // When that worst own stall ended, in ms since start().
+    double worstOwnAtMs() const { return worst_own_at_ms_; }
     // Time the GUI thread spent ready but not running (other processes had the CPUs).
     double waitedForCpuMs() const { return waited_ms_; }
     // Whether the run-queue wait could be read (Linux); without it own == total.
@@ -37,7 +39,7 @@ private:
     QElapsedTimer clock_;
     qint64 last_ns_ = 0, last_wait_ns_ = -1;
     int period_ms_;
-    double worst_ms_ = 0, total_ms_ = 0, worst_own_ms_ = 0, waited_ms_ = 0;
+    double worst_ms_ = 0, total_ms_ = 0, worst_own_ms_ = 0, worst_own_at_ms_ = 0, waited_ms_ = 0;
     int samples_ = 0;
     bool has_schedstat_ = false;
 };

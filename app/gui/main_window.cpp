@@ -215,6 +215,10 @@ void MainWindow::buildActions() {
     run_ = make(QKeySequence(Qt::Key_F5));
     pause_ = make(QKeySequence(Qt::Key_F6));
     stop_route_ = make(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+    // Anywhere in the window: the inspector's hands are on the keyboard, driving.
+    record_route_ = make(QKeySequence(Qt::CTRL | Qt::Key_R));
+    record_route_->setObjectName("recordRouteAction");
+    record_route_->setCheckable(true);
     shortcuts_ = make(QKeySequence::HelpContents);
     diagnostics_ = make();
     about_ = make();
@@ -261,11 +265,15 @@ void MainWindow::buildMenus() {
     view_menu_->addSeparator();
     view_menu_->addAction(map_->voxelsAction());
     robot_menu_ = menuBar()->addMenu(QString());
+    robot_menu_->setObjectName("robotMenu");
     robot_menu_->addAction(estop_);
     robot_menu_->addSeparator();
     robot_menu_->addActions({connect_, disconnect_, stand_, lie_, teleop_});
     mission_menu_ = menuBar()->addMenu(QString());
+    mission_menu_->setObjectName("missionMenu");
     mission_menu_->addActions({run_, pause_, stop_route_});
+    mission_menu_->addSeparator();
+    mission_menu_->addAction(record_route_);
     help_menu_ = menuBar()->addMenu(QString());
     help_menu_->addActions({shortcuts_, diagnostics_, about_});
 }

@@ -78,6 +78,8 @@ public:
     JobProgress* exportProgress() const { return export_jobs_; }
     QMenu* exportMenu() const { return export_menu_; }
     QToolBar* safetyBar() const { return safety_bar_; }
+    // Help ▸ Keyboard shortcuts (rich text, in the current language).
+    QString shortcutsText() const;
 
     // The review engineer's findings editor takes the Report dock's place.
     void setReportWidget(QWidget* widget);
@@ -150,7 +152,7 @@ private:
     QToolBar* safety_bar_ = nullptr;
     QAction *estop_, *start_, *open_, *import_, *export_, *quit_, *settings_action_, *daylight_, *large_,
         *reset_layout_, *full_screen_, *connect_, *disconnect_, *stand_, *lie_, *teleop_, *run_, *pause_,
-        *stop_route_, *shortcuts_, *diagnostics_, *about_;
+        *stop_route_, *record_route_, *shortcuts_, *diagnostics_, *about_;
     QMenu *file_menu_, *edit_menu_, *view_menu_, *robot_menu_, *mission_menu_, *help_menu_;
 
     QThread* robot_thread_ = nullptr;

@@ -29,7 +29,7 @@ void MainWindow::wireLive() {
     retry_analysis_->setObjectName("retryAnalysisAction");
     mission_menu_->addSeparator();
     mission_menu_->addAction(retry_analysis_);
-    mission_control_->bindActions(run_, pause_, stop_route_, retry_analysis_);
+    mission_control_->bindActions(run_, pause_, stop_route_, retry_analysis_, record_route_);
     mission_control_->setSettings(settings_);
     mission_control_->setSpeedLimit(robot_panel_->speedLimit());
     connect(robot_panel_, &RobotPanel::speedLimitChanged, mission_control_, &MissionControl::setSpeedLimit);

@@ -394,21 +394,23 @@ void MainWindow::openSettings() {
     settings_.save(store);
 }
 
-void MainWindow::showShortcuts() {
-    QMessageBox::information(
-        this, tr("Keyboard shortcuts"),
-        tr("<table>"
+void MainWindow::showShortcuts() { QMessageBox::information(this, tr("Keyboard shortcuts"), shortcutsText()); }
+
+QString MainWindow::shortcutsText() const {
+    return tr("<table>"
            "<tr><td><b>Space</b></td><td>Emergency stop (always)</td></tr>"
            "<tr><td><b>Ctrl+T</b></td><td>Keyboard teleop on/off; then hold <b>Shift</b> with W/S, A/D, Q/E</td></tr>"
            "<tr><td><b>Ctrl+Up / Ctrl+Down</b></td><td>Stand up / lie down</td></tr>"
+           "<tr><td><b>Ctrl+K / Ctrl+Shift+K</b></td><td>Connect / disconnect the robot</td></tr>"
            "<tr><td><b>Ctrl+N / Ctrl+O</b></td><td>New / open inspection</td></tr>"
            "<tr><td><b>F5 / F6 / Shift+F5</b></td><td>Run / pause / stop the route</td></tr>"
+           "<tr><td><b>Ctrl+R</b></td><td>Record a route while driving by teleop / stop recording</td></tr>"
            "<tr><td><b>N, G, W</b></td><td>Map: navigate, set goal, edit waypoints</td></tr>"
            "<tr><td><b>T, F, R</b></td><td>Map: top-down, follow robot, reset view</td></tr>"
            "<tr><td><b>Arrows, +, −</b></td><td>Map: orbit (Shift: pan), zoom; timeline: previous/next frame, zoom</td></tr>"
            "<tr><td><b>Ctrl+Shift+D / Ctrl+Shift+L</b></td><td>Daylight theme / large controls</td></tr>"
            "<tr><td><b>Tab</b></td><td>Move between panels</td></tr>"
-           "</table>"));
+           "</table>");
 }
 
 void MainWindow::showDiagnostics() {

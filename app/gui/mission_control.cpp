@@ -96,11 +96,14 @@ MissionControl::~MissionControl() {
     mission_thread_->wait();
 }
 
-void MissionControl::bindActions(QAction* run, QAction* pause, QAction* stop, QAction* retry) {
+void MissionControl::bindActions(QAction* run, QAction* pause, QAction* stop, QAction* retry, QAction* record) {
     run_ = run;
     pause_ = pause;
     stop_ = stop;
     retry_ = retry;
+    record_ = record;
+    // Pressed while a route runs, it says why it cannot record (setRecording).
+    if (record_) connect(record_, &QAction::triggered, this, [this] { setRecording(!recording_); });
     connect(run_, &QAction::triggered, this, &MissionControl::runRoute);
     connect(pause_, &QAction::triggered, this, &MissionControl::pauseOrResume);
     connect(stop_, &QAction::triggered, this, &MissionControl::stopRoute);
@@ -156,9 +159,9 @@ void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) 
     // Sweeps and frames go straight from the link's thread to the workers (newest wins there).
     c << connect(robot, &RobotWorker::sweepArrived, autonomy,
                  [autonomy, mission](std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom,
-                                     const core::Pose3& extrinsic) {
+                                     const core::Pose3& extrinsic, const SweepOdometry& motion) {
                      mission->offerSweep(sweep, odom, extrinsic);
-                     autonomy->offerSweep(std::move(sweep), odom, extrinsic);
+                     autonomy->offerSweep(std::move(sweep), odom, extrinsic, motion);
                  },
                  Qt::DirectConnection);
     c << connect(robot, &RobotWorker::cameraFrameArrived, ai,
@@ -459,6 +462,12 @@ void MissionControl::updateActions() {
     if (retry_) {
         retry_->setText(tr("Retry &analysis of waiting frames"));
         retry_->setEnabled(waiting_ > 0);
+    }
+    if (record_) {
+        record_->setText(recording_ ? tr("Stop rec&ording") : tr("Rec&ord route"));
+        record_->setToolTip(tr("Drive the robot by keyboard teleop (Ctrl+T) and a waypoint is recorded every few "
+                               "metres; press again to stop. Key: Ctrl+R"));
+        record_->setChecked(recording_);
     }
 }
 

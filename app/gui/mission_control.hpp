@@ -49,8 +49,9 @@ public:
     MissionControl(MissionControlPanels panels, QObject* parent);
     ~MissionControl() override;
 
-    // The window's Run / Pause / Stop actions (F5, F6, Shift+F5); Retry analysis.
-    void bindActions(QAction* run, QAction* pause, QAction* stop, QAction* retry = nullptr);
+    // The window's Run / Pause / Stop actions (F5, F6, Shift+F5); Retry analysis; Record
+    // route (Ctrl+R, checkable: on while recording).
+    void bindActions(QAction* run, QAction* pause, QAction* stop, QAction* retry = nullptr, QAction* record = nullptr);
     void setSettings(const AppSettings& settings);
     // The robot panel's speed limit (m/s) for the mission's controller, at once (also mid-mission).
     void setSpeedLimit(double linear_m_s);
@@ -128,7 +129,7 @@ private:
     core::nav::RouteRecorder recorder_;
     bool recording_ = false, map_tracking_ = false, told_waiting_ = false;
     std::optional<core::Pose2> robot_map_pose_;  // the newest, in the SLAM map
-    QAction *run_ = nullptr, *pause_ = nullptr, *stop_ = nullptr, *retry_ = nullptr;
+    QAction *run_ = nullptr, *pause_ = nullptr, *stop_ = nullptr, *retry_ = nullptr, *record_ = nullptr;
 };
 
 }  // namespace sitewalk::gui

@@ -8,7 +8,6 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QShortcut>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -46,12 +45,7 @@ MissionPanel::MissionPanel(QWidget* parent) : QWidget(parent) {
     spacing_->setValue(1.0);
     spacing_label_ = new QLabel(this);
     spacing_label_->setBuddy(spacing_);
-    // Ctrl+R anywhere in the window: the inspector's hands are on the keyboard, driving.
-    auto* record_key = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_R), this);
-    record_key->setContext(Qt::WindowShortcut);
-    connect(record_key, &QShortcut::activated, this, [this] {
-        if (record_->isEnabled()) record_->click();
-    });
+    // Ctrl+R is the window's Mission ▸ Record route action (MissionControl binds it).
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
     progress_->setValue(0);

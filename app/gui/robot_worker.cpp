@@ -39,7 +39,15 @@ void RobotWorker::connectLink() {
         link_ = std::move(made);
     }
     robot::RobotLink::Listener listener;
+    {
+        const std::lock_guard lock(odometry_mutex_);
+        odometry_.clear();
+    }
     listener.on_state = [this](const robot::RobotState& s) {
+        if (s.stamp.ns != 0) {  // every state, for the odometry at a sweep's firing times
+            const std::lock_guard lock(odometry_mutex_);
+            odometry_.add(s.stamp, s.odom_pose);
+        }
         // Thin out to 20 Hz: the status bar does not need 500 Hz.
         const qint64 now = core::steadyNow().ns;
         if (now - last_state_ns_.load() < 50000000) return;
@@ -58,8 +66,13 @@ void RobotWorker::connectLink() {
     listener.on_sweep = [this, raw](const core::PointCloud& c) {
         auto copy = std::make_shared<const core::PointCloud>(c);
         const core::Pose3 odom = raw->latestState().odom_pose, extrinsic = raw->lidarExtrinsic();
+        SweepOdometry motion;
+        {
+            const std::lock_guard lock(odometry_mutex_);
+            motion = odometry_.forSweep(c);
+        }
         emit sweepReceived(copy, odom * extrinsic);
-        emit sweepArrived(std::move(copy), odom, extrinsic);
+        emit sweepArrived(std::move(copy), odom, extrinsic, motion);
     };
     listener.on_alarm = [this](const std::string& text) { emit alarm(QString::fromStdString(text)); };
     link_->setListener(std::move(listener));

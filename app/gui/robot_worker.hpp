@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 
+#include "app/gui/odometry_history.hpp"
 #include "robot/link/robot_link.hpp"
 
 namespace sitewalk::gui {
@@ -51,10 +52,12 @@ signals:
     // `sensor_pose`: the LiDAR's pose in the odometry frame when the sweep arrived.
     void sweepReceived(std::shared_ptr<const sitewalk::core::PointCloud> sweep,
                        const sitewalk::core::Pose3& sensor_pose);
-    // The same sweep with the robot's odometry (odom <- base) when it arrived and the
-    // LiDAR's mount (base <- lidar), for SLAM. Emitted on the link's thread.
+    // The same sweep with the robot's odometry (odom <- base) when it arrived, the LiDAR's
+    // mount (base <- lidar) and the odometry at the sweep's first, middle and last firing
+    // (from the link's stamped states; empty when the link gives none for that time), for
+    // SLAM. Emitted on the link's thread.
     void sweepArrived(std::shared_ptr<const sitewalk::core::PointCloud> sweep, const sitewalk::core::Pose3& odom_base,
-                      const sitewalk::core::Pose3& lidar_extrinsic);
+                      const sitewalk::core::Pose3& lidar_extrinsic, const sitewalk::gui::SweepOdometry& motion);
     // The camera frame as sent (JPEG and what the source knows), with the odometry when it
     // arrived; emitted on the link's thread, for recording.
     void cameraFrameArrived(std::shared_ptr<const sitewalk::robot::CameraFrame> frame,
@@ -69,6 +72,8 @@ private:
     std::shared_ptr<robot::RobotLink> link_;  // written on the worker thread only
     mutable std::mutex link_mutex_;           // guards link_ for emergencyStopNow()
     std::atomic<qint64> last_state_ns_{0};
+    std::mutex odometry_mutex_;  // the link's state and sweep callbacks may run on two threads
+    OdometryHistory odometry_;
     std::atomic<bool> camera_busy_{false};
     std::atomic<bool> halted_{false};
     QString last_failure_;        // worker thread: the same failure is reported once per 3 s

@@ -30,8 +30,10 @@ VerdictTimeline::VerdictTimeline(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
     setAccessibleName(tr("Verdict timeline"));
     setMaximumHeight(240);  // a strip, not a panel: the dock stays short
+    // paintEvent fills the whole widget: the dock and window behind need no repaint per frame.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     scroll_ = new QScrollBar(Qt::Horizontal, this);
-    connect(scroll_, &QScrollBar::valueChanged, this, qOverload<>(&QWidget::update));
+    connect(scroll_, &QScrollBar::valueChanged, this, &VerdictTimeline::updateStrip);
 }
 
 QColor VerdictTimeline::colourFor(const FrameVerdict& f) {
@@ -56,7 +58,7 @@ void VerdictTimeline::setFrames(std::vector<FrameVerdict> frames) {
     for (int i = 0; i < static_cast<int>(frames_.size()); ++i) position_of_[frames_[i].frame_id] = i;
     if (fit_) zoomToFit();
     updateScrollRange();
-    update();
+    updateStrip();
 }
 
 void VerdictTimeline::upsertFrame(const FrameVerdict& frame) {
@@ -72,7 +74,7 @@ void VerdictTimeline::upsertFrame(const FrameVerdict& frame) {
         if (scroll_->value() >= scroll_->maximum() - static_cast<int>(cell_width_) - 1)
             scroll_->setValue(scroll_->maximum());
     }
-    update();
+    updateStrip();
 }
 
 void VerdictTimeline::setCellWidth(double px) {
@@ -83,7 +85,7 @@ void VerdictTimeline::setCellWidth(double px) {
     const double centre = (scroll_->value() + width() / 2.0) / old;
     updateScrollRange();
     scroll_->setValue(static_cast<int>(centre * cell_width_ - width() / 2.0));
-    update();
+    updateStrip();
 }
 
 void VerdictTimeline::zoomToFit() {
@@ -91,7 +93,7 @@ void VerdictTimeline::zoomToFit() {
     cell_width_ = std::clamp(static_cast<double>(std::max(1, width())) / n, kMinCell, kMaxCell);
     fit_ = true;
     updateScrollRange();
-    update();
+    updateStrip();
 }
 
 void VerdictTimeline::updateScrollRange() {
@@ -99,6 +101,14 @@ void VerdictTimeline::updateScrollRange() {
     scroll_->setRange(0, std::max(0, static_cast<int>(std::ceil(content)) - width()));
     scroll_->setPageStep(std::max(1, width()));
     scroll_->setSingleStep(std::max(1, static_cast<int>(cell_width_)));
+}
+
+void VerdictTimeline::updateStrip() {
+    // Only the cells: update() would repaint the scroll bar below them too (on every new
+    // frame), and the Fusion scroll bar is the costliest thing the GUI thread paints (its
+    // rotated gradient is filled by Qt's raster helper threads, which the GUI thread waits
+    // for; under load that wait reached 50 ms). The scroll bar repaints itself when it changes.
+    update(0, 0, width(), stripHeight());
 }
 
 int VerdictTimeline::stripHeight() const { return height() - scroll_->sizeHint().height(); }
@@ -119,14 +129,14 @@ void VerdictTimeline::selectFrame(core::Id frame_id, bool emit_signal) {
     selected_ = frame_id;
     const auto it = position_of_.find(frame_id);
     if (it != position_of_.end()) ensureVisible(it->second);
-    update();
+    updateStrip();
     if (emit_signal) emit frameSelected(frame_id);
 }
 
 void VerdictTimeline::paintEvent(QPaintEvent*) {
     QPainter p(this);
     const int h = stripHeight();
-    p.fillRect(QRect(0, 0, width(), h), palette().base());
+    p.fillRect(rect(), palette().base());
     const int n = static_cast<int>(frames_.size());
     if (n == 0) {
         p.setPen(palette().color(QPalette::PlaceholderText));
@@ -230,7 +240,7 @@ void VerdictTimeline::wheelEvent(QWheelEvent* event) {
         fit_ = false;
         updateScrollRange();
         scroll_->setValue(static_cast<int>(frame_at * cell_width_ - x));
-        update();
+        updateStrip();
     } else {
         scroll_->setValue(scroll_->value() - static_cast<int>(steps * std::max(20.0, cell_width_ * 5)));
     }

@@ -53,6 +53,7 @@ protected:
     bool event(QEvent* event) override;
 
 private:
+    void updateStrip();
     void updateScrollRange();
     int stripHeight() const;
     void ensureVisible(int position);

@@ -3,6 +3,8 @@
 // glove-sized controls, and the main actions reachable from the keyboard.
 #include <gtest/gtest.h>
 
+#include <QRegularExpression>
+
 #include <iostream>
 
 #include <QAction>
@@ -198,6 +200,31 @@ TEST(FieldUse, every_main_action_has_its_own_shortcut) {
         EXPECT_TRUE(!a->shortcut().isEmpty() || in_menus.contains(a)) << a->text().toStdString();
         EXPECT_TRUE(in_menus.contains(a)) << a->text().toStdString() << " is in no menu";
     }
+}
+
+// Help ▸ Keyboard shortcuts lists every key of the Robot and Mission menus, Record route
+// (Ctrl+R) among them, and Record route is in the Mission menu.
+TEST(FieldUse, the_shortcut_list_names_every_robot_and_mission_key_record_route_included) {
+    test::app();
+    MainWindow w(quietServices());
+    const QString help = w.shortcutsText();
+    QAction* record = nullptr;
+    int keys = 0;
+    for (QAction* m : w.menuBar()->actions()) {
+        if (!m->menu() || (m->menu()->objectName() != "robotMenu" && m->menu()->objectName() != "missionMenu")) continue;
+        for (QAction* a : m->menu()->actions()) {
+            if (a->shortcut().isEmpty()) continue;
+            ++keys;
+            const QString key = a->shortcut().toString(QKeySequence::NativeText);
+            EXPECT_TRUE(help.contains(QRegularExpression("(^|[ >/])" + QRegularExpression::escape(key) + "($|[ <])")))
+                << key.toStdString() << " (" << a->text().toStdString() << ") is not in Help > Keyboard shortcuts";
+            if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_R)) record = a;
+        }
+    }
+    EXPECT_GE(keys, 9) << "Robot and Mission menu keys (estop, connect, stand, teleop, run, pause, stop, record)";
+    ASSERT_NE(record, nullptr) << "Record route (Ctrl+R) is in the Mission menu";
+    EXPECT_TRUE(record->isCheckable());
+    EXPECT_TRUE(QString(record->text()).remove('&').contains("record", Qt::CaseInsensitive)) << record->text().toStdString();
 }
 
 TEST(FieldUse, shortcuts_trigger_the_main_actions) {

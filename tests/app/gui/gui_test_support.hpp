@@ -4,9 +4,11 @@
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QImage>
 #include <QString>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <cstdlib>
 #include <functional>
 #include <set>
@@ -40,11 +42,22 @@ inline bool haveDisplay() {
 #define SITEWALK_REQUIRE_DISPLAY() \
     ASSERT_TRUE(::sitewalk::gui::test::haveDisplay()) << "needs an X display: run the tests with scripts/test.sh or under xvfb-run"
 
-// Processes events until `done` is true or `ms` pass; returns done().
+// Runs the event loop until `done` is true or `ms` pass; returns done(). The loop sleeps
+// between events as the application's own does (a processEvents() spin would hold a CPU at
+// 100 %, starving the workers and the GUI thread's own helpers on a loaded machine); `done`
+// is checked every 5 ms.
 inline bool waitFor(const std::function<bool()>& done, int ms = 10000) {
+    if (done()) return true;
     QElapsedTimer t;
     t.start();
-    while (!done() && t.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 20);
+    QEventLoop loop;
+    QTimer check;
+    check.setInterval(5);
+    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+        if (done() || t.elapsed() >= ms) loop.quit();
+    });
+    check.start();
+    loop.exec();
     return done();
 }
 
