@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -118,6 +119,73 @@ nlohmann::json accuracy(const Run& run, const sim::SimSequence& seq, bool loop_c
     return j;
 }
 
+// The pose graph against the simulator's truth: each edge's measurement vs the true relative
+// pose of its two keyframes' sensors, and the keyframes' final poses vs truth (map frame).
+nlohmann::json graphCheck(const slam::SlamSystem& system, const sim::SimSequence& seq, const Pose3& map_in_world,
+                          bool print) {
+    nlohmann::json j;
+    const slam::PoseGraph& g = system.poseGraph();
+    const std::vector<Timestamp> stamps = system.keyframeStamps();
+    if (stamps.size() != g.size() || stamps.empty()) return j;
+    const Pose3 E = seq.lidarExtrinsic();
+    std::vector<Pose3> truth;
+    for (const Timestamp t : stamps) truth.push_back(map_in_world.inverse() * seq.gtBasePoseAt(t) * E);
+    Eigen::Matrix<double, 6, 1> odom_sq = Eigen::Matrix<double, 6, 1>::Zero();
+    int odom_n = 0, loops_right = 0, loops_wrong = 0, active_wrong = 0, off_right = 0;
+    auto& loops = j["loops"] = nlohmann::json::array();
+    for (const auto& e : g.edges()) {
+        const Pose3 gt = truth[static_cast<std::size_t>(e.from)].inverse() * truth[static_cast<std::size_t>(e.to)];
+        const core::Vector6d err = core::log(gt.inverse() * e.measurement);
+        if (!e.loop) {
+            odom_sq += err.cwiseAbs2();
+            ++odom_n;
+            continue;
+        }
+        const double et = err.head<3>().norm(), er = err.tail<3>().norm();
+        const bool wrong = et > 0.15 || er > 0.03;
+        (wrong ? loops_wrong : loops_right)++;
+        if (wrong && e.active) ++active_wrong;
+        if (!wrong && !e.active) ++off_right;
+        const double chi2 = g.chi2(e);
+        // truth's correction: how far the graph's estimate before the loop was from the loop
+        nlohmann::json row = {{"from", e.from}, {"to", e.to}, {"active", e.active},
+                              {"err_t_m", et}, {"err_r_deg", er * 180 / M_PI},
+                              {"err_xyz_m", {err(0), err(1), err(2)}},
+                              {"err_rot_deg", {err(3) * 180 / M_PI, err(4) * 180 / M_PI, err(5) * 180 / M_PI}},
+                              {"info_sqrt_t", {std::sqrt(e.information(0, 0)), std::sqrt(e.information(1, 1)), std::sqrt(e.information(2, 2))}},
+                              {"chi2_final", chi2}};
+        if (print) std::fprintf(stderr, "loop edge: %s\n", row.dump().c_str());
+        loops.push_back(std::move(row));
+    }
+    if (odom_n) {
+        const Eigen::Matrix<double, 6, 1> rms = (odom_sq / odom_n).cwiseSqrt();
+        j["odometry_edge_rms"] = {{"t_m", {rms(0), rms(1), rms(2)}}, {"r_rad", {rms(3), rms(4), rms(5)}}, {"edges", odom_n}};
+    }
+    double se = 0;
+    for (std::size_t i = 0; i < truth.size(); ++i) se += (g.pose(static_cast<int>(i)).translation() - truth[i].translation()).squaredNorm();
+    j["keyframe_ate_m"] = std::sqrt(se / static_cast<double>(truth.size()));
+    if (const char* path = std::getenv("SITEWALK_BENCH_KEYFRAMES")) {
+        // Per keyframe: truth, odometry-only and graph positions (map frame), for plots
+        std::ofstream out(path);
+        out << "id,stamp,gt_x,gt_y,gt_z,gt_yaw,odom_x,odom_y,odom_z,odom_yaw,graph_x,graph_y,graph_z,graph_yaw\n";
+        auto yaw = [](const Pose3& p) { return std::atan2(p.rotation()(1, 0), p.rotation()(0, 0)); };
+        for (std::size_t i = 0; i < truth.size(); ++i) {
+            const auto odom = system.odometryPoseAt(stamps[i]);
+            const Pose3 o = odom ? *odom * E : Pose3::Identity();
+            const Pose3& gp = g.pose(static_cast<int>(i));
+            out << i << ',' << stamps[i].seconds();
+            for (const Pose3* p : {static_cast<const Pose3*>(&truth[i]), &o, &gp})
+                out << ',' << p->translation().x() << ',' << p->translation().y() << ',' << p->translation().z() << ',' << yaw(*p);
+            out << '\n';
+        }
+    }
+    j["loops_right"] = loops_right;
+    j["loops_wrong"] = loops_wrong;
+    j["wrong_left_active"] = active_wrong;
+    j["right_switched_off"] = off_right;
+    return j;
+}
+
 std::uintmax_t folderBytes(const std::filesystem::path& dir) {
     std::uintmax_t total = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -127,7 +195,31 @@ std::uintmax_t folderBytes(const std::filesystem::path& dir) {
 
 // Localization on the saved map, with a kidnap: at `cut_s` the robot is carried `jump_s`
 // of route further on (the sweeps switch to a second walk that started earlier).
-nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& dir, const Pose3& map_in_world) {
+// The saved map's own error at a true position (map frame): that of the mapping run's keyframe
+// whose true position is nearest. Localization on a drifted map is right when it is off by this.
+struct MapError {
+    std::vector<Eigen::Vector3d> truth, error;
+    Eigen::Vector3d at(const Eigen::Vector3d& p) const {
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < truth.size(); ++i)
+            if ((truth[i] - p).squaredNorm() < (truth[best] - p).squaredNorm()) best = i;
+        return truth.empty() ? Eigen::Vector3d::Zero() : error[best];
+    }
+};
+
+MapError mapError(const slam::SlamSystem& system, const sim::SimSequence& seq, const Pose3& map_in_world) {
+    MapError m;
+    const std::vector<Timestamp> stamps = system.keyframeStamps();
+    const std::vector<Pose3> poses = system.keyframePoses();
+    for (std::size_t i = 0; i < stamps.size() && i < poses.size(); ++i) {
+        m.truth.push_back((map_in_world.inverse() * seq.gtBasePoseAt(stamps[i])).translation());
+        m.error.push_back(poses[i].translation() - m.truth.back());
+    }
+    return m;
+}
+
+nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& dir, const Pose3& map_in_world,
+                         const MapError& map_error) {
     nlohmann::json j;
     slam::SlamSystem loc;
     std::string error;
@@ -147,7 +239,7 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
     after_cfg.max_duration_s = end_s - cut_s + jump_s;
     sim::SimSequence before(sim::loadSceneShared(scene), before_cfg), after(sim::loadSceneShared(scene), after_cfg);
     const Timestamp cut = Timestamp::fromSeconds(1.0 + cut_s);
-    std::vector<double> err_before, err_after, reloc_ms, reloc_err;
+    std::vector<double> err_before, err_after, reloc_ms, reloc_err, reloc_err_map, err_after_map;
     double lost_at = -1, recovered_at = -1;
     std::string lost_note;
     const std::uint64_t version = loc.mapVersion();
@@ -176,9 +268,11 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
         if (!u.processed) continue;
         const Pose3 gt = map_in_world.inverse() * truth.gtBasePoseAt(u.stamp);
         const double e = (u.pose.translation() - gt.translation()).norm();
-        if (u.relocalized) reloc_err.push_back(e);
+        // Against where the saved map has this place (its own drift taken out)
+        const double em = (u.pose.translation() - gt.translation() - map_error.at(gt.translation())).norm();
+        if (u.relocalized) reloc_err.push_back(e), reloc_err_map.push_back(em);
         if (!kidnapped) err_before.push_back(e);
-        if (recovered_at >= 0 && since > recovered_at + 1.0) err_after.push_back(e);
+        if (recovered_at >= 0 && since > recovered_at + 1.0) err_after.push_back(e), err_after_map.push_back(em);
     }
     j["kidnap_after_s"] = cut_s;
     j["carried_along_route_s"] = jump_s;
@@ -189,13 +283,16 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
     j["relocalization_ms"] = reloc_ms;
     j["relocalization_error_m"] = reloc_err;  // pose error right after each relocalization
     j["localization_error_after_m"] = {{"median", percentile(err_after, 0.5)}, {"p95", percentile(err_after, 0.95)}};
+    j["relocalization_error_vs_map_m"] = reloc_err_map;
+    j["localization_error_after_vs_map_m"] = {{"median", percentile(err_after_map, 0.5)},
+                                              {"p95", percentile(err_after_map, 0.95)}};
     j["map_unchanged"] = loc.mapVersion() == version;
     j["relocalizations"] = loc.stats().relocalizations;
     return j;
 }
 
 // One run; its trajectory with and without the loop-closure corrections.
-nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotropic_loops) {
+nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotropic_loops, bool print_loops) {
     nlohmann::json j;
     sim::SimSequenceConfig cfg;
     cfg.max_duration_s = max_s;
@@ -222,6 +319,7 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotr
     const double a = j["with_loop_closure"].value("end_drift_m", 0.0), b = j["without_loop_closure"].value("end_drift_m", 0.0);
     j["end_drift_ratio"] = b > 0 ? a / b : 0.0;
     if (with.stamps.empty()) return j;
+    j["graph_check"] = graphCheck(*with.system, seq, seq.gtBasePoseAt(with.stamps.front()), print_loops);
     // Maps of the loop-closed run: build cost and size, then the files
     double t0 = threadCpuMs();
     const auto tree = with.system->octoMap();
@@ -235,7 +333,8 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotr
     t0 = threadCpuMs();
     if (with.system->saveMap(dir, &error)) {
         j["saved_map"] = {{"save_ms", threadCpuMs() - t0}, {"bytes", folderBytes(dir)}};
-        j["localization_with_kidnap"] = kidnapRun(scene, dir, seq.gtBasePoseAt(with.stamps.front()));
+        j["localization_with_kidnap"] = kidnapRun(scene, dir, seq.gtBasePoseAt(with.stamps.front()),
+                                                        mapError(*with.system, seq, seq.gtBasePoseAt(with.stamps.front())));
     } else {
         j["saved_map"] = {{"error", error}};
     }
@@ -243,10 +342,12 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotr
     return j;
 }
 
-nlohmann::json longRun(const std::string& scene, double minutes, double every_s) {
+nlohmann::json longRun(const std::string& scene, double minutes, double every_s, int columns) {
     nlohmann::json j;
     sim::SimSequenceConfig cfg;
     cfg.max_duration_s = minutes * 60 + 2;
+    // Fewer LiDAR columns make the simulator's raycasting (most of the wall time) cheaper
+    if (columns > 0) cfg.sim.lidar_config.columns = columns;
     sim::SimSequence seq(sim::loadSceneShared(scene), cfg);
     auto driver = std::make_unique<LoopingRoute>(seq.scene().route, cfg.follower);
     const LoopingRoute* laps = driver.get();
@@ -256,13 +357,14 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s)
     slam::SlamSystem system(c);
     const auto wall0 = std::chrono::steady_clock::now();
     std::vector<double> ms;
-    double next_report = every_s, t_first = -1;
+    double next_report = every_s, t_first = -1, slam_ms = 0;
     Pose3 map_in_world = Pose3::Identity();
     auto& samples = j["samples"] = nlohmann::json::array();
     while (auto s = seq.next()) {
         const double t0 = threadCpuMs();
         const slam::SlamUpdate u = system.processSweep(s->sweep.cloud);
         ms.push_back(threadCpuMs() - t0);
+        slam_ms += ms.back();
         if (u.processed && t_first < 0) t_first = u.stamp.seconds(), map_in_world = seq.gtBasePoseAt(u.stamp);
         const double sim_s = s->sweep.cloud.stamp.seconds() - 1.0;
         if (sim_s < next_report) continue;
@@ -270,7 +372,10 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s)
         const auto [rss, peak] = rssMb();
         const Pose3 gt = map_in_world.inverse() * seq.gtBasePoseAt(u.stamp);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        const auto odom = system.odometryPoseAt(u.stamp);
         nlohmann::json row = {{"sim_s", sim_s},          {"wall_s", wall},
+                              {"slam_cpu_s", slam_ms / 1000.0},
+                              {"odometry_error_m", odom ? (odom->translation() - gt.translation()).norm() : -1.0},
                               {"rss_mb", rss},           {"peak_rss_mb", peak},
                               {"laps", laps->laps()},    {"error_m", (u.pose.translation() - gt.translation()).norm()},
                               {"state", slam::toString(u.state)}, {"loops_accepted", system.stats().loops_accepted},
@@ -282,6 +387,8 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s)
     j["scene"] = scene;
     j["minutes"] = minutes;
     j["laps"] = laps->laps();
+    j["lidar_columns"] = cfg.sim.lidar_config.columns;
+    j["slam_cpu_s"] = slam_ms / 1000.0;
     j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     j["median_ms"] = percentile(ms, 0.5);
     j["p95_ms"] = percentile(ms, 0.95);
@@ -301,16 +408,18 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s)
 nlohmann::json benchSlamBackend(const QStringList& args) {
     std::string scene = "corridor";
     double max_s = 900, long_minutes = 0, every = 60;
+    int long_columns = 0;
     for (int i = 0; i + 1 < args.size(); ++i) {
         if (args[i] == "--backend-scene") scene = args[i + 1].toStdString();
         if (args[i] == "--backend-seconds") max_s = args[i + 1].toDouble();
         if (args[i] == "--long-minutes") long_minutes = args[i + 1].toDouble();
+        if (args[i] == "--long-columns") long_columns = args[i + 1].toInt();
         if (args[i] == "--report-every") every = std::max(1.0, args[i + 1].toDouble());
     }
     nlohmann::json out;
     try {
-        if (!args.contains("--no-loop-run")) out["loop_closure"] = loopClosureRun(scene, max_s, args.contains("--isotropic-loops"));
-        if (long_minutes > 0) out["long_run"] = longRun(scene, long_minutes, every);
+        if (!args.contains("--no-loop-run")) out["loop_closure"] = loopClosureRun(scene, max_s, args.contains("--isotropic-loops"), args.contains("--print-loops"));
+        if (long_minutes > 0) out["long_run"] = longRun(scene, long_minutes, every, long_columns);
     } catch (const std::exception& e) {
         out["error"] = e.what();
     }

@@ -174,9 +174,11 @@ void SlamSystem::addKeyframe(const OdometryResult& r) {
         e.from = k.id - 1;
         e.to = k.id;
         e.measurement = keyframes_.back().odom_pose.inverse() * r.pose;
+        const double turn = Eigen::AngleAxisd(e.measurement.rotation()).angle();
         e.information = chain_broken_ ? information(config_.break_sigma_t, config_.break_sigma_r)
                         : relocalized_edge_ ? information(config_.loop_sigma_t, config_.loop_sigma_r)
-                                            : information(config_.odom_sigma_t, config_.odom_sigma_r);
+                                            : information(config_.odom_sigma_t + config_.odom_sigma_t_per_rad * turn,
+                                                          config_.odom_sigma_r + config_.odom_sigma_r_per_rad * turn);
         graph_.addEdge(e);
     }
     chain_broken_ = relocalized_edge_ = false;

@@ -18,6 +18,12 @@ Points transformed(const Points& points, const Pose3& T) {
 constexpr std::size_t kMaxQueuedSearches = 8;       // older searches give way to newer ones
 constexpr std::size_t kRebuildPointsPerSweep = 60000;  // display map rebuild slice
 constexpr double kLoopInformationFloor = 0.05;    // share of information along a free direction
+// The display map's budget: past kDisplayVoxelLimit voxels (drift on long runs puts the same
+// walls into new voxels lap after lap) it is rebuilt from at most kDisplayPointsBudget
+// keyframe points, the older keyframes' clouds thinned (every n-th point), the newest whole.
+constexpr std::size_t kDisplayVoxelLimit = 300000;
+constexpr std::size_t kDisplayPointsBudget = 300000;
+constexpr int kDisplayKeepNewest = 20;             // keyframes never thinned
 
 }  // namespace
 
@@ -49,6 +55,11 @@ void SlamSystem::queueLoopSearch(const Keyframe& k, const ScanContext& descripto
 bool SlamSystem::stepBackEnd() {
     const bool closed = config_.loop_closure && stepLoopClosure();
     enforceCloudBudget();
+    if (rebuild_next_ < 0 && point_map_.size() > kDisplayVoxelLimit) {
+        rebuild_next_ = 0;
+        rebuild_end_ = static_cast<int>(keyframes_.size());
+        rebuild_map_ = PointMap(config_.display_voxel);
+    }
     stepMapRebuild();
     return closed;
 }
@@ -58,7 +69,6 @@ bool SlamSystem::stepBackEnd() {
 void SlamSystem::enforceCloudBudget() {
     std::size_t total = 0;
     for (const Keyframe& k : keyframes_) total += k.cloud.size();
-    bool dropped = false;
     const int keep_newest = 2;  // a queued loop search holds its own copy of its cloud
     while (total > config_.keyframe_points_budget) {
         int victim = -1;
@@ -78,14 +88,9 @@ void SlamSystem::enforceCloudBudget() {
         total -= k.cloud.size();
         Points().swap(k.cloud);
         loops_.forget(victim);
-        dropped = true;
     }
-    // The dropped clouds' points leave the display map with the next rebuild
-    if (dropped && rebuild_next_ < 0) {
-        rebuild_next_ = 0;
-        rebuild_end_ = static_cast<int>(keyframes_.size());
-        rebuild_map_ = PointMap(config_.display_voxel);
-    }
+    // The dropped clouds' points stay on the display map (a kept cloud stands next to each)
+    // until the next rebuild: rebuilding for every drop reset the viewers every few seconds.
 }
 
 // One ICP check per call: the oldest queued keyframe's next candidate.
@@ -131,6 +136,12 @@ bool SlamSystem::stepLoopClosure() {
                                               kLoopInformationFloor)
                             : loopInformation(Eigen::Matrix3d::Identity() / 3.0, config_.loop_sigma_t,
                                               config_.loop_sigma_r, 1.0);
+        // Heading from sigma_r, roll and pitch (about the current sensor's level axes) weaker
+        const Eigen::Vector3d up = graph_.pose(p.keyframe).rotation().transpose() * Eigen::Vector3d::UnitZ();
+        const Eigen::Matrix3d yaw_part = up * up.transpose();
+        e.information.bottomRightCorner<3, 3>() =
+            yaw_part / (config_.loop_sigma_r * config_.loop_sigma_r) +
+            (Eigen::Matrix3d::Identity() - yaw_part) / (config_.loop_sigma_tilt * config_.loop_sigma_tilt);
         graph_.addEdge(e);
         const OptimizeReport rep = graph_.optimize();
         stats_.loops_rejected += rep.rejected_loops;
@@ -159,11 +170,23 @@ void SlamSystem::addToPointMap(const Keyframe& k) {
 // sweep; the finished map replaces the shown one (viewers get one reset delta).
 void SlamSystem::stepMapRebuild() {
     if (rebuild_next_ < 0) return;
+    // Thinning of the older clouds so all of them together fit the display budget
+    const int newest_from = rebuild_end_ - kDisplayKeepNewest;
+    std::size_t old_points = 0, new_points = 0;
+    for (int i = 0; i < rebuild_end_; ++i) (i < newest_from ? old_points : new_points) += keyframes_[static_cast<std::size_t>(i)].cloud.size();
+    const std::size_t room = kDisplayPointsBudget > new_points ? kDisplayPointsBudget - new_points : 1;
+    const std::size_t stride = std::max<std::size_t>(1, (old_points + room - 1) / room);
     std::size_t budget = kRebuildPointsPerSweep;
     while (rebuild_next_ < rebuild_end_ && budget > 0) {
-        const Keyframe& k = keyframes_[static_cast<std::size_t>(rebuild_next_++)];
+        const int id = rebuild_next_++;
+        const Keyframe& k = keyframes_[static_cast<std::size_t>(id)];
         if (k.cloud.empty()) continue;
-        rebuild_map_.add(transformed(k.cloud, graph_.pose(k.id)));
+        const Pose3& T = graph_.pose(k.id);
+        const std::size_t step = id < newest_from ? stride : 1;
+        Points pts;
+        pts.reserve(k.cloud.size() / step + 1);
+        for (std::size_t i = 0; i < k.cloud.size(); i += step) pts.push_back(T * k.cloud[i]);
+        rebuild_map_.add(pts);
         budget -= std::min(budget, k.cloud.size());
     }
     if (rebuild_next_ < rebuild_end_) return;

@@ -17,6 +17,12 @@ std::vector<Pose3> SlamSystem::keyframePoses() const {
     return out;
 }
 
+std::vector<Timestamp> SlamSystem::keyframeStamps() const {
+    std::vector<Timestamp> out;
+    for (const Keyframe& k : keyframes_) out.push_back(k.stamp);
+    return out;
+}
+
 // Clouds and sensor poses the grid and OctoMap are built from. Localization mode has no
 // keyframe clouds: each saved place sees the loaded points within range.
 static void mapSources(const std::vector<Keyframe>& kfs, const PoseGraph& graph,

@@ -7,6 +7,7 @@
 #include "core/slam/loop_closure.hpp"
 #include "core/slam/pose_graph.hpp"
 #include "core/slam/scan_context.hpp"
+#include "core/slam/slam_system.hpp"
 #include "synthetic_scene.hpp"
 
 namespace sitewalk::core::slam {
@@ -223,6 +224,48 @@ TEST(PoseGraph, an_injected_wrong_loop_is_rejected_while_right_loops_close) {
     for (std::size_t i = 0; i < c.truth.size(); ++i)
         worst = std::max(worst, (c.graph.pose(static_cast<int>(i)).translation() - c.truth[i].translation()).norm());
     EXPECT_LT(worst, 0.15);
+}
+
+// The corridor's end: 10 m out, back, then an in-place turn whose odometry loses 9 degrees of
+// heading (as LiDAR odometry does in turns). Keyframe edges carry SlamSystem's information,
+// weaker the more the edge turns; the right loop that undoes the turn's heading error is kept.
+TEST(PoseGraph, a_right_loop_that_undoes_an_in_place_turns_heading_error_is_kept) {
+    SlamConfig sc;
+    auto edgeInfo = [&](const Pose3& m) {
+        const double turn = Eigen::AngleAxisd(m.rotation()).angle();
+        return info(sc.odom_sigma_t + sc.odom_sigma_t_per_rad * turn, sc.odom_sigma_r + sc.odom_sigma_r_per_rad * turn);
+    };
+    PoseGraph g;
+    std::vector<Pose3> truth{Pose3::Identity()};
+    Pose3 est = Pose3::Identity();
+    g.addNode(est);
+    auto step = [&](double forward, double turn, double heading_error) {
+        Pose3 t = Pose3::Identity();
+        t.translation() = Eigen::Vector3d(forward, 0, 0);
+        t.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        Pose3 m = t;
+        m.linear() = Eigen::AngleAxisd(turn + heading_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        truth.push_back(truth.back() * t);
+        est = est * m;
+        const int i = g.addNode(est);
+        g.addEdge({i - 1, i, m, edgeInfo(m), false, true});
+    };
+    for (int i = 0; i < 20; ++i) step(0.5, 0, 0);
+    for (int i = 0; i < 8; ++i) step(0, M_PI / 8, 0);  // the far end's turn, tracked well
+    for (int i = 0; i < 20; ++i) step(0.5, 0, 0);
+    for (int i = 0; i < 8; ++i) step(0, M_PI / 8, -0.157 / 8);  // 9 degrees lost in the last turn
+    const int last = static_cast<int>(g.size()) - 1;
+    auto loop = [&](int a, int b) {
+        g.addEdge({a, b, truth[static_cast<std::size_t>(a)].inverse() * truth[static_cast<std::size_t>(b)],
+                   info(sc.loop_sigma_t, sc.loop_sigma_r), true, true});
+    };
+    for (int k = 2; k <= 18; k += 4) loop(k, 56 - k - 8);  // the way back passes the way out
+    loop(0, last);
+    g.optimize();
+    EXPECT_TRUE(g.edges().back().active);
+    const Pose3 d = truth.back().inverse() * g.pose(last);
+    EXPECT_LT(Eigen::AngleAxisd(d.rotation()).angle(), 0.02);
+    EXPECT_LT(d.translation().norm(), 0.05);
 }
 
 }  // namespace
