@@ -1,6 +1,7 @@
 # Each subcommand is one file, listed in commands.cpp.
 add_executable(sitewalk-cli
   main.cpp
+  cli_text.cpp
   commands.cpp
   cmd_info.cpp
   bench.cpp
@@ -29,4 +30,12 @@ target_link_libraries(sitewalk-cli PRIVATE sitewalk::pcl_registration sitewalk::
                       sitewalk::pcl_kdtree sitewalk::pcl_common)
 target_link_libraries(sitewalk-cli PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)  # bench pipeline frames
 sitewalk_target_options(sitewalk-cli)
+
+# The CLI's messages in Spanish (SITEWALK_LANG=es or a Spanish locale), compiled into the
+# program's resources under :/i18n/. `update_translations` refreshes the .ts from the sources.
+# lupdate looks only in our own headers: following Eigen's and PCL's takes it 15 minutes.
+qt_add_translations(sitewalk-cli
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/sitewalk_cli_es.ts
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+  LUPDATE_OPTIONS -no-obsolete -locations none)
 install(TARGETS sitewalk-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,4 +1,5 @@
 #include "app/cli/analysis_options.hpp"
+#include "app/cli/cli_text.hpp"
 
 #include <QCoreApplication>
 
@@ -6,7 +7,6 @@
 
 namespace sitewalk::cli {
 
-static QString tr(const char* s) { return QCoreApplication::translate("sitewalk-cli analysis", s); }
 
 void addAnalysisOptions(QCommandLineParser& p) {
     p.addOption({"endpoint", tr("The Ollama server (default http://127.0.0.1:11434)."), "URL", "http://127.0.0.1:11434"});

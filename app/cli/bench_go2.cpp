@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "app/cli/cli_text.hpp"
 #include "app/cli/bench.hpp"
 #include "robot/go2/point_cloud2_decoder.hpp"
 
@@ -44,7 +45,6 @@ void fill(std::vector<std::uint8_t>& data, const Layout& l, std::uint32_t n) {
 }  // namespace
 
 int benchGo2(const QStringList& args) {
-    auto tr = [](const char* s) { return QCoreApplication::translate("sitewalk-cli bench go2", s); };
     QCommandLineParser p;
     p.setApplicationDescription(tr("PointCloud2 decoding speed for the Go2's LiDAR layouts."));
     p.addHelpOption();

@@ -15,12 +15,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ai/stages/analysis_session.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/bench.hpp"
 #include "core/store/inspection_store.hpp"
 
 namespace sitewalk::cli {
 
-static QString tr(const char* s) { return QCoreApplication::translate("sitewalk-cli bench pipeline", s); }
 
 static QString findFakeOllama() {
     if (const QString env = qEnvironmentVariable("SITEWALK_FAKE_OLLAMA"); !env.isEmpty()) return env;

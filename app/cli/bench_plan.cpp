@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "app/cli/cli_text.hpp"
 #include "app/cli/thread_clock.hpp"
 #include "app/common/load_average.hpp"
 #include "app/cli/bench.hpp"
@@ -54,7 +55,6 @@ Costmap2D randomGrid(int n, double fraction, std::uint32_t seed) {
 }  // namespace
 
 int benchPlan(const QStringList& args) {
-    auto tr = [](const char* s) { return QCoreApplication::translate("sitewalk-cli bench plan", s); };
     QCommandLineParser p;
     p.setApplicationDescription(tr("Global planner time, corner to corner, on random grids at 5 cm."));
     p.addHelpOption();

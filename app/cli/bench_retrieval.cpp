@@ -8,13 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "ai/retrieval/query_set.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/bench.hpp"
 #include "core/types/data_paths.hpp"
 
 namespace sitewalk::cli {
 
 int benchRetrieval(const QStringList& args) {
-    auto tr = [](const char* s) { return QCoreApplication::translate("sitewalk-cli bench retrieval", s); };
     QCommandLineParser p;
     p.setApplicationDescription(tr("Recall@k and latency of regulation retrieval on the labelled query set."));
     p.addHelpOption();

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "ai/video/frame_selector.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/bench.hpp"
 #include "robot/sim/scene_loader.hpp"
 #include "robot/sim/sim_mission.hpp"
@@ -57,7 +58,6 @@ SceneResult runScene(const std::string& name, double fps, int width, const ai::v
 }  // namespace
 
 int benchSelection(const QStringList& args) {
-    auto tr = [](const char* s) { return QCoreApplication::translate("sitewalk-cli bench selection", s); };
     QCommandLineParser p;
     p.setApplicationDescription(tr("VLM calls saved by frame selection on the simulated scenes, and hazard coverage."));
     p.addHelpOption();

@@ -8,13 +8,13 @@
 
 #include "ai/ollama/ollama_config.hpp"
 #include "ai/video/frame_extractor.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/analysis_options.hpp"
 #include "app/cli/command.hpp"
 #include "core/store/inspection_store.hpp"
 
 namespace sitewalk::cli {
 
-static QString tr(const char* s) { return QCoreApplication::translate("sitewalk-cli analyze", s); }
 
 static void say(const QString& line) {
     std::printf("%s\n", qPrintable(line));

@@ -7,13 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "ai/eval/inspection_eval.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
 
 namespace sitewalk::cli {
 
 namespace {
 
-QString tr(const char* s) { return QCoreApplication::translate("sitewalk-cli eval", s); }
 
 nlohmann::json scoreJson(const ai::eval::ScenarioScore& s) {
     const auto& m = s.matrix;

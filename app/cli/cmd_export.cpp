@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
 #include "core/review/exporter.hpp"
 #include "core/review/json_import.hpp"
@@ -13,12 +14,12 @@ namespace sitewalk::cli {
 namespace {
 
 // "Exporting  42%" on one line of stderr, redrawn in place on a terminal.
-core::review::ProgressFn progressPrinter(const char* verb, bool quiet) {
+core::review::ProgressFn progressPrinter(const QString& verb, bool quiet) {
     if (quiet) return {};
-    return [verb, last = -1](int done, int total) mutable {
+    return [verb = verb.toStdString(), last = -1](int done, int total) mutable {
         const int pct = total > 0 ? 100 * done / total : 100;
         if (pct != last) {
-            std::fprintf(stderr, "\r%s %3d%%", verb, pct);
+            std::fprintf(stderr, "\r%s %3d%%", verb.c_str(), pct);
             if (pct >= 100) std::fprintf(stderr, "\n");
             last = pct;
         }
@@ -30,17 +31,17 @@ core::review::ProgressFn progressPrinter(const char* verb, bool quiet) {
 
 int runExport(const QStringList& args) {
     QCommandLineParser p;
-    p.setApplicationDescription("Export an inspection as a report (pdf, html, md), a checklist (csv) or "
-                                "its full trace (json).");
+    p.setApplicationDescription(tr("Export an inspection as a report (pdf, html, md), a checklist (csv) or "
+                                "its full trace (json)."));
     p.addHelpOption();
-    p.addPositionalArgument("DIR", "The inspection folder.");
-    p.addOption({"format", "pdf, html, md, json or csv (default: from the --out extension).", "FORMAT"});
-    p.addOption({"out", "The file to write.", "FILE"});
-    p.addOption({"no-images", "JSON only: leave the frame images out (the file can't restore frames)."});
-    p.addOption({"quiet", "No progress on stderr."});
+    p.addPositionalArgument("DIR", tr("The inspection folder."));
+    p.addOption({"format", tr("pdf, html, md, json or csv (default: from the --out extension)."), "FORMAT"});
+    p.addOption({"out", tr("The file to write."), "FILE"});
+    p.addOption({"no-images", tr("JSON only: leave the frame images out (the file can't restore frames).")});
+    p.addOption({"quiet", tr("No progress on stderr.")});
     p.process(QStringList{"sitewalk-cli export"} + args);
     if (p.positionalArguments().size() != 1 || !p.isSet("out")) {
-        std::fprintf(stderr, "sitewalk-cli export: give one inspection folder and --out FILE. See --help.\n");
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli export: give one inspection folder and --out FILE. See --help.")));
         return 2;
     }
     std::string fmt = p.value("format").toStdString();
@@ -48,17 +49,21 @@ int runExport(const QStringList& args) {
     if (fmt.empty() && out.has_extension()) fmt = out.extension().string().substr(1);
     const auto format = core::review::parseExportFormat(fmt);
     if (!format) {
-        std::fprintf(stderr, "sitewalk-cli export: unknown format '%s'. Use pdf, html, md, json or csv.\n", fmt.c_str());
+        std::fprintf(stderr, "%s\n",
+                     qPrintable(tr("sitewalk-cli export: unknown format '%1'. Use pdf, html, md, json or csv.")
+                                    .arg(QString::fromStdString(fmt))));
         return 2;
     }
     try {
         core::review::ExportOptions options;
         options.embed_images = !p.isSet("no-images");
         core::review::exportInspection(p.positionalArguments()[0].toStdString(), *format, out,
-                                       progressPrinter("Exporting", p.isSet("quiet")), options);
+                                       progressPrinter(tr("Exporting"), p.isSet("quiet")), options);
         if (!p.isSet("quiet"))
-            std::fprintf(stderr, "Wrote %s (%ju bytes)\n", out.c_str(),
-                         static_cast<std::uintmax_t>(std::filesystem::file_size(out)));
+            std::fprintf(stderr, "%s\n",
+                         qPrintable(tr("Wrote %1 (%2 bytes)")
+                                        .arg(QString::fromStdString(out.string()))
+                                        .arg(static_cast<qulonglong>(std::filesystem::file_size(out)))));
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "\nsitewalk-cli export: %s\n", e.what());
@@ -68,29 +73,32 @@ int runExport(const QStringList& args) {
 
 int runImport(const QStringList& args) {
     QCommandLineParser p;
-    p.setApplicationDescription("Restore an inspection from its JSON export into a new folder.");
+    p.setApplicationDescription(tr("Restore an inspection from its JSON export into a new folder."));
     p.addHelpOption();
-    p.addPositionalArgument("FILE", "The JSON export (sitewalk-cli export --format json).");
-    p.addOption({"out", "The new inspection folder (absent or empty).", "DIR"});
-    p.addOption({"quiet", "No progress on stderr."});
+    p.addPositionalArgument("FILE", tr("The JSON export (sitewalk-cli export --format json)."));
+    p.addOption({"out", tr("The new inspection folder (absent or empty)."), "DIR"});
+    p.addOption({"quiet", tr("No progress on stderr.")});
     p.process(QStringList{"sitewalk-cli import"} + args);
     if (p.positionalArguments().size() != 1 || !p.isSet("out")) {
-        std::fprintf(stderr, "sitewalk-cli import: give one JSON file and --out DIR. See --help.\n");
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli import: give one JSON file and --out DIR. See --help.")));
         return 2;
     }
     const std::string file = p.positionalArguments()[0].toStdString();
     std::ifstream in(file, std::ios::binary);
     if (!in) {
-        std::fprintf(stderr, "sitewalk-cli import: cannot read %s.\n", file.c_str());
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli import: cannot read %1.").arg(QString::fromStdString(file))));
         return 1;
     }
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     try {
         auto store = core::review::importJson(text, p.value("out").toStdString(),
-                                              progressPrinter("Importing", p.isSet("quiet")));
+                                              progressPrinter(tr("Importing"), p.isSet("quiet")));
         if (!p.isSet("quiet"))
-            std::fprintf(stderr, "Imported %d frames and %zu findings into %s\n", store->frameCount(),
-                         store->findings().size(), store->dir().c_str());
+            std::fprintf(stderr, "%s\n",
+                         qPrintable(tr("Imported %1 frames and %2 findings into %3")
+                                        .arg(store->frameCount())
+                                        .arg(store->findings().size())
+                                        .arg(QString::fromStdString(store->dir().string()))));
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "\nsitewalk-cli import: %s\n", e.what());

@@ -9,13 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
 #include "robot/go2/go2_dds_link.hpp"
 
 namespace sitewalk::cli {
 
 int runGo2(const QStringList& args) {
-    auto tr = [](const char* s) { return QCoreApplication::translate("sitewalk-cli go2", s); };
     QCommandLineParser p;
     p.setApplicationDescription(tr("Connect to a Unitree Go2 over DDS, show its state and send a command."));
     p.addHelpOption();
@@ -44,7 +44,7 @@ int runGo2(const QStringList& args) {
     robot::RobotLink::Listener l;
     l.on_sweep = [&](const core::PointCloud& c) { ++sweeps; points = static_cast<int>(c.size()); };
     l.on_camera = [&](const robot::CameraFrame&) { ++frames; };
-    l.on_alarm = [](const std::string& a) { std::fprintf(stderr, "ALARM: %s\n", a.c_str()); };
+    l.on_alarm = [](const std::string& a) { std::fprintf(stderr, "%s %s\n", qPrintable(tr("ALARM:")), a.c_str()); };
     link.setListener(l);
     const auto connected = link.connect();
     if (!connected.ok) {
@@ -64,7 +64,7 @@ int runGo2(const QStringList& args) {
         else if (c == "damp") r = link.damp();
         out["command"] = {{"name", c.toStdString()}, {"ok", r.ok}, {"message", r.message}};
         if (!p.isSet("json"))
-            std::printf("%s: %s\n", qPrintable(c), r.ok ? "done" : r.message.c_str());
+            std::printf("%s: %s\n", qPrintable(c), r.ok ? qPrintable(tr("done")) : r.message.c_str());
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
     const robot::RobotState st = link.latestState();
@@ -83,14 +83,21 @@ int runGo2(const QStringList& args) {
     if (p.isSet("json")) {
         std::printf("%s\n", out.dump(2).c_str());
     } else {
-        std::printf("%s\nmode %s, link %s, battery %.0f %% (%.1f V), position %.2f %.2f %.2f m, body height %.2f m, "
-                    "error code %u, last round trip %.1f ms\n"
-                    "state %.0f Hz, LiDAR %.1f Hz (%d points), camera %.1f fps, %llu malformed clouds\n",
-                    link.name().c_str(), robot::toString(st.mode), robot::toString(st.health), st.battery_percent,
-                    st.battery_voltage, t.x(), t.y(), t.z(), st.body_height, st.error_code, st.latency_ms,
-                    double(stats.states) / w, sweeps / w, points.load(), frames / w,
-                    static_cast<unsigned long long>(stats.clouds_rejected));
-        if (!stats.last_cloud_error.empty()) std::printf("last malformed cloud: %s\n", stats.last_cloud_error.c_str());
+        const auto num = [](double v, int decimals) { return QString::number(v, 'f', decimals); };
+        std::printf("%s\n", link.name().c_str());
+        std::printf("%s\n", qPrintable(tr("mode %1, link %2, battery %3 % (%4 V), position %5 %6 %7 m, body height %8 m, "
+                                          "error code %9")
+                                           .arg(QString::fromLatin1(robot::toString(st.mode)),
+                                                QString::fromLatin1(robot::toString(st.health)), num(st.battery_percent, 0),
+                                                num(st.battery_voltage, 1), num(t.x(), 2), num(t.y(), 2), num(t.z(), 2),
+                                                num(st.body_height, 2), QString::number(st.error_code))));
+        std::printf("%s\n", qPrintable(tr("last round trip %1 ms; state %2 Hz, LiDAR %3 Hz (%4 points), camera %5 fps, "
+                                          "%6 malformed clouds")
+                                           .arg(num(st.latency_ms, 1), num(double(stats.states) / w, 0), num(sweeps / w, 1),
+                                                QString::number(points.load()), num(frames / w, 1),
+                                                QString::number(static_cast<qulonglong>(stats.clouds_rejected)))));
+        if (!stats.last_cloud_error.empty())
+            std::printf("%s\n", qPrintable(tr("last malformed cloud: %1").arg(QString::fromStdString(stats.last_cloud_error))));
     }
     return 0;
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
 #include "core/store/inspection_store.hpp"
 
@@ -10,13 +11,13 @@ namespace sitewalk::cli {
 
 int runInfo(const QStringList& args) {
     QCommandLineParser p;
-    p.setApplicationDescription("Show an inspection's summary and check its database.");
+    p.setApplicationDescription(tr("Show an inspection's summary and check its database."));
     p.addHelpOption();
-    p.addPositionalArgument("DIR", "The inspection folder.");
-    p.addOption({"json", "Print the summary as JSON."});
+    p.addPositionalArgument("DIR", tr("The inspection folder."));
+    p.addOption({"json", tr("Print the summary as JSON.")});
     p.process(QStringList{"sitewalk-cli info"} + args);
     if (p.positionalArguments().size() != 1) {
-        std::fprintf(stderr, "sitewalk-cli info: give one inspection folder. See --help.\n");
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli info: give one inspection folder. See --help.")));
         return 2;
     }
     try {
@@ -47,11 +48,16 @@ int runInfo(const QStringList& args) {
         if (p.isSet("json")) {
             std::printf("%s\n", j.dump(2).c_str());
         } else {
-            std::printf("Inspection %s\n  site: %s\n  source: %s (%s)\n  frames: %d, assessed %zu, "
-                        "unsafe %d, failed %d\n  findings: %zu\n  database: %s\n",
-                        info.uuid.c_str(), info.site.c_str(), info.source.c_str(),
-                        info.source_kind.c_str(), store->frameCount(), assessments.size(), unsafe,
-                        failed, findings, integrity.c_str());
+            const auto q = [](const std::string& v) { return QString::fromStdString(v); };
+            std::printf("%s\n", qPrintable(tr("Inspection %1\n  site: %2\n  source: %3 (%4)\n  frames: %5, assessed %6, "
+                                              "unsafe %7, failed %8\n  findings: %9")
+                                               .arg(q(info.uuid), q(info.site), q(info.source), q(info.source_kind))
+                                               .arg(store->frameCount())
+                                               .arg(assessments.size())
+                                               .arg(unsafe)
+                                               .arg(failed)
+                                               .arg(findings)));
+            std::printf("  %s\n", qPrintable(tr("database: %1").arg(q(integrity))));
         }
         return 0;
     } catch (const core::StoreError& e) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ai/stages/analysis_session.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/analysis_options.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/nav_motion_driver.hpp"
@@ -26,7 +27,6 @@ namespace sitewalk::cli {
 
 namespace {
 
-QString tr(const char* s) { return QCoreApplication::translate("mission", s); }
 
 // The AI hook: a per-frame callback that receives the stored frame's id with the frame. The
 // analysis pipeline plugs in here (one call per captured frame, in capture order); with
@@ -284,10 +284,11 @@ int runMission(const QStringList& args) {
                 for (const auto& id : sum.hazards_never_seen) std::printf(" %s", id.c_str());
                 std::printf("\n");
             }
-            std::printf("  %s: %.1f s simulated in %.1f s (%.2fx real time), %.1f m walked, battery -%.1f %%\n",
-                        qPrintable(tr("time")), sum.sim_seconds, sum.wall_seconds,
-                        sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0, sum.distance_m,
-                        sum.battery_used_percent);
+            const auto num = [](double v, int decimals) { return QString::number(v, 'f', decimals); };
+            std::printf("  %s\n", qPrintable(tr("time: %1 s simulated in %2 s (%3x real time), %4 m walked, battery -%5 %")
+                                                 .arg(num(sum.sim_seconds, 1), num(sum.wall_seconds, 1),
+                                                      num(sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0, 2),
+                                                      num(sum.distance_m, 1), num(sum.battery_used_percent, 1))));
             std::printf("  %s: %d / %zu\n", qPrintable(tr("waypoints reached")), sum.waypoints_reached, sum.waypoints.size());
             if (sum.end == robot::sim::MissionEnd::NavigationFailed)
                 std::printf("  %s %s\n", qPrintable(tr("Navigation failed:")), sum.failure.c_str());
@@ -305,9 +306,11 @@ int runMission(const QStringList& args) {
                 else
                     std::printf("  %s\n", qPrintable(tr("No collision: the footprint never touched the scene.")));
                 if (st.pose_samples > 0)
-                    std::printf("  %s: RMS %.2f m, max %.2f m, final %.2f m, yaw max %.2f rad (%.0f ms CPU per sweep)\n",
-                                qPrintable(tr("SLAM pose error")), st.pose_error_rms, st.pose_error_max,
-                                st.pose_error_final, st.yaw_error_max, st.slam_cpu_ms_median);
+                    std::printf("  %s\n", qPrintable(tr("SLAM pose error: RMS %1 m, max %2 m, final %3 m, yaw max %4 rad "
+                                                         "(%5 ms CPU per sweep)")
+                                                         .arg(num(st.pose_error_rms, 2), num(st.pose_error_max, 2),
+                                                              num(st.pose_error_final, 2), num(st.yaw_error_max, 2),
+                                                              num(st.slam_cpu_ms_median, 0))));
             }
         }
         if (outcome && !json)

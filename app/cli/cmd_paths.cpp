@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
 #include "app/common/user_paths.hpp"
 #include "core/types/data_paths.hpp"
@@ -11,9 +12,9 @@ namespace sitewalk::cli {
 
 int runPaths(const QStringList& args) {
     QCommandLineParser p;
-    p.setApplicationDescription("Show where SiteWalk reads its data and keeps yours.");
+    p.setApplicationDescription(tr("Show where SiteWalk reads its data and keeps yours."));
     p.addHelpOption();
-    p.addOption({"json", "Print as JSON."});
+    p.addOption({"json", tr("Print as JSON.")});
     p.process(QStringList{"sitewalk-cli paths"} + args);
     const nlohmann::json j{{"data_dir", core::dataDir().string()},
                            {"inspections_dir", app::defaultInspectionsDir().toStdString()},
@@ -21,9 +22,9 @@ int runPaths(const QStringList& args) {
     if (p.isSet("json")) {
         std::printf("%s\n", j.dump(2).c_str());
     } else {
-        std::printf("Program data (scenes, prompts, regulations): %s\nInspections: %s\nSettings: %s\n",
-                    j["data_dir"].get<std::string>().c_str(), j["inspections_dir"].get<std::string>().c_str(),
-                    j["settings_file"].get<std::string>().c_str());
+        const auto q = [&j](const char* key) { return QString::fromStdString(j[key].get<std::string>()); };
+        std::printf("%s\n", qPrintable(tr("Program data (scenes, prompts, regulations): %1\nInspections: %2\nSettings: %3")
+                                           .arg(q("data_dir"), q("inspections_dir"), q("settings_file"))));
     }
     return 0;
 }

@@ -6,13 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "ai/retrieval/retriever.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
 
 namespace sitewalk::cli {
 
 namespace {
 
-QString tr(const char* s) { return QCoreApplication::translate("sitewalk-cli retrieve", s); }
 
 nlohmann::json clauseJson(const ai::retrieval::Clause& c) {
     std::string text = c.heading.empty() ? c.text : c.heading + " " + c.text;

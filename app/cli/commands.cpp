@@ -1,19 +1,21 @@
 #include "app/cli/command.hpp"
 
+#include <QtGlobal>
+
 namespace sitewalk::cli {
 
 std::span<const Command> commands() {
     static const Command table[] = {
-        {"info", "Show an inspection's summary and check its database", runInfo},
-        {"bench", "Run a benchmark and print its figures (--json)", runBench},
-        {"paths", "Show where SiteWalk keeps its data and yours", runPaths},
-        {"export", "Export an inspection: pdf, html, md, csv or json", runExport},
-        {"import", "Restore an inspection from its JSON export", runImport},
-        {"retrieve", "Show the regulation clauses a hazard description retrieves", runRetrieve},
-        {"eval", "Score frame verdicts: confusion matrix, recall, precision, F1", runEval},
-        {"analyze", "Analyse a video with the four AI stages on local Ollama", runAnalyze},
-        {"mission", "Run an inspection walk on the simulator and store its frames", runMission},
-        {"go2", "Connect to a Unitree Go2 over DDS: state, LiDAR, camera, one command", runGo2},
+        {"info", QT_TRANSLATE_NOOP("sitewalk::cli", "Show an inspection's summary and check its database"), runInfo},
+        {"bench", QT_TRANSLATE_NOOP("sitewalk::cli", "Run a benchmark and print its figures (--json)"), runBench},
+        {"paths", QT_TRANSLATE_NOOP("sitewalk::cli", "Show where SiteWalk keeps its data and yours"), runPaths},
+        {"export", QT_TRANSLATE_NOOP("sitewalk::cli", "Export an inspection: pdf, html, md, csv or json"), runExport},
+        {"import", QT_TRANSLATE_NOOP("sitewalk::cli", "Restore an inspection from its JSON export"), runImport},
+        {"retrieve", QT_TRANSLATE_NOOP("sitewalk::cli", "Show the regulation clauses a hazard description retrieves"), runRetrieve},
+        {"eval", QT_TRANSLATE_NOOP("sitewalk::cli", "Score frame verdicts: confusion matrix, recall, precision, F1"), runEval},
+        {"analyze", QT_TRANSLATE_NOOP("sitewalk::cli", "Analyse a video with the four AI stages on local Ollama"), runAnalyze},
+        {"mission", QT_TRANSLATE_NOOP("sitewalk::cli", "Run an inspection walk on the simulator and store its frames"), runMission},
+        {"go2", QT_TRANSLATE_NOOP("sitewalk::cli", "Connect to a Unitree Go2 over DDS: state, LiDAR, camera, one command"), runGo2},
     };
     return table;
 }

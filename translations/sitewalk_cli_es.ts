@@ -1,0 +1,739 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="es_ES">
+<context>
+    <name>sitewalk::cli</name>
+    <message>
+        <source>Usage: sitewalk-cli &lt;command&gt; [options]</source>
+        <translation>Uso: sitewalk-cli &lt;orden&gt; [opciones]</translation>
+    </message>
+    <message>
+        <source>SiteWalk %1: construction-site safety inspection with a Unitree Go2,
+headless. Everything runs on this machine.</source>
+        <translation>SiteWalk %1: inspección de seguridad en obra con un Unitree Go2,
+sin ventana. Todo se ejecuta en este equipo.</translation>
+    </message>
+    <message>
+        <source>Commands:</source>
+        <translation>Órdenes:</translation>
+    </message>
+    <message>
+        <source>Run &apos;sitewalk-cli &lt;command&gt; --help&apos; for a command&apos;s options.</source>
+        <translation>Ejecute &apos;sitewalk-cli &lt;orden&gt; --help&apos; para ver las opciones de una orden.</translation>
+    </message>
+    <message>
+        <source>Options:</source>
+        <translation>Opciones:</translation>
+    </message>
+    <message>
+        <source>Show this help</source>
+        <translation>Mostrar esta ayuda</translation>
+    </message>
+    <message>
+        <source>Show the version</source>
+        <translation>Mostrar la versión</translation>
+    </message>
+    <message>
+        <source>Language: set SITEWALK_LANG=es for Spanish, en for English (default: the system&apos;s).</source>
+        <translation>Idioma: defina SITEWALK_LANG=es para español, en para inglés (por defecto: el del sistema).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli: unknown command &apos;%1&apos;. Run &apos;sitewalk-cli --help&apos; for the list.</source>
+        <translation>sitewalk-cli: orden desconocida &apos;%1&apos;. Ejecute &apos;sitewalk-cli --help&apos; para ver la lista.</translation>
+    </message>
+    <message>
+        <source>Show an inspection&apos;s summary and check its database</source>
+        <translation>Mostrar el resumen de una inspección y comprobar su base de datos</translation>
+    </message>
+    <message>
+        <source>Run a benchmark and print its figures (--json)</source>
+        <translation>Ejecutar una prueba de rendimiento y mostrar sus cifras (--json)</translation>
+    </message>
+    <message>
+        <source>Show where SiteWalk keeps its data and yours</source>
+        <translation>Mostrar dónde guarda SiteWalk sus datos y los suyos</translation>
+    </message>
+    <message>
+        <source>Export an inspection: pdf, html, md, csv or json</source>
+        <translation>Exportar una inspección: pdf, html, md, csv o json</translation>
+    </message>
+    <message>
+        <source>Restore an inspection from its JSON export</source>
+        <translation>Restaurar una inspección desde su exportación JSON</translation>
+    </message>
+    <message>
+        <source>Show the regulation clauses a hazard description retrieves</source>
+        <translation>Mostrar las cláusulas de la normativa que recupera una descripción de peligro</translation>
+    </message>
+    <message>
+        <source>Score frame verdicts: confusion matrix, recall, precision, F1</source>
+        <translation>Puntuar los veredictos de los fotogramas: matriz de confusión, exhaustividad, precisión, F1</translation>
+    </message>
+    <message>
+        <source>Analyse a video with the four AI stages on local Ollama</source>
+        <translation>Analizar un vídeo con las cuatro etapas de IA en Ollama local</translation>
+    </message>
+    <message>
+        <source>Run an inspection walk on the simulator and store its frames</source>
+        <translation>Hacer un recorrido de inspección en el simulador y guardar sus fotogramas</translation>
+    </message>
+    <message>
+        <source>Connect to a Unitree Go2 over DDS: state, LiDAR, camera, one command</source>
+        <translation>Conectar con un Unitree Go2 por DDS: estado, LiDAR, cámara, una orden</translation>
+    </message>
+    <message>
+        <source>Show an inspection&apos;s summary and check its database.</source>
+        <translation>Mostrar el resumen de una inspección y comprobar su base de datos.</translation>
+    </message>
+    <message>
+        <source>The inspection folder.</source>
+        <translation>La carpeta de la inspección.</translation>
+    </message>
+    <message>
+        <source>Print the summary as JSON.</source>
+        <translation>Mostrar el resumen en JSON.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli info: give one inspection folder. See --help.</source>
+        <translation>sitewalk-cli info: indique una carpeta de inspección. Vea --help.</translation>
+    </message>
+    <message>
+        <source>Inspection %1
+  site: %2
+  source: %3 (%4)
+  frames: %5, assessed %6, unsafe %7, failed %8
+  findings: %9</source>
+        <translation>Inspección %1
+  obra: %2
+  origen: %3 (%4)
+  fotogramas: %5, evaluados %6, inseguros %7, fallidos %8
+  hallazgos: %9</translation>
+    </message>
+    <message>
+        <source>database: %1</source>
+        <translation>base de datos: %1</translation>
+    </message>
+    <message>
+        <source>Recall@5 and latency of regulation retrieval (query set)</source>
+        <translation>Recall@5 y latencia de la búsqueda de normativa (conjunto de consultas)</translation>
+    </message>
+    <message>
+        <source>Frame selection on scenes A/B/C: VLM calls saved, hazards kept</source>
+        <translation>Selección de fotogramas en las escenas A/B/C: llamadas al VLM ahorradas, peligros conservados</translation>
+    </message>
+    <message>
+        <source>Global planner time (Dijkstra, A*) on 1000x1000 and 2000x2000 grids</source>
+        <translation>Tiempo del planificador global (Dijkstra, A*) en mallas de 1000x1000 y 2000x2000</translation>
+    </message>
+    <message>
+        <source>SLAM accuracy and cost on the simulator sequences, PCL GICP as baseline</source>
+        <translation>Precisión y coste del SLAM en las secuencias del simulador, con GICP de PCL como referencia</translation>
+    </message>
+    <message>
+        <source>AI pipeline overhead per frame and throughput (fake Ollama)</source>
+        <translation>Sobrecoste por fotograma y rendimiento de la cadena de IA (Ollama de prueba)</translation>
+    </message>
+    <message>
+        <source>Simulator speed: LiDAR 10 Hz + camera 2 fps on one core (sim s per wall s)</source>
+        <translation>Velocidad del simulador: LiDAR a 10 Hz + cámara a 2 fps en un núcleo (s simulados por s reales)</translation>
+    </message>
+    <message>
+        <source>Report export time and size (PDF, HTML, JSON ...) and the JSON round trip</source>
+        <translation>Tiempo y tamaño de la exportación del informe (PDF, HTML, JSON ...) y la ida y vuelta en JSON</translation>
+    </message>
+    <message>
+        <source>PointCloud2 decoding speed for the Go2 LiDAR layouts (30k-point sweeps)</source>
+        <translation>Velocidad de decodificación de PointCloud2 para los formatos del LiDAR del Go2 (barridos de 30k puntos)</translation>
+    </message>
+    <message>
+        <source>Usage: sitewalk-cli bench &lt;name&gt; [--json]</source>
+        <translation>Uso: sitewalk-cli bench &lt;nombre&gt; [--json]</translation>
+    </message>
+    <message>
+        <source>Benchmarks:</source>
+        <translation>Pruebas de rendimiento:</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli bench: no benchmark named &apos;%1&apos;.</source>
+        <translation>sitewalk-cli bench: no hay ninguna prueba llamada &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>Show where SiteWalk reads its data and keeps yours.</source>
+        <translation>Mostrar dónde lee SiteWalk sus datos y dónde guarda los suyos.</translation>
+    </message>
+    <message>
+        <source>Print as JSON.</source>
+        <translation>Mostrar en JSON.</translation>
+    </message>
+    <message>
+        <source>Program data (scenes, prompts, regulations): %1
+Inspections: %2
+Settings: %3</source>
+        <translation>Datos del programa (escenas, instrucciones, normativa): %1
+Inspecciones: %2
+Ajustes: %3</translation>
+    </message>
+    <message>
+        <source>Export an inspection as a report (pdf, html, md), a checklist (csv) or its full trace (json).</source>
+        <translation>Exportar una inspección como informe (pdf, html, md), lista de comprobación (csv) o su trazabilidad completa (json).</translation>
+    </message>
+    <message>
+        <source>pdf, html, md, json or csv (default: from the --out extension).</source>
+        <translation>pdf, html, md, json o csv (por defecto: según la extensión de --out).</translation>
+    </message>
+    <message>
+        <source>The file to write.</source>
+        <translation>El archivo que escribir.</translation>
+    </message>
+    <message>
+        <source>JSON only: leave the frame images out (the file can&apos;t restore frames).</source>
+        <translation>Solo JSON: dejar fuera las imágenes de los fotogramas (el archivo no podrá restaurarlos).</translation>
+    </message>
+    <message>
+        <source>No progress on stderr.</source>
+        <translation>Sin progreso en stderr.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli export: give one inspection folder and --out FILE. See --help.</source>
+        <translation>sitewalk-cli export: indique una carpeta de inspección y --out ARCHIVO. Vea --help.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli export: unknown format &apos;%1&apos;. Use pdf, html, md, json or csv.</source>
+        <translation>sitewalk-cli export: formato desconocido &apos;%1&apos;. Use pdf, html, md, json o csv.</translation>
+    </message>
+    <message>
+        <source>Exporting</source>
+        <translation>Exportando</translation>
+    </message>
+    <message>
+        <source>Wrote %1 (%2 bytes)</source>
+        <translation>Escrito %1 (%2 bytes)</translation>
+    </message>
+    <message>
+        <source>Restore an inspection from its JSON export into a new folder.</source>
+        <translation>Restaurar una inspección desde su exportación JSON en una carpeta nueva.</translation>
+    </message>
+    <message>
+        <source>The JSON export (sitewalk-cli export --format json).</source>
+        <translation>La exportación JSON (sitewalk-cli export --format json).</translation>
+    </message>
+    <message>
+        <source>The new inspection folder (absent or empty).</source>
+        <translation>La carpeta nueva de la inspección (inexistente o vacía).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli import: give one JSON file and --out DIR. See --help.</source>
+        <translation>sitewalk-cli import: indique un archivo JSON y --out CARPETA. Vea --help.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli import: cannot read %1.</source>
+        <translation>sitewalk-cli import: no se puede leer %1.</translation>
+    </message>
+    <message>
+        <source>Importing</source>
+        <translation>Importando</translation>
+    </message>
+    <message>
+        <source>Imported %1 frames and %2 findings into %3</source>
+        <translation>Importados %1 fotogramas y %2 hallazgos en %3</translation>
+    </message>
+    <message>
+        <source>Show the regulation clauses that a hazard description retrieves.</source>
+        <translation>Mostrar las cláusulas de la normativa que recupera una descripción de peligro.</translation>
+    </message>
+    <message>
+        <source>A scene or hazard description, e.g. a caption.</source>
+        <translation>Una descripción de escena o de peligro, p. ej. un pie de foto.</translation>
+    </message>
+    <message>
+        <source>How many clauses to show (default 5).</source>
+        <translation>Cuántas cláusulas mostrar (por defecto 5).</translation>
+    </message>
+    <message>
+        <source>Show the clauses under a citation instead, e.g. 1926.1053(b).</source>
+        <translation>Mostrar en su lugar las cláusulas de una cita, p. ej. 1926.1053(b).</translation>
+    </message>
+    <message>
+        <source>The regulations folder (default: the installed one).</source>
+        <translation>La carpeta de normativa (por defecto: la instalada).</translation>
+    </message>
+    <message>
+        <source>Print JSON.</source>
+        <translation>Mostrar en JSON.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli retrieve: --k takes a number from 1 to 200.</source>
+        <translation>sitewalk-cli retrieve: --k admite un número de 1 a 200.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli retrieve: give a description to search for, e.g. sitewalk-cli retrieve &quot;worker on a ladder without a hard hat&quot;.</source>
+        <translation>sitewalk-cli retrieve: indique una descripción que buscar, p. ej. sitewalk-cli retrieve &quot;worker on a ladder without a hard hat&quot;.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli retrieve: no clause %1 in the corpus.</source>
+        <translation>sitewalk-cli retrieve: no hay ninguna cláusula %1 en el corpus.</translation>
+    </message>
+    <message>
+        <source>No clause shares a word with this description.</source>
+        <translation>Ninguna cláusula comparte una palabra con esta descripción.</translation>
+    </message>
+    <message>
+        <source>Score inspections&apos; frame verdicts against ground truth: confusion matrix, accuracy, precision, recall and F1, per scenario and overall.</source>
+        <translation>Puntuar los veredictos de los fotogramas frente a la verdad de referencia: matriz de confusión, exactitud, precisión, exhaustividad y F1, por escenario y en total.</translation>
+    </message>
+    <message>
+        <source>One or more inspection folders.</source>
+        <translation>Una o varias carpetas de inspección.</translation>
+    </message>
+    <message>
+        <source>A CSV file &apos;frame,label&apos; (frame index or image file name; safe|unsafe) used as the truth where given.</source>
+        <translation>Un archivo CSV &apos;frame,label&apos; (índice del fotograma o nombre de la imagen; safe|unsafe) que se toma como verdad donde exista.</translation>
+    </message>
+    <message>
+        <source>Use the inspector&apos;s override of a frame as its truth label.</source>
+        <translation>Usar la corrección del inspector de un fotograma como su etiqueta de verdad.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli eval: give one or more inspection folders. See --help.</source>
+        <translation>sitewalk-cli eval: indique una o varias carpetas de inspección. Vea --help.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli eval: cannot open %1: %2</source>
+        <translation>sitewalk-cli eval: no se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>No frame could be scored: no frame has a verdict yet. Run the AI analysis first (sitewalk-cli analyze, or mission without --no-ai).</source>
+        <translation>No se pudo puntuar ningún fotograma: ninguno tiene veredicto todavía. Ejecute antes el análisis de IA (sitewalk-cli analyze, o mission sin --no-ai).</translation>
+    </message>
+    <message>
+        <source>No frame could be scored: the assessed frames have no truth label. Give a labels file with --labels.</source>
+        <translation>No se pudo puntuar ningún fotograma: los fotogramas evaluados no tienen etiqueta de verdad. Indique un archivo de etiquetas con --labels.</translation>
+    </message>
+    <message>
+        <source>Recall@k and latency of regulation retrieval on the labelled query set.</source>
+        <translation>Recall@k y latencia de la búsqueda de normativa en el conjunto de consultas etiquetado.</translation>
+    </message>
+    <message>
+        <source>The query set (default regulations/queries/hazard_queries.json).</source>
+        <translation>El conjunto de consultas (por defecto regulations/queries/hazard_queries.json).</translation>
+    </message>
+    <message>
+        <source>Clauses retrieved per query (default 5).</source>
+        <translation>Cláusulas recuperadas por consulta (por defecto 5).</translation>
+    </message>
+    <message>
+        <source>Runs of each query for the latency figures (default 50).</source>
+        <translation>Ejecuciones de cada consulta para las cifras de latencia (por defecto 50).</translation>
+    </message>
+    <message>
+        <source>Retrieval (%1) on %2 queries over %3 clauses:
+</source>
+        <translation>Búsqueda (%1) con %2 consultas sobre %3 cláusulas:
+</translation>
+    </message>
+    <message>
+        <source>VLM calls saved by frame selection on the simulated scenes, and hazard coverage.</source>
+        <translation>Llamadas al VLM ahorradas por la selección de fotogramas en las escenas simuladas, y cobertura de peligros.</translation>
+    </message>
+    <message>
+        <source>Comma-separated scene ids (default A,B,C).</source>
+        <translation>Identificadores de escena separados por comas (por defecto A,B,C).</translation>
+    </message>
+    <message>
+        <source>The fixed capture rate compared against (default 1).</source>
+        <translation>La frecuencia de captura fija con la que se compara (por defecto 1).</translation>
+    </message>
+    <message>
+        <source>Camera image width in pixels (default 640).</source>
+        <translation>Anchura de la imagen de la cámara en píxeles (por defecto 640).</translation>
+    </message>
+    <message>
+        <source>Image change that makes a frame new (default 0.08).</source>
+        <translation>Cambio de imagen a partir del cual un fotograma es nuevo (por defecto 0.08).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli bench selection: --fps takes 0-30 and --width 64-4096.</source>
+        <translation>sitewalk-cli bench selection: --fps admite 0-30 y --width 64-4096.</translation>
+    </message>
+    <message>
+        <source>Global planner time, corner to corner, on random grids at 5 cm.</source>
+        <translation>Tiempo del planificador global, de esquina a esquina, en mallas aleatorias de 5 cm.</translation>
+    </message>
+    <message>
+        <source>Maps planned per size and algorithm (default 15).</source>
+        <translation>Mapas planificados por tamaño y algoritmo (por defecto 15).</translation>
+    </message>
+    <message>
+        <source>Fraction of cells that are obstacles (default 0.15).</source>
+        <translation>Fracción de celdas que son obstáculos (por defecto 0.15).</translation>
+    </message>
+    <message>
+        <source>Times in ms per plan. The 30 ms goal is checked on the CPU median (thread CPU time); the wall clock also counts other processes on a shared machine.</source>
+        <translation>Tiempos en ms por plan. El objetivo de 30 ms se comprueba sobre la mediana de CPU (tiempo de CPU del hilo); el tiempo real también cuenta otros procesos en una máquina compartida.</translation>
+    </message>
+    <message>
+        <source>Analyse a site video: frames, captions, rules, assessments and a report.</source>
+        <translation>Analizar un vídeo de obra: fotogramas, descripciones, reglas, evaluaciones y un informe.</translation>
+    </message>
+    <message>
+        <source>The video file (any format OpenCV reads, e.g. MP4).</source>
+        <translation>El archivo de vídeo (cualquier formato que lea OpenCV, p. ej. MP4).</translation>
+    </message>
+    <message>
+        <source>The inspection folder to create (or to continue).</source>
+        <translation>La carpeta de inspección que crear (o continuar).</translation>
+    </message>
+    <message>
+        <source>Frames per second of video to analyse (default 1).</source>
+        <translation>Fotogramas por segundo de vídeo que analizar (por defecto 1).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli analyze: give one video and --out DIR. See --help.</source>
+        <translation>sitewalk-cli analyze: indique un vídeo y --out CARPETA. Vea --help.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli analyze: --fps takes a rate above 0 and up to 30.</source>
+        <translation>sitewalk-cli analyze: --fps admite una frecuencia mayor que 0 y hasta 30.</translation>
+    </message>
+    <message>
+        <source>Warning:</source>
+        <translation>Aviso:</translation>
+    </message>
+    <message>
+        <source>Continuing inspection %1 (%2 frames already there).</source>
+        <translation>Continuando la inspección %1 (ya tiene %2 fotogramas).</translation>
+    </message>
+    <message>
+        <source>Video: %1 x %2, %3 s at %4 fps.</source>
+        <translation>Vídeo: %1 x %2, %3 s a %4 fps.</translation>
+    </message>
+    <message>
+        <source>Extracting frames: %1/%2</source>
+        <translation>Extrayendo fotogramas: %1/%2</translation>
+    </message>
+    <message>
+        <source>Warning: the video ends early (truncated or damaged); %1 frame(s) were read.</source>
+        <translation>Aviso: el vídeo termina antes de tiempo (cortado o dañado); se leyeron %1 fotograma(s).</translation>
+    </message>
+    <message>
+        <source>Frames: %1 analysed, %2 skipped as near-duplicates, %3 unsafe, %4 failed; %5 model calls, %6 reused.</source>
+        <translation>Fotogramas: %1 analizados, %2 saltados por casi repetidos, %3 inseguros, %4 fallidos; %5 llamadas al modelo, %6 reutilizadas.</translation>
+    </message>
+    <message>
+        <source>Report (%1 findings): %2</source>
+        <translation>Informe (%1 hallazgos): %2</translation>
+    </message>
+    <message>
+        <source>The Ollama server (default http://127.0.0.1:11434).</source>
+        <translation>El servidor Ollama (por defecto http://127.0.0.1:11434).</translation>
+    </message>
+    <message>
+        <source>Models for B1,B2,B3,B4, comma-separated, or caption=..,rules=..,assess=..,report=.. (default gemma3:12b,llama3.3,gemma3:12b,deepseek-r1).</source>
+        <translation>Modelos para B1,B2,B3,B4, separados por comas, o caption=..,rules=..,assess=..,report=.. (por defecto gemma3:12b,llama3.3,gemma3:12b,deepseek-r1).</translation>
+    </message>
+    <message>
+        <source>Report format: formal, checklist or log (default formal).</source>
+        <translation>Formato del informe: formal, checklist o log (por defecto formal).</translation>
+    </message>
+    <message>
+        <source>Severity from which a frame is unsafe (1-5, default 4).</source>
+        <translation>Gravedad a partir de la cual un fotograma es inseguro (1-5, por defecto 4).</translation>
+    </message>
+    <message>
+        <source>Hold a lone unsafe frame between safe ones for review instead of reporting it.</source>
+        <translation>Retener para revisión un fotograma inseguro aislado entre otros seguros en lugar de informarlo.</translation>
+    </message>
+    <message>
+        <source>Analyse every frame (no skipping of near-duplicate views).</source>
+        <translation>Analizar todos los fotogramas (sin saltar vistas casi repetidas).</translation>
+    </message>
+    <message>
+        <source>Seconds to wait for a model&apos;s first token (default 60).</source>
+        <translation>Segundos de espera hasta el primer token de un modelo (por defecto 60).</translation>
+    </message>
+    <message>
+        <source>Requests to Ollama at once (default 2).</source>
+        <translation>Peticiones simultáneas a Ollama (por defecto 2).</translation>
+    </message>
+    <message>
+        <source>--models: unknown stage &apos;%1&apos; (use caption, rules, assess, report).</source>
+        <translation>--models: etapa desconocida &apos;%1&apos; (use caption, rules, assess, report).</translation>
+    </message>
+    <message>
+        <source>--models takes four models (B1,B2,B3,B4) or stage=model pairs.</source>
+        <translation>--models admite cuatro modelos (B1,B2,B3,B4) o pares etapa=modelo.</translation>
+    </message>
+    <message>
+        <source>--format must be formal, checklist or log.</source>
+        <translation>--format debe ser formal, checklist o log.</translation>
+    </message>
+    <message>
+        <source>--threshold takes a severity from 1 to 5.</source>
+        <translation>--threshold admite una gravedad de 1 a 5.</translation>
+    </message>
+    <message>
+        <source>--first-token-timeout takes a number of seconds.</source>
+        <translation>--first-token-timeout admite un número de segundos.</translation>
+    </message>
+    <message>
+        <source>--in-flight takes a number from 1 to 16.</source>
+        <translation>--in-flight admite un número de 1 a 16.</translation>
+    </message>
+    <message>
+        <source>Per-frame overhead of the AI pipeline (model time excluded) and throughput.</source>
+        <translation>Sobrecoste por fotograma de la cadena de IA (sin el tiempo del modelo) y rendimiento.</translation>
+    </message>
+    <message>
+        <source>Frames per run (default 30).</source>
+        <translation>Fotogramas por ejecución (por defecto 30).</translation>
+    </message>
+    <message>
+        <source>Requests in flight to try, comma-separated (default 1,2,4).</source>
+        <translation>Peticiones simultáneas a probar, separadas por comas (por defecto 1,2,4).</translation>
+    </message>
+    <message>
+        <source>Simulated model time per request on the fake server (default 40).</source>
+        <translation>Tiempo de modelo simulado por petición en el servidor de prueba (por defecto 40).</translation>
+    </message>
+    <message>
+        <source>Use this running server instead of starting the fake one.</source>
+        <translation>Usar este servidor en marcha en lugar de arrancar el de prueba.</translation>
+    </message>
+    <message>
+        <source>bench pipeline: fake-ollama not found; build it (target fake-ollama), set SITEWALK_FAKE_OLLAMA, or pass --endpoint.</source>
+        <translation>bench pipeline: no se encuentra fake-ollama; compílelo (objetivo fake-ollama), defina SITEWALK_FAKE_OLLAMA o indique --endpoint.</translation>
+    </message>
+    <message>
+        <source>could not start %1</source>
+        <translation>no se pudo arrancar %1</translation>
+    </message>
+    <message>
+        <source>Pipeline overhead: %1 ms per frame (goal &lt;= 5 ms), %2 frames.</source>
+        <translation>Sobrecoste de la cadena: %1 ms por fotograma (objetivo &lt;= 5 ms), %2 fotogramas.</translation>
+    </message>
+    <message>
+        <source>Run an inspection walk on the simulator and store its frames.</source>
+        <translation>Hacer un recorrido de inspección en el simulador y guardar sus fotogramas.</translation>
+    </message>
+    <message>
+        <source>Scene id (A, B, C, corridor) or a scene .json file.</source>
+        <translation>Identificador de escena (A, B, C, corridor) o un archivo de escena .json.</translation>
+    </message>
+    <message>
+        <source>New inspection folder (must be empty or absent).</source>
+        <translation>Carpeta nueva de inspección (debe estar vacía o no existir).</translation>
+    </message>
+    <message>
+        <source>Simulation seed (same seed, same mission).</source>
+        <translation>Semilla de la simulación (misma semilla, misma misión).</translation>
+    </message>
+    <message>
+        <source>Pace to this many times real time (0 = as fast as possible).</source>
+        <translation>Ir a este múltiplo del tiempo real (0 = lo más rápido posible).</translation>
+    </message>
+    <message>
+        <source>Camera frames per simulated second.</source>
+        <translation>Fotogramas de cámara por segundo simulado.</translation>
+    </message>
+    <message>
+        <source>Capture and store frames only; run no AI stage.</source>
+        <translation>Solo capturar y guardar fotogramas; no ejecutar ninguna etapa de IA.</translation>
+    </message>
+    <message>
+        <source>Also save every frame&apos;s JPEG into this folder, for a look.</source>
+        <translation>Guardar también el JPEG de cada fotograma en esta carpeta, para echar un vistazo.</translation>
+    </message>
+    <message>
+        <source>Stop after this many simulated seconds.</source>
+        <translation>Parar tras estos segundos simulados.</translation>
+    </message>
+    <message>
+        <source>Walk the route with the navigation stack (planner, controller, recovery) instead of the simple follower.</source>
+        <translation>Recorrer la ruta con la navegación completa (planificador, controlador, recuperación) en lugar del seguidor simple.</translation>
+    </message>
+    <message>
+        <source>With --nav: localize with SLAM on the LiDAR sweeps instead of the simulator&apos;s ground truth.</source>
+        <translation>Con --nav: localizar con SLAM sobre los barridos del LiDAR en lugar de la verdad del simulador.</translation>
+    </message>
+    <message>
+        <source>With --nav: localize with SLAM and plan on the map it builds as it walks instead of the scene&apos;s map.</source>
+        <translation>Con --nav: localizar con SLAM y planificar sobre el mapa que construye al andar en lugar del mapa de la escena.</translation>
+    </message>
+    <message>
+        <source>With --nav: run this mission file (JSON, see --save-mission) instead of the scene&apos;s route.</source>
+        <translation>Con --nav: ejecutar este archivo de misión (JSON, vea --save-mission) en lugar de la ruta de la escena.</translation>
+    </message>
+    <message>
+        <source>With --nav: walk to one goal instead of the route (x,y or x,y,yaw_deg in the scene frame).</source>
+        <translation>Con --nav: ir a un objetivo en lugar de la ruta (x,y o x,y,rumbo_grados en el marco de la escena).</translation>
+    </message>
+    <message>
+        <source>With --nav: write the mission that runs (the scene&apos;s route by default) to this JSON file, to edit and run again with --mission.</source>
+        <translation>Con --nav: escribir la misión que se ejecuta (por defecto la ruta de la escena) en este archivo JSON, para editarla y volver a ejecutarla con --mission.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: give the inspection folder with --out DIR. See --help.</source>
+        <translation>sitewalk-cli mission: indique la carpeta de inspección con --out CARPETA. Vea --help.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: --seed, --speedup, --fps (0-30) or --max-seconds is not a valid number.</source>
+        <translation>sitewalk-cli mission: --seed, --speedup, --fps (0-30) o --max-seconds no es un número válido.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: --slam, --slam-map, --mission, --goal and --save-mission need --nav.</source>
+        <translation>sitewalk-cli mission: --slam, --slam-map, --mission, --goal y --save-mission necesitan --nav.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: give either --mission or --goal, not both.</source>
+        <translation>sitewalk-cli mission: indique --mission o --goal, no ambos.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: the mission file has no waypoints.</source>
+        <translation>sitewalk-cli mission: el archivo de misión no tiene puntos de paso.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: --goal wants x,y or x,y,yaw_deg (metres, degrees), e.g. --goal 9,3,90.</source>
+        <translation>sitewalk-cli mission: --goal espera x,y o x,y,rumbo_grados (metros, grados), p. ej. --goal 9,3,90.</translation>
+    </message>
+    <message>
+        <source>cannot create the snapshots folder:</source>
+        <translation>no se puede crear la carpeta de instantáneas:</translation>
+    </message>
+    <message>
+        <source>Inspection stored in</source>
+        <translation>Inspección guardada en</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>fotogramas</translation>
+    </message>
+    <message>
+        <source>hazards seen (frames)</source>
+        <translation>peligros vistos (fotogramas)</translation>
+    </message>
+    <message>
+        <source>hazards never in view</source>
+        <translation>peligros nunca a la vista</translation>
+    </message>
+    <message>
+        <source>time: %1 s simulated in %2 s (%3x real time), %4 m walked, battery -%5 %</source>
+        <translation>tiempo: %1 s simulados en %2 s (%3x el tiempo real), %4 m recorridos, batería -%5 %</translation>
+    </message>
+    <message>
+        <source>waypoints reached</source>
+        <translation>puntos de paso alcanzados</translation>
+    </message>
+    <message>
+        <source>Navigation failed:</source>
+        <translation>La navegación falló:</translation>
+    </message>
+    <message>
+        <source>The route was not completed (time limit reached).</source>
+        <translation>La ruta no se completó (se alcanzó el límite de tiempo).</translation>
+    </message>
+    <message>
+        <source>replans</source>
+        <translation>replanificaciones</translation>
+    </message>
+    <message>
+        <source>recoveries</source>
+        <translation>recuperaciones</translation>
+    </message>
+    <message>
+        <source>localization lost</source>
+        <translation>localización perdida</translation>
+    </message>
+    <message>
+        <source>The footprint touched the scene first at</source>
+        <translation>La huella del robot tocó la escena por primera vez en</translation>
+    </message>
+    <message>
+        <source>control cycles in contact</source>
+        <translation>ciclos de control en contacto</translation>
+    </message>
+    <message>
+        <source>No collision: the footprint never touched the scene.</source>
+        <translation>Sin colisiones: la huella del robot nunca tocó la escena.</translation>
+    </message>
+    <message>
+        <source>SLAM pose error: RMS %1 m, max %2 m, final %3 m, yaw max %4 rad (%5 ms CPU per sweep)</source>
+        <translation>Error de pose del SLAM: RMS %1 m, máx. %2 m, final %3 m, rumbo máx. %4 rad (%5 ms de CPU por barrido)</translation>
+    </message>
+    <message>
+        <source>analysis</source>
+        <translation>análisis</translation>
+    </message>
+    <message>
+        <source>bad scene file:</source>
+        <translation>archivo de escena incorrecto:</translation>
+    </message>
+    <message>
+        <source>Connect to a Unitree Go2 over DDS, show its state and send a command.</source>
+        <translation>Conectar con un Unitree Go2 por DDS, mostrar su estado y enviar una orden.</translation>
+    </message>
+    <message>
+        <source>Network interface wired to the robot (e.g. enp3s0; lo for go2_twin).</source>
+        <translation>Interfaz de red conectada al robot (p. ej. enp3s0; lo para go2_twin).</translation>
+    </message>
+    <message>
+        <source>DDS domain id (the robot uses 0).</source>
+        <translation>Identificador de dominio DDS (el robot usa 0).</translation>
+    </message>
+    <message>
+        <source>How long to watch the robot (default 3).</source>
+        <translation>Cuánto tiempo observar el robot (por defecto 3).</translation>
+    </message>
+    <message>
+        <source>Send one command: stand-up, stand-down, balance-stand, recovery-stand, stop, damp.</source>
+        <translation>Enviar una orden: stand-up, stand-down, balance-stand, recovery-stand, stop, damp.</translation>
+    </message>
+    <message>
+        <source>PointCloud2 topic of the LiDAR (default rt/utlidar/cloud).</source>
+        <translation>Tema PointCloud2 del LiDAR (por defecto rt/utlidar/cloud).</translation>
+    </message>
+    <message>
+        <source>Camera frames per second to request (default 1; 0 off).</source>
+        <translation>Fotogramas por segundo de cámara que pedir (por defecto 1; 0 desactivada).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli go2: --seconds takes 0-3600.</source>
+        <translation>sitewalk-cli go2: --seconds admite 0-3600.</translation>
+    </message>
+    <message>
+        <source>ALARM:</source>
+        <translation>ALARMA:</translation>
+    </message>
+    <message>
+        <source>unknown command</source>
+        <translation>orden desconocida</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>hecho</translation>
+    </message>
+    <message>
+        <source>mode %1, link %2, battery %3 % (%4 V), position %5 %6 %7 m, body height %8 m, error code %9</source>
+        <translation>modo %1, enlace %2, batería %3 % (%4 V), posición %5 %6 %7 m, altura del cuerpo %8 m, código de error %9</translation>
+    </message>
+    <message>
+        <source>last round trip %1 ms; state %2 Hz, LiDAR %3 Hz (%4 points), camera %5 fps, %6 malformed clouds</source>
+        <translation>último viaje de ida y vuelta %1 ms; estado %2 Hz, LiDAR %3 Hz (%4 puntos), cámara %5 fps, %6 nubes mal formadas</translation>
+    </message>
+    <message>
+        <source>last malformed cloud: %1</source>
+        <translation>última nube mal formada: %1</translation>
+    </message>
+    <message>
+        <source>PointCloud2 decoding speed for the Go2&apos;s LiDAR layouts.</source>
+        <translation>Velocidad de decodificación de PointCloud2 para los formatos del LiDAR del Go2.</translation>
+    </message>
+    <message>
+        <source>Points per sweep (default 30000).</source>
+        <translation>Puntos por barrido (por defecto 30000).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli bench go2: --points takes 1-4000000.</source>
+        <translation>sitewalk-cli bench go2: --points admite de 1 a 4000000.</translation>
+    </message>
+</context>
+</TS>
