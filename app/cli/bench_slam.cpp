@@ -1,5 +1,10 @@
 // sitewalk-cli bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
-//                        [--lidar-only] [--trace] [--odometry-only]
+//                        [--lidar-only] [--trace] [--odometry-only] [--neighbour-planes]
+// --neighbour-planes: the odometry's local-map voxels holding one scan line take the plane of
+// their 3x3x3 block (OdometryConfig::neighbour_planes, off by default).
+// A sweep that arrives while one is processing waits (one slot, newest wins) and counts as
+// dropped when a newer one replaces it. RTE uses 10 m segments (`rte_segment_m` says so; half
+// the path when it is shorter than 10 m).
 // By default SlamSystem gets the robot's leg odometry/IMU with each sweep, as the console and
 // the navigation driver give it; the LiDAR-alone figures are printed beside them
 // (`sitewalk_lidar_only`), or alone with --lidar-only. --trace prints every sweep's error.
@@ -66,6 +71,8 @@ struct Trajectories {
 
 struct Figures {
     double ate = 0, rte = 0, median_ms = 0, p95_ms = 0, end_drift = 0, path_m = 0;
+    double rte_segment_m = 0;  // segment length RTE used: 10 m, less only when the path is shorter
+    std::size_t rte_segments = 0;
     std::size_t sweeps = 0, dropped = 0;
 };
 
@@ -83,10 +90,12 @@ void accuracy(const Trajectories& t, Figures& f) {
     f.ate = std::sqrt(se / static_cast<double>(n));
     f.path_m = path.back();
     f.end_drift = (t.est[n - 1].translation() - t.gt[n - 1].translation()).norm();
-    // RTE: translation error over 10 m segments, as a percentage of the segment length
-    const double seg = std::min(10.0, 0.5 * path.back());
+    // RTE: translation error over 10 m segments (every start pose with 10 m of path after it),
+    // as a percentage of the segment length; a path under 10 m uses half its length (reported)
+    const double seg = path.back() >= 10.0 ? 10.0 : 0.5 * path.back();
+    f.rte_segment_m = seg;
     double sum = 0;
-    int count = 0;
+    std::size_t count = 0;
     std::size_t j = 0;
     for (std::size_t i = 0; i < n && seg > 0.5; ++i) {
         while (j < n && path[j] - path[i] < seg) ++j;
@@ -95,26 +104,36 @@ void accuracy(const Trajectories& t, Figures& f) {
         sum += (de.translation() - dg.translation()).norm() / (path[j] - path[i]) * 100.0;
         ++count;
     }
-    f.rte = count ? sum / count : 0;
+    f.rte = count ? sum / static_cast<double>(count) : 0;
+    f.rte_segments = count;
 }
 
-// Real-time arrival at the sweep rate with one pending slot (newest wins): which sweeps a
-// processor costing `cost_ms` would have handled.
-struct Scheduler {
+// Real-time arrival at the sweep rate, one pending slot, newest wins (as the autonomy worker
+// runs): a sweep that arrives while one is processing waits in the slot; a newer arrival
+// replaces it (dropped); the waiting one runs as soon as the processor is free. Calls
+// `process(k)` (returning its cost in ms) in the order a real worker would, counts drops.
+template <class Arrival, class Process>
+std::size_t runRealTime(std::size_t n, Arrival arrival, Process process) {
     double busy_until = -1e9;
+    std::optional<std::size_t> pending;
     std::size_t dropped = 0;
-    bool pending = false;
-    bool admit(double arrival_s) {
-        if (arrival_s >= busy_until) return true;
-        if (pending) ++dropped;
-        pending = true;
-        return false;
+    auto run = [&](std::size_t k, double start) { busy_until = start + process(k) * 1e-3; };
+    for (std::size_t k = 0; k < n; ++k) {
+        const double a = arrival(k);
+        if (pending && busy_until <= a) {  // the waiting sweep ran before this one arrived
+            run(*pending, busy_until);
+            pending.reset();
+        }
+        if (busy_until <= a) {
+            run(k, a);
+            continue;
+        }
+        if (pending) ++dropped;  // the newer sweep replaces the waiting one
+        pending = k;
     }
-    void ran(double start_s, double cost_ms) {
-        busy_until = std::max(busy_until, start_s) + cost_ms * 1e-3;
-        pending = false;
-    }
-};
+    if (pending) run(*pending, busy_until);
+    return dropped;
+}
 
 struct SequenceData {
     std::vector<core::PointCloud> sweeps;
@@ -145,24 +164,24 @@ struct SequenceData {
 // odometry + IMU as the console and the navigation driver pass it.
 enum class Inputs { LidarOnly, WithOdometry };
 
+bool g_neighbour_planes = false;  // --neighbour-planes
+
 Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inputs inputs, bool trace = false) {
     slam::SlamConfig cfg;
+    cfg.odometry.neighbour_planes = g_neighbour_planes;
     cfg.lidar_extrinsic = data.extrinsic;
     cfg.loop_closure = loops;
     slam::SlamSystem system(cfg);
-    Scheduler sched;
     std::vector<double> ms;
     std::vector<Timestamp> stamps;
-    for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
+    auto arrival = [&](std::size_t k) { return data.sweeps[k].stamp.seconds() + 0.1; };  // whole at its end
+    const std::size_t dropped = runRealTime(data.sweeps.size(), arrival, [&](std::size_t k) {
         const auto& sweep = data.sweeps[k];
-        const double arrival = sweep.stamp.seconds() + 0.1;  // a sweep is whole at its end
-        if (!sched.admit(arrival)) continue;
         const double t0 = threadCpuMs();
         const auto u = inputs == Inputs::WithOdometry
                            ? system.processSweep(sweep, data.odomAtMiddle(k), data.odomInSweep(k, 0), data.odomInSweep(k, 1))
                            : system.processSweep(sweep);
         const double cost = threadCpuMs() - t0;
-        sched.ran(arrival, cost);
         ms.push_back(cost);
         if (u.processed) stamps.push_back(u.stamp);
         if (trace && !stamps.empty()) {
@@ -175,10 +194,11 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inp
                          u.loop_closed ? " LOOP" : "", u.relocalized ? " RELOC" : "", u.note.empty() ? "" : " ",
                          u.note.c_str());
         }
-    }
+        return cost;
+    });
     Figures f;
     f.sweeps = data.sweeps.size();
-    f.dropped = sched.dropped;
+    f.dropped = dropped;
     f.median_ms = percentile(ms, 0.5);
     f.p95_ms = percentile(ms, 0.95);
     Trajectories t;
@@ -198,7 +218,9 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inp
 // LidarOdometry alone (no keyframes or loops), with an optional per-sweep trace on stderr:
 // where the time goes and where the error comes from.
 Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inputs, bool trace) {
-    slam::LidarOdometry odom;
+    slam::OdometryConfig ocfg;
+    ocfg.neighbour_planes = g_neighbour_planes;
+    slam::LidarOdometry odom(ocfg);
     odom.resetTo(data.extrinsic, true);
     const Pose3& E = data.extrinsic;
     std::vector<double> ms;
@@ -222,11 +244,14 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
         t.est.push_back(est);
         t.gt.push_back(gt);
         if (trace)
-            std::fprintf(stderr, "%4zu t=%7.2f %-12s fit=%.2f it=%2d ms=%6.1f %s gt=(%.2f %.2f %.1f)%s%s\n", k,
-                         r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, cost,
-                         errorText(est, gt).c_str(), gt.translation().x(), gt.translation().y(),
-                         std::atan2(gt.linear()(1, 0), gt.linear()(0, 0)) * 57.3, r.note.empty() ? "" : " ",
-                         r.note.c_str());
+            std::fprintf(stderr,
+                         "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d rmse=%.3f ms=%6.1f %s guess_%s gt=(%.2f %.2f "
+                         "%.1f)%s%s\n",
+                         k, r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, r.correspondences,
+                         r.rmse, cost, errorText(est, gt).c_str(),
+                         errorText(r.predicted * E.inverse(), gt).c_str(), gt.translation().x(),
+                         gt.translation().y(), std::atan2(gt.linear()(1, 0), gt.linear()(0, 0)) * 57.3,
+                         r.note.empty() ? "" : " ", r.note.c_str());
     }
     Figures f;
     f.sweeps = data.sweeps.size();
@@ -238,17 +263,15 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
 
 Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
     using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-    Scheduler sched;
     std::vector<double> ms;
     Trajectories t;
     Cloud::Ptr previous;
     Pose3 pose = data.extrinsic, last_step = Pose3::Identity();
     Pose3 gt0inv = Pose3::Identity();
     bool first = true;
-    for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
+    auto arrival = [&](std::size_t k) { return data.sweeps[k].stamp.seconds() + 0.1; };
+    const std::size_t dropped = runRealTime(data.sweeps.size(), arrival, [&](std::size_t k) {
         const auto& sweep = data.sweeps[k];
-        const double arrival = sweep.stamp.seconds() + 0.1;
-        if (!sched.admit(arrival)) continue;
         const double t0 = threadCpuMs();
         Cloud::Ptr raw(new Cloud), cloud(new Cloud);
         raw->reserve(sweep.size());
@@ -275,16 +298,16 @@ Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
         }
         previous = cloud;
         const double cost = threadCpuMs() - t0;
-        sched.ran(arrival, cost);
         ms.push_back(cost);
         const Pose3 gt = seq.gtBasePoseAt(sweep.stamp);
         if (first) gt0inv = gt.inverse(), first = false;
         t.est.push_back(pose * data.extrinsic.inverse());
         t.gt.push_back(gt0inv * gt);
-    }
+        return cost;
+    });
     Figures f;
     f.sweeps = data.sweeps.size();
-    f.dropped = sched.dropped;
+    f.dropped = dropped;
     f.median_ms = percentile(ms, 0.5);
     f.p95_ms = percentile(ms, 0.95);
     accuracy(t, f);
@@ -294,7 +317,8 @@ Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
 nlohmann::json toJson(const Figures& f) {
     return {{"ate_m", f.ate},         {"rte_percent", f.rte}, {"median_ms", f.median_ms},
             {"p95_ms", f.p95_ms},     {"sweeps", f.sweeps},  {"dropped_sweeps", f.dropped},
-            {"end_drift_m", f.end_drift}, {"path_m", f.path_m}};
+            {"end_drift_m", f.end_drift}, {"path_m", f.path_m}, {"rte_segment_m", f.rte_segment_m},
+            {"rte_segments", f.rte_segments}};
 }
 
 }  // namespace
@@ -304,6 +328,7 @@ int benchSlam(const QStringList& args) {
     const bool gicp = !args.contains("--no-gicp");
     const bool odometry_only = args.contains("--odometry-only");
     const bool trace = args.contains("--trace");
+    g_neighbour_planes = args.contains("--neighbour-planes");
     const Inputs inputs = args.contains("--lidar-only") ? Inputs::LidarOnly : Inputs::WithOdometry;
     double max_seconds = 240;
     QStringList names = {"A", "B", "C", "corridor"};
@@ -316,6 +341,8 @@ int benchSlam(const QStringList& args) {
     out["benchmark"] = "slam";
     out["cpu_time"] = "thread CPU time per sweep, one core";
     out["gicp_voxel_m"] = 0.2;
+    out["neighbour_planes"] = g_neighbour_planes;
+    out["dropped"] = "sweeps replaced in the one waiting slot (newest wins) under real-time arrival";
     out["inputs"] = inputs == Inputs::WithOdometry
                         ? "LiDAR + the robot's leg odometry/IMU as motion prior (as the console and nav pass it); "
                           "sitewalk_lidar_only: LiDAR alone"
@@ -342,8 +369,11 @@ int benchSlam(const QStringList& args) {
             }
             const Figures ours = runSlam(seq, data, true, inputs, trace);
             entry["sitewalk"] = toJson(ours);
-            if (inputs == Inputs::WithOdometry)
-                entry["sitewalk_lidar_only"] = toJson(runSlam(seq, data, true, Inputs::LidarOnly));
+            std::optional<Figures> lidar_only;
+            if (inputs == Inputs::WithOdometry) {
+                lidar_only = runSlam(seq, data, true, Inputs::LidarOnly);
+                entry["sitewalk_lidar_only"] = toJson(*lidar_only);
+            }
             if (name == "corridor") {
                 const Figures no_loops = runSlam(seq, data, false, inputs);
                 entry["without_loop_closure"] = toJson(no_loops);
@@ -353,6 +383,9 @@ int benchSlam(const QStringList& args) {
                 const Figures base = runGicp(seq, data, 0.2);
                 entry["gicp"] = toJson(base);
                 entry["speedup_vs_gicp"] = ours.median_ms > 0 ? base.median_ms / ours.median_ms : 0.0;
+                if (lidar_only)
+                    entry["speedup_vs_gicp_lidar_only"] =
+                        lidar_only->median_ms > 0 ? base.median_ms / lidar_only->median_ms : 0.0;
             }
         } catch (const std::exception& e) {
             entry["error"] = e.what();

@@ -23,7 +23,13 @@ static Points transformed(const Points& points, const Pose3& T) {
 }
 
 static VoxelMapConfig mapConfig(const OdometryConfig& c) {
-    return {c.voxel_size, c.max_points_per_voxel, c.preprocess.max_range};
+    VoxelMapConfig m;
+    m.voxel_size = c.voxel_size;
+    m.max_points_per_voxel = c.max_points_per_voxel;
+    m.max_distance = c.map_radius;
+    m.max_points = c.max_map_points;
+    m.neighbour_planes = c.neighbour_planes;
+    return m;
 }
 
 
@@ -31,7 +37,9 @@ LidarOdometry::LidarOdometry(const OdometryConfig& config)
     : config_(config), map_(mapConfig(config)), threshold_(config.threshold) {}
 
 void LidarOdometry::setStaticMap(const Points& map_points) {
-    map_.clear();
+    VoxelMapConfig c = mapConfig(config_);
+    if (!map_points.empty()) c.max_points = 0;  // a saved map is not trimmed
+    map_ = VoxelHashMap(c);
     map_.addPoints(map_points);
     static_map_ = !map_points.empty();
     frame_up_.reset();  // another frame
@@ -122,6 +130,7 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
 
     OdometryResult r;
     r.stamp = stamp;
+    r.predicted = predicted;
     r.valid_points = fine.points.size();
     last_stamp_ = stamp;
     newest_stamp_ = sweep.stamp;
@@ -170,6 +179,7 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     r.raw_fitness = icp.fitness;
     r.rmse = icp.rmse;
     r.iterations = icp.iterations;
+    r.correspondences = icp.correspondences;
     r.sweep_twist = icp.twist;
 
     // Tracking state (a view of nothing but floor cannot tell x, y or yaw: degraded)

@@ -22,6 +22,13 @@ struct OdometryConfig {
     PreprocessConfig preprocess;
     double voxel_size = 0.2;         // m, local map voxel
     int max_points_per_voxel = 20;
+    double map_radius = 30.0;        // m: local-map voxels farther from the sensor are dropped
+    std::size_t max_map_points = 400000;  // local-map point budget (the farthest voxels go first)
+    // Map voxels that hold a single scan line take the plane of their 3x3x3 block. LiDAR alone
+    // this stops the rings of earlier sweeps from pinning roll/pitch (bench B ATE 0.31 -> 0.16 m,
+    // C -> 0.11 m) but lets the synthetic corridor's map drift along its axis (relocalization
+    // test 0.56 m off, bound 0.4): off until that is understood.
+    bool neighbour_planes = false;
     double map_voxel_factor = 0.5;   // frame inserted into the map at voxel_size * this
     double source_voxel_factor = 1.5;  // frame registered at voxel_size * this
     bool deskew = true;
@@ -61,6 +68,8 @@ struct OdometryResult {
     double rmse = 0;
     Vector6d sweep_twist = Vector6d::Zero();  // twist solved across this sweep (deskew)
     int iterations = 0;
+    int correspondences = 0;         // of the registration's last iteration
+    Pose3 predicted = Pose3::Identity();  // the initial guess the registration started from
     std::size_t valid_points = 0;
     Points frame;                    // deskewed, map-resolution points, sensor frame at `stamp`
     std::string note;                // why skipped or degraded, for the log / UI

@@ -1,6 +1,7 @@
 #include "core/slam/voxel_hash_map.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <tsl/robin_set.h>
@@ -12,28 +13,57 @@ VoxelHashMap::VoxelHashMap(const VoxelMapConfig& config)
       inv_size_(1.0 / config.voxel_size),
       min_spacing2_(config.voxel_size * config.voxel_size / std::max(1, config.max_points_per_voxel)) {}
 
-std::size_t VoxelHashMap::pointCount() const {
-    std::size_t n = 0;
-    for (const auto& [v, bucket] : voxels_) n += bucket.points.size();
-    return n;
-}
-
-void VoxelHashMap::fitPlane(Bucket& b) const {
-    b.fitted = b.samples;
-    b.planar = false;
-    const double n = b.samples;
-    const Eigen::Vector3d m = b.sum / n;
-    b.mean = b.origin + m;
-    if (b.samples < 6) return;
-    const Eigen::Matrix3d C = b.scatter / n - m * m.transpose();
+bool VoxelHashMap::planeOf(const Eigen::Vector3d& sum, const Eigen::Matrix3d& scatter, double n,
+                           Eigen::Vector3d& normal) const {
+    const Eigen::Vector3d m = sum / n;
+    const Eigen::Matrix3d C = scatter / n - m * m.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
     es.computeDirect(C);
     const Eigen::Vector3d ev = es.eigenvalues();  // ascending
     // Planar: thin in one direction, spread in the two others
     const double thick2 = config_.max_plane_thickness * config_.max_plane_thickness;
-    if (ev(1) <= 0 || ev(0) > 0.2 * ev(1) || ev(0) > thick2) return;
-    b.normal = es.eigenvectors().col(0).normalized();
-    b.planar = b.normal.allFinite();
+    if (ev(1) <= 0 || ev(0) > 0.2 * ev(1) || ev(0) > thick2) return false;
+    normal = es.eigenvectors().col(0).normalized();
+    return normal.allFinite();
+}
+
+void VoxelHashMap::fitPlane(const Voxel& v, Bucket& b) const {
+    b.fitted = b.samples;
+    b.planar = false;
+    const double n = b.samples;
+    b.mean = b.origin + b.sum / n;
+    if (b.samples >= 6 && planeOf(b.sum, b.scatter, n, b.normal)) {
+        b.planar = true;
+        return;
+    }
+    if (!config_.neighbour_planes) return;
+    // A voxel alone often holds one scan line (a ring across a wall, an arc on the floor): a
+    // line, no plane. Matched point to point, such lines pin the sweep's roll and pitch to the
+    // rings of the sweeps that built the map. The plane through it and its 26 neighbours is
+    // what the surface really is (0.6 m across); corners and clutter stay non-planar.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    double total = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+                const auto it = voxels_.find(v + Voxel(dx, dy, dz));
+                if (it == voxels_.end()) continue;
+                const Bucket& o = it->second;
+                const Eigen::Vector3d d = o.origin - b.origin;  // moves o's statistics to b's origin
+                const double k = o.samples;
+                sum += o.sum + k * d;
+                scatter += o.scatter + o.sum * d.transpose() + d * o.sum.transpose() + k * d * d.transpose();
+                total += k;
+            }
+    if (total < 12) return;
+    Eigen::Vector3d normal;
+    if (!planeOf(sum, scatter, total, normal)) return;
+    // The plane's point nearest this voxel's own mean: the answer stays local
+    const Eigen::Vector3d centre = b.origin + sum / total;
+    b.normal = normal;
+    b.mean = b.mean - normal * normal.dot(b.mean - centre);
+    b.planar = true;
 }
 
 void VoxelHashMap::addPoints(const Points& points) {
@@ -49,6 +79,7 @@ void VoxelHashMap::addPoints(const Points& points) {
             b.origin = p;
             b.samples = 1;
             voxels_.emplace(v, std::move(b));
+            ++points_;
             changed.insert(v);
             continue;
         }
@@ -70,19 +101,40 @@ void VoxelHashMap::addPoints(const Points& points) {
                 crowded = true;
                 break;
             }
-        if (!crowded) b.points.push_back(p);
+        if (!crowded) {
+            b.points.push_back(p);
+            ++points_;
+        }
     }
-    for (const Voxel& v : changed) fitPlane(voxels_.find(v).value());
+    for (const Voxel& v : changed) fitPlane(v, voxels_.find(v).value());
 }
 
 void VoxelHashMap::removeFarFrom(const Eigen::Vector3d& origin) {
     const double max2 = config_.max_distance * config_.max_distance;
     for (auto it = voxels_.begin(); it != voxels_.end();) {
-        if ((it->second.points.front() - origin).squaredNorm() > max2)
+        if ((it->second.points.front() - origin).squaredNorm() > max2) {
+            points_ -= it->second.points.size();
             it = voxels_.erase(it);
-        else
+        } else {
             ++it;
+        }
     }
+    if (config_.max_points == 0 || points_ <= config_.max_points) return;
+    // Over budget: keep the nearest voxels holding 90 % of it
+    std::vector<std::pair<double, Voxel>> by_distance;
+    by_distance.reserve(voxels_.size());
+    for (const auto& [v, b] : voxels_) by_distance.emplace_back((b.points.front() - origin).squaredNorm(), v);
+    std::sort(by_distance.begin(), by_distance.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    const std::size_t keep = config_.max_points * 9 / 10;
+    std::size_t kept = 0, i = 0;
+    for (; i < by_distance.size(); ++i) {
+        const std::size_t n = voxels_.find(by_distance[i].second)->second.points.size();
+        if (kept + n > keep) break;
+        kept += n;
+    }
+    for (; i < by_distance.size(); ++i) voxels_.erase(by_distance[i].second);
+    points_ = kept;
 }
 
 void VoxelHashMap::scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket,

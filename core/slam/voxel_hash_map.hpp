@@ -16,23 +16,30 @@ struct VoxelMapConfig {
     double voxel_size = 0.2;       // m
     int max_points_per_voxel = 20;
     double max_distance = 30.0;    // m from the sensor; farther voxels are dropped
+    std::size_t max_points = 0;    // point budget (0: none); over it, the voxels farthest from the sensor go
     int max_plane_samples = 200;   // points a voxel's plane statistics average at most
     double max_plane_thickness = 0.03;  // m: thicker voxels are not planes (corners, clutter)
+    bool neighbour_planes = false;  // a voxel that is no plane alone takes the plane of its 3x3x3 block
 };
 
 class VoxelHashMap {
 public:
     explicit VoxelHashMap(const VoxelMapConfig& config = {});
 
-    void clear() { voxels_.clear(); }
+    void clear() {
+        voxels_.clear();
+        points_ = 0;
+    }
     bool empty() const { return voxels_.empty(); }
     std::size_t voxelCount() const { return voxels_.size(); }
-    std::size_t pointCount() const;
+    std::size_t pointCount() const { return points_; }
     const VoxelMapConfig& config() const { return config_; }
 
     // Points in the map frame; a voxel takes a point while it has room and the point is not
     // too close to one it already holds. Every point feeds the voxel's plane statistics.
     void addPoints(const Points& points);
+    // Drops voxels farther than max_distance from `origin`, then, over the point budget, the
+    // farthest ones until the map holds 90 % of it (so trimming is not needed every sweep).
     void removeFarFrom(const Eigen::Vector3d& origin);
 
     struct Neighbor {
@@ -65,13 +72,15 @@ private:
     };
     void scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket, const Eigen::Vector3d*& best,
                     double& best2) const;
-    void fitPlane(Bucket& b) const;
+    void fitPlane(const Voxel& v, Bucket& b) const;
+    bool planeOf(const Eigen::Vector3d& sum, const Eigen::Matrix3d& scatter, double n, Eigen::Vector3d& normal) const;
     static void answer(const Bucket& b, const Eigen::Vector3d& q, Neighbor& out);
 
     VoxelMapConfig config_;
     double inv_size_;
     double min_spacing2_;
     tsl::robin_map<Voxel, Bucket, VoxelHash> voxels_;
+    std::size_t points_ = 0;  // stored points over all voxels
 };
 
 }  // namespace sitewalk::core::slam

@@ -3,3 +3,10 @@ sitewalk_add_gtest(sitewalk_core_slam_tests
           place_and_graph_test.cpp slam_robustness_test.cpp occupancy_grid_test.cpp localization_test.cpp back_end_test.cpp
   LIBS sitewalk_core_slam
   TIMEOUT 120)
+
+# LiDAR-alone odometry on the simulator's scene C (in-place turns)
+sitewalk_add_gtest(sitewalk_core_slam_sim_tests
+  SOURCES lidar_only_turn_test.cpp
+  LIBS sitewalk_core_slam sitewalk_robot_sim sitewalk_robot
+  LABELS integration
+  TIMEOUT 180)

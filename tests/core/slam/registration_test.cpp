@@ -49,6 +49,30 @@ TEST(VoxelHashMap, far_voxels_are_dropped) {
     EXPECT_TRUE(map.match({0.0, 1, 1}, nn));
 }
 
+TEST(VoxelHashMap, over_its_point_budget_the_map_keeps_the_voxels_nearest_the_sensor) {
+    std::mt19937 rng(5);
+    VoxelMapConfig cfg;
+    cfg.voxel_size = 0.5;
+    cfg.max_distance = 100.0;
+    cfg.max_points = 3000;
+    VoxelHashMap map(cfg);
+    // Walls every 5 m along x, as a long walk leaves them behind
+    for (int k = 0; k < 10; ++k) map.addPoints(wall(5.0 * k, 2000, rng));
+    const std::size_t before = map.pointCount();
+    ASSERT_GT(before, cfg.max_points);
+    map.removeFarFrom(Eigen::Vector3d(45.0, 1.0, 1.0));  // the sensor at the last wall
+    EXPECT_LE(map.pointCount(), cfg.max_points);
+    EXPECT_GT(map.pointCount(), cfg.max_points / 2);
+    EXPECT_EQ(map.pointCount(), map.points().size());  // the running count is the stored one
+    VoxelHashMap::Neighbor nn;
+    EXPECT_TRUE(map.match({45.0, 1, 1}, nn));   // near the sensor: kept
+    EXPECT_FALSE(map.match({0.0, 1, 1}, nn));   // the first wall, 45 m back: dropped
+    // Within budget again: nothing more goes
+    const std::size_t kept = map.pointCount();
+    map.removeFarFrom(Eigen::Vector3d(45.0, 1.0, 1.0));
+    EXPECT_EQ(map.pointCount(), kept);
+}
+
 // A sweep taken while the sensor turns and pitches: alignSweep recovers both the pose
 // offset and the twist across the sweep that a constant-velocity deskew would miss.
 TEST(SweepRegistration, recovers_pose_and_in_sweep_twist) {
