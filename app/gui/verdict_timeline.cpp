@@ -101,6 +101,9 @@ void VerdictTimeline::updateScrollRange() {
     scroll_->setRange(0, std::max(0, static_cast<int>(std::ceil(content)) - width()));
     scroll_->setPageStep(std::max(1, width()));
     scroll_->setSingleStep(std::max(1, static_cast<int>(cell_width_)));
+    // Shown only when there is something to scroll to (as Qt's "as needed" scroll bars): the
+    // bar is the costliest widget to paint (see updateStrip()), so it is not painted for nothing.
+    scroll_->setVisible(scroll_->maximum() > 0);
 }
 
 void VerdictTimeline::updateStrip() {

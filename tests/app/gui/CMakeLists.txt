@@ -35,3 +35,5 @@ sitewalk_add_gtest(sitewalk_gui_route_tests
   LIBS sitewalk_gui Qt6::Test
   LABELS integration
   TIMEOUT 240)
+# The stall sampler (SITEWALK_STALL_SAMPLER=1) names the functions in its stacks.
+target_link_options(sitewalk_gui_e2e_tests PRIVATE -rdynamic)

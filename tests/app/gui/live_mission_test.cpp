@@ -33,6 +33,7 @@
 #include "app/gui/verdict_timeline.hpp"
 #include "app/gui/vtk_view.hpp"
 #include "gui_test_support.hpp"
+#include "stall_sampler.hpp"
 #include "robot/sim/scene_loader.hpp"
 #include "robot/sim/sim_link.hpp"
 
@@ -72,12 +73,16 @@ struct FakeOllamaProcess {
 // frames (tests/ai/fake_ollama/fake_replies.cpp), so frames there are unsafe.
 // SITEWALK_E2E_WAYPOINTS=N runs N of the 12 waypoints, SITEWALK_E2E_ROUTE_S=S allows S simulated
 // seconds for them, SITEWALK_E2E_KEEP keeps the inspection folder.
-// DISABLED (session 3, lead): every functional check passes (lead 3/3 and the final clean
-// check: route complete, finding traced to rule, clause, caption, image and map), but the GUI
-// thread's own worst stall is over the 50 ms goal now and then: 96.4 ms in the final check
-// (ctest -j2, load 4.2), 99-105 ms at load 8-9, 4.4-18 ms in 3 runs at load 2-3. Find the
-// GUI-thread work behind it (the report arriving? the findings reload?), then enable.
-// Run by hand: --gtest_also_run_disabled_tests. See docs/SESSION_NOTES.md (#8).
+// DISABLED (session 4): every functional check passes; the GUI-stall check passes 6 of 8 runs
+// at load 10-13 (two busy loops beside it). Found and fixed: the ~100 ms "own" stalls were
+// the GUI thread blocked in Qt's raster engine, which hands big fills (the Fusion scroll bar
+// under the verdict timeline, repainted with every new frame) to helper threads and waits
+// for them while they wait for a CPU (51 ms of a 95.6 ms stall); the timeline now repaints
+// only its cells and hides the bar when there is nothing to scroll; this test's waits sleep
+// in the event loop instead of spinning. Left: two runs stalled 100.5 / 408.6 ms of the GUI
+// thread's own, both 26.7-26.8 s after Run, when the report arrives (suspect: the review
+// panel opens the inspection store on the GUI thread). SITEWALK_STALL_SAMPLER=1 prints the
+// GUI thread's stacks during every stall over 25 ms. Run by hand: --gtest_also_run_disabled_tests.
 TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findings_that_trace_to_rules_clauses_image_and_map) {
     SITEWALK_REQUIRE_DISPLAY();  // the simulated camera renders with VTK
     test::app();
@@ -127,6 +132,15 @@ TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findi
     ASSERT_TRUE(test::waitFor([&] { return w.mapView()->scene().points && w.mapView()->scene().points->size() > 500; }, 20000))
         << "no SLAM map";
 
+    // SITEWALK_STALL_SAMPLER=1: the stacks of the GUI thread during every stall over 25 ms.
+    std::unique_ptr<test::StallSampler> sampler;
+    if (qEnvironmentVariableIsSet("SITEWALK_STALL_SAMPLER")) {
+        sampler = std::make_unique<test::StallSampler>(qEnvironmentVariableIntValue("SITEWALK_STALL_SAMPLER") > 1
+                                                           ? qEnvironmentVariableIntValue("SITEWALK_STALL_SAMPLER") : 25);
+        sampler->start();
+    }
+    test::PaintCounter paints;
+    if (sampler) qApp->installEventFilter(&paints);
     LatencyProbe probe(5);
     probe.start();
     QSignalSpy finished(w.missionControl(), &MissionControl::missionFinished);
@@ -154,8 +168,15 @@ TEST(LiveMission, DISABLED_scene_a_route_with_the_test_ollama_server_gives_findi
     const bool reported = test::waitFor([&] { return report.count() > 0; }, 40000);
     test::waitFor([&] { return w.findingsPanel()->count() > 0; }, 10000);  // read back on the reader's thread
     probe.stop();
-    std::printf("[ latency ] worst stall %.1f ms, GUI thread's own %.1f ms, %.0f ms waiting for a CPU, load %.1f\n",
-                probe.worstMs(), probe.worstOwnMs(), probe.waitedForCpuMs(), loadAverage());
+    if (sampler) {
+        sampler->stop();
+        sampler->report();
+        qApp->removeEventFilter(&paints);
+        paints.report();
+    }
+    std::printf("[ latency ] worst stall %.1f ms, GUI thread's own %.1f ms (ended %.2f s after Run), %.0f ms waiting "
+                "for a CPU, load %.1f\n",
+                probe.worstMs(), probe.worstOwnMs(), probe.worstOwnAtMs() / 1000, probe.waitedForCpuMs(), loadAverage());
     const int analysed = static_cast<int>(std::count_if(w.timeline()->frames().begin(), w.timeline()->frames().end(),
                                                         [](const FrameVerdict& f) { return f.verdict != Verdict::Pending; }));
     const int unsafe = static_cast<int>(std::count_if(w.timeline()->frames().begin(), w.timeline()->frames().end(),
