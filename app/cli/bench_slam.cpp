@@ -141,8 +141,7 @@ struct SequenceData {
     Pose3 extrinsic = Pose3::Identity();
 
     // The robot's odometry at `t`, interpolated between state samples (not between a sweep's
-    // first and last firing: across 0.1 s that chord cuts the 2 Hz gait's pitch and bob by 20 %;
-    // nor the simulator's odom_start, which is unset (height 0) for the very first sweep)
+    // first and last firing: across 0.1 s that chord cuts the 2 Hz gait's pitch and bob by 20 %)
     Pose3 odomAt(Timestamp t) const {
         auto it = std::lower_bound(odom.begin(), odom.end(), t, [](const auto& s, Timestamp v) { return s.first < v; });
         if (it == odom.begin()) return odom.front().second;
