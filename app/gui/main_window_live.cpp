@@ -1,6 +1,8 @@
 // MainWindow: the live mission (SLAM, navigation, recording and analysis) through
 // MissionControl, and the live inspection it records, read back for traces and findings.
 #include <QAction>
+#include <QElapsedTimer>
+#include <QLoggingCategory>
 #include <QMenu>
 
 #include "app/gui/findings_panel.hpp"
@@ -13,6 +15,8 @@
 #ifdef SITEWALK_HAVE_REVIEW_PANEL
 #include "app/gui/review/review_panel.hpp"
 #endif
+
+Q_LOGGING_CATEGORY(lcLive, "sitewalk.gui.live", QtInfoMsg)
 
 namespace sitewalk::gui {
 
@@ -47,6 +51,10 @@ void MainWindow::wireLive() {
 }
 
 void MainWindow::onLiveSnapshot(InspectionSnapshot s, bool with_report) {
+    // GUI thread: say which part was slow when a read-back takes long (the GUI-stall budget is 50 ms).
+    QElapsedTimer clock;
+    clock.start();
+    qint64 lists_ms = 0, review_ms = 0;
     if (!s.error.isEmpty()) {
         say(s.error);
         return;
@@ -70,6 +78,7 @@ void MainWindow::onLiveSnapshot(InspectionSnapshot s, bool with_report) {
         for (core::Id id : f.frame_ids)
             if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false});
     map_->setFindingMarkers(markers);
+    lists_ms = clock.elapsed();
 #ifdef SITEWALK_HAVE_REVIEW_PANEL
     if (auto* review = qobject_cast<ReviewPanel*>(review_); review && with_report) {
         if (!review->setInspection(QString::fromStdString(snapshot_.dir.string())))
@@ -78,7 +87,14 @@ void MainWindow::onLiveSnapshot(InspectionSnapshot s, bool with_report) {
 #else
     (void)with_report;
 #endif
+    review_ms = clock.elapsed() - lists_ms;
     retranslate();
+    if (clock.elapsed() > 20)
+        qCInfo(lcLive, "live read-back took %lld ms on the GUI thread: timeline/findings/markers %lld ms, "
+                       "review panel %lld ms, the rest %lld ms (%zu frames, %zu findings)",
+               static_cast<long long>(clock.elapsed()), static_cast<long long>(lists_ms),
+               static_cast<long long>(review_ms), static_cast<long long>(clock.elapsed() - lists_ms - review_ms),
+               snapshot_.frames.size(), snapshot_.findings.size());
 }
 
 }  // namespace sitewalk::gui
