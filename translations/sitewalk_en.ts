@@ -87,6 +87,14 @@
         <source>LIVE</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Last analysed: %1  frame %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last analysed: %1  severity %2  frame %3</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::CameraRecorder</name>
@@ -1407,6 +1415,61 @@ Ollama: %5</source>
     </message>
     <message>
         <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <comment>robot mode</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>balance stand</source>
+        <comment>robot mode</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <comment>robot mode</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <comment>robot mode</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>damped (emergency stop)</source>
+        <comment>robot mode</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recovery stand</source>
+        <comment>robot mode</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <comment>robot link</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <comment>robot link</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <comment>robot link</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>degraded</source>
+        <comment>robot link</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <comment>robot link</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -87,6 +87,14 @@
         <source>LIVE</source>
         <translation>EN VIVO</translation>
     </message>
+    <message>
+        <source>Last analysed: %1  frame %2</source>
+        <translation>Último: %1  fotograma %2</translation>
+    </message>
+    <message>
+        <source>Last analysed: %1  severity %2  frame %3</source>
+        <translation>Último: %1  gravedad %2  fotograma %3</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::CameraRecorder</name>
@@ -1412,6 +1420,61 @@ Ollama: %5</translation>
     <message>
         <source>unknown</source>
         <translation>desconocido</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <comment>robot mode</comment>
+        <translation>en reposo</translation>
+    </message>
+    <message>
+        <source>balance stand</source>
+        <comment>robot mode</comment>
+        <translation>de pie (equilibrio)</translation>
+    </message>
+    <message>
+        <source>walking</source>
+        <comment>robot mode</comment>
+        <translation>caminando</translation>
+    </message>
+    <message>
+        <source>lying down</source>
+        <comment>robot mode</comment>
+        <translation>tumbado</translation>
+    </message>
+    <message>
+        <source>damped (emergency stop)</source>
+        <comment>robot mode</comment>
+        <translation>amortiguado (parada de emergencia)</translation>
+    </message>
+    <message>
+        <source>recovery stand</source>
+        <comment>robot mode</comment>
+        <translation>levantándose (recuperación)</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <comment>robot link</comment>
+        <translation>desconectado</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <comment>robot link</comment>
+        <translation>conectando</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <comment>robot link</comment>
+        <translation>bien</translation>
+    </message>
+    <message>
+        <source>degraded</source>
+        <comment>robot link</comment>
+        <translation>degradado</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <comment>robot link</comment>
+        <translation>perdido</translation>
     </message>
     <message>
         <source>%1 % (%2 V)</source>

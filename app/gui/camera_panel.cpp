@@ -1,6 +1,7 @@
 #include "app/gui/camera_panel.hpp"
 
 #include <QPainter>
+#include <algorithm>
 #include <QPainterPath>
 
 #include "app/gui/verdict_timeline.hpp"
@@ -24,7 +25,14 @@ void CameraPanel::showFrame(const QImage& image, const FrameVerdict& verdict, bo
 void CameraPanel::clearFrame() {
     image_ = QImage();
     verdict_ = {};
+    live_verdict_ = {};
     update();
+}
+
+void CameraPanel::setLiveVerdict(const FrameVerdict& verdict) {
+    if (verdict.verdict == Verdict::Pending) return;  // keep showing the last real answer
+    live_verdict_ = verdict;
+    if (live_) update();
 }
 
 void CameraPanel::paintEvent(QPaintEvent*) {
@@ -41,7 +49,9 @@ void CameraPanel::paintEvent(QPaintEvent*) {
     p.drawImage(target, image_);
 
     const QColor colour = live_ ? QColor(30, 140, 230) : VerdictTimeline::colourFor(verdict_);
-    p.setPen(QPen(colour, 6));
+    // Live: the border takes the newest verdict's colour, so the state reads at a glance.
+    const bool live_verdict = live_ && live_verdict_.verdict != Verdict::Pending;
+    p.setPen(QPen(live_verdict ? VerdictTimeline::colourFor(live_verdict_) : colour, 6));
     p.setBrush(Qt::NoBrush);
     p.drawRect(target.adjusted(3, 3, -3, -3));
 
@@ -68,18 +78,40 @@ void CameraPanel::paintEvent(QPaintEvent*) {
     p.setPen(colour.lightness() > 150 ? Qt::black : Qt::white);
     p.drawText(box, Qt::AlignCenter, badge);
 
-    if (!live_ && !verdict_.reason.isEmpty()) {
+    if (live_verdict) {
+        const QString last = live_verdict_.verdict == Verdict::Failed
+                                 ? tr("Last analysed: %1  frame %2")
+                                       .arg(verdictName(live_verdict_.verdict).toUpper())
+                                       .arg(live_verdict_.index)
+                                 : tr("Last analysed: %1  severity %2  frame %3")
+                                       .arg(verdictName(live_verdict_.verdict).toUpper())
+                                       .arg(live_verdict_.severity)
+                                       .arg(live_verdict_.index);
+        const QColor vc = VerdictTimeline::colourFor(live_verdict_);
+        QFont vf = font();
+        vf.setBold(true);
+        p.setFont(vf);
+        const QString shown = p.fontMetrics().elidedText(last, Qt::ElideRight, std::max(40, target.width() - 36));
+        QRect vbox(box.bottomLeft() + QPoint(0, 6), p.fontMetrics().boundingRect(shown).adjusted(-8, -4, 8, 4).size());
+        p.setPen(Qt::NoPen);
+        p.setBrush(vc);
+        p.drawRoundedRect(vbox, 4, 4);
+        p.setPen(vc.lightness() > 150 ? Qt::black : Qt::white);
+        p.drawText(vbox, Qt::AlignCenter, shown);
+    }
+    const QString reason = live_ ? (live_verdict ? live_verdict_.reason : QString()) : verdict_.reason;
+    if (!reason.isEmpty()) {
         QFont rf = font();
         p.setFont(rf);
         const QRect area(target.left() + 10, target.bottom() - 60, target.width() - 20, 50);
-        const QRect needed = p.fontMetrics().boundingRect(area, Qt::TextWordWrap | Qt::AlignLeft, verdict_.reason);
+        const QRect needed = p.fontMetrics().boundingRect(area, Qt::TextWordWrap | Qt::AlignLeft, reason);
         QRect bg = needed.adjusted(-6, -3, 6, 3);
         bg.moveBottom(target.bottom() - 8);
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(0, 0, 0, 170));
         p.drawRoundedRect(bg, 4, 4);
         p.setPen(Qt::white);
-        p.drawText(bg.adjusted(6, 3, -6, -3), Qt::TextWordWrap | Qt::AlignLeft, verdict_.reason);
+        p.drawText(bg.adjusted(6, 3, -6, -3), Qt::TextWordWrap | Qt::AlignLeft, reason);
     }
 }
 

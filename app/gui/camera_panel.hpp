@@ -16,6 +16,10 @@ public:
     // `live` marks a frame straight from the robot (not yet assessed: shows "live").
     void showFrame(const QImage& image, const FrameVerdict& verdict, bool live = false);
     void clearFrame();
+    // The newest verdict of the live analysis, drawn over the live feed (its own badge, the
+    // border in its colour and its reason) until the next one; cleared with clearFrame().
+    void setLiveVerdict(const FrameVerdict& verdict);
+    const FrameVerdict& liveVerdict() const { return live_verdict_; }
     const FrameVerdict& verdict() const { return verdict_; }
     bool hasImage() const { return !image_.isNull(); }
 
@@ -26,7 +30,7 @@ protected:
 
 private:
     QImage image_;
-    FrameVerdict verdict_;
+    FrameVerdict verdict_, live_verdict_;
     bool live_ = false;
 };
 

@@ -208,6 +208,8 @@ void MainWindow::buildActions() {
     full_screen_->setCheckable(true);
     connect_ = make(QKeySequence(Qt::CTRL | Qt::Key_K));
     disconnect_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
+    connect_->setObjectName("connectAction");
+    disconnect_->setObjectName("disconnectAction");
     stand_ = make(QKeySequence(Qt::CTRL | Qt::Key_Up));
     lie_ = make(QKeySequence(Qt::CTRL | Qt::Key_Down));
     teleop_ = make(QKeySequence(Qt::CTRL | Qt::Key_T));

@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "app/gui/app_settings.hpp"
 #include "app/gui/inspection_reader.hpp"
@@ -120,6 +121,8 @@ private:
     void onLiveSnapshot(InspectionSnapshot snapshot, bool with_report);
     void selectFrame(core::Id frame_id);
     void selectFinding(core::Id finding_id, int entry_number);
+    // Where a frame of the open inspection was taken, on the map's floor (nullopt: no pose).
+    std::optional<core::Pose2> framePlace(core::Id frame_id) const;
     void startRobot(const StartChoice& choice);
     void stopRobot();
     void onRobotState(const robot::RobotState& state);
@@ -161,6 +164,8 @@ private:
     AutonomyWorker* autonomy_ = nullptr;
     core::Pose3 lidar_extrinsic_ = core::Pose3::Identity();
     QString link_name_;
+    // What Robot ▸ Connect connects to: the last robot started (a Go2 stays a Go2), else the simulator.
+    StartChoice last_link_;
     Teleop teleop_keys_;
     QTimer teleop_timer_;
     bool teleop_moving_ = false;

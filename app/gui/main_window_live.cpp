@@ -5,6 +5,7 @@
 #include <QLoggingCategory>
 #include <QMenu>
 
+#include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/map_view.hpp"
@@ -37,6 +38,7 @@ void MainWindow::wireLive() {
     mission_control_->setSettings(settings_);
     mission_control_->setSpeedLimit(robot_panel_->speedLimit());
     connect(robot_panel_, &RobotPanel::speedLimitChanged, mission_control_, &MissionControl::setSpeedLimit);
+    connect(mission_control_, &MissionControl::frameAnalysed, camera_, &CameraPanel::setLiveVerdict);
     connect(ollama_, &OllamaProbe::statusChanged, mission_control_, [this](OllamaProbe::Status s, const QStringList&) {
         if (s == OllamaProbe::Status::Ok) mission_control_->ollamaAvailable();
     });

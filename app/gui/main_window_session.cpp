@@ -83,8 +83,8 @@ void MainWindow::wirePanels() {
     connect(reset_layout_, &QAction::triggered, this, &MainWindow::resetLayout);
     connect(full_screen_, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
     connect(connect_, &QAction::triggered, this, [this] {
-        StartChoice c;
-        c.scene = settings_.scene;
+        StartChoice c = last_link_;  // reconnecting after a Go2 must not start the simulator
+        if (c.kind == StartChoice::Kind::Simulator) c.scene = settings_.scene;
         startRobot(c);
     });
     connect(disconnect_, &QAction::triggered, this, &MainWindow::stopRobot);
@@ -112,6 +112,7 @@ void MainWindow::wirePanels() {
 
     connect(timeline_, &VerdictTimeline::frameSelected, this, &MainWindow::selectFrame);
     connect(findings_, &FindingsPanel::findingSelected, this, &MainWindow::selectFinding);
+    connect(trace_, &TracePanel::frameShown, this, [this](core::Id id) { map_->setSelectedFrame(framePlace(id)); });
     connect(trace_, &TracePanel::frameActivated, this, [this](core::Id id) {
         timeline_->selectFrame(id);
         selectFrame(id);
@@ -184,6 +185,7 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
         for (core::Id id : f.frame_ids)
             if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false});
     map_->setFindingMarkers(markers);
+    map_->setSelectedFrame(std::nullopt);
     if (!path.empty()) {
         const auto& last = snapshot_.frames.back();
         if (last.pose) map_->setRobotPose(core::toPose2(*last.pose));
@@ -204,12 +206,19 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
     emit inspectionOpened(QString());
 }
 
+std::optional<core::Pose2> MainWindow::framePlace(core::Id frame_id) const {
+    for (const auto& f : snapshot_.frames)
+        if (f.id == frame_id && f.pose) return core::toPose2(*f.pose);
+    return std::nullopt;
+}
+
 void MainWindow::selectFrame(core::Id frame_id) {
     reader_->traceFrame(frame_id, [this, frame_id](FrameTraceResult r) {
         FrameVerdict v;
         for (const auto& fv : timeline_->frames())
             if (fv.frame_id == frame_id) v = fv;
         if (!r.image.isNull()) camera_->showFrame(r.image, v);
+        map_->setSelectedFrame(framePlace(frame_id));
         trace_->showFrame(r);
         trace_dock_->raise();
         emit traceShown();
@@ -237,6 +246,7 @@ void MainWindow::selectFinding(core::Id finding_id, int entry_number) {
         if (!r.trace.frames.empty()) {
             const core::Id first = r.trace.frames.front().frame.id;
             timeline_->selectFrame(first);
+            map_->setSelectedFrame(framePlace(first));
             FrameVerdict v;
             for (const auto& fv : timeline_->frames())
                 if (fv.frame_id == first) v = fv;
@@ -286,6 +296,7 @@ void MainWindow::start(const StartChoice& choice) {
 
 void MainWindow::startRobot(const StartChoice& choice) {
     stopRobot();
+    last_link_ = choice;
     if (!services_.make_link) {
         say(tr("No robot link is built into this program."));
         return;
@@ -322,6 +333,7 @@ void MainWindow::startRobot(const StartChoice& choice) {
                : tr("Emergency stop could not be confirmed: %1").arg(msg));
     });
     map_->clearAll();
+    camera_->clearFrame();  // no image or verdict of an earlier inspection over the new feed
     QMetaObject::invokeMethod(autonomy_, &AutonomyWorker::reset, Qt::QueuedConnection);
     mission_control_->attachRobot(robot_, choice);  // sweeps to SLAM, frames to analysis, mission commands
     indicators_->setLink(tr("connecting…"), false);
@@ -348,7 +360,7 @@ void MainWindow::stopRobot() {
 void MainWindow::onRobotState(const robot::RobotState& state) {
     robot_panel_->setState(state);
     indicators_->setBattery(state.battery_percent);
-    indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_name_, QString::fromUtf8(robot::toString(state.health))),
+    indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_name_, RobotPanel::healthName(state.health)),
                          state.health == robot::LinkHealth::Ok);
     const core::Pose2 p = core::toPose2(mission_control_->toMap(state.odom_pose));  // in the SLAM map
     map_->setRobotPose(p);

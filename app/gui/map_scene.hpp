@@ -31,6 +31,9 @@ struct MapScene {
     int selected_waypoint = -1;
     std::optional<core::Pose2> goal;
     std::vector<FindingMarker> findings;
+    // Where the frame selected on the timeline or in the trace was taken, and which way
+    // the camera looked (drawn as a yellow camera cone).
+    std::optional<core::Pose2> selected_frame;
     bool show_grid = true;
     // OctoMap voxels: from the saved .bt when there is one, else made from `points` at
     // live_voxel_size on the render thread. Drawn only when show_voxels.

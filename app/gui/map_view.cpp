@@ -239,6 +239,11 @@ void MapView::setGoal(std::optional<core::Pose2> goal) {
     publish();
 }
 
+void MapView::setSelectedFrame(std::optional<core::Pose2> where) {
+    scene_.selected_frame = where;
+    publish();
+}
+
 void MapView::setDaylight(bool on) { view_->setStyle(RenderStyle{on}); }
 
 void MapView::clearAll() {

@@ -48,6 +48,8 @@ public:
     void setPlannedPath(std::vector<Eigen::Vector3d> path);
     void setFindingMarkers(std::vector<FindingMarker> markers);
     void setGoal(std::optional<core::Pose2> goal);
+    // Marks where the selected frame was taken (nullopt: no frame selected).
+    void setSelectedFrame(std::optional<core::Pose2> where);
     void setDaylight(bool on);
     void clearAll();
     // Frames the camera on everything in the scene.

@@ -57,7 +57,10 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
     connect(autonomy, &AutonomyWorker::costmapUpdated, mission_, &MissionWorker::setGlobalCostmap);
 
     connect(ai_, &AiWorker::frameStored, this, [this](const FrameVerdict& v) { panels_.timeline->upsertFrame(v); });
-    connect(ai_, &AiWorker::frameAnalysed, this, [this](const FrameVerdict& v) { panels_.timeline->upsertFrame(v); });
+    connect(ai_, &AiWorker::frameAnalysed, this, [this](const FrameVerdict& v) {
+        panels_.timeline->upsertFrame(v);
+        emit frameAnalysed(v);
+    });
     connect(ai_, &AiWorker::queueChanged, this, [this](int done, int total) { panels_.indicators->setQueue(done, total); });
     connect(ai_, &AiWorker::problem, this, [this](const QString& text) { panels_.say(text); });
     connect(ai_, &AiWorker::stalledChanged, this, [this](bool stalled, int waiting) {

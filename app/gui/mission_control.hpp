@@ -95,6 +95,8 @@ signals:
     void inspectionStarted(const QString& dir);
     void reportReady(const QString& dir);
     void missionFinished(bool ok, const QString& message);
+    // The live analysis gave a frame its verdict (the camera draws the newest over the feed).
+    void frameAnalysed(const sitewalk::gui::FrameVerdict& verdict);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;

@@ -75,11 +75,37 @@ void RobotPanel::retranslate() {
                               : moving_ ? tr("Moving: release Shift to stop.")
                                         : tr("Hold Shift (dead-man) with W/S forward/back, A/D sideways, Q/E turn."));
     link_->setText(link_name_.isEmpty() ? tr("not connected")
-                                        : tr("%1 (%2)").arg(link_name_, QString::fromUtf8(robot::toString(state_.health))));
-    mode_->setText(QString::fromUtf8(robot::toString(state_.mode)));
+                                        : tr("%1 (%2)").arg(link_name_, healthName(state_.health)));
+    mode_->setText(modeName(state_.mode));
     battery_->setText(state_.battery_percent < 0 ? tr("unknown")
                                                  : tr("%1 % (%2 V)").arg(state_.battery_percent, 0, 'f', 0).arg(state_.battery_voltage, 0, 'f', 1));
     latency_->setText(state_.latency_ms < 0 ? tr("unknown") : tr("%1 ms").arg(state_.latency_ms, 0, 'f', 0));
+}
+
+QString RobotPanel::modeName(robot::RobotMode mode) {
+    using M = robot::RobotMode;
+    switch (mode) {
+        case M::Idle: return tr("idle", "robot mode");
+        case M::BalanceStand: return tr("balance stand", "robot mode");
+        case M::Locomotion: return tr("walking", "robot mode");
+        case M::LieDown: return tr("lying down", "robot mode");
+        case M::Damping: return tr("damped (emergency stop)", "robot mode");
+        case M::RecoveryStand: return tr("recovery stand", "robot mode");
+        case M::Unknown: break;
+    }
+    return tr("unknown");
+}
+
+QString RobotPanel::healthName(robot::LinkHealth health) {
+    using H = robot::LinkHealth;
+    switch (health) {
+        case H::Disconnected: return tr("disconnected", "robot link");
+        case H::Connecting: return tr("connecting", "robot link");
+        case H::Ok: return tr("ok", "robot link");
+        case H::Degraded: return tr("degraded", "robot link");
+        case H::Lost: return tr("lost", "robot link");
+    }
+    return tr("unknown");
 }
 
 void RobotPanel::changeEvent(QEvent* event) {

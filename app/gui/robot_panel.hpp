@@ -25,6 +25,9 @@ public:
     bool teleopEnabled() const;
     void setTeleopChecked(bool on);
     void setTeleopActive(bool moving);  // shows whether the dead-man is held
+    // The robot's mode and link health in the interface language (robot/ names them in English).
+    static QString modeName(robot::RobotMode mode);
+    static QString healthName(robot::LinkHealth health);
 
 signals:
     void standUpRequested();

@@ -235,6 +235,7 @@ void TracePanel::showFrame(const FrameTraceResult& result) {
 void TracePanel::showDetail(QTreeWidgetItem* item) {
     if (!item) return;
     detail_->setHtml(item->data(0, kDetailRole).toString());
+    if (const auto frame = item->data(0, kFrameRole).toLongLong()) emit frameShown(frame);
     const int slot = item->data(0, kImageRole).toInt();
     if (slot >= 0 && slot < static_cast<int>(images_.size()) && !images_[static_cast<std::size_t>(slot)].isNull()) {
         const QImage& img = images_[static_cast<std::size_t>(slot)];

@@ -35,6 +35,8 @@ public:
 
 signals:
     void frameActivated(core::Id frame_id);
+    // The current step belongs to this frame (the window marks its place on the map).
+    void frameShown(core::Id frame_id);
 
 protected:
     void changeEvent(QEvent* event) override;

@@ -72,14 +72,14 @@ struct VtkSceneRenderer::Impl {
     vtkNew<vtkRenderer> renderer;
     QString reason;
 
-    Layer points, grid, trajectory, path, robot, heading, goal;
+    Layer points, grid, trajectory, path, robot, heading, goal, frame;
     // Glyph layers: input points with colours, one small shape per point.
     vtkNew<vtkPolyData> waypoint_seeds, finding_seeds;
     vtkNew<vtkGlyph3D> waypoint_glyphs, finding_glyphs;
     vtkNew<vtkPolyDataMapper> waypoint_mapper, finding_mapper;
     vtkNew<vtkActor> waypoint_actor, finding_actor;
     vtkNew<vtkCubeSource> robot_box;
-    vtkNew<vtkConeSource> heading_cone, goal_cone;
+    vtkNew<vtkConeSource> heading_cone, goal_cone, frame_cone;
     // OctoMap voxels: one unit cube per voxel, scaled by its size (instanced by the mapper).
     vtkNew<vtkPolyData> voxel_seeds;
     vtkNew<vtkCubeSource> voxel_cube;
@@ -130,6 +130,14 @@ void VtkSceneRenderer::Impl::setup() {
     goal_cone->SetRadius(0.2);
     goal.mapper->SetInputConnection(goal_cone->GetOutputPort());
     goal.actor->GetProperty()->SetColor(1.0, 0.2, 0.9);
+    // The selected frame: a camera cone at the place it was taken, looking its way.
+    frame_cone->SetResolution(4);
+    frame_cone->SetHeight(0.7);
+    frame_cone->SetRadius(0.35);
+    frame_cone->SetDirection(-1, 0, 0);  // apex at the camera, opening the way it looks
+    frame.mapper->SetInputConnection(frame_cone->GetOutputPort());
+    frame.actor->GetProperty()->SetColor(1.0, 0.92, 0.0);
+    frame.actor->SetVisibility(0);
 
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(0.18);
@@ -168,7 +176,7 @@ void VtkSceneRenderer::Impl::setup() {
 
     for (vtkActor* a : {voxel_actor.Get(), grid.actor.Get(), points.actor.Get(), trajectory.actor.Get(),
                         path.actor.Get(), robot.actor.Get(), heading.actor.Get(),
-                        goal.actor.Get(), waypoint_actor.Get(), finding_actor.Get()})
+                        goal.actor.Get(), frame.actor.Get(), waypoint_actor.Get(), finding_actor.Get()})
         renderer->AddActor(a);
     updateGrid();
 }
@@ -285,6 +293,13 @@ void VtkSceneRenderer::Impl::updateRobot(const MapScene& s) {
         const double hy = r.y + std::sin(r.yaw) * (s.footprint_length / 2 + 0.2);
         heading.actor->SetOrientation(0, 0, r.yaw * kRadToDeg);
         heading.actor->SetPosition(hx, hy, 0.3);
+    }
+    frame.actor->SetVisibility(s.selected_frame.has_value());
+    if (s.selected_frame) {
+        const auto& f = *s.selected_frame;
+        frame.actor->SetOrientation(0, 0, f.yaw * kRadToDeg);
+        // The cone's centre sits half its height ahead of the camera.
+        frame.actor->SetPosition(f.x + std::cos(f.yaw) * 0.35, f.y + std::sin(f.yaw) * 0.35, 0.6);
     }
     goal.actor->SetVisibility(s.goal.has_value());
     if (s.goal) {

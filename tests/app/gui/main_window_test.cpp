@@ -10,6 +10,9 @@
 #include <QTest>
 #include <QToolBar>
 #include <QTreeWidget>
+#include <algorithm>
+#include <cmath>
+#include <mutex>
 
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
@@ -17,6 +20,7 @@
 #include "app/gui/link_factory.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/map_view.hpp"
+#include "app/gui/mission_control.hpp"
 #include "app/gui/robot_panel.hpp"
 #include "app/gui/status_indicators.hpp"
 #include "app/gui/trace_panel.hpp"
@@ -111,6 +115,48 @@ TEST(MainWindow, selecting_a_frame_on_the_timeline_shows_its_image_and_trace) {
     EXPECT_TRUE(w.tracePanel()->showsImage());
 }
 
+// The trace shows the frame's place on the map: the frame selected on the timeline, the
+// first frame of a selected finding, then whichever frame step the inspector moves to.
+TEST(MainWindow, a_selected_frame_is_marked_on_the_map_where_it_was_taken) {
+    test::app();
+    auto insp = test::makeInspection(24);
+    MainWindow w(quietServices());
+    w.show();
+    ASSERT_TRUE(openAndWait(w, insp.dir));
+    EXPECT_FALSE(w.mapView()->scene().selected_frame.has_value());
+    const auto placeOf = [&](core::Id id) {
+        const auto it = std::find(insp.frame_ids.begin(), insp.frame_ids.end(), id);
+        const int i = static_cast<int>(it - insp.frame_ids.begin());
+        return core::Pose2{0.3 * i, std::sin(i * 0.3) * 2.0, 0.1 * i};  // as test::makeInspection places them
+    };
+    const auto expectAt = [&](core::Id id) {
+        const auto& marked = w.mapView()->scene().selected_frame;
+        ASSERT_TRUE(marked.has_value());
+        const core::Pose2 want = placeOf(id);
+        EXPECT_NEAR(marked->x, want.x, 1e-6);
+        EXPECT_NEAR(marked->y, want.y, 1e-6);
+        EXPECT_NEAR(marked->yaw, want.yaw, 1e-6);
+    };
+    QSignalSpy traced(&w, &MainWindow::traceShown);
+    w.timeline()->selectFrame(insp.frame_ids[5], true);
+    ASSERT_TRUE(test::waitFor([&] { return traced.count() > 0; }));
+    expectAt(insp.frame_ids[5]);
+
+    w.findingsPanel()->selectRow(0);
+    ASSERT_TRUE(test::waitFor([&] { return traced.count() > 1; }));
+    auto* tree = w.tracePanel()->tree();
+    ASSERT_GT(tree->topLevelItemCount(), 0);
+    QTreeWidgetItem* finding = tree->topLevelItem(0);
+    ASSERT_GE(finding->childCount(), 2);
+    const auto frameOf = [](QTreeWidgetItem* item) { return static_cast<core::Id>(item->data(0, Qt::UserRole + 3).toLongLong()); };
+    expectAt(frameOf(finding->child(0)));
+    QTreeWidgetItem* last = finding->child(finding->childCount() - 1);
+    ASSERT_NE(frameOf(last), frameOf(finding->child(0)));
+    ASSERT_GT(last->childCount(), 0);
+    tree->setCurrentItem(last->child(0));  // a step of the finding's last frame
+    expectAt(frameOf(last));
+}
+
 TEST(MainWindow, explains_a_folder_that_is_not_an_inspection) {
     test::app();
     QTemporaryDir empty;
@@ -173,6 +219,54 @@ TEST(MainWindow, live_robot_fills_status_map_and_camera_and_space_stops_it) {
     EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(w.mapView()->view()->lastFrame()) > 10; }, 15000))
         << "3D view is blank";
     w.grab().save(test::artifactPath("main_window_live.png"));
+}
+
+// Robot ▸ Connect (Ctrl+K) after a disconnect reconnects what was connected: a Go2 on its
+// network interface, not the simulator (which would also record the inspection as simulated).
+TEST(MainWindow, connect_after_a_go2_session_reconnects_the_go2_not_the_simulator) {
+    test::app();
+    std::mutex made_mutex;
+    std::vector<StartChoice> made;  // make_link runs on the robot thread
+    MainWindowServices services = quietServices();
+    services.make_link = [&](const StartChoice& c) {
+        const std::lock_guard<std::mutex> lock(made_mutex);
+        made.push_back(c);
+        return std::make_unique<test::FakeRobotLink>();
+    };
+    MainWindow w(services);
+    w.show();
+    QSignalSpy connected(&w, &MainWindow::robotConnected);
+    StartChoice go2;
+    go2.kind = StartChoice::Kind::Go2;
+    go2.go2_interface = "enp3s0";
+    go2.go2_domain = 3;
+    go2.go2_lidar_topic = "rt/utlidar/cloud";
+    w.start(go2);
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }));
+    auto* disconnect = w.findChild<QAction*>("disconnectAction");
+    auto* reconnect = w.findChild<QAction*>("connectAction");
+    ASSERT_TRUE(disconnect && reconnect);
+    disconnect->trigger();
+    EXPECT_TRUE(w.indicators()->linkText().isEmpty());
+    reconnect->trigger();
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 1; }));
+    const std::lock_guard<std::mutex> lock(made_mutex);
+    ASSERT_EQ(made.size(), 2u);
+    EXPECT_EQ(made[1].kind, StartChoice::Kind::Go2);
+    EXPECT_EQ(made[1].go2_interface, "enp3s0");
+    EXPECT_EQ(made[1].go2_domain, 3);
+}
+
+TEST(MainWindow, a_live_verdict_reaches_the_camera_panel) {
+    test::app();
+    MainWindow w(quietServices());
+    FrameVerdict v;
+    v.index = 4;
+    v.verdict = Verdict::Safe;
+    v.severity = 1;
+    emit w.missionControl()->frameAnalysed(v);
+    EXPECT_EQ(w.cameraPanel()->liveVerdict().index, 4);
+    EXPECT_EQ(w.cameraPanel()->liveVerdict().verdict, Verdict::Safe);
 }
 
 TEST(MainWindow, gui_thread_does_not_stall_during_a_simulated_mission) {

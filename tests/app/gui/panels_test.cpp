@@ -3,12 +3,17 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSignalSpy>
 
+#include "app/gui/camera_panel.hpp"
+#include "app/gui/language.hpp"
 #include "app/gui/map_view.hpp"
+#include "app/gui/robot_panel.hpp"
 #include "app/gui/settings_dialog.hpp"
 #include "app/gui/start_dialog.hpp"
+#include "app/gui/verdict_timeline.hpp"
 #include "gui_test_support.hpp"
 
 using namespace sitewalk;
@@ -83,4 +88,65 @@ TEST(StartDialog, defaults_to_the_simulator_and_round_trips_a_go2_choice) {
     EXPECT_EQ(c.kind, StartChoice::Kind::Go2);
     EXPECT_EQ(c.go2_interface, "enp3s0");
     EXPECT_EQ(c.go2_domain, 7);
+}
+
+// The robot's mode and link health come from robot/ as English words: the panel says them
+// in the interface language.
+TEST(RobotPanel, says_the_robots_mode_and_link_health_in_spanish) {
+    test::app();
+    LanguageManager languages;
+    ASSERT_TRUE(languages.setLanguage("es"));
+    RobotPanel panel;
+    panel.setLinkName("Go2");
+    robot::RobotState state;
+    state.mode = robot::RobotMode::Damping;
+    state.health = robot::LinkHealth::Degraded;
+    panel.setState(state);
+    QStringList texts;
+    for (auto* label : panel.findChildren<QLabel*>()) texts << label->text();
+    EXPECT_TRUE(texts.contains(QString::fromUtf8("amortiguado (parada de emergencia)"))) << texts.join(" | ").toStdString();
+    EXPECT_TRUE(texts.contains(QString::fromUtf8("Go2 (degradado)"))) << texts.join(" | ").toStdString();
+    EXPECT_EQ(RobotPanel::healthName(robot::LinkHealth::Lost), QString::fromUtf8("perdido"));
+    ASSERT_TRUE(languages.setLanguage("en"));
+    EXPECT_EQ(RobotPanel::modeName(robot::RobotMode::Locomotion), "walking");
+}
+
+// The live feed carries the newest verdict of the live analysis: its badge (verdict,
+// severity, frame), the border in its colour and its reason, until a newer one comes.
+TEST(CameraPanel, the_live_feed_shows_the_newest_verdict_with_its_severity_and_reason) {
+    test::app();
+    CameraPanel camera;
+    camera.resize(480, 360);
+    QImage feed(640, 360, QImage::Format_RGB32);
+    feed.fill(QColor(128, 128, 128));
+    FrameVerdict live;
+    live.index = -1;
+    camera.showFrame(feed, live, true);
+    FrameVerdict unsafe;
+    unsafe.frame_id = 7;
+    unsafe.index = 12;
+    unsafe.t_seconds = 12.0;
+    unsafe.verdict = Verdict::Unsafe;
+    unsafe.severity = 5;
+    unsafe.reason = "Worker on the ladder without a helmet";
+    const QColor shade = VerdictTimeline::colourFor(unsafe);
+    const auto pixels = [&](const QImage& image) {
+        int n = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) n += QColor(image.pixel(x, y)) == shade;
+        return n;
+    };
+    EXPECT_EQ(pixels(camera.grab().toImage()), 0);
+    camera.setLiveVerdict(unsafe);
+    const QImage shown = camera.grab().toImage();
+    shown.save(test::artifactPath("camera_live_verdict.png"));
+    EXPECT_GT(pixels(shown), 2000);  // a 6 px border round the feed and the badge
+    EXPECT_EQ(camera.liveVerdict().index, 12);
+    // A frame still pending does not hide the last answer; a new inspection clears it.
+    FrameVerdict pending;
+    pending.index = 13;
+    camera.setLiveVerdict(pending);
+    EXPECT_EQ(camera.liveVerdict().index, 12);
+    camera.clearFrame();
+    EXPECT_EQ(camera.liveVerdict().verdict, Verdict::Pending);
 }

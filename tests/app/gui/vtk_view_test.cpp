@@ -61,6 +61,26 @@ TEST(VtkSceneRenderer, top_down_view_puts_a_finding_marker_where_the_camera_says
         << "marker colour " << c.name().toStdString() << " vs background " << bg.name().toStdString();
 }
 
+TEST(VtkSceneRenderer, top_down_view_shows_the_selected_frames_camera_cone_where_it_was_taken) {
+    SITEWALK_REQUIRE_DISPLAY();
+    VtkSceneRenderer renderer;
+    ASSERT_TRUE(renderer.available());
+    MapScene scene;
+    scene.show_grid = false;
+    OrbitCamera cam;
+    cam.top_down = true;
+    cam.ortho_half_height = 4;
+    const QImage before = renderer.render(scene, cam, QSize(400, 400)).convertToFormat(QImage::Format_RGB32);
+    scene.selected_frame = sitewalk::core::Pose2{2, 1, 0};  // looking east (+x)
+    const QImage img = renderer.render(scene, cam, QSize(400, 400)).convertToFormat(QImage::Format_RGB32);
+    img.save(test::artifactPath("vtk_selected_frame.png"));
+    // The cone opens east of (2, 1): world (2.45, 1) -> pixel (322, 150) is yellow; west of it is not.
+    const auto yellow = [](const QColor& c) { return c.red() > 150 && c.green() > 130 && c.blue() < 90; };
+    EXPECT_FALSE(yellow(before.pixelColor(322, 150))) << before.pixelColor(322, 150).name().toStdString();
+    EXPECT_TRUE(yellow(img.pixelColor(322, 150))) << img.pixelColor(322, 150).name().toStdString();
+    EXPECT_FALSE(yellow(img.pixelColor(280, 150))) << img.pixelColor(280, 150).name().toStdString();
+}
+
 TEST(VtkView, shows_a_rendered_frame_in_the_widget) {
     SITEWALK_REQUIRE_DISPLAY();
     test::app();
