@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QDate>
+#include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -18,53 +19,46 @@ FindingEditor::FindingEditor(QWidget* parent) : QWidget(parent) {
     origin_ = new QLabel(this);
     title_ = new QLineEdit(this);
     status_ = new QComboBox(this);
-    status_->addItem(tr("Open"), "open");
-    status_->addItem(tr("Confirmed"), "confirmed");
-    status_->addItem(tr("False alarm"), "false_alarm");
-    status_->addItem(tr("Resolved"), "resolved");
+    for (const char* s : {"open", "confirmed", "false_alarm", "resolved"}) status_->addItem(QString(), QString::fromLatin1(s));
     severity_ = new QSpinBox(this);
     severity_->setRange(0, 5);
-    severity_->setSpecialValueText(tr("unknown"));
-    severity_->setToolTip(tr("1 minor ... 5 critical; 4 and 5 are unsafe"));
     category_ = new QComboBox(this);
     category_->setEditable(true);
-    category_->addItem(tr("Falls"), "falls");
-    category_->addItem(tr("Housekeeping"), "housekeeping");
-    category_->addItem(tr("PPE"), "ppe");
-    category_->addItem(tr("Electrical"), "electrical");
-    category_->addItem(tr("Struck-by"), "struck_by");
-    category_->addItem(tr("Other"), "other");
+    for (const char* c : {"falls", "housekeeping", "ppe", "electrical", "struck_by", "other"})
+        category_->addItem(QString(), QString::fromLatin1(c));
     text_ = new QPlainTextEdit(this);
     text_->setMinimumHeight(60);
     clauses_ = new QLineEdit(this);
-    clauses_->setPlaceholderText(tr("e.g. 1926.1053(b)(1), 1926.100(a)"));
     frames_ = new QLineEdit(this);
-    frames_->setPlaceholderText(tr("frame numbers, e.g. 15, 16"));
     action_ = new QPlainTextEdit(this);
     action_->setMinimumHeight(40);
     responsible_ = new QLineEdit(this);
     due_ = new QLineEdit(this);
-    due_->setPlaceholderText(tr("YYYY-MM-DD"));
-    apply_ = new QPushButton(tr("Apply"), this);
-    apply_->setToolTip(tr("Save the changes now (every change is saved and can be undone)"));
-    revert_ = new QPushButton(tr("Revert"), this);
+    apply_ = new QPushButton(this);
+    revert_ = new QPushButton(this);
 
     form->addRow(origin_);
-    form->addRow(tr("Title"), title_);
-    form->addRow(tr("Status"), status_);
-    form->addRow(tr("Severity"), severity_);
-    form->addRow(tr("Category"), category_);
-    form->addRow(tr("Description"), text_);
-    form->addRow(tr("OSHA citations"), clauses_);
-    form->addRow(tr("Frames"), frames_);
-    form->addRow(tr("Corrective action"), action_);
-    form->addRow(tr("Responsible"), responsible_);
-    form->addRow(tr("Due date"), due_);
+    const auto row = [&](QLabel*& label, QWidget* field) {
+        label = new QLabel(this);
+        label->setBuddy(field);
+        form->addRow(label, field);
+    };
+    row(title_label_, title_);
+    row(status_label_, status_);
+    row(severity_label_, severity_);
+    row(category_label_, category_);
+    row(text_label_, text_);
+    row(clauses_label_, clauses_);
+    row(frames_label_, frames_);
+    row(action_label_, action_);
+    row(responsible_label_, responsible_);
+    row(due_label_, due_);
     auto* buttons = new QHBoxLayout;
     buttons->addStretch();
     buttons->addWidget(revert_);
     buttons->addWidget(apply_);
     form->addRow(buttons);
+    retranslate();
 
     auto touched = [this] { setModified(true); };
     connect(title_, &QLineEdit::textEdited, this, touched);
@@ -82,6 +76,72 @@ FindingEditor::FindingEditor(QWidget* parent) : QWidget(parent) {
     clear();
 }
 
+QString FindingEditor::statusName(const std::string& status) {
+    if (status == "open") return tr("Open");
+    if (status == "confirmed") return tr("Confirmed");
+    if (status == "false_alarm") return tr("False alarm");
+    if (status == "resolved") return tr("Resolved");
+    return QString::fromStdString(status);
+}
+
+QString FindingEditor::categoryName(const std::string& category) {
+    if (category == "falls") return tr("Falls");
+    if (category == "housekeeping") return tr("Housekeeping");
+    if (category == "ppe") return tr("PPE");
+    if (category == "electrical") return tr("Electrical");
+    if (category == "struck_by") return tr("Struck-by");
+    if (category == "other") return tr("Other");
+    return QString::fromStdString(category);
+}
+
+void FindingEditor::retranslate() {
+    for (int i = 0; i < status_->count(); ++i) status_->setItemText(i, statusName(status_->itemData(i).toString().toStdString()));
+    {
+        // The category box is editable: keep a category the inspector typed, and do not
+        // count the new words as an edit.
+        const QSignalBlocker block(category_);
+        const QString typed = category_->currentText();
+        const bool typed_own = category_->findText(typed) < 0;
+        for (int i = 0; i < category_->count(); ++i)
+            category_->setItemText(i, categoryName(category_->itemData(i).toString().toStdString()));
+        if (typed_own) category_->setEditText(typed);
+    }
+    severity_->setSpecialValueText(tr("unknown"));
+    severity_->setToolTip(tr("1 minor ... 5 critical; 4 and 5 are unsafe"));
+    clauses_->setPlaceholderText(tr("e.g. 1926.1053(b)(1), 1926.100(a)"));
+    frames_->setPlaceholderText(tr("frame numbers, e.g. 15, 16"));
+    due_->setPlaceholderText(tr("YYYY-MM-DD"));
+    apply_->setText(tr("Apply"));
+    apply_->setToolTip(tr("Save the changes now (every change is saved and can be undone)"));
+    revert_->setText(tr("Revert"));
+    title_label_->setText(tr("Title"));
+    status_label_->setText(tr("Status"));
+    severity_label_->setText(tr("Severity"));
+    category_label_->setText(tr("Category"));
+    text_label_->setText(tr("Description"));
+    clauses_label_->setText(tr("OSHA citations"));
+    frames_label_->setText(tr("Frames"));
+    action_label_->setText(tr("Corrective action"));
+    responsible_label_->setText(tr("Responsible"));
+    due_label_->setText(tr("Due date"));
+    showOrigin();
+}
+
+void FindingEditor::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(event);
+}
+
+void FindingEditor::showOrigin() {
+    if (current_.id == 0) {
+        origin_->setText(tr("Select a finding to edit it."));
+        return;
+    }
+    origin_->setText(current_.origin == "human" ? tr("Added by the inspector")
+                     : current_.locked         ? tr("Drafted by the model, edited by the inspector (kept on regeneration)")
+                                               : tr("Drafted by the model"));
+}
+
 void FindingEditor::setModified(bool m) {
     modified_ = m;
     apply_->setEnabled(m && current_.id != 0);
@@ -93,7 +153,7 @@ void FindingEditor::clear() {
     for (QLineEdit* e : {title_, clauses_, frames_, responsible_, due_}) e->clear();
     text_->clear();
     action_->clear();
-    origin_->setText(tr("Select a finding to edit it."));
+    showOrigin();
     setEnabled(false);
     setModified(false);
 }
@@ -102,9 +162,7 @@ void FindingEditor::setFinding(const core::FindingRecord& f, const std::map<core
     current_ = f;
     frame_index_ = frame_index;
     setEnabled(true);
-    origin_->setText(f.origin == "human" ? tr("Added by the inspector")
-                     : f.locked         ? tr("Drafted by the model, edited by the inspector (kept on regeneration)")
-                                        : tr("Drafted by the model"));
+    showOrigin();
     title_->setText(QString::fromStdString(f.title));
     status_->setCurrentIndex(std::max(0, status_->findData(QString::fromStdString(f.status))));
     severity_->setValue(f.severity);

@@ -4,6 +4,7 @@
 // GUI thread only.
 #include <QWidget>
 #include <map>
+#include <string>
 
 #include "core/store/records.hpp"
 
@@ -35,11 +36,20 @@ public:
     QLineEdit* framesEdit() const { return frames_; }
     QPushButton* applyButton() const { return apply_; }
 
+    // A finding's status ("open", ...) and category ("falls", ...) in the interface language.
+    static QString statusName(const std::string& status);
+    static QString categoryName(const std::string& category);
+
 signals:
     void applyRequested();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     void setModified(bool m);
+    void retranslate();  // every text, again on a language switch (the form's edits are kept)
+    void showOrigin();
 
     core::FindingRecord current_;
     std::map<core::Id, int> frame_index_;
@@ -57,6 +67,8 @@ private:
     QLineEdit* due_;
     QPushButton* apply_;
     QPushButton* revert_;
+    QLabel *title_label_, *status_label_, *severity_label_, *category_label_, *text_label_, *clauses_label_,
+        *frames_label_, *action_label_, *responsible_label_, *due_label_;
 };
 
 }  // namespace sitewalk::gui

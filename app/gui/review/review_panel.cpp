@@ -1,6 +1,7 @@
 #include "app/gui/review/review_panel.hpp"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QEvent>
@@ -179,6 +180,17 @@ void ReviewPanel::retranslate() {
     clear_override_->setText(tr("Clear"));
     cancel_->setText(tr("Cancel"));
     if (!store_) status_->setText(tr("Open an inspection to review its findings."));
+    if (store_ && session_) {
+        status_->setText(tr("Every change is saved at once. Reviewing as %1.").arg(QString::fromStdString(session_->who())));
+        for (const auto& [id, i] : frame_index_)
+            if (i == frame_->value()) showModelVerdict(id);
+    }
+    // The findings' status and category words, in place (the selection and edits stay).
+    for (int r = 0; r < findingCount() && r < table_->rowCount(); ++r) {
+        const auto& f = findings_[static_cast<std::size_t>(r)];
+        if (auto* item = table_->item(r, kStatus)) item->setText(FindingEditor::statusName(f.status));
+        if (auto* item = table_->item(r, kCategory)) item->setText(FindingEditor::categoryName(f.category));
+    }
 }
 
 void ReviewPanel::changeEvent(QEvent* event) {
@@ -251,8 +263,8 @@ void ReviewPanel::reload() {
             if (auto it = frame_index_.find(id); it != frame_index_.end()) frames << QString::number(it->second);
         const QString cells[kColumns] = {
             QStringLiteral("4.%1").arg(r + 1) + (f.locked || f.origin == "human" ? QStringLiteral(" *") : QString()),
-            QString::fromStdString(core::review::statusText(f.status)), QString::number(f.severity),
-            QString::fromStdString(core::review::categoryText(f.category)), QString::fromStdString(f.title),
+            FindingEditor::statusName(f.status), QString::number(f.severity),
+            FindingEditor::categoryName(f.category), QString::fromStdString(f.title),
             frames.join(", ")};
         for (int c = 0; c < kColumns; ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
         table_->item(r, kLabel)->setToolTip(f.locked || f.origin == "human"
@@ -296,12 +308,22 @@ void ReviewPanel::onSelectionChanged() {
     }
 }
 
-void ReviewPanel::showOverrideOf(core::Id frame_id) {
+void ReviewPanel::showModelVerdict(core::Id frame_id) {
     if (!store_) return;
     const auto a = store_->latestAssessment(frame_id);
-    const auto o = store_->override_(frame_id);
-    model_verdict_->setText(a ? tr("model: %1 (%2)").arg(QString::fromStdString(a->label)).arg(a->severity)
+    // The model's label in the interface language (the timeline's words for it).
+    const auto label = [](const std::string& l) {
+        return l == "safe" || l == "unsafe" ? QCoreApplication::translate("sitewalk::gui::Verdict", l.c_str())
+                                            : QString::fromStdString(l);
+    };
+    model_verdict_->setText(a ? tr("model: %1 (%2)").arg(label(a->label)).arg(a->severity)
                               : tr("model: not assessed"));
+}
+
+void ReviewPanel::showOverrideOf(core::Id frame_id) {
+    if (!store_) return;
+    const auto o = store_->override_(frame_id);
+    showModelVerdict(frame_id);
     if (o) {
         verdict_->setCurrentIndex(std::max(0, verdict_->findData(QString::fromStdString(o->label))));
         reason_->setText(QString::fromStdString(o->reason));

@@ -92,6 +92,7 @@ private:
     bool edit(Fn&& fn);
     void applyEdit();
     void onSelectionChanged();
+    void showModelVerdict(core::Id frame_id);  // the model's label for the frame chosen below
     void showOverrideOf(core::Id frame_id);
     void updateActions();
     void retranslate();

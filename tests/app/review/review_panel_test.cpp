@@ -3,14 +3,19 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QPixmap>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <cstdlib>
 
+#include "app/gui/language.hpp"
 #include "app/gui/review/finding_editor.hpp"
 #include "app/gui/review/review_panel.hpp"
 #include "core/store/inspection_store.hpp"
@@ -69,6 +74,47 @@ TEST(ReviewPanel, lists_the_findings_and_says_which_one_is_selected) {
         fx.panel.resize(720, 820);
         fx.panel.grab().save(QString::fromUtf8(keep) + "/review_panel.png");
     }
+}
+
+// The language switch reaches the Report dock too: the table's status and category words,
+// the editor's labels and choices; a title being edited is kept, not counted as applied.
+TEST(ReviewPanel, switching_to_spanish_translates_the_table_and_the_editor_and_keeps_an_edit) {
+    Fixture fx;
+    fx.panel.table()->selectRow(0);
+    const QString status_en = fx.panel.table()->item(0, 1)->text();
+    const QString category_en = fx.panel.table()->item(0, 3)->text();
+    EXPECT_EQ(status_en, "Open");
+    fx.panel.editor()->titleEdit()->setText("Ladder, half edited");
+    emit fx.panel.editor()->titleEdit()->textEdited("Ladder, half edited");
+    const auto labels = [&] {
+        QStringList out;
+        for (auto* l : fx.panel.editor()->findChildren<QLabel*>()) out << l->text();
+        return out;
+    };
+    EXPECT_TRUE(labels().contains("Severity"));
+
+    LanguageManager languages;
+    ASSERT_TRUE(languages.setLanguage("es"));
+    QApplication::processEvents();  // LanguageChange is posted
+    EXPECT_EQ(fx.panel.table()->item(0, 1)->text(), "Abierto") << fx.panel.table()->item(0, 1)->text().toStdString();
+    EXPECT_NE(fx.panel.table()->item(0, 3)->text(), category_en);
+    EXPECT_TRUE(labels().contains("Gravedad")) << labels().join(" | ").toStdString();
+    EXPECT_FALSE(labels().contains("Severity")) << labels().join(" | ").toStdString();
+    EXPECT_EQ(fx.panel.editor()->statusBox()->currentText(), "Abierto");
+    QStringList panel_labels;
+    for (auto* l : fx.panel.findChildren<QLabel*>()) panel_labels << l->text();
+    EXPECT_FALSE(panel_labels.filter(QRegularExpression("^modelo: (inseguro|seguro) ")).isEmpty()) << panel_labels.join(" | ").toStdString();
+    EXPECT_TRUE(panel_labels.filter(QRegularExpression("^model: ")).isEmpty()) << panel_labels.join(" | ").toStdString();
+    EXPECT_TRUE(panel_labels.filter(QRegularExpression("Every change is saved")).isEmpty()) << panel_labels.join(" | ").toStdString();
+    EXPECT_EQ(fx.panel.editor()->titleEdit()->text(), "Ladder, half edited");
+    EXPECT_TRUE(fx.panel.editor()->isModified());
+    if (const char* keep = std::getenv("SITEWALK_REVIEW_KEEP")) {
+        fx.panel.resize(720, 820);
+        fx.panel.grab().save(QString::fromUtf8(keep) + "/review_panel_es.png");
+    }
+    ASSERT_TRUE(languages.setLanguage("en"));
+    QApplication::processEvents();
+    EXPECT_EQ(fx.panel.table()->item(0, 1)->text(), "Open");
 }
 
 TEST(ReviewPanel, an_applied_edit_is_saved_and_undo_redo_work_from_the_actions) {
