@@ -30,6 +30,10 @@
             <numerusform></numerusform>
         </translation>
     </message>
+    <message>
+        <source>Not analysed: nearly the same image and place as the frame before it.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::AutonomyWorker</name>
@@ -1954,6 +1958,10 @@ Ollama: %5</source>
     </message>
     <message>
         <source>failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>skipped</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -30,6 +30,10 @@
             <numerusform>El análisis se detuvo: %1 %n fotogramas esperan el análisis; se conservan y se analizan cuando lo reintente (Misión ▸ Reintentar análisis) o cuando Ollama vuelva a responder.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Not analysed: nearly the same image and place as the frame before it.</source>
+        <translation>No analizado: casi la misma imagen y el mismo lugar que el fotograma anterior.</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::AutonomyWorker</name>
@@ -1959,6 +1963,10 @@ Ollama: %5</translation>
     <message>
         <source>failed</source>
         <translation>fallido</translation>
+    </message>
+    <message>
+        <source>skipped</source>
+        <translation>omitido</translation>
     </message>
 </context>
 <context>

@@ -113,6 +113,15 @@ bool AiWorker::ensureSession() {
             [this](qint64 id, const QString& status, const QString&, int) { onFrameDone(id, status); });
     connect(&p, &ai::stages::AnalysisPipeline::frameSkipped, session_context_.get(), [this](qint64 id, const QString&) {
         skipped_.insert(id);
+        // The timeline tells a skipped near-duplicate from a frame still waiting.
+        if (const auto frame = store_->frame(id)) {
+            FrameVerdict v = verdictFor(*frame, t0_, std::nullopt, store_->override_(id));
+            if (!v.overridden) {
+                v.verdict = Verdict::Skipped;
+                v.reason = tr("Not analysed: nearly the same image and place as the frame before it.");
+            }
+            emit frameAnalysed(v);
+        }
         emitQueue();
     });
     connect(&p, &ai::stages::AnalysisPipeline::reportReady, session_context_.get(), [this](qint64 report_id) {

@@ -30,7 +30,8 @@ void CameraPanel::clearFrame() {
 }
 
 void CameraPanel::setLiveVerdict(const FrameVerdict& verdict) {
-    if (verdict.verdict == Verdict::Pending) return;  // keep showing the last real answer
+    // Keep showing the last real answer over a frame still waiting or skipped as a near-duplicate.
+    if (verdict.verdict == Verdict::Pending || verdict.verdict == Verdict::Skipped) return;
     live_verdict_ = verdict;
     if (live_) update();
 }

@@ -35,6 +35,7 @@ QString verdictName(Verdict v) {
         case Verdict::Safe: return QCoreApplication::translate("sitewalk::gui::Verdict", "safe");
         case Verdict::Unsafe: return QCoreApplication::translate("sitewalk::gui::Verdict", "unsafe");
         case Verdict::Failed: return QCoreApplication::translate("sitewalk::gui::Verdict", "failed");
+        case Verdict::Skipped: return QCoreApplication::translate("sitewalk::gui::Verdict", "skipped");
     }
     return {};
 }

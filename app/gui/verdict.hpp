@@ -8,7 +8,9 @@
 
 namespace sitewalk::gui {
 
-enum class Verdict { Pending, Safe, Unsafe, Failed };
+// Skipped: not analysed, the frame selection found it nearly the same as the frame before
+// (same image, same place); not waiting for anything, unlike Pending.
+enum class Verdict { Pending, Safe, Unsafe, Failed, Skipped };
 
 struct FrameVerdict {
     core::Id frame_id = 0;

@@ -19,6 +19,7 @@ int rank(const FrameVerdict& f) {
         case Verdict::Unsafe: return 10 + f.severity;
         case Verdict::Failed: return 3;
         case Verdict::Pending: return 1;
+        case Verdict::Skipped: return 0;
         case Verdict::Safe: return 2;
     }
     return 0;
@@ -39,6 +40,7 @@ VerdictTimeline::VerdictTimeline(QWidget* parent) : QWidget(parent) {
 QColor VerdictTimeline::colourFor(const FrameVerdict& f) {
     switch (f.verdict) {
         case Verdict::Pending: return {150, 150, 150};
+        case Verdict::Skipped: return {214, 218, 222};  // paler than pending: nothing to wait for
         case Verdict::Safe: return {46, 160, 67};
         case Verdict::Failed: return {60, 60, 190};
         case Verdict::Unsafe: {

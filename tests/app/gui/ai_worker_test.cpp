@@ -57,12 +57,12 @@ struct AiHarness {
     QSignalSpy queue{&worker, &AiWorker::queueChanged};
     QSignalSpy stalled{&worker, &AiWorker::stalledChanged};
 
-    explicit AiHarness(const QString& endpoint) {
+    explicit AiHarness(const QString& endpoint, bool frame_selection = false) {
         AiWorkerOptions o;
         o.session.ollama.endpoint = QUrl(endpoint);
         o.session.ollama.max_retries = 0;  // fail fast when the server is down
         o.session.ollama.first_token_timeout_ms = 10000;
-        o.session.settings.frame_selection = false;
+        o.session.settings.frame_selection = frame_selection;
         o.frame_rate = 1.0;
         o.inspections = dir.path().toStdString();
         o.label = "test";
@@ -177,4 +177,28 @@ TEST(AiWorker, a_malformed_reply_marks_the_frame_failed_with_a_message_and_a_ret
     h.worker.retry();
     ASSERT_TRUE(gui::test::waitFor([&] { return h.analysed.count() == 2; }, 30000)) << h.allProblems().toStdString();
     EXPECT_EQ(h.verdicts().back().verdict, Verdict::Unsafe);
+}
+
+// A frame the frame selection skips (the same image at the same place a second later) gets
+// its own final state, not "pending" for ever, and says why when hovered.
+TEST(AiWorker, a_near_duplicate_frame_is_marked_skipped_not_left_pending) {
+    gui::test::app();
+    sitewalk::test::FakeOllamaServer server;
+    ASSERT_TRUE(server.listen());
+    AiHarness h(server.url(), true);
+    h.worker.setRecording(true);
+    for (int i = 0; i < 3; ++i) h.worker.offerFrame(frame(2.0 + i, 0), core::Pose3::Identity());  // one view, three times
+    ASSERT_TRUE(gui::test::waitFor([&] { return h.analysed.count() == 3; }, 30000)) << h.allProblems().toStdString();
+    int skipped = 0, assessed = 0;
+    for (const auto& v : h.verdicts()) {
+        EXPECT_NE(v.verdict, Verdict::Pending);
+        if (v.verdict == Verdict::Skipped) {
+            ++skipped;
+            EXPECT_FALSE(v.reason.isEmpty());
+        }
+        assessed += v.verdict == Verdict::Safe || v.verdict == Verdict::Unsafe;
+    }
+    EXPECT_EQ(assessed, 1);
+    EXPECT_EQ(skipped, 2);
+    EXPECT_EQ(h.queue.last().at(0).toInt(), 3);
 }

@@ -40,6 +40,12 @@ TEST(VerdictTimeline, unsafe_cells_are_shaded_by_severity) {
     EXPECT_NE(VerdictTimeline::colourFor(safe), VerdictTimeline::colourFor(pending));
     EXPECT_NE(VerdictTimeline::colourFor(failed), VerdictTimeline::colourFor(safe));
     EXPECT_NE(VerdictTimeline::colourFor(failed), VerdictTimeline::colourFor(a));
+    // A near-duplicate the analysis skipped does not look like a frame still waiting.
+    FrameVerdict skipped;
+    skipped.verdict = Verdict::Skipped;
+    for (const FrameVerdict* other : {&pending, &safe, &failed, &a})
+        EXPECT_NE(VerdictTimeline::colourFor(skipped), VerdictTimeline::colourFor(*other));
+    EXPECT_EQ(verdictName(Verdict::Skipped), "skipped");
 }
 
 TEST(VerdictTimeline, paints_only_the_visible_cells_of_ten_thousand_frames) {
