@@ -6,6 +6,7 @@ add_library(sitewalk_gui STATIC
   ai_worker.cpp ai_worker.hpp
   app_settings.cpp app_settings.hpp
   autonomy_worker.cpp autonomy_worker.hpp
+  background.cpp background.hpp
   camera_panel.cpp camera_panel.hpp
   camera_recorder.cpp camera_recorder.hpp
   findings_panel.cpp findings_panel.hpp

@@ -5,6 +5,8 @@
 #include <QThread>
 #include <exception>
 
+#include "app/gui/background.hpp"
+
 namespace sitewalk::gui {
 
 InspectionReader::InspectionReader(QObject* context)
@@ -14,7 +16,7 @@ InspectionReader::InspectionReader(QObject* context)
       store_(std::make_shared<std::unique_ptr<core::InspectionStore>>()) {
     thread_->setObjectName("sitewalk-reader");
     worker_->moveToThread(thread_);
-    thread_->start();
+    startBelowGui(thread_, WorkPriority::Render);
 }
 
 InspectionReader::~InspectionReader() {

@@ -16,6 +16,7 @@
 #include <QToolButton>
 
 #include "app/gui/autonomy_worker.hpp"
+#include "app/gui/background.hpp"
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/job_progress.hpp"
@@ -97,7 +98,7 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
             [this](std::shared_ptr<const std::vector<Eigen::Vector3f>> pts) { map_->setMapPoints(*pts); });
     connect(autonomy_, &AutonomyWorker::localizationChanged, this,
             [this](const QString& s) { indicators_->setLocalization(s); });
-    autonomy_thread_->start();
+    startBelowGui(autonomy_thread_, WorkPriority::Worker);
 
     ollama_ = new OllamaProbe(this);
     connect(ollama_, &OllamaProbe::statusChanged, this, [this](OllamaProbe::Status s, const QStringList& models) {

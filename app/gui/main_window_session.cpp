@@ -9,6 +9,7 @@
 #include <QThread>
 
 #include "app/gui/autonomy_worker.hpp"
+#include "app/gui/background.hpp"
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/language.hpp"
@@ -337,7 +338,7 @@ void MainWindow::startRobot(const StartChoice& choice) {
     QMetaObject::invokeMethod(autonomy_, &AutonomyWorker::reset, Qt::QueuedConnection);
     mission_control_->attachRobot(robot_, choice);  // sweeps to SLAM, frames to analysis, mission commands
     indicators_->setLink(tr("connecting…"), false);
-    robot_thread_->start();
+    startBelowGui(robot_thread_, WorkPriority::Worker);
     QMetaObject::invokeMethod(robot_, &RobotWorker::connectLink, Qt::QueuedConnection);
     const double limit = robot_panel_->speedLimit();
     QMetaObject::invokeMethod(robot_, [w = robot_, limit] { w->setSpeedLimit(limit, 1.0); }, Qt::QueuedConnection);

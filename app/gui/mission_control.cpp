@@ -10,6 +10,7 @@
 
 #include "app/common/user_paths.hpp"
 #include "app/gui/autonomy_worker.hpp"
+#include "app/gui/background.hpp"
 #include "app/gui/map_view.hpp"
 #include "app/gui/mission_panel.hpp"
 #include "app/gui/robot_worker.hpp"
@@ -87,8 +88,8 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
     connect(panels_.map, &MapView::waypointsChanged, this, &MissionControl::updateActions);
 
     panels_.mission->installEventFilter(this);
-    mission_thread_->start();
-    ai_thread_->start();
+    startBelowGui(mission_thread_, WorkPriority::Worker);
+    startBelowGui(ai_thread_, WorkPriority::Worker);
 }
 
 MissionControl::~MissionControl() {
@@ -208,7 +209,8 @@ void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) 
             setStatus(tr("The scene's inspection route is loaded (%n waypoint(s)); press Run route (F5).", nullptr,
                          static_cast<int>(route->waypoints.size())));
         });
-        watcher->setFuture(QtConcurrent::run([scene]() -> std::optional<core::nav::Mission> {
+        watcher->setFuture(QtConcurrent::run(backgroundPool(), [scene]() -> std::optional<core::nav::Mission> {
+            enterBackgroundJob();
             try {
                 return simulatorRoute(scene);
             } catch (const std::exception&) {

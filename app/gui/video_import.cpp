@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "ai/video/frame_extractor.hpp"
+#include "app/gui/background.hpp"
 #include "core/store/inspection_store.hpp"
 
 namespace sitewalk::gui {
@@ -103,7 +104,8 @@ bool VideoImportJob::start(const QString& video, const QString& inspection_dir, 
     auto cancel = cancel_;
     const int cancel_after = std::exchange(cancel_after_, 0);
     // The destructor waits for the job, so `this` outlives it.
-    watcher_.setFuture(QtConcurrent::run([this, cancel, cancel_after, video, inspection_dir, fps] {
+    watcher_.setFuture(QtConcurrent::run(backgroundPool(), [this, cancel, cancel_after, video, inspection_dir, fps] {
+        enterBackgroundJob();
         int last = -1;
         auto report = [this, &last, cancel, cancel_after](int done, int total) {
             if (cancel_after > 0 && done >= cancel_after) cancel->store(true);

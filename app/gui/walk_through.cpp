@@ -7,6 +7,8 @@
 #include <QThread>
 #include <QVideoSink>
 
+#include "app/gui/background.hpp"
+
 namespace sitewalk::gui {
 
 WalkThrough::WalkThrough(QObject* parent) : QObject(parent) {}
@@ -49,7 +51,7 @@ void WalkThrough::ensureThread() {
         frames_ = n;
         emit finished(dir, n);
     });
-    thread_->start();
+    startBelowGui(thread_, WorkPriority::Render);
 }
 
 QString WalkThrough::start(const QString& dir, const CameraRecorderConfig& config) {

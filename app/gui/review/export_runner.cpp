@@ -5,6 +5,8 @@
 #include <QTemporaryFile>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "app/gui/background.hpp"
+
 namespace sitewalk::gui {
 
 ExportRunner::ExportRunner(QObject* parent) : QObject(parent) {
@@ -62,7 +64,8 @@ bool ExportRunner::start(const QString& dir, core::review::ExportFormat format, 
     // object are dropped by Qt.
     auto cancel = cancel_;
     const std::string dir_s = dir.toStdString(), out_s = out_file.toStdString();
-    watcher_.setFuture(QtConcurrent::run([this, cancel, dir_s, out_s, format]() -> QString {
+    watcher_.setFuture(QtConcurrent::run(backgroundPool(), [this, cancel, dir_s, out_s, format]() -> QString {
+        enterBackgroundJob();
         int last = -1;
         auto report = [&](int done, int total) {
             const int pct = total > 0 ? 100 * done / total : 100;

@@ -6,6 +6,13 @@ sitewalk_add_gtest(sitewalk_gui_tests
   LIBS sitewalk_gui Qt6::Test
   TIMEOUT 180)
 
+# The GUI latency probe in a process of its own: one test stops the whole process for 150 ms
+# (SIGSTOP / SIGCONT from a child), as a busy host pauses a virtual machine.
+sitewalk_add_gtest(sitewalk_gui_probe_tests
+  SOURCES latency_probe_test.cpp
+  LIBS sitewalk_gui Qt6::Test
+  TIMEOUT 60)
+
 # Video import, the laptop camera, the saved map and voxels, export, field use (toolbar at
 # 1366x768 in Spanish, contrast, glove sizes, keyboard).
 sitewalk_add_gtest(sitewalk_gui_field_tests
