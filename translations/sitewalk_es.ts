@@ -672,12 +672,12 @@
         <translation>Diagnóstico</translation>
     </message>
     <message>
-        <source>GUI event loop: worst stall %1 ms, mean lateness %2 ms over %3 samples.
-Robot link: %4
-Ollama: %5</source>
-        <translation>Bucle de eventos de la interfaz: peor bloqueo %1 ms, retraso medio %2 ms en %3 muestras.
-Enlace con el robot: %4
-Ollama: %5</translation>
+        <source>GUI event loop: worst stall %1 ms (%2 ms of it the console&apos;s own work), mean lateness %3 ms over %4 samples; pauses of the whole computer: %5 (longest %6 ms).
+Robot link: %7
+Ollama: %8</source>
+        <translation>Bucle de eventos de la interfaz: peor bloqueo %1 ms (%2 ms de trabajo propio de la consola), retraso medio %3 ms en %4 muestras; pausas de todo el equipo: %5 (la más larga %6 ms).
+Enlace con el robot: %7
+Ollama: %8</translation>
     </message>
     <message>
         <source>none</source>

@@ -428,11 +428,15 @@ QString MainWindow::shortcutsText() const {
 
 void MainWindow::showDiagnostics() {
     QMessageBox::information(this, tr("Diagnostics"),
-                             tr("GUI event loop: worst stall %1 ms, mean lateness %2 ms over %3 samples.\n"
-                                "Robot link: %4\nOllama: %5")
+                             tr("GUI event loop: worst stall %1 ms (%2 ms of it the console's own work), mean "
+                                "lateness %3 ms over %4 samples; pauses of the whole computer: %5 (longest %6 ms).\n"
+                                "Robot link: %7\nOllama: %8")
                                  .arg(latency_->worstMs(), 0, 'f', 1)
+                                 .arg(latency_->worstOwnMs(), 0, 'f', 1)
                                  .arg(latency_->meanMs(), 0, 'f', 2)
                                  .arg(latency_->samples())
+                                 .arg(latency_->machinePauses())
+                                 .arg(latency_->longestMachinePauseMs(), 0, 'f', 0)
                                  .arg(link_name_.isEmpty() ? tr("none") : link_name_, indicators_->ollamaText()));
 }
 
