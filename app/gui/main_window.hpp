@@ -166,6 +166,9 @@ private:
     QString link_name_;
     // What Robot ▸ Connect connects to: the last robot started (a Go2 stays a Go2), else the simulator.
     StartChoice last_link_;
+    // The robot and its trail go on the map once SLAM has placed the odometry in its map
+    // (before that the robot would be drawn in the odometry's frame: a stray jump at start).
+    bool map_placed_ = false;
     Teleop teleop_keys_;
     QTimer teleop_timer_;
     bool teleop_moving_ = false;

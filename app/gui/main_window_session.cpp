@@ -298,6 +298,7 @@ void MainWindow::start(const StartChoice& choice) {
 void MainWindow::startRobot(const StartChoice& choice) {
     stopRobot();
     last_link_ = choice;
+    map_placed_ = false;
     if (!services_.make_link) {
         say(tr("No robot link is built into this program."));
         return;
@@ -363,6 +364,8 @@ void MainWindow::onRobotState(const robot::RobotState& state) {
     indicators_->setBattery(state.battery_percent);
     indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_name_, RobotPanel::healthName(state.health)),
                          state.health == robot::LinkHealth::Ok);
+    if (!map_placed_ && !mission_control_->mapTracking()) return;
+    map_placed_ = true;
     const core::Pose2 p = core::toPose2(mission_control_->toMap(state.odom_pose));  // in the SLAM map
     map_->setRobotPose(p);
     map_->appendTrajectory({p.x, p.y, 0});

@@ -43,7 +43,10 @@ void RobotWorker::connectLink() {
         const std::lock_guard lock(odometry_mutex_);
         odometry_.clear();
     }
+    have_state_ = false;
+    sweeps_without_state_ = 0;
     listener.on_state = [this](const robot::RobotState& s) {
+        have_state_ = true;
         if (s.stamp.ns != 0) {  // every state, for the odometry at a sweep's firing times
             const std::lock_guard lock(odometry_mutex_);
             odometry_.add(s.stamp, s.odom_pose);
@@ -64,6 +67,8 @@ void RobotWorker::connectLink() {
         if (!img.isNull()) emit cameraImage(img, f.image.stamp.ns);
     };
     listener.on_sweep = [this, raw](const core::PointCloud& c) {
+        // A link that never reports a state still maps, after 20 sweeps (about 2 s).
+        if (!have_state_ && sweeps_without_state_.fetch_add(1) < 20) return;
         auto copy = std::make_shared<const core::PointCloud>(c);
         const core::Pose3 odom = raw->latestState().odom_pose, extrinsic = raw->lidarExtrinsic();
         SweepOdometry motion;

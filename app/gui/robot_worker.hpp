@@ -72,6 +72,10 @@ private:
     std::shared_ptr<robot::RobotLink> link_;  // written on the worker thread only
     mutable std::mutex link_mutex_;           // guards link_ for emergencyStopNow()
     std::atomic<qint64> last_state_ns_{0};
+    // Sweeps before the link's first state have no odometry: SLAM would take the robot's
+    // start as the odometry origin and jump at the next sweep. The first few wait for it.
+    std::atomic<bool> have_state_{false};
+    std::atomic<int> sweeps_without_state_{0};
     std::mutex odometry_mutex_;  // the link's state and sweep callbacks may run on two threads
     OdometryHistory odometry_;
     std::atomic<bool> camera_busy_{false};

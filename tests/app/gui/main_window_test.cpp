@@ -257,6 +257,27 @@ TEST(MainWindow, connect_after_a_go2_session_reconnects_the_go2_not_the_simulato
     EXPECT_EQ(made[1].go2_domain, 3);
 }
 
+// The robot's trail starts where SLAM puts the robot, not in the odometry's frame: the
+// fake robot's odometry starts at (2, 0), SLAM's map at the robot's first sweep (0, 0).
+// Drawn before SLAM's first correction, the trail began with a stray 2 m jump.
+TEST(MainWindow, the_live_trajectory_starts_where_slam_puts_the_robot) {
+    test::app();
+    MainWindowServices services = quietServices();
+    services.make_link = [](const StartChoice&) { return std::make_unique<test::FakeRobotLink>(); };
+    MainWindow w(services);
+    w.show();
+    QSignalSpy connected(&w, &MainWindow::robotConnected);
+    w.start(StartChoice{});
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }));
+    ASSERT_TRUE(test::waitFor([&] { return w.mapView()->scene().trajectory.size() > 3; }, 15000));
+    const Eigen::Vector3d first = w.mapView()->scene().trajectory.front();
+    EXPECT_LT(first.head<2>().norm(), 0.5) << "trail starts at (" << first.x() << ", " << first.y() << ")";
+    for (std::size_t i = 1; i < w.mapView()->scene().trajectory.size(); ++i) {
+        const auto& t = w.mapView()->scene().trajectory;
+        EXPECT_LT((t[i] - t[i - 1]).norm(), 0.5) << "jump at point " << i;
+    }
+}
+
 TEST(MainWindow, a_live_verdict_reaches_the_camera_panel) {
     test::app();
     MainWindow w(quietServices());
