@@ -8,6 +8,8 @@
 namespace sitewalk::gui {
 namespace {
 // A coloured dot (rich text) so the state reads at a glance, with the word beside it.
+constexpr int kLinkChars = 48;  // about this many characters of the robot's name and health
+
 QString dot(bool ok) {
     return ok ? QStringLiteral("<span style='color:#1a8f3a'>&#9679;</span> ")
               : QStringLiteral("<span style='color:#c40000'>&#9679;</span> ");
@@ -22,6 +24,8 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
     queue_ = new QProgressBar(bar);
     job_ = new QProgressBar(bar);
     for (auto* p : {queue_, job_}) {
+        // Wide enough for "Análisis 376/376" on one line whatever the robot's name
+        p->setMinimumWidth(p->fontMetrics().horizontalAdvance(QStringLiteral("Análisis 0000/0000")) + 24);
         p->setMaximumWidth(220);
         p->setTextVisible(true);
         p->hide();
@@ -37,7 +41,13 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
 }
 
 void StatusIndicators::retranslate() {
-    link_->setText(dot(link_ok_) + tr("Robot: %1").arg(link_text_.isEmpty() ? tr("none") : link_text_).toHtmlEscaped());
+    // A long robot name (a simulated scene's full title) is shortened with "…" so the
+    // indicators after it stay in view; the whole of it is in the tooltip.
+    const QString link = tr("Robot: %1").arg(link_text_.isEmpty() ? tr("none") : link_text_);
+    const QString shown =
+        link_->fontMetrics().elidedText(link, Qt::ElideMiddle, link_->fontMetrics().averageCharWidth() * kLinkChars);
+    link_->setText(dot(link_ok_) + shown.toHtmlEscaped());
+    link_->setToolTip(shown == link ? QString() : link);
     battery_->setText(battery_percent_ < 0 ? tr("Battery: –") : tr("Battery: %1 %").arg(battery_percent_, 0, 'f', 0));
     localization_->setText(tr("Localization: %1").arg(localization_text_.isEmpty() ? tr("–") : localization_text_));
     ollama_->setText(dot(ollama_ok_) + tr("Ollama: %1").arg(ollama_text_.isEmpty() ? tr("not checked") : ollama_text_).toHtmlEscaped());

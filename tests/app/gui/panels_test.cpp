@@ -5,7 +5,10 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMainWindow>
+#include <QProgressBar>
 #include <QSignalSpy>
+#include <QStatusBar>
 
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/language.hpp"
@@ -13,6 +16,7 @@
 #include "app/gui/robot_panel.hpp"
 #include "app/gui/settings_dialog.hpp"
 #include "app/gui/start_dialog.hpp"
+#include "app/gui/status_indicators.hpp"
 #include "app/gui/verdict_timeline.hpp"
 #include "gui_test_support.hpp"
 
@@ -149,4 +153,34 @@ TEST(CameraPanel, the_live_feed_shows_the_newest_verdict_with_its_severity_and_r
     EXPECT_EQ(camera.liveVerdict().index, 12);
     camera.clearFrame();
     EXPECT_EQ(camera.liveVerdict().verdict, Verdict::Pending);
+}
+
+// A simulated scene's full title as the robot's name pushed the analysis bar off the status
+// bar's end and squeezed its text onto two cut lines (seen at 1440 px, in Spanish).
+TEST(StatusIndicators, a_long_robot_name_is_shortened_and_the_analysis_bar_keeps_its_text_on_one_line) {
+    test::app();
+    QMainWindow w;
+    w.resize(1440, 900);
+    StatusIndicators indicators(w.statusBar());
+    const QString name = "Simulated Go2 (Scenario A: unsecured ladder beside a forklift, scattered bricks, no PPE, cords in water) (ok)";
+    indicators.setLink(name, true);
+    indicators.setBattery(89);
+    indicators.setLocalization("tracking (433 sweeps dropped)");
+    indicators.setOllama("4 models", true);
+    indicators.setQueue(376, 376);
+    w.show();
+    ASSERT_TRUE(test::waitFor([&] { return indicators.queueBar()->isVisible(); }));
+    auto* link = w.statusBar()->findChild<QLabel*>("statusLink");
+    ASSERT_NE(link, nullptr);
+    EXPECT_TRUE(link->toolTip().contains(name)) << "the whole name is in the tooltip";
+    EXPECT_LT(link->sizeHint().width(), 520) << qPrintable(link->text());
+    QProgressBar* queue = indicators.queueBar();
+    const int text_width = queue->fontMetrics().horizontalAdvance(queue->text());
+    EXPECT_GE(queue->width(), text_width) << qPrintable(queue->text());
+    const QRect bar = queue->geometry();
+    EXPECT_LE(bar.right(), w.statusBar()->width()) << "the analysis bar is on the status bar";
+    // A short name is left whole, with no tooltip
+    indicators.setLink("Go2 (ok)", true);
+    EXPECT_TRUE(link->toolTip().isEmpty());
+    EXPECT_TRUE(link->text().contains("Go2 (ok)"));
 }
