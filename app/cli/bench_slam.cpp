@@ -71,6 +71,7 @@ struct Trajectories {
 
 struct Figures {
     double ate = 0, rte = 0, median_ms = 0, p95_ms = 0, end_drift = 0, path_m = 0;
+    double tilt_rms_deg = 0;  // roll/pitch error, RMS over both (the gait's tilt is +-2.5 / +-1.5 deg)
     double rte_segment_m = 0;  // segment length RTE used: 10 m, less only when the path is shorter
     std::size_t rte_segments = 0;
     std::size_t sweeps = 0, dropped = 0;
@@ -81,13 +82,17 @@ struct Figures {
 void accuracy(const Trajectories& t, Figures& f) {
     const std::size_t n = std::min(t.est.size(), t.gt.size());
     if (n < 2) return;
-    double se = 0;
+    double se = 0, tilt2 = 0;
     std::vector<double> path(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         se += (t.est[i].translation() - t.gt[i].translation()).squaredNorm();
+        const Eigen::Matrix3d R = t.gt[i].linear().transpose() * t.est[i].linear();
+        const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+        tilt2 += 0.5 * (roll * roll + pitch * pitch);
         if (i) path[i] = path[i - 1] + (t.gt[i].translation() - t.gt[i - 1].translation()).norm();
     }
     f.ate = std::sqrt(se / static_cast<double>(n));
+    f.tilt_rms_deg = std::sqrt(tilt2 / static_cast<double>(n)) * 180.0 / M_PI;
     f.path_m = path.back();
     f.end_drift = (t.est[n - 1].translation() - t.gt[n - 1].translation()).norm();
     // RTE: translation error over 10 m segments (every start pose with 10 m of path after it),
@@ -317,7 +322,7 @@ nlohmann::json toJson(const Figures& f) {
     return {{"ate_m", f.ate},         {"rte_percent", f.rte}, {"median_ms", f.median_ms},
             {"p95_ms", f.p95_ms},     {"sweeps", f.sweeps},  {"dropped_sweeps", f.dropped},
             {"end_drift_m", f.end_drift}, {"path_m", f.path_m}, {"rte_segment_m", f.rte_segment_m},
-            {"rte_segments", f.rte_segments}};
+            {"rte_segments", f.rte_segments}, {"tilt_rms_deg", f.tilt_rms_deg}};
 }
 
 }  // namespace

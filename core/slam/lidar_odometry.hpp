@@ -29,6 +29,7 @@ struct OdometryConfig {
     // C -> 0.11 m) but lets the synthetic corridor's map drift along its axis (relocalization
     // test 0.56 m off, bound 0.4): off until that is understood.
     bool neighbour_planes = false;
+    double min_plane_spread = 0.03;  // m: VoxelMapConfig::min_plane_spread (one scan line is no plane)
     double map_voxel_factor = 0.5;   // frame inserted into the map at voxel_size * this
     double source_voxel_factor = 1.5;  // frame registered at voxel_size * this
     bool deskew = true;

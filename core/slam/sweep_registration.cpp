@@ -90,8 +90,8 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
     const bool solve = config.solve_twist;
     for (int it = 0; it < config.max_iterations; ++it) {
         poseTable(bins, T, twist, table);
-        Mat12 H = Mat12::Zero();
-        Vec12 g = Vec12::Zero();
+        Mat12 H = Mat12::Zero(), H_floor = Mat12::Zero();
+        Vec12 g = Vec12::Zero(), g_floor = Vec12::Zero();
         int n = 0, matched = 0, matched_flat = 0;
         double sum2 = 0;
         for (std::size_t i = 0; i < points.size(); ++i) {
@@ -104,10 +104,18 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
             if (nn.dist2 < q2) {
                 ++matched;
                 sum2 += nn.dist2;
-                if (nn.planar && std::abs(nn.normal.z()) > config.horizontal_normal_z) ++matched_flat;
+                // Floor and ceiling planes, and single scan lines on the floor (no plane, but floor)
+                if (nn.planar ? std::abs(nn.normal.z()) > config.horizontal_normal_z
+                              : nn.level && q.z() - T.translation().z() < -config.floor_below)
+                    ++matched_flat;
             }
             const double tau = solve ? bins.tau[bins.bin[i]] : 0.0;
             const double w = gemanMcClure(nn.dist2, k2);
+            const bool floor_row = config.floor_share > 0 && nn.planar &&
+                                   std::abs(nn.normal.z()) > config.horizontal_normal_z &&
+                                   q.z() - T.translation().z() < -config.floor_below;
+            Mat12& HH = floor_row ? H_floor : H;
+            Vec12& gg = floor_row ? g_floor : g;
             // One row per residual direction: n for a plane, each axis for a point (d(n.q)/d(pose,
             // twist) with left pose perturbation and body twist; small fixed outer products only)
             auto addRow = [&](const Eigen::Vector3d& nrm, double e) {
@@ -118,12 +126,12 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
                     const Eigen::Vector3d m = S.R.transpose() * nrm;
                     J.segment<3>(6) = tau * m;
                     J.segment<3>(9) = tau * p.cross(m);
-                    H.noalias() += (w * J) * J.transpose();
-                    g.noalias() += (w * e) * J;
+                    HH.noalias() += (w * J) * J.transpose();
+                    gg.noalias() += (w * e) * J;
                 } else {
                     const Vector6d J6 = J.head<6>();
-                    H.topLeftCorner<6, 6>().noalias() += (w * J6) * J6.transpose();
-                    g.head<6>().noalias() += (w * e) * J6;
+                    HH.topLeftCorner<6, 6>().noalias() += (w * J6) * J6.transpose();
+                    gg.head<6>().noalias() += (w * e) * J6;
                 }
             };
             if (nn.planar) {
@@ -143,6 +151,14 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
                                        : 0.0;
         result.rmse = matched ? std::sqrt(sum2 / matched) : 0.0;
         if (n < config.min_correspondences) break;
+        // Floor: at least floor_share of the roll/pitch information (see SweepIcpConfig)
+        const double info_rest = H(3, 3) + H(4, 4), info_floor = H_floor(3, 3) + H_floor(4, 4);
+        double floor_gain = 1.0;
+        if (info_floor > 0 && config.floor_share < 1)
+            floor_gain = std::clamp(config.floor_share / (1.0 - config.floor_share) * info_rest / info_floor, 1.0,
+                                    std::max(1.0, config.floor_max_gain));
+        H += floor_gain * H_floor;
+        g += floor_gain * g_floor;
         // Priors: the pose stays near the guess when the scene cannot tell, the twist near its guess
         Vec12 dev;
         dev << log(T * initial.inverse()), twist - twist_guess;

@@ -25,6 +25,16 @@ struct SweepIcpConfig {
     double pose_sigma_r = 1.0;       // rad
     bool wide = false;               // search 27 voxels per point (recovery from a poor guess; slower)
     double horizontal_normal_z = 0.9;  // |n.z| above: a floor/ceiling match (constrains z, roll, pitch only)
+    // Floor matches (planar, horizontal, floor_below or more under the sensor) carry at least this
+    // share of the roll/pitch information (their rows weighted up, at most floor_max_gain times).
+    // LiDAR alone the walls' many matches hold roll/pitch where the map's earlier sweeps had it:
+    // the floor is what the gait's tilt shows against (bench, 60 s LiDAR alone, with the plane
+    // spread test: B ATE 0.23 -> 0.024 m, C 0.35 -> 0.020 m, tilt error RMS 1.7 -> 0.5-0.6 deg).
+    // 0.5 did as well on the simulator but drifts the synthetic corridor's map (4 Hz gait pitch)
+    // past the relocalization test's bound (0.63 m > 0.4). 0: the floor counts as any match.
+    double floor_share = 0.3;
+    double floor_below = 0.35;       // m under the sensor (0.52 m high on the standing Go2)
+    double floor_max_gain = 100.0;
 };
 
 struct SweepIcpResult {
@@ -33,7 +43,7 @@ struct SweepIcpResult {
     int iterations = 0;
     int correspondences = 0;
     double fitness = 0;            // share of points within quality_distance of the map
-    double structure_fitness = 0;  // the same, floor and ceiling matches left out
+    double structure_fitness = 0;  // the same, floor and ceiling matches left out (scan lines on the floor too)
     std::size_t structure_points = 0;  // points not matched to a floor or ceiling
     double rmse = 0;               // m, over matched points
     bool converged = false;

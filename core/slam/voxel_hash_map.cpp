@@ -23,6 +23,7 @@ bool VoxelHashMap::planeOf(const Eigen::Vector3d& sum, const Eigen::Matrix3d& sc
     // Planar: thin in one direction, spread in the two others
     const double thick2 = config_.max_plane_thickness * config_.max_plane_thickness;
     if (ev(1) <= 0 || ev(0) > 0.2 * ev(1) || ev(0) > thick2) return false;
+    if (ev(1) < config_.min_plane_spread * config_.min_plane_spread) return false;  // a line, not a plane
     normal = es.eigenvectors().col(0).normalized();
     return normal.allFinite();
 }
@@ -32,6 +33,9 @@ void VoxelHashMap::fitPlane(const Voxel& v, Bucket& b) const {
     b.planar = false;
     const double n = b.samples;
     b.mean = b.origin + b.sum / n;
+    const double mz = b.sum.z() / n;
+    b.level = b.samples >= 3 &&
+              b.scatter(2, 2) / n - mz * mz < config_.max_plane_thickness * config_.max_plane_thickness;
     if (b.samples >= 6 && planeOf(b.sum, b.scatter, n, b.normal)) {
         b.planar = true;
         return;
@@ -174,6 +178,7 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, bool wide, Neighbor& out) c
     out.point = *best;
     out.normal = bucket->normal;
     out.planar = bucket->planar;
+    out.level = bucket->level;
     out.dist2 = best2;
     return true;
 }
@@ -181,6 +186,7 @@ bool VoxelHashMap::nearest(const Eigen::Vector3d& q, bool wide, Neighbor& out) c
 void VoxelHashMap::answer(const Bucket& b, const Eigen::Vector3d& q, Neighbor& out) {
     out.normal = b.normal;
     out.planar = b.planar;
+    out.level = b.level;
     if (b.planar) {
         const double e = b.normal.dot(q - b.mean);
         out.point = b.mean;

@@ -19,6 +19,12 @@ struct VoxelMapConfig {
     std::size_t max_points = 0;    // point budget (0: none); over it, the voxels farthest from the sensor go
     int max_plane_samples = 200;   // points a voxel's plane statistics average at most
     double max_plane_thickness = 0.03;  // m: thicker voxels are not planes (corners, clutter)
+    // m: a plane's points must also spread this much (standard deviation) across its second
+    // direction. One scan line widened by the 1 cm range noise is a ribbon that is thin in the
+    // third direction: on a wall, a horizontal ribbon passed as a floor plane at the ring's
+    // height (LiDAR alone, 1110 of B's 1606 "floor" matches at a standstill), and these pinned
+    // z, roll and pitch to the rings of the sweeps that built the map.
+    double min_plane_spread = 0.0;  // 0: off here; LidarOdometry sets 0.03 (OdometryConfig)
     bool neighbour_planes = false;  // a voxel that is no plane alone takes the plane of its 3x3x3 block
 };
 
@@ -46,6 +52,7 @@ public:
         Eigen::Vector3d point;
         Eigen::Vector3d normal;  // of the voxel's points, when they are planar
         bool planar = false;
+        bool level = false;  // the voxel's points are thin in z (a floor, or one scan line across one)
         double dist2 = 0;
     };
     // Nearest map point to `q`. The narrow search looks at the 2x2x2 voxels nearest q (exact
@@ -69,6 +76,7 @@ private:
         Eigen::Vector3d mean = Eigen::Vector3d::Zero();
         Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
         bool planar = false;
+        bool level = false;
     };
     void scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket, const Eigen::Vector3d*& best,
                     double& best2) const;

@@ -4,6 +4,7 @@
 // twice what was measured), so they catch a regression, not noise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace sim = robot::sim;
 
 struct Accuracy {
     double ate = 0, end_drift = 0, max_yaw_error_deg = 0;
+    double tilt_rms_deg = 0;  // roll and pitch error, RMS over both
     int not_ok = 0;
 };
 
@@ -40,7 +42,7 @@ protected:
         const Pose3 E = sequence_->lidarExtrinsic();
         odom.resetTo(E, true);
         Accuracy a;
-        double se = 0;
+        double se = 0, tilt2 = 0;
         int n = 0;
         Pose3 gt0inv = Pose3::Identity();
         for (const auto& sweep : sweeps_) {
@@ -55,8 +57,11 @@ protected:
             a.end_drift = e;
             const Eigen::Matrix3d R = gt.linear().transpose() * est.linear();
             a.max_yaw_error_deg = std::max(a.max_yaw_error_deg, std::abs(std::atan2(R(1, 0), R(0, 0))) * 57.2958);
+            const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+            tilt2 += 0.5 * (roll * roll + pitch * pitch);
         }
         a.ate = n ? std::sqrt(se / n) : 1e9;
+        a.tilt_rms_deg = n ? std::sqrt(tilt2 / n) * 57.2958 : 1e9;
         return a;
     }
 
@@ -75,6 +80,19 @@ TEST_F(LidarOnlyTurn, in_place_turns_keep_the_lidar_alone_pose_within_bounds) {
     EXPECT_LT(a.end_drift, 0.40);
     EXPECT_LT(a.max_yaw_error_deg, 5.0);
     EXPECT_LT(a.not_ok, 10);
+}
+
+TEST_F(LidarOnlyTurn, lidar_alone_follows_the_gaits_roll_and_pitch) {
+    // The gait rolls +-2.5 deg and pitches +-1.5 deg (RMS 1.46 deg over both). LiDAR alone the
+    // estimate used to keep the map's tilt, so its error was the gait's whole tilt (RMS 1.45 deg):
+    // fake floor planes (one scan line widened by range noise) and the walls' many matches held
+    // it. Bound: under 0.8 deg and under 0.7 x the old behaviour (no spread test, no floor share).
+    const Accuracy a = run(OdometryConfig{});
+    EXPECT_LT(a.tilt_rms_deg, 0.8);
+    OdometryConfig old;
+    old.sweep_icp.floor_share = 0;
+    old.min_plane_spread = 0;
+    EXPECT_LT(a.tilt_rms_deg, 0.7 * run(old).tilt_rms_deg);
 }
 
 TEST_F(LidarOnlyTurn, neighbour_planes_cut_the_error_the_scan_rings_cause_in_the_turns) {

@@ -36,6 +36,31 @@ TEST(VoxelHashMap, a_planar_voxel_answers_with_its_plane_distance) {
     EXPECT_FALSE(map.match({5, 5, 5}, nn));
 }
 
+TEST(VoxelHashMap, one_scan_line_across_a_wall_is_no_floor_plane) {
+    // A ring crossing a wall 5 m ahead: a horizontal line, widened along the beam by the 1 cm
+    // range noise, many sweeps of it. Thin in z, so it used to pass as a horizontal plane and
+    // pin roll/pitch to the ring's height; a second ring 10 cm higher makes it a real (wall) plane.
+    std::mt19937 rng(5);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    std::uniform_real_distribution<double> along(0.0, 0.2);
+    auto ring = [&](double z, int n) {
+        Points out;
+        for (int i = 0; i < n; ++i) out.emplace_back(5.1 + noise(rng), along(rng), z + 0.002 * noise(rng));
+        return out;
+    };
+    VoxelMapConfig cfg{0.2, 20, 30.0};
+    cfg.min_plane_spread = 0.03;  // as LidarOdometry uses it
+    VoxelHashMap map(cfg);
+    for (int sweep = 0; sweep < 20; ++sweep) map.addPoints(ring(0.05, 4));
+    VoxelHashMap::Neighbor nn;
+    ASSERT_TRUE(map.match({5.1, 0.1, 0.05}, nn));
+    EXPECT_FALSE(nn.planar) << "normal " << nn.normal.transpose();
+    for (int sweep = 0; sweep < 20; ++sweep) map.addPoints(ring(0.15, 4));
+    ASSERT_TRUE(map.match({5.1, 0.1, 0.1}, nn));
+    ASSERT_TRUE(nn.planar);
+    EXPECT_GT(std::abs(nn.normal.x()), 0.95) << "normal " << nn.normal.transpose();
+}
+
 TEST(VoxelHashMap, far_voxels_are_dropped) {
     std::mt19937 rng(4);
     VoxelHashMap map({0.5, 20, 10.0});
