@@ -16,6 +16,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Hybrid retrieval is not available (%1), so regulations are found by keywords only; the analysis goes on. To use it, pull the embedding model with `ollama pull %2` and check that Ollama is running, or choose Keywords in Settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Frame %1 could not be analysed: %2. It is marked failed; Mission ▸ Retry analysis tries again.</source>
         <translation type="unfinished"></translation>
     </message>

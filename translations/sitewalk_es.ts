@@ -16,6 +16,10 @@
         <translation>El análisis no puede empezar: %1</translation>
     </message>
     <message>
+        <source>Hybrid retrieval is not available (%1), so regulations are found by keywords only; the analysis goes on. To use it, pull the embedding model with `ollama pull %2` and check that Ollama is running, or choose Keywords in Settings.</source>
+        <translation>La búsqueda híbrida no está disponible (%1), así que las normas se buscan solo por palabras clave; el análisis continúa. Para usarla, descargue el modelo de embeddings con `ollama pull %2` y compruebe que Ollama está en marcha, o elija Palabras clave en Configuración.</translation>
+    </message>
+    <message>
         <source>Frame %1 could not be analysed: %2. It is marked failed; Mission ▸ Retry analysis tries again.</source>
         <translation>No se pudo analizar el fotograma %1: %2. Queda marcado como fallido; Misión ▸ Reintentar análisis lo intenta de nuevo.</translation>
     </message>

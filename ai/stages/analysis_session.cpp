@@ -4,8 +4,11 @@
 
 #include "ai/retrieval/bm25_index.hpp"
 #include "ai/retrieval/corpus.hpp"
+#include "ai/retrieval/embedding_index.hpp"
 #include "ai/retrieval/retriever.hpp"
+#include "ai/ollama/ollama_sync.hpp"
 #include "ai/stages/frame_filter_adapter.hpp"
+#include "ai/stages/ollama_embedder.hpp"
 #include "ai/stages/retrieval_adapter.hpp"
 
 namespace sitewalk::ai::stages {
@@ -16,7 +19,33 @@ AnalysisSession::AnalysisSession(core::InspectionStore& store, SessionOptions op
                                                       ? retrieval::Corpus::loadDefault()
                                                       : retrieval::Corpus::loadDirectory(options.regulations));
     bm25_ = std::make_unique<retrieval::Bm25Index>(*corpus_);
-    retriever_ = std::make_unique<retrieval::Retriever>(*bm25_);
+    if (options.retrieval_mode == "hybrid") {
+        const std::string model = options.embedding_model.empty() ? std::string("nomic-embed-text") : options.embedding_model;
+        embedder_ = std::make_unique<OllamaEmbedder>(*client_, model);
+        try {
+            // Learns the digest that keys the cache, and tells a missing model before embedding.
+            const ollama::ModelCheck check = ollama::checkModelsAndWait(*client_, {model});
+            if (!check.status.ok()) throw retrieval::EmbedError(check.status.error);
+            if (!check.missing.empty())
+                throw retrieval::EmbedError("the embedding model " + model + " is not installed in Ollama");
+            dense_ = std::make_unique<retrieval::EmbeddingIndex>(
+                options.embedding_cache.empty() ? retrieval::EmbeddingIndex::build(*corpus_, *embedder_)
+                                                : retrieval::EmbeddingIndex::loadOrBuild(*corpus_, *embedder_,
+                                                                                          options.embedding_cache));
+        } catch (const std::exception& e) {
+            dense_.reset();
+            const QString m = QString::fromStdString(model);
+            retrieval_reason_ = QString::fromUtf8(e.what()).trimmed();
+            retrieval_note_ =
+                QStringLiteral("Hybrid retrieval is not available (%1), so regulations are found by keywords "
+                               "(BM25) only; the analysis goes on. To use hybrid retrieval, pull the embedding "
+                               "model with `ollama pull %2` and check that Ollama is running, or choose "
+                               "Keywords in Settings.")
+                    .arg(retrieval_reason_, m);
+        }
+    }
+    retriever_ = dense_ ? std::make_unique<retrieval::Retriever>(*bm25_, *dense_, *embedder_)
+                        : std::make_unique<retrieval::Retriever>(*bm25_);
     adapter_ = std::make_unique<RegulationRetriever>(*retriever_);
     prompts_ = std::make_unique<PromptLibrary>(options.prompts.empty() ? PromptLibrary::loadDefault()
                                                                        : PromptLibrary::load(options.prompts));
@@ -29,7 +58,13 @@ AnalysisSession::AnalysisSession(core::InspectionStore& store, SessionOptions op
 
 AnalysisSession::~AnalysisSession() {
     pipeline_.reset();  // cancels its requests while the client still exists
+    adapter_.reset();
+    retriever_.reset();
+    dense_.reset();
+    embedder_.reset();
 }
+
+std::string AnalysisSession::retrievalMode() const { return retriever_->mode(); }
 
 void AnalysisSession::start(const std::function<void(const QString&)>& on_line) {
     on_line_ = on_line;
@@ -37,11 +72,12 @@ void AnalysisSession::start(const std::function<void(const QString&)>& on_line) 
     AnalysisPipeline& p = *pipeline_;
     QObject::connect(&p, &AnalysisPipeline::finished, context_.get(), [this](bool ok, const QString& message) {
         outcome_.ok = ok;
-        outcome_.message = message;
+        outcome_.message = retrieval_note_.isEmpty() ? message : message + QLatin1Char(' ') + retrieval_note_;
         done_ = true;
     });
     QObject::connect(&p, &AnalysisPipeline::reportReady, context_.get(), [this](qint64 id) { outcome_.report_id = id; });
     if (on_line_) {
+        if (!retrieval_note_.isEmpty()) on_line_(retrieval_note_);
         QObject::connect(&p, &AnalysisPipeline::message, context_.get(), [this](const QString& m) { on_line_(m); });
         QObject::connect(&p, &AnalysisPipeline::frameSkipped, context_.get(), [this](qint64 id, const QString& why) {
             on_line_(QStringLiteral("frame %1: skipped (%2)").arg(id).arg(why));

@@ -19,18 +19,25 @@ namespace sitewalk::ai::retrieval {
 class Corpus;
 class Bm25Index;
 class Retriever;
+class EmbeddingIndex;
 }  // namespace sitewalk::ai::retrieval
 
 namespace sitewalk::ai::stages {
 
 class RegulationRetriever;
 class SelectorFrameFilter;
+class OllamaEmbedder;
 
 struct SessionOptions {
     ollama::OllamaConfig ollama;
     StageSettings settings;
     std::filesystem::path regulations;   // empty: the installed regulations/
     std::filesystem::path prompts;       // empty: the installed resources/prompts/
+    // "bm25" (keywords only) or "hybrid" (keywords + embeddings from Ollama's /api/embed).
+    // Hybrid falls back to bm25 when the embedding index cannot be built (see retrievalNote()).
+    std::string retrieval_mode = "bm25";
+    std::string embedding_model = "nomic-embed-text";
+    std::filesystem::path embedding_cache;  // empty: built each run, not cached
 };
 
 struct SessionOutcome {
@@ -48,6 +55,14 @@ public:
 
     AnalysisPipeline& pipeline() { return *pipeline_; }
     ollama::OllamaClient& client() { return *client_; }
+    // "hybrid" or "bm25": what the retrieval really uses.
+    std::string retrievalMode() const;
+    // Empty, or why hybrid retrieval fell back to keywords and what to do about it; also
+    // sent as the first progress line and appended to the outcome message.
+    const QString& retrievalNote() const { return retrieval_note_; }
+    // Just the reason of that fall-back (e.g. the server's error), for callers that word
+    // the note themselves (the console, translated).
+    const QString& retrievalFallbackReason() const { return retrieval_reason_; }
 
     // Analyses every frame in the store, then writes the report, running a local event
     // loop until done. `on_line` gets one line of progress per frame.
@@ -62,6 +77,8 @@ private:
     std::unique_ptr<ollama::OllamaClient> client_;
     std::unique_ptr<retrieval::Corpus> corpus_;
     std::unique_ptr<retrieval::Bm25Index> bm25_;
+    std::unique_ptr<OllamaEmbedder> embedder_;
+    std::unique_ptr<retrieval::EmbeddingIndex> dense_;
     std::unique_ptr<retrieval::Retriever> retriever_;
     std::unique_ptr<RegulationRetriever> adapter_;
     std::unique_ptr<PromptLibrary> prompts_;
@@ -70,6 +87,8 @@ private:
     std::unique_ptr<QObject> context_;   // owns the progress connections
     std::function<void(const QString&)> on_line_;
     SessionOutcome outcome_;
+    QString retrieval_note_;
+    QString retrieval_reason_;
     bool done_ = false;
 };
 

@@ -20,6 +20,10 @@ QString newInspectionDir(const QString& label) {
     return defaultInspectionsDir() + "/" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + "-" + safe;
 }
 
+QString embeddingCacheFile() {
+    return QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/embeddings.bin";
+}
+
 QString settingsFile() { return QSettings().fileName(); }
 
 }  // namespace sitewalk::app

@@ -9,6 +9,9 @@ namespace sitewalk::app {
 QString defaultInspectionsDir();
 // A fresh folder name for a new inspection: <inspections>/<yyyyMMdd-hhmmss>-<label>.
 QString newInspectionDir(const QString& label);
+// The cache file of the regulation embeddings for hybrid retrieval
+// (~/.cache/SiteWalk/sitewalk/embeddings.bin; keyed inside by model and corpus).
+QString embeddingCacheFile();
 // The settings file QSettings uses (~/.config/SiteWalk/sitewalk.conf).
 QString settingsFile();
 

@@ -55,6 +55,7 @@ bool AiWorker::ensureStore(const robot::CameraFrame& first) {
     if (info.settings_json.empty() || info.settings_json == "{}")
         info.settings_json = nlohmann::json{{"analysis", options_.session.settings.toJson()},
                                             {"frame_rate", options_.frame_rate},
+                                            {"retrieval", options_.session.retrieval_mode},
                                             {"ollama", options_.session.ollama.endpoint.toString().toStdString()}}
                                  .dump();
     try {
@@ -107,6 +108,12 @@ bool AiWorker::ensureSession() {
         return false;
     }
     session_ended_ = false;
+    if (!session_->retrievalFallbackReason().isEmpty())
+        emit problem(tr("Hybrid retrieval is not available (%1), so regulations are found by keywords only; the "
+                        "analysis goes on. To use it, pull the embedding model with `ollama pull %2` and check "
+                        "that Ollama is running, or choose Keywords in Settings.")
+                         .arg(session_->retrievalFallbackReason(),
+                              QString::fromStdString(options_.session.embedding_model)));
     session_context_ = std::make_unique<QObject>();
     auto& p = session_->pipeline();
     connect(&p, &ai::stages::AnalysisPipeline::frameDone, session_context_.get(),

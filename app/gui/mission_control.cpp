@@ -134,6 +134,9 @@ AiWorkerOptions MissionControl::aiOptions(const StartChoice& choice) const {
     models.report = settings_.model_b4.toStdString();
     for (auto it = settings_.severity_threshold.begin(); it != settings_.severity_threshold.end(); ++it)
         o.session.settings.severity.per_category[it.key().toStdString()] = it.value();
+    // Settings > Retrieval: "bm25" (keywords) or "hybrid" (keywords + embeddings, issue #8).
+    o.session.retrieval_mode = settings_.retrieval_mode == QLatin1String("bm25") ? "bm25" : "hybrid";
+    o.session.embedding_cache = app::embeddingCacheFile().toStdString();
     o.frame_rate = settings_.frame_rate > 0 ? settings_.frame_rate : 1.0;
     o.inspections = (inspections_dir_.isEmpty() ? app::defaultInspectionsDir() : inspections_dir_).toStdString();
     if (choice.kind == StartChoice::Kind::Go2) {

@@ -5,6 +5,7 @@ sitewalk_add_gtest(sitewalk_ai_stages_tests
 
 sitewalk_add_gtest(sitewalk_ai_pipeline_tests
   SOURCES pipeline_fixture.cpp pipeline_test.cpp pipeline_failure_test.cpp ollama_embedder_test.cpp
+          analysis_session_test.cpp
   LIBS sitewalk_ai_stages sitewalk_test_fake_ollama opencv_core opencv_imgcodecs
   TIMEOUT 120)
 target_include_directories(sitewalk_ai_pipeline_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
