@@ -21,9 +21,11 @@ inline QApplication& app() {
     static char* argv[] = {name, nullptr};
     static QApplication* instance = [] {
         if (!std::getenv("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-        // Settings and saved layouts go to a throw-away folder, never the user's.
-        static QTemporaryDir config;
+        // Settings, saved layouts and caches (the embedding index) go to throw-away folders,
+        // never the user's.
+        static QTemporaryDir config, cache;
         qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+        qputenv("XDG_CACHE_HOME", cache.path().toLocal8Bit());
         auto* a = new QApplication(argc, argv);
         QCoreApplication::setOrganizationName("SiteWalkTests");
         QCoreApplication::setApplicationName("sitewalk_gui_tests");
