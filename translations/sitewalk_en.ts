@@ -1735,6 +1735,22 @@ Ollama: %5</source>
         <source>No camera found: plug one in or choose another source</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Scene A: ladder beside a forklift, bricks, no PPE, cords in water</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scene B: ladder on a machine, no hard hat, bricks, raised load, cords in water</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scene C: work atop a machine, person on a lift table, raised load, cords in water</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corridor (University of Freiburg building 079): out and back, closing a loop</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::StatusIndicators</name>

@@ -1739,6 +1739,22 @@ Ollama: %8</translation>
         <source>No camera found: plug one in or choose another source</source>
         <translation>No se encontró ninguna cámara: conecte una o elija otra fuente</translation>
     </message>
+    <message>
+        <source>Scene A: ladder beside a forklift, bricks, no PPE, cords in water</source>
+        <translation>Escena A: escalera junto a una carretilla elevadora, ladrillos, sin EPI, cables en el agua</translation>
+    </message>
+    <message>
+        <source>Scene B: ladder on a machine, no hard hat, bricks, raised load, cords in water</source>
+        <translation>Escena B: escalera sobre una máquina, sin casco, ladrillos, carga elevada, cables en el agua</translation>
+    </message>
+    <message>
+        <source>Scene C: work atop a machine, person on a lift table, raised load, cords in water</source>
+        <translation>Escena C: trabajo encima de una máquina, persona en una mesa elevadora, carga elevada, cables en el agua</translation>
+    </message>
+    <message>
+        <source>Corridor (University of Freiburg building 079): out and back, closing a loop</source>
+        <translation>Pasillo (edificio 079 de la Universidad de Friburgo): ida y vuelta, cerrando un bucle</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::StatusIndicators</name>

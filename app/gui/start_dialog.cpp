@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace sitewalk::gui {
 
@@ -37,8 +38,8 @@ StartDialog::StartDialog(const AppSettings& settings, QStringList scenes, bool c
     auto* sim_page = new QWidget;
     scene_ = new QComboBox(sim_page);
     if (scenes.isEmpty()) scenes << "A" << "B" << "C";
-    scene_->addItems(scenes);
-    scene_->setCurrentText(settings.scene);
+    for (const QString& id : scenes) scene_->addItem(id, id);  // titled in retranslate()
+    scene_->setCurrentIndex(std::max(0, scene_->findData(settings.scene)));
     scene_label_ = new QLabel(sim_page);
     scene_label_->setBuddy(scene_);
     auto* sim_form = new QFormLayout(sim_page);
@@ -98,6 +99,15 @@ StartDialog::StartDialog(const AppSettings& settings, QStringList scenes, bool c
     updatePage();
 }
 
+QString StartDialog::sceneTitle(const QString& id) {
+    // What each shipped scene holds, in the inspector's words; another scene file shows its id.
+    if (id == "A") return tr("Scene A: ladder beside a forklift, bricks, no PPE, cords in water");
+    if (id == "B") return tr("Scene B: ladder on a machine, no hard hat, bricks, raised load, cords in water");
+    if (id == "C") return tr("Scene C: work atop a machine, person on a lift table, raised load, cords in water");
+    if (id == "corridor") return tr("Corridor (University of Freiburg building 079): out and back, closing a loop");
+    return id;
+}
+
 void StartDialog::retranslate() {
     setWindowTitle(tr("Start an inspection"));
     intro_->setText(tr("Where do you want to inspect?"));
@@ -108,6 +118,7 @@ void StartDialog::retranslate() {
     camera_->setText(camera_available_ ? tr("&Camera on this computer (walk-through on foot)")
                                        : tr("&Camera on this computer (none found)"));
     scene_label_->setText(tr("Sc&ene:"));
+    for (int i = 0; i < scene_->count(); ++i) scene_->setItemText(i, sceneTitle(scene_->itemData(i).toString()));
     iface_label_->setText(tr("Network &interface:"));
     domain_label_->setText(tr("DDS &domain id:"));
     topic_label_->setText(tr("&LiDAR topic:"));
@@ -145,7 +156,7 @@ void StartDialog::browse() {
 StartChoice StartDialog::choice() const {
     StartChoice c;
     c.kind = static_cast<StartChoice::Kind>(kinds_->checkedId());
-    c.scene = scene_->currentText();
+    c.scene = scene_->currentData().toString();
     c.go2_interface = iface_->text();
     c.go2_domain = domain_->value();
     c.go2_lidar_topic = topic_->text();
@@ -155,7 +166,7 @@ StartChoice StartDialog::choice() const {
 
 void StartDialog::setChoice(const StartChoice& c) {
     kinds_->button(static_cast<int>(c.kind))->setChecked(true);
-    scene_->setCurrentText(c.scene);
+    if (const int i = scene_->findData(c.scene); i >= 0) scene_->setCurrentIndex(i);
     iface_->setText(c.go2_interface);
     domain_->setValue(c.go2_domain);
     topic_->setText(c.go2_lidar_topic);

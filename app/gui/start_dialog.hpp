@@ -37,6 +37,8 @@ public:
 
     StartChoice choice() const;
     void setChoice(const StartChoice& c);  // for tests and "open recent"
+    // The scene picker's words for a scene id ("A" → what scene A holds); unknown ids as they are.
+    static QString sceneTitle(const QString& id);
 
 protected:
     void changeEvent(QEvent* event) override;

@@ -184,3 +184,29 @@ TEST(StatusIndicators, a_long_robot_name_is_shortened_and_the_analysis_bar_keeps
     EXPECT_TRUE(link->toolTip().isEmpty());
     EXPECT_TRUE(link->text().contains("Go2 (ok)"));
 }
+
+// The scene picker says what each scene holds (it listed bare ids "A", "B", "C"), in the
+// interface language, and still hands the id to the simulator.
+TEST(StartDialog, names_each_scene_in_the_inspectors_language_and_returns_its_id) {
+    test::app();
+    AppSettings s;
+    s.scene = "B";
+    StartDialog dialog(s, {"A", "B", "C", "corridor", "my_site"}, false);
+    auto* picker = dialog.findChild<QComboBox*>();
+    ASSERT_NE(picker, nullptr);
+    EXPECT_TRUE(picker->itemText(0).startsWith("Scene A: ladder")) << qPrintable(picker->itemText(0));
+    EXPECT_TRUE(picker->itemText(3).contains("Freiburg")) << qPrintable(picker->itemText(3));
+    EXPECT_EQ(picker->itemText(4), "my_site");  // a scene file of one's own shows its id
+    EXPECT_EQ(dialog.choice().scene, "B");      // the saved scene is preselected
+    StartChoice c = dialog.choice();
+    c.scene = "corridor";
+    dialog.setChoice(c);
+    EXPECT_EQ(dialog.choice().scene, "corridor");
+    LanguageManager languages;
+    ASSERT_TRUE(languages.setLanguage("es"));  // the switch arrives through the event loop
+    EXPECT_TRUE(test::waitFor([&] { return picker->itemText(0).startsWith("Escena A: escalera"); }, 3000))
+        << qPrintable(picker->itemText(0));
+    EXPECT_EQ(dialog.choice().scene, "corridor");
+    ASSERT_TRUE(languages.setLanguage("en"));
+    EXPECT_TRUE(test::waitFor([&] { return picker->itemText(0).startsWith("Scene A:"); }, 3000));
+}
