@@ -8,7 +8,6 @@
 #include "ai/retrieval/retriever.hpp"
 #include "ai/ollama/ollama_sync.hpp"
 #include "ai/stages/frame_filter_adapter.hpp"
-#include "ai/stages/ollama_embedder.hpp"
 #include "ai/stages/retrieval_adapter.hpp"
 
 namespace sitewalk::ai::stages {
@@ -20,7 +19,7 @@ AnalysisSession::AnalysisSession(core::InspectionStore& store, SessionOptions op
                                                       : retrieval::Corpus::loadDirectory(options.regulations));
     bm25_ = std::make_unique<retrieval::Bm25Index>(*corpus_);
     if (options.retrieval_mode == "hybrid") {
-        const std::string model = options.embedding_model.empty() ? std::string("nomic-embed-text") : options.embedding_model;
+        const std::string model = options.embedding_model.empty() ? kDefaultEmbeddingModel : options.embedding_model;
         embedder_ = std::make_unique<OllamaEmbedder>(*client_, model);
         try {
             // Learns the digest that keys the cache, and tells a missing model before embedding.

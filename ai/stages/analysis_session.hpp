@@ -13,6 +13,7 @@
 
 #include "ai/ollama/ollama_client.hpp"
 #include "ai/stages/analysis_pipeline.hpp"
+#include "ai/stages/ollama_embedder.hpp"
 #include "ai/stages/stage_settings.hpp"
 
 namespace sitewalk::ai::retrieval {
@@ -36,7 +37,7 @@ struct SessionOptions {
     // "bm25" (keywords only) or "hybrid" (keywords + embeddings from Ollama's /api/embed).
     // Hybrid falls back to bm25 when the embedding index cannot be built (see retrievalNote()).
     std::string retrieval_mode = "bm25";
-    std::string embedding_model = "nomic-embed-text";
+    std::string embedding_model = kDefaultEmbeddingModel;
     std::filesystem::path embedding_cache;  // empty: built each run, not cached
 };
 

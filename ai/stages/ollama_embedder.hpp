@@ -7,9 +7,12 @@
 
 namespace sitewalk::ai::stages {
 
+// The embedding model hybrid retrieval asks for unless told otherwise.
+inline constexpr const char* kDefaultEmbeddingModel = "nomic-embed-text";
+
 class OllamaEmbedder : public retrieval::Embedder {
 public:
-    OllamaEmbedder(ollama::OllamaClient& client, std::string model = "nomic-embed-text")
+    OllamaEmbedder(ollama::OllamaClient& client, std::string model = kDefaultEmbeddingModel)
         : client_(client), model_(std::move(model)) {}
     // "<model>@<digest>" once the digest is known (after checkModels/tags), else the name.
     std::string modelId() const override;

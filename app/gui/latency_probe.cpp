@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <mutex>
 #include <thread>
 
@@ -37,7 +36,7 @@ public:
     std::int64_t lastWakeNs() const { return last_wake_.load(std::memory_order_acquire); }
     double coveredMs(std::int64_t a, std::int64_t b) const {
         std::lock_guard lock(mutex_);
-        return LatencyProbe::coveredMs(std::vector<Interval>(pauses_.begin(), pauses_.end()), a, b);
+        return LatencyProbe::coveredMs(pauses_, a, b);
     }
     void stats(int& count, double& total_ms, double& longest_ms) const {
         std::lock_guard lock(mutex_);
@@ -68,8 +67,10 @@ private:
                 ++count_;
                 total_ns_ += late;
                 longest_ns_ = std::max(longest_ns_, late);
-                while (!pauses_.empty() && (pauses_.front().end < t - kKeepPausesNs || pauses_.size() > 4096))
-                    pauses_.pop_front();
+                // Only the last kKeepPausesNs are kept (at most 2000: each pause is over kPauseNs)
+                pauses_.erase(pauses_.begin(), std::find_if(pauses_.begin(), pauses_.end(), [&](const Interval& p) {
+                                  return p.end >= t - kKeepPausesNs;
+                              }));
             }
             last_wake_.store(t, std::memory_order_release);
             prev = t;
@@ -80,7 +81,7 @@ private:
     std::atomic<bool> stop_{false};
     std::atomic<std::int64_t> last_wake_{0};
     mutable std::mutex mutex_;
-    std::deque<Interval> pauses_;
+    std::vector<Interval> pauses_;
     int count_ = 0;
     std::int64_t total_ns_ = 0, longest_ns_ = 0;
     std::thread thread_;  // last: starts once the members above exist

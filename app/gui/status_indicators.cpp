@@ -41,6 +41,17 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
 }
 
 void StatusIndicators::retranslate() {
+    showLink();
+    showBattery();
+    showLocalization();
+    showOllama();
+    queue_->setFormat(tr("Analysis %v/%m"));
+    showJob();
+}
+
+// Each setter redraws its own indicator, and only when it changed: the robot's state arrives
+// 50 times a second on the GUI thread.
+void StatusIndicators::showLink() {
     // A long robot name (a simulated scene's full title) is shortened with "…" so the
     // indicators after it stay in view; the whole of it is in the tooltip.
     const QString link = tr("Robot: %1").arg(link_text_.isEmpty() ? tr("none") : link_text_);
@@ -48,33 +59,47 @@ void StatusIndicators::retranslate() {
         link_->fontMetrics().elidedText(link, Qt::ElideMiddle, link_->fontMetrics().averageCharWidth() * kLinkChars);
     link_->setText(dot(link_ok_) + shown.toHtmlEscaped());
     link_->setToolTip(shown == link ? QString() : link);
-    battery_->setText(battery_percent_ < 0 ? tr("Battery: –") : tr("Battery: %1 %").arg(battery_percent_, 0, 'f', 0));
-    localization_->setText(tr("Localization: %1").arg(localization_text_.isEmpty() ? tr("–") : localization_text_));
-    ollama_->setText(dot(ollama_ok_) + tr("Ollama: %1").arg(ollama_text_.isEmpty() ? tr("not checked") : ollama_text_).toHtmlEscaped());
-    queue_->setFormat(tr("Analysis %v/%m"));
-    job_->setFormat(job_text_ + QStringLiteral(" %p%"));
 }
 
+void StatusIndicators::showBattery() {
+    battery_->setText(battery_percent_ < 0 ? tr("Battery: –") : tr("Battery: %1 %").arg(battery_percent_, 0, 'f', 0));
+}
+
+void StatusIndicators::showLocalization() {
+    localization_->setText(tr("Localization: %1").arg(localization_text_.isEmpty() ? tr("–") : localization_text_));
+}
+
+void StatusIndicators::showOllama() {
+    ollama_->setText(dot(ollama_ok_) +
+                     tr("Ollama: %1").arg(ollama_text_.isEmpty() ? tr("not checked") : ollama_text_).toHtmlEscaped());
+}
+
+void StatusIndicators::showJob() { job_->setFormat(job_text_ + QStringLiteral(" %p%")); }
+
 void StatusIndicators::setLink(const QString& text, bool ok) {
+    if (text == link_text_ && ok == link_ok_) return;
     link_text_ = text;
     link_ok_ = ok;
-    retranslate();
+    showLink();
 }
 
 void StatusIndicators::setBattery(double percent) {
+    if (percent == battery_percent_) return;
     battery_percent_ = percent;
-    retranslate();
+    showBattery();
 }
 
 void StatusIndicators::setLocalization(const QString& state) {
+    if (state == localization_text_) return;
     localization_text_ = state;
-    retranslate();
+    showLocalization();
 }
 
 void StatusIndicators::setOllama(const QString& text, bool ok) {
+    if (text == ollama_text_ && ok == ollama_ok_) return;
     ollama_text_ = text;
     ollama_ok_ = ok;
-    retranslate();
+    showOllama();
 }
 
 void StatusIndicators::setQueue(int done, int total) {
@@ -88,7 +113,7 @@ void StatusIndicators::setJob(const QString& what, int percent) {
     job_->setVisible(percent >= 0);
     job_->setRange(0, 100);
     job_->setValue(std::max(0, percent));
-    retranslate();
+    showJob();
 }
 
 QString StatusIndicators::linkText() const { return link_text_; }

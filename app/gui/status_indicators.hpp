@@ -28,6 +28,11 @@ public:
     void retranslate();
 
 private:
+    void showLink();
+    void showBattery();
+    void showLocalization();
+    void showOllama();
+    void showJob();
     QLabel *link_, *battery_, *localization_, *ollama_;
     QProgressBar *queue_, *job_;
     QString link_text_, localization_text_, ollama_text_, job_text_;
