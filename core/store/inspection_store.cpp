@@ -147,7 +147,7 @@ std::unique_ptr<InspectionStore> InspectionStore::open(const fs::path& dir, Mode
                                              std::to_string(schema::latestVersion()) +
                                              "). Update SiteWalk to open it. Nothing was changed.");
     if (mode == Mode::ReadOnly) {
-        if (version < schema::latestVersion())
+        if (version < schema::oldestReadOnlyVersion())
             throw StoreError(K::ReadOnly, "This inspection uses an older format (schema " + std::to_string(version) +
                                               "). Open it once for writing to upgrade it.");
         sql::exec(db, "PRAGMA foreign_keys=ON");

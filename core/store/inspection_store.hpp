@@ -21,7 +21,7 @@ namespace sitewalk::core {
 class InspectionStore {
 public:
     enum class Mode { ReadWrite, ReadOnly };
-    static constexpr int kSchemaVersion = 3;
+    static constexpr int kSchemaVersion = 4;
     static constexpr const char* kDatabaseName = "inspection.sqlite";
 
     // Creates a new inspection in `dir` (made if missing; must be empty or absent).
@@ -74,6 +74,13 @@ public:
     std::optional<AssessmentRecord> latestAssessment(Id frame_id) const;
     std::vector<AssessmentRecord> latestAssessments() const;   // one per frame, frame order
     std::optional<RuleRecord> rule(Id rule_id) const;
+
+    // Frames the frame selection skipped: not analysed, nearly the same image and place as the
+    // frame before. An assessment of the frame (a later run) wins over its skip. An inspection
+    // of schema 3 opened read-only has none (the table came with schema 4).
+    void markSkipped(Id frame_id, const std::string& reason);
+    std::optional<FrameSkip> skip(Id frame_id) const;
+    std::vector<FrameSkip> skips() const;   // frame order
 
     // Human overrides of a frame's verdict (kept beside the model's verdict).
     // log_edit = false only when restoring a saved audit log (JSON import) that already has it.

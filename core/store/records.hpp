@@ -123,6 +123,13 @@ struct FrameOverride {
     Timestamp at;
 };
 
+// A frame the frame selection did not analyse (nearly the same as the frame before it).
+struct FrameSkip {
+    Id frame_id = 0;
+    std::string reason;           // the selection's words, e.g. "near-duplicate of frame 3 (...)"
+    Timestamp at;
+};
+
 struct FindingRecord {
     Id id = 0;
     std::optional<Id> report_id;
@@ -175,6 +182,7 @@ struct FrameTrace {
     std::optional<RuleSetRecord> rules;
     std::optional<AssessmentRecord> assessment;
     std::optional<FrameOverride> override_;
+    std::optional<FrameSkip> skip;          // set when the frame selection skipped it
     std::vector<ClauseRecord> clauses;      // full text of every clause the chain cites
     std::vector<ModelCallRecord> calls;     // the model calls behind the artifacts
     std::vector<Id> finding_ids;            // findings that cite this frame

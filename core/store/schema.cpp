@@ -144,7 +144,16 @@ INSERT INTO sqlite_sequence (name, seq) VALUES ('findings', MAX(
 ALTER TABLE assessments ADD COLUMN category TEXT NOT NULL DEFAULT '';
 )SQL";
 
-constexpr const char* const kMigrations[] = {kV1, kV2, kV3};
+// Version 4: frames the frame selection skipped (nearly the same image and place as the frame
+// before) are recorded, so a reopened inspection tells them from frames still waiting. Only a
+// table is added: an inspection of version 3 opened read-only reads as having no skips.
+constexpr const char* kV4 = R"SQL(
+CREATE TABLE frame_skips (
+  frame_id INTEGER PRIMARY KEY REFERENCES frames(id),
+  reason TEXT NOT NULL DEFAULT '', at_ns INTEGER NOT NULL);
+)SQL";
+
+constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4};
 
 int userVersion(sqlite3* db) {
     sql::Stmt q(db, "PRAGMA user_version");
@@ -161,6 +170,7 @@ bool pragmaFlag(sqlite3* db, const char* name) {
 
 std::span<const char* const> migrations() { return kMigrations; }
 int latestVersion() { return static_cast<int>(std::size(kMigrations)); }
+int oldestReadOnlyVersion() { return 3; }
 
 void migrate(sqlite3* db, int target) {
     int version = userVersion(db);

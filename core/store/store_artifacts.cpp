@@ -1,5 +1,5 @@
 // The stages' artifacts: clauses, model calls, captions, retrievals, rules, assessments,
-// and the inspector's verdict overrides.
+// the frames the frame selection skipped, and the inspector's verdict overrides.
 #include <sqlite3.h>
 
 #include "core/store/inspection_store.hpp"
@@ -198,6 +198,35 @@ std::vector<AssessmentRecord> InspectionStore::latestAssessments() const {
                          "ORDER BY f.idx");
     std::vector<AssessmentRecord> out;
     while (q.step()) out.push_back(readAssessment(q));
+    return out;
+}
+
+// ---- skipped frames -------------------------------------------------------------------
+
+namespace {
+constexpr int kSkipsSince = 4;  // schema version that added frame_skips
+}
+
+void InspectionStore::markSkipped(Id frame_id, const std::string& reason) {
+    sql::Stmt(db_, "INSERT INTO frame_skips (frame_id, reason, at_ns) VALUES (?, ?, ?) "
+                   "ON CONFLICT(frame_id) DO UPDATE SET reason = excluded.reason, at_ns = excluded.at_ns")
+        .bind(1, frame_id).bind(2, reason).bind(3, wallNow().ns).run();
+}
+
+std::optional<FrameSkip> InspectionStore::skip(Id frame_id) const {
+    if (schemaVersion() < kSkipsSince) return std::nullopt;
+    sql::Stmt q(db_, "SELECT frame_id, reason, at_ns FROM frame_skips WHERE frame_id = ?");
+    q.bind(1, frame_id);
+    if (!q.step()) return std::nullopt;
+    return FrameSkip{q.i64(0), q.text(1), {q.i64(2)}};
+}
+
+std::vector<FrameSkip> InspectionStore::skips() const {
+    std::vector<FrameSkip> out;
+    if (schemaVersion() < kSkipsSince) return out;
+    sql::Stmt q(db_, "SELECT s.frame_id, s.reason, s.at_ns FROM frame_skips s JOIN frames f ON f.id = s.frame_id "
+                     "ORDER BY f.idx");
+    while (q.step()) out.push_back(FrameSkip{q.i64(0), q.text(1), {q.i64(2)}});
     return out;
 }
 

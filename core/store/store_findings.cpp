@@ -161,6 +161,7 @@ FrameTrace InspectionStore::traceFrame(Id frame_id) const {
     t.rules = latestRuleSet(frame_id);
     t.assessment = latestAssessment(frame_id);
     t.override_ = override_(frame_id);
+    t.skip = skip(frame_id);
 
     std::set<std::string> clause_ids;
     if (t.retrieval)

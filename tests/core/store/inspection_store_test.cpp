@@ -321,3 +321,74 @@ TEST(InspectionStore, ReadOnlyOpenReadsButRefusesWrites) {
         EXPECT_EQ(e.kind(), StoreError::Kind::ReadOnly);
     }
 }
+
+TEST(InspectionStore, SkippedFramesAreKeptWithTheirReasonAndShowInTheTrace) {
+    TempDir tmp;
+    Id first = 0, second = 0, third = 0;
+    {
+        auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+        first = s->addFrame(test::sampleFrame(1), test::fakeJpeg(10));
+        second = s->addFrame(test::sampleFrame(2), test::fakeJpeg(10));
+        third = s->addFrame(test::sampleFrame(3), test::fakeJpeg(10));
+        s->markSkipped(third, "near-duplicate of frame 2");
+        s->markSkipped(second, "near-duplicate of frame 1");
+        s->markSkipped(second, "near-duplicate of frame 1 (again)");  // a re-run keeps one row
+        EXPECT_FALSE(s->skip(first).has_value());
+    }
+    // A reopened inspection (the console opens read-only) still knows which frames were skipped.
+    auto s = InspectionStore::open(tmp.path() / "i", InspectionStore::Mode::ReadOnly);
+    const auto skips = s->skips();
+    ASSERT_EQ(skips.size(), 2u);
+    EXPECT_EQ(skips[0].frame_id, second);  // frame order, not the order they were marked
+    EXPECT_EQ(skips[0].reason, "near-duplicate of frame 1 (again)");
+    EXPECT_GT(skips[0].at.ns, 0);
+    EXPECT_EQ(skips[1].frame_id, third);
+    ASSERT_TRUE(s->skip(third).has_value());
+    EXPECT_EQ(s->skip(third)->reason, "near-duplicate of frame 2");
+    const FrameTrace t = s->traceFrame(third);
+    ASSERT_TRUE(t.skip.has_value());
+    EXPECT_EQ(t.skip->reason, "near-duplicate of frame 2");
+    EXPECT_FALSE(t.assessment.has_value());
+    EXPECT_FALSE(s->traceFrame(first).skip.has_value());
+    EXPECT_EQ(s->integrityCheck(), "ok");
+}
+
+// Inspections written before skips were stored (schema 3) still open for reading, with no
+// skipped frames, and are upgraded (with a backup) when opened for writing.
+TEST(InspectionStore, SchemaThreeInspectionReadsWithoutSkipsAndUpgradesToStoreThem) {
+    TempDir tmp;
+    const auto dir = tmp.path() / "v3";
+    std::filesystem::create_directories(dir / "frames");
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open((dir / "inspection.sqlite").c_str(), &db), SQLITE_OK);
+        for (int v = 0; v < 3; ++v)
+            ASSERT_EQ(sqlite3_exec(db, schema::migrations()[v], nullptr, nullptr, nullptr), SQLITE_OK) << v;
+        const std::string setup =
+            "PRAGMA user_version = 3; PRAGMA application_id = " + std::to_string(schema::kApplicationId) + ";"
+            "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, started_at_ns) "
+            "VALUES (1, 'u', 'v3 site', 'simulator', 'A', 'go2', 5);"
+            "INSERT INTO frames (idx, stamp_ns, image_path) VALUES (0, 1, 'frames/0.jpg');"
+            "INSERT INTO frames (idx, stamp_ns, image_path) VALUES (1, 2, 'frames/1.jpg');"
+            "INSERT INTO assessments (frame_id, status, severity, label, reason) VALUES (1, 'ok', 2, 'safe', 'fine');";
+        ASSERT_EQ(sqlite3_exec(db, setup.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(db);
+    }
+    {
+        auto ro = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+        EXPECT_EQ(ro->schemaVersion(), 3);
+        EXPECT_EQ(ro->info().site, "v3 site");
+        EXPECT_TRUE(ro->skips().empty());
+        EXPECT_FALSE(ro->skip(2).has_value());
+        EXPECT_FALSE(ro->traceFrame(2).skip.has_value());
+        ASSERT_TRUE(ro->traceFrame(1).assessment.has_value());
+        EXPECT_EQ(ro->latestAssessments().size(), 1u);
+    }
+    auto s = InspectionStore::open(dir);
+    EXPECT_EQ(s->schemaVersion(), 4);
+    EXPECT_TRUE(std::filesystem::exists(dir / "inspection.sqlite.v3.bak"));
+    s->markSkipped(2, "near-duplicate of frame 1");
+    ASSERT_EQ(s->skips().size(), 1u);
+    EXPECT_EQ(s->skips()[0].frame_id, 2);
+    EXPECT_EQ(s->integrityCheck(), "ok");
+}
