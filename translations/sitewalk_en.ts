@@ -34,10 +34,6 @@
             <numerusform></numerusform>
         </translation>
     </message>
-    <message>
-        <source>Not analysed: nearly the same image and place as the frame before it.</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
     <name>sitewalk::gui::AutonomyWorker</name>
@@ -1961,6 +1957,14 @@ Ollama: %5</source>
         <source>&lt;p&gt;&lt;b&gt;Corrective action:&lt;/b&gt; %1&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Not analysed&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;&lt;i&gt;Frame selection:&lt;/i&gt; %2&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::Verdict</name>
@@ -1982,6 +1986,10 @@ Ollama: %5</source>
     </message>
     <message>
         <source>skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not analysed: nearly the same image and place as the frame before it.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -34,10 +34,6 @@
             <numerusform>El análisis se detuvo: %1 %n fotogramas esperan el análisis; se conservan y se analizan cuando lo reintente (Misión ▸ Reintentar análisis) o cuando Ollama vuelva a responder.</numerusform>
         </translation>
     </message>
-    <message>
-        <source>Not analysed: nearly the same image and place as the frame before it.</source>
-        <translation>No analizado: casi la misma imagen y el mismo lugar que el fotograma anterior.</translation>
-    </message>
 </context>
 <context>
     <name>sitewalk::gui::AutonomyWorker</name>
@@ -1965,6 +1961,14 @@ Ollama: %8</translation>
         <source>&lt;p&gt;&lt;b&gt;Corrective action:&lt;/b&gt; %1&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Acción correctiva:&lt;/b&gt; %1&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Skipped</source>
+        <translation>Omitido</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Not analysed&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;&lt;i&gt;Frame selection:&lt;/i&gt; %2&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;No analizado&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;&lt;i&gt;Selección de fotogramas:&lt;/i&gt; %2&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::Verdict</name>
@@ -1987,6 +1991,10 @@ Ollama: %8</translation>
     <message>
         <source>skipped</source>
         <translation>omitido</translation>
+    </message>
+    <message>
+        <source>Not analysed: nearly the same image and place as the frame before it.</source>
+        <translation>No analizado: casi la misma imagen y el mismo lugar que el fotograma anterior.</translation>
     </message>
 </context>
 <context>

@@ -118,17 +118,19 @@ bool AiWorker::ensureSession() {
     auto& p = session_->pipeline();
     connect(&p, &ai::stages::AnalysisPipeline::frameDone, session_context_.get(),
             [this](qint64 id, const QString& status, const QString&, int) { onFrameDone(id, status); });
-    connect(&p, &ai::stages::AnalysisPipeline::frameSkipped, session_context_.get(), [this](qint64 id, const QString&) {
+    connect(&p, &ai::stages::AnalysisPipeline::frameSkipped, session_context_.get(),
+            [this](qint64 id, const QString& why) {
         skipped_.insert(id);
-        // The timeline tells a skipped near-duplicate from a frame still waiting.
-        if (const auto frame = store_->frame(id)) {
-            FrameVerdict v = verdictFor(*frame, t0_, std::nullopt, store_->override_(id));
-            if (!v.overridden) {
-                v.verdict = Verdict::Skipped;
-                v.reason = tr("Not analysed: nearly the same image and place as the frame before it.");
-            }
-            emit frameAnalysed(v);
+        // Stored, so a reopened inspection still tells a skipped near-duplicate from a frame
+        // still waiting (the timeline shows it live from the verdict below either way).
+        std::optional<core::FrameSkip> skip = core::FrameSkip{id, why.toStdString(), core::wallNow()};
+        try {
+            store_->markSkipped(id, skip->reason);
+        } catch (const std::exception& e) {
+            qCWarning(lcAiWorker) << "frame" << id << "skipped, but the skip could not be stored:" << e.what();
         }
+        if (const auto frame = store_->frame(id))
+            emit frameAnalysed(verdictFor(*frame, t0_, std::nullopt, store_->override_(id), skip));
         emitQueue();
     });
     connect(&p, &ai::stages::AnalysisPipeline::reportReady, session_context_.get(), [this](qint64 report_id) {

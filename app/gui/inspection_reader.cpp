@@ -4,6 +4,7 @@
 #include <QPointer>
 #include <QThread>
 #include <exception>
+#include <unordered_map>
 
 #include "app/gui/background.hpp"
 
@@ -55,13 +56,17 @@ InspectionSnapshot InspectionReader::readSnapshot(const core::InspectionStore& s
     const auto assessments = store.latestAssessments();
     std::unordered_map<core::Id, const core::AssessmentRecord*> by_frame;
     for (const auto& a : assessments) by_frame[a.frame_id] = &a;
+    std::unordered_map<core::Id, core::FrameSkip> skips;
+    for (auto& k : store.skips()) skips.emplace(k.frame_id, std::move(k));
     const double t0 = s.frames.empty() ? 0.0 : s.frames.front().stamp.seconds();
     s.verdicts.reserve(s.frames.size());
     for (const auto& f : s.frames) {
         const auto it = by_frame.find(f.id);
         std::optional<core::AssessmentRecord> a;
         if (it != by_frame.end()) a = *it->second;
-        s.verdicts.push_back(verdictFor(f, t0, a, store.override_(f.id)));
+        std::optional<core::FrameSkip> skip;
+        if (const auto k = skips.find(f.id); k != skips.end()) skip = k->second;
+        s.verdicts.push_back(verdictFor(f, t0, a, store.override_(f.id), skip));
     }
     s.report = store.latestReport();
     s.findings = store.findings(s.report ? std::optional<core::Id>(s.report->id) : std::nullopt);

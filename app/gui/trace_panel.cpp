@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "app/gui/trace_labels.hpp"
+#include "app/gui/verdict.hpp"
 
 namespace sitewalk::gui {
 namespace {
@@ -132,6 +133,12 @@ void TracePanel::addFrame(QTreeWidgetItem* parent, const core::FrameTrace& t, co
                                        QString::fromStdString(t.override_->reason)),
                 tr("<p>A person set this frame to <b>%1</b>.</p><p>%2</p>")
                     .arg(esc(t.override_->label), esc(t.override_->reason)),
+                slot, t.frame.id);
+    }
+    if (t.skip && !t.assessment) {
+        addItem(frame, tree_, tr("Skipped"), skippedReason(),
+                tr("<h3>Not analysed</h3><p>%1</p><p><i>Frame selection:</i> %2</p>")
+                    .arg(skippedReason().toHtmlEscaped(), esc(t.skip->reason)),
                 slot, t.frame.id);
     }
     if (t.assessment) {

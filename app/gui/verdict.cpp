@@ -7,7 +7,8 @@ namespace sitewalk::gui {
 
 FrameVerdict verdictFor(const core::FrameRecord& frame, double t0_seconds,
                         const std::optional<core::AssessmentRecord>& assessment,
-                        const std::optional<core::FrameOverride>& override_) {
+                        const std::optional<core::FrameOverride>& override_,
+                        const std::optional<core::FrameSkip>& skip) {
     FrameVerdict v;
     v.frame_id = frame.id;
     v.index = frame.index;
@@ -19,6 +20,9 @@ FrameVerdict verdictFor(const core::FrameRecord& frame, double t0_seconds,
             v.verdict = Verdict::Failed;
         else
             v.verdict = assessment->label == "unsafe" ? Verdict::Unsafe : Verdict::Safe;
+    } else if (skip) {
+        v.verdict = Verdict::Skipped;
+        v.reason = skippedReason();
     }
     if (override_) {
         v.overridden = true;
@@ -38,6 +42,11 @@ QString verdictName(Verdict v) {
         case Verdict::Skipped: return QCoreApplication::translate("sitewalk::gui::Verdict", "skipped");
     }
     return {};
+}
+
+QString skippedReason() {
+    return QCoreApplication::translate("sitewalk::gui::Verdict",
+                                       "Not analysed: nearly the same image and place as the frame before it.");
 }
 
 QString formatTime(double seconds) {

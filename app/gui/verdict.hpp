@@ -1,6 +1,7 @@
 #pragma once
 // A frame's verdict as the console shows it: the human override wins over the model's
-// assessment; no assessment yet means pending. Plain data, any thread.
+// assessment; a frame the frame selection skipped (stored, or seen live) is skipped unless
+// assessed; no assessment yet means pending. Plain data, any thread.
 #include <QString>
 #include <optional>
 
@@ -24,10 +25,13 @@ struct FrameVerdict {
 
 FrameVerdict verdictFor(const core::FrameRecord& frame, double t0_seconds,
                         const std::optional<core::AssessmentRecord>& assessment,
-                        const std::optional<core::FrameOverride>& override_);
+                        const std::optional<core::FrameOverride>& override_,
+                        const std::optional<core::FrameSkip>& skip = std::nullopt);
 
-// "pending" / "safe" / "unsafe" / "failed", translated.
+// "pending" / "safe" / "unsafe" / "failed" / "skipped", translated.
 QString verdictName(Verdict v);
+// Why a skipped frame has no verdict, in the interface language.
+QString skippedReason();
 // "12.4 s" or "3:05.2" from seconds.
 QString formatTime(double seconds);
 

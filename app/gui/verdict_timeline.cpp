@@ -228,7 +228,9 @@ bool VerdictTimeline::event(QEvent* event) {
         QString text = tr("Frame %1 at %2: %3").arg(f.index).arg(formatTime(f.t_seconds), verdictName(f.verdict));
         if (f.verdict == Verdict::Unsafe || f.verdict == Verdict::Safe) text += tr(" (severity %1)").arg(f.severity);
         if (f.overridden) text += tr(", set by a person");
-        if (!f.reason.isEmpty()) text += QStringLiteral("\n") + f.reason;
+        // A skip's reason is the console's own sentence: said in the language of the moment.
+        const QString reason = f.verdict == Verdict::Skipped && !f.overridden ? skippedReason() : f.reason;
+        if (!reason.isEmpty()) text += QStringLiteral("\n") + reason;
         QToolTip::showText(help->globalPos(), text, this);
         return true;
     }

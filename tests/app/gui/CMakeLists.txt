@@ -3,7 +3,7 @@
 sitewalk_add_gtest(sitewalk_gui_tests
   SOURCES orbit_camera_test.cpp plain_parts_test.cpp verdict_timeline_test.cpp vtk_view_test.cpp panels_test.cpp
           main_window_test.cpp
-  LIBS sitewalk_gui Qt6::Test
+  LIBS sitewalk_gui Qt6::Test SQLite::SQLite3
   TIMEOUT 180)
 
 # The GUI latency probe in a process of its own: one test stops the whole process for 150 ms

@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 
 #include "app/gui/ai_worker.hpp"
+#include "app/gui/inspection_reader.hpp"
 #include "gui_test_support.hpp"
 #include "tests/ai/fake_ollama/fake_ollama_server.hpp"
 
@@ -201,4 +202,36 @@ TEST(AiWorker, a_near_duplicate_frame_is_marked_skipped_not_left_pending) {
     EXPECT_EQ(assessed, 1);
     EXPECT_EQ(skipped, 2);
     EXPECT_EQ(h.queue.last().at(0).toInt(), 3);
+}
+
+// The skip is stored: the inspection read back (as File ▸ Open reads it) shows the two
+// near-duplicates "skipped", not "pending", and the trace says why.
+TEST(AiWorker, skipped_frames_are_stored_so_the_reopened_inspection_shows_them_skipped) {
+    gui::test::app();
+    sitewalk::test::FakeOllamaServer server;
+    ASSERT_TRUE(server.listen());
+    AiHarness h(server.url(), true);
+    h.worker.setRecording(true);
+    for (int i = 0; i < 3; ++i) h.worker.offerFrame(frame(2.0 + i, 0), core::Pose3::Identity());
+    ASSERT_TRUE(gui::test::waitFor([&] { return h.analysed.count() == 3; }, 30000)) << h.allProblems().toStdString();
+    const std::filesystem::path dir = h.worker.inspectionDir().toStdString();
+    h.worker.close();
+
+    auto store = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
+    const auto skips = store->skips();
+    ASSERT_EQ(skips.size(), 2u);
+    EXPECT_FALSE(skips[0].reason.empty());
+    const InspectionSnapshot snap = InspectionReader::readSnapshot(*store);
+    ASSERT_EQ(snap.verdicts.size(), 3u);
+    int skipped = 0, assessed = 0;
+    for (const auto& v : snap.verdicts) {
+        EXPECT_NE(v.verdict, Verdict::Pending) << "frame " << v.index;
+        skipped += v.verdict == Verdict::Skipped;
+        assessed += v.verdict == Verdict::Safe || v.verdict == Verdict::Unsafe;
+    }
+    EXPECT_EQ(skipped, 2);
+    EXPECT_EQ(assessed, 1);
+    EXPECT_EQ(snap.verdicts[1].verdict, Verdict::Skipped);
+    EXPECT_EQ(snap.verdicts[1].reason, skippedReason());
+    EXPECT_TRUE(store->traceFrame(snap.verdicts[1].frame_id).skip.has_value());
 }

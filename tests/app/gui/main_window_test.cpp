@@ -10,6 +10,7 @@
 #include <QTest>
 #include <QToolBar>
 #include <QTreeWidget>
+#include <sqlite3.h>
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -372,4 +373,86 @@ TEST(MainWindow, simulated_scene_a_fills_the_map_and_camera) {
         EXPECT_TRUE(test::waitFor([&] { return test::distinctColours(w.mapView()->view()->lastFrame()) > 10; }, 15000));
     }
     w.grab().save(test::artifactPath("main_window_scene_a.png"));
+}
+
+// A frame the frame selection skipped is stored as such: File ▸ Open shows it "skipped" (the
+// pale cell, not grey "pending"), its trace says why, in English and in Spanish.
+TEST(MainWindow, a_reopened_inspection_shows_the_frames_the_selection_skipped_as_skipped) {
+    test::app();
+    auto insp = test::makeInspection(24);  // frames 22 and 23 have no verdict
+    {
+        auto store = core::InspectionStore::open(insp.dir);
+        store->markSkipped(insp.frame_ids[23], "near-duplicate of frame 22 (image distance 0.01, moved 0.02 m)");
+    }
+    MainWindow w(quietServices());
+    w.resize(1400, 900);
+    w.show();
+    ASSERT_TRUE(openAndWait(w, insp.dir));
+    const auto& frames = w.timeline()->frames();
+    ASSERT_EQ(frames.size(), 24u);
+    EXPECT_EQ(frames[23].verdict, Verdict::Skipped);
+    EXPECT_EQ(frames[22].verdict, Verdict::Pending);
+    EXPECT_EQ(frames[0].verdict, Verdict::Unsafe);
+    EXPECT_EQ(frames[23].reason, "Not analysed: nearly the same image and place as the frame before it.");
+    // The skipped cell is drawn in its own colour.
+    const QImage strip = w.timeline()->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    const QRgb pale = VerdictTimeline::colourFor(frames[23]).rgb();
+    bool drawn = false;
+    for (int y = 0; y < strip.height() && !drawn; ++y)
+        for (int x = 0; x < strip.width() && !drawn; ++x) drawn = strip.pixel(x, y) == pale;
+    EXPECT_TRUE(drawn) << "no cell in the skipped colour";
+
+    QSignalSpy traced(&w, &MainWindow::traceShown);
+    w.timeline()->selectFrame(insp.frame_ids[23], true);
+    ASSERT_TRUE(test::waitFor([&] { return traced.count() > 0; }));
+    EXPECT_EQ(w.cameraPanel()->verdict().verdict, Verdict::Skipped);
+    EXPECT_TRUE(w.tracePanel()->labels().contains("Skipped")) << w.tracePanel()->labels().join(' ').toStdString();
+    auto* tree = w.tracePanel()->tree();
+    auto hits = tree->findItems("Skipped", Qt::MatchRecursive | Qt::MatchExactly, 0);
+    ASSERT_FALSE(hits.isEmpty());
+    tree->setCurrentItem(hits.front());
+    EXPECT_TRUE(w.tracePanel()->detailText().contains("near-duplicate of frame 22")) << w.tracePanel()->detailText().toStdString();
+
+    AppSettings es = w.settings();
+    es.language = "es";
+    w.applySettings(es);
+    auto* file_menu = w.menuBar()->actions().front();
+    ASSERT_TRUE(test::waitFor([&] { return file_menu->text() == "&Archivo"; }, 3000));
+    EXPECT_EQ(verdictName(Verdict::Skipped), "omitido");
+    ASSERT_TRUE(test::waitFor([&] { return w.tracePanel()->labels().contains("Omitido"); }, 3000))
+        << w.tracePanel()->labels().join(' ').toStdString();
+    hits = tree->findItems("Omitido", Qt::MatchRecursive | Qt::MatchExactly, 0);
+    ASSERT_FALSE(hits.isEmpty());
+    tree->setCurrentItem(hits.front());
+    EXPECT_TRUE(w.tracePanel()->detailText().contains(QString::fromUtf8("No analizado: casi la misma imagen")))
+        << w.tracePanel()->detailText().toStdString();
+    // Opened again in Spanish, the skipped cell's reason is Spanish too.
+    ASSERT_TRUE(openAndWait(w, insp.dir));
+    EXPECT_EQ(w.timeline()->frames()[23].verdict, Verdict::Skipped);
+    EXPECT_TRUE(w.timeline()->frames()[23].reason.startsWith(QString::fromUtf8("No analizado")));
+
+    AppSettings en = w.settings();
+    en.language = "en";
+    w.applySettings(en);
+    EXPECT_TRUE(test::waitFor([&] { return file_menu->text() == "&File"; }, 3000));
+}
+
+// An inspection written before skips were stored (schema 3) still opens: the reader opens it
+// read-only as it is (the Report dock, which edits, upgrades it with a backup); its frames
+// without a verdict are pending as before.
+TEST(MainWindow, opens_an_inspection_written_before_skips_were_stored) {
+    test::app();
+    auto insp = test::makeInspection(20);
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open((insp.dir / "inspection.sqlite").c_str(), &db), SQLITE_OK);
+        ASSERT_EQ(sqlite3_exec(db, "DROP TABLE frame_skips; PRAGMA user_version = 3;", nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(db);
+    }
+    MainWindow w(quietServices());
+    w.show();
+    ASSERT_TRUE(openAndWait(w, insp.dir));
+    ASSERT_EQ(w.timeline()->frames().size(), 20u);
+    EXPECT_EQ(w.timeline()->frames()[19].verdict, Verdict::Pending);
+    EXPECT_EQ(w.findingsPanel()->count(), 2);
 }
