@@ -1084,6 +1084,18 @@ Ollama: %5</source>
         <source>Drive the robot by keyboard teleop (Ctrl+T) and a waypoint is recorded every few metres; press again to stop. Key: Ctrl+R</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Preparing hybrid retrieval: the regulations are embedded with %1, once (later analyses reuse them); the frames wait meanwhile.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Embedding regulations…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hybrid retrieval is ready: the regulations were embedded in %1 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::MissionPanel</name>
@@ -1647,6 +1659,14 @@ Ollama: %5</source>
             <numerusform>%n model installed on the server.</numerusform>
             <numerusform>%n models installed on the server.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>E&amp;mbedding model:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model hybrid retrieval embeds the regulations and each caption with (install it with ollama pull)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

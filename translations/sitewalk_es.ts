@@ -1088,6 +1088,18 @@ Ollama: %8</translation>
         <source>Drive the robot by keyboard teleop (Ctrl+T) and a waypoint is recorded every few metres; press again to stop. Key: Ctrl+R</source>
         <translation>Conduzca el robot con la teleoperación por teclado (Ctrl+T) y se graba un punto de ruta cada pocos metros; pulse de nuevo para detener. Tecla: Ctrl+R</translation>
     </message>
+    <message>
+        <source>Preparing hybrid retrieval: the regulations are embedded with %1, once (later analyses reuse them); the frames wait meanwhile.</source>
+        <translation>Preparando la búsqueda híbrida: se calculan los embeddings de las normas con %1, una sola vez (los análisis siguientes los reutilizan); mientras tanto los fotogramas esperan.</translation>
+    </message>
+    <message>
+        <source>Embedding regulations…</source>
+        <translation>Preparando normas…</translation>
+    </message>
+    <message>
+        <source>Hybrid retrieval is ready: the regulations were embedded in %1 s.</source>
+        <translation>La búsqueda híbrida está lista: los embeddings de las normas se calcularon en %1 s.</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::MissionPanel</name>
@@ -1651,6 +1663,14 @@ Ollama: %8</translation>
             <numerusform>%n modelo instalado en el servidor.</numerusform>
             <numerusform>%n modelos instalados en el servidor.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>E&amp;mbedding model:</source>
+        <translation>Modelo de e&amp;mbeddings:</translation>
+    </message>
+    <message>
+        <source>The model hybrid retrieval embeds the regulations and each caption with (install it with ollama pull)</source>
+        <translation>El modelo con el que la búsqueda híbrida calcula los embeddings de las normas y de cada descripción (instálelo con ollama pull)</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 #include "app/gui/ai_worker.hpp"
 
 #include <QDateTime>
+#include <QElapsedTimer>
 #include <QLoggingCategory>
 #include <QRegularExpression>
 #include <nlohmann/json.hpp>
@@ -52,12 +53,14 @@ bool AiWorker::ensureStore(const robot::CameraFrame& first) {
     for (int n = 2; std::filesystem::exists(dir); ++n) dir = options_.inspections / (stem + QString("-%1").arg(n)).toStdString();
     core::InspectionInfo info = options_.info;
     info.started_at = core::wallNow();
-    if (info.settings_json.empty() || info.settings_json == "{}")
-        info.settings_json = nlohmann::json{{"analysis", options_.session.settings.toJson()},
-                                            {"frame_rate", options_.frame_rate},
-                                            {"retrieval", options_.session.retrieval_mode},
-                                            {"ollama", options_.session.ollama.endpoint.toString().toStdString()}}
-                                 .dump();
+    if (info.settings_json.empty() || info.settings_json == "{}") {
+        nlohmann::json settings{{"analysis", options_.session.settings.toJson()},
+                                {"frame_rate", options_.frame_rate},
+                                {"retrieval", options_.session.retrieval_mode},
+                                {"ollama", options_.session.ollama.endpoint.toString().toStdString()}};
+        if (options_.session.retrieval_mode == "hybrid") settings["embedding_model"] = options_.session.embedding_model;
+        info.settings_json = settings.dump();
+    }
     try {
         store_ = core::InspectionStore::create(dir, info);
     } catch (const std::exception& e) {
@@ -90,24 +93,64 @@ void AiWorker::store(std::shared_ptr<const robot::CameraFrame> frame, core::Pose
     }
     order_.push_back(rec.id);
     emit frameStored(verdictFor(rec, t0_, std::nullopt, std::nullopt));
-    if (ensureSession()) session_->pipeline().enqueueFrame(rec.id);
+    held_.push_back(rec.id);
+    // While a session is being built (hybrid retrieval embeds the regulations in a local event
+    // loop, so frames keep arriving here), it takes the frames stored meanwhile once it is up.
+    if (!opening_) {
+        if (ensureSession()) drainHeld();
+        held_.clear();  // stalled: retry() queues every frame without a verdict
+    }
     emitQueue();
+}
+
+void AiWorker::drainHeld() {
+    for (core::Id id : held_) session_->pipeline().enqueueFrame(id);
+    held_.clear();
+    if (finish_held_) {
+        finish_held_ = false;
+        session_->pipeline().finish();
+    }
 }
 
 bool AiWorker::ensureSession() {
     if (session_ && !session_ended_) return true;
     if (stalled_) return false;  // waits for retry()
+    if (opening_) return false;  // being built further up the stack (see store())
     session_context_.reset();
     session_.reset();
+    // Without its cache, hybrid retrieval embeds every regulation clause before the first frame.
+    std::error_code ec;
+    const auto& cache = options_.session.embedding_cache;
+    const bool embeds_corpus = options_.session.retrieval_mode == "hybrid" &&
+                               (cache.empty() || !std::filesystem::is_regular_file(cache, ec) ||
+                                std::filesystem::file_size(cache, ec) == 0);
+    if (embeds_corpus) emit retrievalPreparing(QString::fromStdString(options_.session.embedding_model));
+    QElapsedTimer clock;
+    clock.start();
+    opening_ = true;
     try {
         session_ = std::make_unique<ai::stages::AnalysisSession>(*store_, options_.session);
+        opening_ = false;
     } catch (const std::exception& e) {
+        opening_ = false;
+        if (embeds_corpus) emit retrievalPrepared(false, clock.elapsed() / 1000.0);
+        if (close_held_) {
+            close_held_ = false;
+            close();
+            return false;
+        }
         stalled_ = true;
         emit problem(tr("The analysis cannot start: %1").arg(QString::fromUtf8(e.what())));
         emit stalledChanged(true, waiting());
         return false;
     }
+    if (close_held_) {  // close() came while the session was being built
+        close_held_ = false;
+        close();
+        return false;
+    }
     session_ended_ = false;
+    if (embeds_corpus) emit retrievalPrepared(session_->retrievalMode() == "hybrid", clock.elapsed() / 1000.0);
     if (!session_->retrievalFallbackReason().isEmpty())
         emit problem(tr("Hybrid retrieval is not available (%1), so regulations are found by keywords only; the "
                         "analysis goes on. To use it, pull the embedding model with `ollama pull %2` and check "
@@ -181,12 +224,21 @@ int AiWorker::waiting() const {
 void AiWorker::finishInput() {
     if (!store_) return;
     report_wanted_ = true;
-    if (ensureSession()) session_->pipeline().finish();
+    if (opening_) {
+        finish_held_ = true;  // after the frames stored meanwhile
+        return;
+    }
+    if (ensureSession()) {
+        drainHeld();
+        session_->pipeline().finish();
+    }
 }
 
 void AiWorker::retry() {
-    if (!store_) return;
+    if (!store_ || opening_) return;  // a session being built takes every stored frame anyway
     stalled_ = false;
+    held_.clear();  // queued below with every frame without a verdict
+    finish_held_ = false;  // report_wanted_ asks for the report below
     session_ended_ = true;  // a fresh session: the old one accepts no more frames
     if (!ensureSession()) return;
     emit stalledChanged(false, 0);
@@ -206,6 +258,10 @@ void AiWorker::retry() {
 }
 
 void AiWorker::close() {
+    if (opening_) {  // the session being built holds the store: close once it is up
+        close_held_ = true;
+        return;
+    }
     session_context_.reset();
     session_.reset();
     if (store_) store_->setEnded(core::wallNow());
@@ -213,7 +269,8 @@ void AiWorker::close() {
     order_.clear();
     done_.clear();
     skipped_.clear();
-    stalled_ = session_ended_ = report_wanted_ = false;
+    held_.clear();
+    stalled_ = session_ended_ = report_wanted_ = finish_held_ = false;
     t0_ = -1;
 }
 

@@ -70,6 +70,11 @@ signals:
     void reportReady(const QString& dir, qint64 report_id);
     // A problem a user should know about, in plain words with what to do.
     void problem(const QString& text);
+    // Hybrid retrieval's first analysis embeds the whole regulation corpus (then cached): said
+    // before it starts (frames wait meanwhile) and when it is done (`hybrid` false: it fell
+    // back to keywords, and problem() says why).
+    void retrievalPreparing(const QString& embedding_model);
+    void retrievalPrepared(bool hybrid, double seconds);
     // True while frames wait because the analysis stopped (Ollama down, models missing).
     void stalledChanged(bool stalled, int waiting);
 
@@ -77,6 +82,7 @@ private:
     void store(std::shared_ptr<const robot::CameraFrame> frame, core::Pose3 odom_base);
     bool ensureStore(const robot::CameraFrame& first);
     bool ensureSession();
+    void drainHeld();  // after ensureSession(): queue the frames stored while it was built
     void onFrameDone(qint64 frame_id, const QString& status);
     void onFinished(bool ok, const QString& message);
     void emitQueue();
@@ -91,6 +97,11 @@ private:
     std::vector<core::Id> order_;              // stored frames, capture order
     std::set<core::Id> done_;                  // verdict or failed
     std::set<core::Id> skipped_;               // near-duplicates the selection skipped
+    // Building a session can take a while (hybrid retrieval embeds the regulations first) and
+    // runs a local event loop: frames stored meanwhile wait in held_, and a finishInput() or
+    // close() meanwhile is done once the session is up.
+    bool opening_ = false, finish_held_ = false, close_held_ = false;
+    std::vector<core::Id> held_;
 
     // Frame intake (any thread)
     std::atomic<bool> recording_{false};

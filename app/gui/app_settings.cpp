@@ -18,6 +18,7 @@ AppSettings AppSettings::load(QSettings& s) {
     for (const QString& c : categories())
         a.severity_threshold[c] = s.value("threshold_" + c, a.severity_threshold.value(c, 4)).toInt();
     a.retrieval_mode = s.value("retrieval_mode", a.retrieval_mode).toString();
+    a.embedding_model = s.value("embedding_model", a.embedding_model).toString();
     a.language = s.value("language", a.language).toString();
     a.theme = s.value("theme", a.theme).toString();
     a.large_controls = s.value("large_controls", a.large_controls).toBool();
@@ -40,6 +41,7 @@ void AppSettings::save(QSettings& s) const {
     for (auto it = severity_threshold.begin(); it != severity_threshold.end(); ++it)
         s.setValue("threshold_" + it.key(), it.value());
     s.setValue("retrieval_mode", retrieval_mode);
+    s.setValue("embedding_model", embedding_model);
     s.setValue("language", language);
     s.setValue("theme", theme);
     s.setValue("large_controls", large_controls);

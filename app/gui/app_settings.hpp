@@ -5,6 +5,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "ai/stages/ollama_embedder.hpp"
+
 namespace sitewalk::gui {
 
 struct AppSettings {
@@ -19,6 +21,8 @@ struct AppSettings {
     QMap<QString, int> severity_threshold{{"falls", 4},      {"housekeeping", 4}, {"ppe", 4},
                                           {"electrical", 4}, {"struck_by", 4},    {"other", 4}};
     QString retrieval_mode = QStringLiteral("hybrid");  // "bm25" | "hybrid"
+    // The model hybrid retrieval embeds the regulations and each frame's caption with.
+    QString embedding_model = QString::fromLatin1(ai::stages::kDefaultEmbeddingModel);
     QString language = QStringLiteral("en");             // "en" | "es"
     QString theme = QStringLiteral("normal");            // "normal" | "daylight"
     bool large_controls = false;

@@ -64,6 +64,16 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
     });
     connect(ai_, &AiWorker::queueChanged, this, [this](int done, int total) { panels_.indicators->setQueue(done, total); });
     connect(ai_, &AiWorker::problem, this, [this](const QString& text) { panels_.say(text); });
+    connect(ai_, &AiWorker::retrievalPreparing, this, [this](const QString& model) {
+        const QString details = tr("Preparing hybrid retrieval: the regulations are embedded with %1, once (later "
+                                   "analyses reuse them); the frames wait meanwhile.").arg(model);
+        panels_.indicators->setQueueNote(tr("Embedding regulations…"), details);
+        panels_.say(details);
+    });
+    connect(ai_, &AiWorker::retrievalPrepared, this, [this](bool hybrid, double seconds) {
+        panels_.indicators->setQueueNote({});
+        if (hybrid) panels_.say(tr("Hybrid retrieval is ready: the regulations were embedded in %1 s.").arg(seconds, 0, 'f', 1));
+    });
     connect(ai_, &AiWorker::stalledChanged, this, [this](bool stalled, int waiting) {
         waiting_ = stalled ? waiting : 0;
         panels_.mission->setAnalysisWaiting(waiting_);
@@ -124,21 +134,25 @@ void MissionControl::setSpeedLimit(double linear_m_s) {
 
 bool MissionControl::missionActive() const { return active(progress_.state); }
 
-AiWorkerOptions MissionControl::aiOptions(const StartChoice& choice) const {
+AiWorkerOptions analysisWorkerOptions(const AppSettings& settings, const StartChoice& choice,
+                                      const QString& inspections_dir) {
     AiWorkerOptions o;
-    o.session.ollama.endpoint = QUrl(settings_.ollama_endpoint);
+    o.session.ollama.endpoint = QUrl(settings.ollama_endpoint);
     auto& models = o.session.settings.models;
-    models.caption = settings_.model_b1.toStdString();
-    models.rules = settings_.model_b2.toStdString();
-    models.assess = settings_.model_b3.toStdString();
-    models.report = settings_.model_b4.toStdString();
-    for (auto it = settings_.severity_threshold.begin(); it != settings_.severity_threshold.end(); ++it)
+    models.caption = settings.model_b1.toStdString();
+    models.rules = settings.model_b2.toStdString();
+    models.assess = settings.model_b3.toStdString();
+    models.report = settings.model_b4.toStdString();
+    for (auto it = settings.severity_threshold.begin(); it != settings.severity_threshold.end(); ++it)
         o.session.settings.severity.per_category[it.key().toStdString()] = it.value();
     // Settings > Retrieval: "bm25" (keywords) or "hybrid" (keywords + embeddings, issue #8).
-    o.session.retrieval_mode = settings_.retrieval_mode == QLatin1String("bm25") ? "bm25" : "hybrid";
+    o.session.retrieval_mode = settings.retrieval_mode == QLatin1String("bm25") ? "bm25" : "hybrid";
+    o.session.embedding_model = settings.embedding_model.trimmed().isEmpty()
+                                    ? std::string(ai::stages::kDefaultEmbeddingModel)
+                                    : settings.embedding_model.trimmed().toStdString();
     o.session.embedding_cache = app::embeddingCacheFile().toStdString();
-    o.frame_rate = settings_.frame_rate > 0 ? settings_.frame_rate : 1.0;
-    o.inspections = (inspections_dir_.isEmpty() ? app::defaultInspectionsDir() : inspections_dir_).toStdString();
+    o.frame_rate = settings.frame_rate > 0 ? settings.frame_rate : 1.0;
+    o.inspections = (inspections_dir.isEmpty() ? app::defaultInspectionsDir() : inspections_dir).toStdString();
     if (choice.kind == StartChoice::Kind::Go2) {
         o.label = QStringLiteral("go2");
         o.info.site = "Go2 on " + choice.go2_interface.toStdString();
@@ -154,6 +168,10 @@ AiWorkerOptions MissionControl::aiOptions(const StartChoice& choice) const {
         o.info.robot = "Unitree Go2 EDU (simulated)";
     }
     return o;
+}
+
+AiWorkerOptions MissionControl::aiOptions(const StartChoice& choice) const {
+    return analysisWorkerOptions(settings_, choice, inspections_dir_);
 }
 
 void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) {

@@ -43,6 +43,12 @@ struct MissionControlPanels {
     std::function<bool(const QString&)> confirm;
 };
 
+// What the live analysis is given from the settings (endpoint, models, thresholds, retrieval
+// and its embedding model) and the start choice; new inspections go to `inspections_dir`
+// (empty: the user's inspections folder).
+AiWorkerOptions analysisWorkerOptions(const AppSettings& settings, const StartChoice& choice,
+                                      const QString& inspections_dir = {});
+
 class MissionControl : public QObject {
     Q_OBJECT
 public:

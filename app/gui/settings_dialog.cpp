@@ -43,12 +43,20 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, const QStringList& i
         auto* s = new QSpinBox(this);
         s->setRange(1, 5);
         s->setValue(settings.severity_threshold.value(c, 4));
+        s->setObjectName("threshold_" + c);
         thresholds_[c] = s;
     }
     retrieval_ = new QComboBox(this);
+    retrieval_->setObjectName("retrievalMode");
     retrieval_->addItem(QString(), "bm25");
     retrieval_->addItem(QString(), "hybrid");
     retrieval_->setCurrentIndex(settings.retrieval_mode == "bm25" ? 0 : 1);
+    embedding_ = modelBox(settings.embedding_model, this);
+    embedding_->setObjectName("embeddingModel");
+    // Only hybrid retrieval embeds: with keywords alone the model is not asked for.
+    embedding_->setEnabled(retrieval_->currentData() == QLatin1String("hybrid"));
+    connect(retrieval_, &QComboBox::currentIndexChanged, this,
+            [this] { embedding_->setEnabled(retrieval_->currentData() == QLatin1String("hybrid")); });
     language_ = new QComboBox(this);
     language_->addItem(QStringLiteral("English"), "en");
     language_->addItem(QStringLiteral("Español"), "es");
@@ -70,6 +78,7 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, const QStringList& i
     form_->addRow(new QLabel(this), rate_);
     for (const QString& c : AppSettings::categories()) form_->addRow(new QLabel(this), thresholds_[c]);
     form_->addRow(new QLabel(this), retrieval_);
+    form_->addRow(new QLabel(this), embedding_);
     form_->addRow(new QLabel(this), language_);
     form_->addRow(new QLabel(this), theme_);
     form_->addRow(new QLabel(this), large_);
@@ -116,12 +125,14 @@ void SettingsDialog::retranslate() {
                 l->setText(tr("Unsafe from severity (%1):").arg(names.value(c)));
         ++row;
     }
-    const QStringList tail = {tr("Re&trieval:"), tr("&Language:"), tr("T&heme:"), QString()};
+    const QStringList tail = {tr("Re&trieval:"), tr("E&mbedding model:"), tr("&Language:"), tr("T&heme:"), QString()};
     for (int i = 0; i < tail.size(); ++i)
         if (auto* item = form_->itemAt(row + i, QFormLayout::LabelRole))
             if (auto* l = qobject_cast<QLabel*>(item->widget())) l->setText(tail[i]);
     retrieval_->setItemText(0, tr("Keywords (BM25)"));
     retrieval_->setItemText(1, tr("Hybrid (keywords + embeddings)"));
+    embedding_->setToolTip(tr("The model hybrid retrieval embeds the regulations and each caption with "
+                              "(install it with ollama pull)"));
     theme_->setItemText(0, tr("Normal"));
     theme_->setItemText(1, tr("Daylight (high contrast)"));
     large_->setText(tr("&Large touch-friendly controls"));
@@ -134,7 +145,7 @@ void SettingsDialog::changeEvent(QEvent* event) {
 }
 
 void SettingsDialog::setInstalledModels(const QStringList& models) {
-    for (auto* b : {b1_, b2_, b3_, b4_}) {
+    for (auto* b : {b1_, b2_, b3_, b4_, embedding_}) {
         const QString current = b->currentText();
         b->clear();
         b->addItems(models);
@@ -154,6 +165,8 @@ AppSettings SettingsDialog::settings() const {
     s.frame_rate = rate_->value();
     for (auto it = thresholds_.begin(); it != thresholds_.end(); ++it) s.severity_threshold[it.key()] = it.value()->value();
     s.retrieval_mode = retrieval_->currentData().toString();
+    s.embedding_model = embedding_->currentText().trimmed();
+    if (s.embedding_model.isEmpty()) s.embedding_model = QString::fromLatin1(ai::stages::kDefaultEmbeddingModel);
     s.language = language_->currentData().toString();
     s.theme = theme_->currentData().toString();
     s.large_controls = large_->isChecked();

@@ -1,6 +1,7 @@
 #pragma once
 // Settings: Ollama endpoint, a model per stage (from the installed models), analysis frame
-// rate, severity threshold per hazard category, retrieval mode, language, theme and large
+// rate, severity threshold per hazard category, retrieval mode and the embedding model of
+// hybrid retrieval (from the installed models too), language, theme and large
 // controls. Edits a copy; the caller applies it on accept. GUI thread only.
 #include <QDialog>
 #include <QMap>
@@ -38,7 +39,7 @@ private:
 
     AppSettings base_;
     QLineEdit* endpoint_;
-    QComboBox *b1_, *b2_, *b3_, *b4_, *retrieval_, *language_, *theme_;
+    QComboBox *b1_, *b2_, *b3_, *b4_, *retrieval_, *embedding_, *language_, *theme_;
     QDoubleSpinBox* rate_;
     QMap<QString, QSpinBox*> thresholds_;
     QCheckBox* large_;

@@ -45,7 +45,7 @@ void StatusIndicators::retranslate() {
     showBattery();
     showLocalization();
     showOllama();
-    queue_->setFormat(tr("Analysis %v/%m"));
+    showQueue();
     showJob();
 }
 
@@ -103,9 +103,24 @@ void StatusIndicators::setOllama(const QString& text, bool ok) {
 }
 
 void StatusIndicators::setQueue(int done, int total) {
-    queue_->setVisible(total > 0);
-    queue_->setRange(0, std::max(1, total));
-    queue_->setValue(done);
+    queue_done_ = done;
+    queue_total_ = total;
+    showQueue();
+}
+
+void StatusIndicators::setQueueNote(const QString& note, const QString& details) {
+    queue_note_ = note;
+    queue_details_ = details;
+    showQueue();
+}
+
+void StatusIndicators::showQueue() {
+    const bool note = !queue_note_.isEmpty();
+    queue_->setVisible(note || queue_total_ > 0);
+    queue_->setRange(0, std::max(1, queue_total_));
+    queue_->setValue(queue_done_);
+    queue_->setFormat(note ? queue_note_ : tr("Analysis %v/%m"));
+    queue_->setToolTip(note ? queue_details_ : QString());
 }
 
 void StatusIndicators::setJob(const QString& what, int percent) {

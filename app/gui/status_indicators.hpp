@@ -19,6 +19,10 @@ public:
     void setLocalization(const QString& state);
     void setOllama(const QString& text, bool ok);
     void setQueue(int done, int total);   // total 0 hides the bar
+    // Words on the analysis bar instead of its count while the analysis prepares (e.g. hybrid
+    // retrieval embedding the regulations), the long form in its tooltip; empty: the count again.
+    void setQueueNote(const QString& note, const QString& details = {});
+    QString queueNote() const { return queue_note_; }
     void setJob(const QString& what, int percent);  // percent < 0 hides (import, export)
 
     QString linkText() const;
@@ -35,7 +39,9 @@ private:
     void showJob();
     QLabel *link_, *battery_, *localization_, *ollama_;
     QProgressBar *queue_, *job_;
-    QString link_text_, localization_text_, ollama_text_, job_text_;
+    void showQueue();
+    QString link_text_, localization_text_, ollama_text_, job_text_, queue_note_, queue_details_;
+    int queue_done_ = 0, queue_total_ = 0;
     bool link_ok_ = false, ollama_ok_ = false;
     double battery_percent_ = -1;
 };

@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <QBuffer>
+#include <QComboBox>
+#include <QLineEdit>
+#include <QSettings>
+#include <QSpinBox>
 #include <QImage>
 #include <QPainter>
 #include <QSignalSpy>
@@ -12,6 +16,8 @@
 
 #include "app/gui/ai_worker.hpp"
 #include "app/gui/inspection_reader.hpp"
+#include "app/gui/mission_control.hpp"
+#include "app/gui/settings_dialog.hpp"
 #include "gui_test_support.hpp"
 #include "tests/ai/fake_ollama/fake_ollama_server.hpp"
 
@@ -234,4 +240,204 @@ TEST(AiWorker, skipped_frames_are_stored_so_the_reopened_inspection_shows_them_s
     EXPECT_EQ(snap.verdicts[1].verdict, Verdict::Skipped);
     EXPECT_EQ(snap.verdicts[1].reason, skippedReason());
     EXPECT_TRUE(store->traceFrame(snap.verdicts[1].frame_id).skip.has_value());
+}
+
+namespace {
+// The names Settings ▸ Check lists: every model the server has installed.
+QStringList installedNames(const sitewalk::test::FakeScript& script) {
+    QStringList names;
+    for (const auto& m : script.models) names << QString::fromStdString(m.name);
+    return names;
+}
+
+std::vector<FrameVerdict> analyseWith(const AiWorkerOptions& options, const std::vector<int>& variants,
+                                      QString* problems = nullptr) {
+    AiWorker worker;
+    QSignalSpy analysed(&worker, &AiWorker::frameAnalysed);
+    QSignalSpy problem(&worker, &AiWorker::problem);
+    worker.configure(options);
+    worker.setRecording(true);
+    for (std::size_t i = 0; i < variants.size(); ++i)
+        worker.offerFrame(frame(2.0 + static_cast<double>(i), variants[i]), core::Pose3::Identity());
+    gui::test::waitFor([&] { return analysed.count() == static_cast<int>(variants.size()); }, 30000);
+    if (problems)
+        for (const auto& args : problem) *problems += args.at(0).toString() + "\n";
+    std::vector<FrameVerdict> out;
+    for (const auto& args : analysed) out.push_back(args.at(0).value<FrameVerdict>());
+    worker.close();
+    return out;
+}
+}  // namespace
+
+// Settings ▸ Embedding model, chosen from what Check lists, is saved and is the model hybrid
+// retrieval asks the server for (the regulations' index and each frame's query).
+TEST(SettingsAnalysis, the_embedding_model_chosen_in_settings_is_the_one_ollama_embeds_with) {
+    gui::test::app();
+    auto script = sitewalk::test::FakeScript::defaults();
+    script.models.push_back({"mxbai-embed-large:latest", "sha256:468836162de7", 512});
+    sitewalk::test::FakeOllamaServer server(script);
+    ASSERT_TRUE(server.listen());
+
+    AppSettings start;
+    ASSERT_EQ(start.retrieval_mode, "hybrid");
+    ASSERT_EQ(start.embedding_model, "nomic-embed-text");
+    SettingsDialog dialog(start, {});
+    auto* box = dialog.findChild<QComboBox*>("embeddingModel");
+    ASSERT_NE(box, nullptr);
+    EXPECT_TRUE(box->isEnabled());
+    dialog.setInstalledModels(installedNames(script));  // "Check"
+    ASSERT_EQ(box->count(), static_cast<int>(script.models.size()));
+    box->setCurrentIndex(box->findText("mxbai-embed-large:latest"));
+    dialog.findChild<QLineEdit*>()->setText(server.url());
+    const AppSettings chosen = dialog.settings();
+    EXPECT_EQ(chosen.embedding_model, "mxbai-embed-large:latest");
+
+    // Saved and read back.
+    QTemporaryDir tmp;
+    {
+        QSettings ini(tmp.filePath("settings.ini"), QSettings::IniFormat);
+        chosen.save(ini);
+    }
+    QSettings ini(tmp.filePath("settings.ini"), QSettings::IniFormat);
+    const AppSettings loaded = AppSettings::load(ini);
+    EXPECT_EQ(loaded.embedding_model, "mxbai-embed-large:latest");
+
+    // What the console hands the analysis, from those settings.
+    AiWorkerOptions o = analysisWorkerOptions(loaded, StartChoice{}, tmp.filePath("inspections"));
+    EXPECT_EQ(o.session.embedding_model, "mxbai-embed-large:latest");
+    o.session.embedding_cache = tmp.filePath("embeddings.bin").toStdString();
+    o.session.ollama.max_retries = 0;
+    QString problems;
+    const auto verdicts = analyseWith(o, {0, 1}, &problems);
+    ASSERT_EQ(verdicts.size(), 2u) << problems.toStdString();
+    EXPECT_FALSE(problems.contains("Hybrid retrieval is not available")) << problems.toStdString();
+    int embeds = 0;
+    for (const auto& r : server.requests()) {
+        if (r.path != "/api/embed") continue;
+        ++embeds;
+        EXPECT_EQ(r.body.value("model", ""), "mxbai-embed-large:latest");
+    }
+    EXPECT_GT(embeds, 1) << "the regulations' index and at least one frame's query";
+
+    // With keywords alone the field has nothing to choose.
+    auto* retrieval = dialog.findChild<QComboBox*>("retrievalMode");
+    ASSERT_NE(retrieval, nullptr);
+    retrieval->setCurrentIndex(retrieval->findData("bm25"));
+    EXPECT_FALSE(box->isEnabled());
+}
+
+// Settings ▸ "Unsafe from severity (Electrical)" decides the verdict: the fake server rates
+// the cord in water severity 4 in category electrical; unsafe at the default threshold 4,
+// safe once the dialog sets electrical to 5.
+TEST(SettingsAnalysis, a_severity_threshold_set_in_settings_reaches_the_verdict) {
+    gui::test::app();
+    sitewalk::test::FakeOllamaServer server;
+    ASSERT_TRUE(server.listen());
+    QTemporaryDir tmp;
+    AppSettings base;
+    base.retrieval_mode = "bm25";
+    base.ollama_endpoint = server.url();
+    const auto run = [&](const AppSettings& s) {
+        AiWorkerOptions o = analysisWorkerOptions(s, StartChoice{}, tmp.path());
+        o.session.ollama.max_retries = 0;
+        QString problems;
+        const auto v = analyseWith(o, {1}, &problems);
+        EXPECT_EQ(v.size(), 1u) << problems.toStdString();
+        return v.empty() ? Verdict::Pending : v.front().verdict;
+    };
+    EXPECT_EQ(run(base), Verdict::Unsafe);
+
+    SettingsDialog dialog(base, {});
+    auto* electrical = dialog.findChild<QSpinBox*>("threshold_electrical");
+    ASSERT_NE(electrical, nullptr);
+    EXPECT_EQ(electrical->value(), 4);
+    electrical->setValue(5);
+    const AppSettings edited = dialog.settings();
+    EXPECT_EQ(edited.severity_threshold.value("electrical"), 5);
+    EXPECT_EQ(edited.severity_threshold.value("falls"), 4);
+    EXPECT_EQ(run(edited), Verdict::Safe);
+}
+
+// The first hybrid analysis embeds every regulation clause before any frame: the worker says
+// so first (with the model) and says when it is done, before the first verdict.
+TEST(AiWorker, the_first_hybrid_analysis_says_it_embeds_the_regulations_before_the_frames) {
+    gui::test::app();
+    sitewalk::test::FakeOllamaServer server;
+    ASSERT_TRUE(server.listen());
+    QTemporaryDir tmp;
+    AppSettings s;
+    s.ollama_endpoint = server.url();
+    AiWorkerOptions o = analysisWorkerOptions(s, StartChoice{}, tmp.path());
+    o.session.embedding_cache = tmp.filePath("embeddings.bin").toStdString();
+    o.session.ollama.max_retries = 0;
+    std::vector<QString> events;
+    AiWorker worker;
+    QObject::connect(&worker, &AiWorker::retrievalPreparing, [&](const QString& model) { events.push_back("preparing " + model); });
+    QObject::connect(&worker, &AiWorker::retrievalPrepared, [&](bool hybrid, double seconds) {
+        events.push_back(hybrid ? "ready" : "fell back");
+        EXPECT_GE(seconds, 0.0);
+    });
+    QObject::connect(&worker, &AiWorker::frameAnalysed, [&](const FrameVerdict&) { events.push_back("verdict"); });
+    worker.configure(o);
+    worker.setRecording(true);
+    worker.offerFrame(frame(2.0, 0), core::Pose3::Identity());
+    ASSERT_TRUE(gui::test::waitFor([&] { return !events.empty() && events.back() == "verdict"; }, 30000));
+    ASSERT_GE(events.size(), 3u);
+    EXPECT_EQ(events[0], "preparing nomic-embed-text");
+    EXPECT_EQ(events[1], "ready");
+    EXPECT_EQ(events[2], "verdict");
+    worker.close();
+
+    // The index is cached now: the next inspection starts without that wait, and without the words.
+    ASSERT_TRUE(std::filesystem::exists(o.session.embedding_cache));
+    events.clear();
+    AiWorker again;
+    QObject::connect(&again, &AiWorker::retrievalPreparing, [&](const QString&) { events.push_back("preparing"); });
+    QObject::connect(&again, &AiWorker::frameAnalysed, [&](const FrameVerdict&) { events.push_back("verdict"); });
+    again.configure(o);
+    again.setRecording(true);
+    again.offerFrame(frame(2.0, 1), core::Pose3::Identity());
+    ASSERT_TRUE(gui::test::waitFor([&] { return !events.empty(); }, 30000));
+    EXPECT_EQ(events.front(), "verdict");
+    again.close();
+}
+
+// Building the first hybrid session embeds the regulations in a local event loop, so frames
+// keep arriving meanwhile. Each of them is analysed (before, the frames stored during the
+// build started a second session of their own and were lost with it: left pending), and the
+// report asked for meanwhile is written.
+TEST(AiWorker, frames_recorded_while_the_regulations_are_embedded_are_analysed_too) {
+    gui::test::app();
+    sitewalk::test::FakeOllamaServer server;
+    ASSERT_TRUE(server.listen());
+    QTemporaryDir tmp;
+    AppSettings s;
+    s.ollama_endpoint = server.url();
+    AiWorkerOptions o = analysisWorkerOptions(s, StartChoice{}, tmp.path());
+    ASSERT_EQ(o.session.retrieval_mode, "hybrid");
+    o.session.embedding_cache = tmp.filePath("embeddings.bin").toStdString();
+    o.session.ollama.max_retries = 0;
+    o.session.settings.frame_selection = false;  // every frame gets a verdict of its own
+    AiWorker worker;
+    QSignalSpy analysed(&worker, &AiWorker::frameAnalysed);
+    QSignalSpy reports(&worker, &AiWorker::reportReady);
+    QSignalSpy queue(&worker, &AiWorker::queueChanged);
+    worker.configure(o);
+    worker.setRecording(true);
+    for (int i = 0; i < 4; ++i) worker.offerFrame(frame(2.0 + i, i), core::Pose3::Identity());
+    QMetaObject::invokeMethod(&worker, &AiWorker::finishInput, Qt::QueuedConnection);  // the mission ends at once
+    ASSERT_TRUE(gui::test::waitFor([&] { return analysed.count() >= 4 && reports.count() == 1; }, 60000))
+        << analysed.count() << " verdicts, " << reports.count() << " reports";
+    EXPECT_EQ(worker.storedFrames(), 4);
+    std::set<qint64> frames;
+    for (const auto& args : analysed) {
+        const auto v = args.at(0).value<FrameVerdict>();
+        EXPECT_TRUE(v.verdict == Verdict::Safe || v.verdict == Verdict::Unsafe) << "frame " << v.index;
+        frames.insert(v.frame_id);
+    }
+    EXPECT_EQ(frames.size(), 4u);
+    EXPECT_EQ(queue.last().at(0).toInt(), 4);
+    auto store = core::InspectionStore::open(worker.inspectionDir().toStdString(), core::InspectionStore::Mode::ReadOnly);
+    EXPECT_EQ(store->latestAssessments().size(), 4u);
+    worker.close();
 }

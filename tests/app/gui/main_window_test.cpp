@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QMenuBar>
+#include <QProgressBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
@@ -455,4 +456,45 @@ TEST(MainWindow, opens_an_inspection_written_before_skips_were_stored) {
     ASSERT_EQ(w.timeline()->frames().size(), 20u);
     EXPECT_EQ(w.timeline()->frames()[19].verdict, Verdict::Pending);
     EXPECT_EQ(w.findingsPanel()->count(), 2);
+}
+
+// While hybrid retrieval embeds the regulations (first analysis), the analysis bar says so in
+// words instead of a count stuck at 0, with the whole story in its tooltip and the status
+// bar; when it is done the count is back. In Spanish too.
+TEST(MainWindow, the_analysis_bar_says_when_the_regulations_are_being_embedded) {
+    test::app();
+    MainWindow w(quietServices());
+    w.resize(1400, 900);
+    w.show();
+    QSignalSpy said(&w, &MainWindow::statusMessage);
+    AiWorker* ai = w.missionControl()->aiWorker();
+    QProgressBar* bar = w.indicators()->queueBar();
+    emit ai->queueChanged(0, 3);
+    emit ai->retrievalPreparing("nomic-embed-text");
+    ASSERT_TRUE(test::waitFor([&] { return bar->text() == "Embedding regulations…"; }, 3000)) << bar->text().toStdString();
+    EXPECT_TRUE(bar->isVisible());
+    EXPECT_TRUE(bar->toolTip().contains("embedded with nomic-embed-text, once")) << bar->toolTip().toStdString();
+    ASSERT_FALSE(said.isEmpty());
+    EXPECT_TRUE(said.last().at(0).toString().contains("Preparing hybrid retrieval"));
+    emit ai->retrievalPrepared(true, 42.0);
+    ASSERT_TRUE(test::waitFor([&] { return bar->text() == "Analysis 0/3"; }, 3000)) << bar->text().toStdString();
+    EXPECT_TRUE(bar->toolTip().isEmpty());
+    EXPECT_TRUE(said.last().at(0).toString().contains("ready")) << said.last().at(0).toString().toStdString();
+    EXPECT_TRUE(said.last().at(0).toString().contains("42.0 s"));
+
+    AppSettings es = w.settings();
+    es.language = "es";
+    w.applySettings(es);
+    ASSERT_TRUE(test::waitFor([&] { return bar->text() == QString::fromUtf8("Análisis 0/3"); }, 3000)) << bar->text().toStdString();
+    emit ai->retrievalPreparing("nomic-embed-text");
+    ASSERT_TRUE(test::waitFor([&] { return bar->text() == QString::fromUtf8("Preparando normas…"); }, 3000))
+        << bar->text().toStdString();
+    EXPECT_TRUE(said.last().at(0).toString().contains(QString::fromUtf8("Preparando la búsqueda híbrida")));
+    emit ai->retrievalPrepared(false, 1.0);  // fell back: problem() says why, no "ready"
+    ASSERT_TRUE(test::waitFor([&] { return bar->text() == QString::fromUtf8("Análisis 0/3"); }, 3000));
+    EXPECT_FALSE(said.last().at(0).toString().contains(QString::fromUtf8("lista")));
+    AppSettings en = w.settings();
+    en.language = "en";
+    w.applySettings(en);
+    EXPECT_TRUE(test::waitFor([&] { return bar->text() == "Analysis 0/3"; }, 3000));
 }
