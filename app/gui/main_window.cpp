@@ -325,6 +325,7 @@ void MainWindow::retranslate() {
     diagnostics_->setText(tr("&Diagnostics"));
     about_->setText(tr("&About SiteWalk"));
     indicators_->retranslate();
+    showLinkTitle();  // a simulated scene's title follows the language
 }
 
 void MainWindow::changeEvent(QEvent* event) {

@@ -115,6 +115,10 @@ private:
     void buildActions();
     void buildMenus();
     void retranslate();
+    // The robot's name in the interface language: a shipped simulated scene by its title (as
+    // the Start dialog names it), any other robot by the link's own name.
+    QString linkTitle() const;
+    void showLinkTitle();
     void wirePanels();
     void onSnapshot(InspectionSnapshot snapshot);
     void wireLive();  // main_window_live.cpp
@@ -163,7 +167,10 @@ private:
     QThread* autonomy_thread_ = nullptr;
     AutonomyWorker* autonomy_ = nullptr;
     core::Pose3 lidar_extrinsic_ = core::Pose3::Identity();
-    QString link_name_;
+    QString link_name_;    // the link's own name (robot/'s English)
+    QString link_scene_;   // the simulated scene's id, empty for a real robot
+    QString link_title_;   // what the console calls the robot, in the interface language
+    std::optional<robot::LinkHealth> link_health_;  // of the newest state
     // What Robot ▸ Connect connects to: the last robot started (a Go2 stays a Go2), else the simulator.
     StartChoice last_link_;
     // The robot and its trail go on the map once SLAM has placed the odometry in its map

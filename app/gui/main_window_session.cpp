@@ -309,11 +309,13 @@ void MainWindow::startRobot(const StartChoice& choice) {
     robot_ = new RobotWorker([make, choice] { return make(choice); });
     robot_->moveToThread(robot_thread_);
     connect(robot_thread_, &QThread::finished, robot_, &QObject::deleteLater);
-    connect(robot_, &RobotWorker::connected, this, [this](const QString& name) {
+    connect(robot_, &RobotWorker::connected, this, [this](const QString& name, const QString& sim_scene) {
         link_name_ = name;
-        robot_panel_->setLinkName(name);
-        indicators_->setLink(name, true);
-        say(tr("Connected to %1").arg(name));
+        link_scene_ = sim_scene;
+        link_title_.clear();
+        link_health_.reset();
+        showLinkTitle();
+        say(tr("Connected to %1").arg(link_title_));
         emit robotConnected(name);
     });
     connect(robot_, &RobotWorker::connectFailed, this, [this](const QString& why) {
@@ -355,14 +357,39 @@ void MainWindow::stopRobot() {
     robot_thread_ = nullptr;
     robot_ = nullptr;
     link_name_.clear();
+    link_scene_.clear();
+    link_title_.clear();
+    link_health_.reset();
     robot_panel_->setLinkName({});
     indicators_->setLink({}, false);
+}
+
+QString MainWindow::linkTitle() const {
+    if (!link_scene_.isEmpty()) {
+        const QString title = StartDialog::sceneTitle(link_scene_);
+        if (title != link_scene_) return tr("Simulated Go2 (%1)").arg(title);
+    }
+    return link_name_;
+}
+
+void MainWindow::showLinkTitle() {
+    if (link_name_.isEmpty()) return;  // not connected
+    const QString title = linkTitle();
+    if (title == link_title_) return;  // unchanged (retranslate() also runs on every live read-back)
+    link_title_ = title;
+    robot_panel_->setLinkName(link_title_);
+    if (link_health_)
+        indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_title_, RobotPanel::healthName(*link_health_)),
+                             *link_health_ == robot::LinkHealth::Ok);
+    else
+        indicators_->setLink(link_title_, true);
 }
 
 void MainWindow::onRobotState(const robot::RobotState& state) {
     robot_panel_->setState(state);
     indicators_->setBattery(state.battery_percent);
-    indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_name_, RobotPanel::healthName(state.health)),
+    link_health_ = state.health;
+    indicators_->setLink(QStringLiteral("%1 (%2)").arg(link_title_, RobotPanel::healthName(state.health)),
                          state.health == robot::LinkHealth::Ok);
     if (!map_placed_ && !mission_control_->mapTracking()) return;
     map_placed_ = true;
@@ -440,7 +467,7 @@ void MainWindow::showDiagnostics() {
                                  .arg(latency_->samples())
                                  .arg(latency_->machinePauses())
                                  .arg(latency_->longestMachinePauseMs(), 0, 'f', 0)
-                                 .arg(link_name_.isEmpty() ? tr("none") : link_name_, indicators_->ollamaText()));
+                                 .arg(link_title_.isEmpty() ? tr("none") : link_title_, indicators_->ollamaText()));
 }
 
 }  // namespace sitewalk::gui

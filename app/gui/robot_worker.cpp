@@ -4,6 +4,8 @@
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "robot/sim/sim_link.hpp"
+
 namespace sitewalk::gui {
 
 RobotWorker::RobotWorker(RobotLinkFactory factory) : factory_(std::move(factory)) {
@@ -88,7 +90,8 @@ void RobotWorker::connectLink() {
         link_.reset();
         return;
     }
-    emit connected(QString::fromStdString(link_->name()));
+    const auto* sim = dynamic_cast<const robot::sim::SimLink*>(link_.get());
+    emit connected(QString::fromStdString(link_->name()), sim ? QString::fromStdString(sim->scene().id) : QString());
 }
 
 void RobotWorker::disconnectLink() {

@@ -44,7 +44,9 @@ public:
 
 signals:
     void emergencyStopDone(bool ok, const QString& message);
-    void connected(const QString& name);
+    // `name` is the link's own (robot/'s English); `sim_scene` the simulated scene's id when the
+    // link is the simulator, else empty (the console names a shipped scene in its language).
+    void connected(const QString& name, const QString& sim_scene);
     void connectFailed(const QString& why);
     void disconnected();
     void stateChanged(const sitewalk::robot::RobotState& state);

@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QSettings>
@@ -25,6 +26,7 @@
 #include "app/gui/mission_control.hpp"
 #include "app/gui/robot_panel.hpp"
 #include "app/gui/status_indicators.hpp"
+#include "app/gui/start_dialog.hpp"
 #include "app/gui/trace_panel.hpp"
 #include "app/gui/verdict_timeline.hpp"
 #include "app/gui/vtk_view.hpp"
@@ -456,6 +458,51 @@ TEST(MainWindow, opens_an_inspection_written_before_skips_were_stored) {
     ASSERT_EQ(w.timeline()->frames().size(), 20u);
     EXPECT_EQ(w.timeline()->frames()[19].verdict, Verdict::Pending);
     EXPECT_EQ(w.findingsPanel()->count(), 2);
+}
+
+// The status bar and the Robot panel name a simulated robot by its scene as the Start dialog
+// does, in the interface language, and follow a language switch (the scene file's own name,
+// "Scenario A: unsecured ladder ...", is English).
+TEST(MainWindow, names_the_simulated_robot_by_its_scene_in_the_interface_language) {
+    test::app();
+    MainWindowServices services = quietServices();
+    services.make_link = &makeRobotLink;
+    MainWindow w(services);
+    w.resize(1400, 900);
+    w.show();
+    QSignalSpy connected(&w, &MainWindow::robotConnected);
+    StartChoice a;
+    a.kind = StartChoice::Kind::Simulator;
+    a.scene = "A";
+    w.start(a);
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }, 30000)) << "the simulator did not connect";
+    const auto robotPanelSays = [&](const QString& text) {
+        for (auto* label : w.findChild<RobotPanel*>()->findChildren<QLabel*>())
+            if (label->text().contains(text)) return true;
+        return false;
+    };
+    const QString en = "Simulated Go2 (Scene A: ladder beside a forklift, bricks, no PPE, cords in water)";
+    ASSERT_TRUE(test::waitFor([&] { return w.indicators()->linkText().startsWith(en); }, 5000))
+        << w.indicators()->linkText().toStdString();
+    EXPECT_FALSE(w.indicators()->linkText().contains("Scenario")) << w.indicators()->linkText().toStdString();
+    EXPECT_TRUE(robotPanelSays(en));
+
+    AppSettings es = w.settings();
+    es.language = "es";
+    w.applySettings(es);
+    const QString es_name = QString::fromUtf8(
+        "Go2 simulado (Escena A: escalera junto a una carretilla elevadora, ladrillos, sin EPI, cables en el agua)");
+    ASSERT_TRUE(test::waitFor([&] { return w.indicators()->linkText().startsWith(es_name); }, 5000))
+        << w.indicators()->linkText().toStdString();
+    EXPECT_TRUE(robotPanelSays(es_name));
+    EXPECT_EQ(StartDialog::sceneTitle("A"),
+              QString::fromUtf8("Escena A: escalera junto a una carretilla elevadora, ladrillos, sin EPI, cables en el agua"));
+
+    AppSettings back = w.settings();
+    back.language = "en";
+    w.applySettings(back);
+    EXPECT_TRUE(test::waitFor([&] { return w.indicators()->linkText().startsWith(en); }, 5000))
+        << w.indicators()->linkText().toStdString();
 }
 
 // While hybrid retrieval embeds the regulations (first analysis), the analysis bar says so in
