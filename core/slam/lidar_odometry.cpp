@@ -115,9 +115,13 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
         motion = *prior_motion;
         if (dt > 1e-3) twist_guess = log(motion) / dt;
     }
+    bool twist_given = false;  // the robot's odometry says how the sensor moved across the sweep
     if (prior_sweep_motion && prior_sweep_motion->matrix().allFinite() && !fine.times.empty()) {
         const auto [lo, hi] = std::minmax_element(fine.times.begin(), fine.times.end());
-        if (*hi - *lo > 1e-3) twist_guess = log(*prior_sweep_motion) / (*hi - *lo);
+        if (*hi - *lo > 1e-3) {
+            twist_guess = log(*prior_sweep_motion) / (*hi - *lo);
+            twist_given = true;
+        }
     }
     const Pose3 predicted = pose_ * motion;
     // Gravity: the first "up" fixes it in the odometry frame (a loaded map's frame is not known)
@@ -150,10 +154,11 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     }
     started_ = true;
 
-    // Register pose and in-sweep twist; if the guess was poor, retry wide from the guess and
-    // from "no motion", then tighten again
+    // Register pose and in-sweep twist (the twist only when no odometry gave it: see
+    // SweepIcpConfig::solve_twist); if the guess was poor, retry wide from the guess and from
+    // "no motion", then tighten again
     SweepIcpConfig icp_cfg = config_.sweep_icp;
-    icp_cfg.solve_twist = icp_cfg.solve_twist && config_.deskew;
+    icp_cfg.solve_twist = icp_cfg.solve_twist && config_.deskew && !twist_given;
     const double sigma = threshold_.sigma();
     const double max_corr = 3.0 * sigma, kernel = sigma / 3.0;
     auto judged = [&](const SweepIcpResult& x) {

@@ -88,7 +88,8 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
     std::array<Motion, kBins + 1> table;
     VoxelHashMap::Neighbor nn;
     const bool solve = config.solve_twist;
-    for (int it = 0; it < config.max_iterations; ++it) {
+    const int iterations = solve ? std::max(config.max_iterations, config.twist_iterations) : config.max_iterations;
+    for (int it = 0; it < iterations; ++it) {
         poseTable(bins, T, twist, table);
         Mat12 H = Mat12::Zero(), H_floor = Mat12::Zero();
         Vec12 g = Vec12::Zero(), g_floor = Vec12::Zero();

@@ -16,8 +16,18 @@ struct SweepIcpConfig {
     double convergence = 5e-4;       // stop when the update is smaller (m, rad, m/s, rad/s scaled)
     double quality_distance = 0.1;   // m: a point closer than this to the map counts as matched
     int min_correspondences = 30;
-    bool solve_twist = false;        // true: also solve the in-sweep twist (experimental: less
-                                     // accurate than the constant-velocity deskew on the gait so far)
+    // Also solve the in-sweep twist. LiDAR alone the twist guess is the velocity between the
+    // last two sweeps, 0.1 s (a fifth of the 2 Hz gait) late: its pitch rate is off by up to
+    // ~20 deg/s, so the sweep's ends were deskewed ~1 deg wrong, and on the simulator's corridor
+    // (pitch told by the floor alone) that error grew into a +-1.5 deg, +-6 cm gait-rate wobble
+    // of the map. Bench, 60 s LiDAR alone, constant-velocity deskew -> solved twist: corridor
+    // ATE 0.044 -> 0.012 m, tilt RMS 1.14 -> 0.17 deg; A 0.027 -> 0.010, B 0.024 -> 0.009,
+    // C 0.020 -> 0.013 m. LidarOdometry turns it off when the robot's odometry gives the
+    // sweep's motion (better than the data: A 0.005 m with it, 0.007 solved).
+    bool solve_twist = true;
+    // Iterations when the twist is solved: the 12 unknowns converge slower, and cut short at 12
+    // (or 20) the corridor's pitch wobble came back after 24 (50) s (ATE 0.027, 0.023 m).
+    int twist_iterations = 30;
     double point_sigma = 0.02;       // m: expected residual of a good match
     double twist_sigma_t = 0.3;      // m/s: how far the in-sweep twist may stray from its guess
     double twist_sigma_r = 0.5;      // rad/s

@@ -1,11 +1,13 @@
 // LiDAR alone (no leg odometry, no IMU) through the in-place turns at the start of the
 // simulator's scene C (0 -> 46 degrees and back in place, gait vibration, 1 cm range noise):
 // the case that keeps LiDAR-alone accuracy short of the goals. Bounds are generous (about
-// twice what was measured), so they catch a regression, not noise.
+// twice what was measured), so they catch a regression, not noise. And along the simulator's
+// corridor (FR-079), where only the floor tells pitch.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/slam/lidar_odometry.hpp"
@@ -22,6 +24,8 @@ struct Accuracy {
     int not_ok = 0;
 };
 
+Accuracy runOn(sim::SimSequence& sequence, const std::vector<PointCloud>& sweeps, const OdometryConfig& cfg);
+
 class LidarOnlyTurn : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
@@ -36,38 +40,40 @@ protected:
         sweeps_.clear();
     }
 
-    // Base poses relative to the first accepted sweep, against the truth the same way
-    static Accuracy run(const OdometryConfig& cfg) {
-        LidarOdometry odom(cfg);
-        const Pose3 E = sequence_->lidarExtrinsic();
-        odom.resetTo(E, true);
-        Accuracy a;
-        double se = 0, tilt2 = 0;
-        int n = 0;
-        Pose3 gt0inv = Pose3::Identity();
-        for (const auto& sweep : sweeps_) {
-            const OdometryResult r = odom.registerSweep(sweep);
-            if (!r.accepted && n == 0) continue;
-            if (r.state != TrackingState::Ok) ++a.not_ok;
-            if (n == 0) gt0inv = sequence_->gtBasePoseAt(r.stamp).inverse();
-            const Pose3 gt = gt0inv * sequence_->gtBasePoseAt(r.stamp), est = r.pose * E.inverse();
-            const double e = (est.translation() - gt.translation()).norm();
-            se += e * e;
-            ++n;
-            a.end_drift = e;
-            const Eigen::Matrix3d R = gt.linear().transpose() * est.linear();
-            a.max_yaw_error_deg = std::max(a.max_yaw_error_deg, std::abs(std::atan2(R(1, 0), R(0, 0))) * 57.2958);
-            const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
-            tilt2 += 0.5 * (roll * roll + pitch * pitch);
-        }
-        a.ate = n ? std::sqrt(se / n) : 1e9;
-        a.tilt_rms_deg = n ? std::sqrt(tilt2 / n) * 57.2958 : 1e9;
-        return a;
-    }
+    static Accuracy run(const OdometryConfig& cfg) { return runOn(*sequence_, sweeps_, cfg); }
 
     static sim::SimSequence* sequence_;
     static std::vector<PointCloud> sweeps_;
 };
+
+// Base poses relative to the first accepted sweep, against the truth the same way
+Accuracy runOn(sim::SimSequence& sequence, const std::vector<PointCloud>& sweeps, const OdometryConfig& cfg) {
+    LidarOdometry odom(cfg);
+    const Pose3 E = sequence.lidarExtrinsic();
+    odom.resetTo(E, true);
+    Accuracy a;
+    double se = 0, tilt2 = 0;
+    int n = 0;
+    Pose3 gt0inv = Pose3::Identity();
+    for (const auto& sweep : sweeps) {
+        const OdometryResult r = odom.registerSweep(sweep);
+        if (!r.accepted && n == 0) continue;
+        if (r.state != TrackingState::Ok) ++a.not_ok;
+        if (n == 0) gt0inv = sequence.gtBasePoseAt(r.stamp).inverse();
+        const Pose3 gt = gt0inv * sequence.gtBasePoseAt(r.stamp), est = r.pose * E.inverse();
+        const double e = (est.translation() - gt.translation()).norm();
+        se += e * e;
+        ++n;
+        a.end_drift = e;
+        const Eigen::Matrix3d R = gt.linear().transpose() * est.linear();
+        a.max_yaw_error_deg = std::max(a.max_yaw_error_deg, std::abs(std::atan2(R(1, 0), R(0, 0))) * 57.2958);
+        const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+        tilt2 += 0.5 * (roll * roll + pitch * pitch);
+    }
+    a.ate = n ? std::sqrt(se / n) : 1e9;
+    a.tilt_rms_deg = n ? std::sqrt(tilt2 / n) * 57.2958 : 1e9;
+    return a;
+}
 
 sim::SimSequence* LidarOnlyTurn::sequence_ = nullptr;
 std::vector<PointCloud> LidarOnlyTurn::sweeps_;
@@ -75,7 +81,8 @@ std::vector<PointCloud> LidarOnlyTurn::sweeps_;
 TEST_F(LidarOnlyTurn, in_place_turns_keep_the_lidar_alone_pose_within_bounds) {
     ASSERT_GT(sweeps_.size(), 150u);
     const Accuracy a = run(OdometryConfig{});
-    // Measured (default config): ATE 0.061 m, end drift 0.21 m
+    // Measured (default config): ATE 0.012 m, end drift 0.009 m (0.061 / 0.21 before the plane
+    // spread test, floor share and solved in-sweep twist)
     EXPECT_LT(a.ate, 0.12);
     EXPECT_LT(a.end_drift, 0.40);
     EXPECT_LT(a.max_yaw_error_deg, 5.0);
@@ -96,14 +103,43 @@ TEST_F(LidarOnlyTurn, lidar_alone_follows_the_gaits_roll_and_pitch) {
 }
 
 TEST_F(LidarOnlyTurn, neighbour_planes_cut_the_error_the_scan_rings_cause_in_the_turns) {
-    OdometryConfig with;
+    // With the constant-velocity deskew, where the rings' error shows (the solved in-sweep
+    // twist, the default, leaves none for them to cut: ATE 0.012 m with and without)
+    OdometryConfig with, base;
+    with.sweep_icp.solve_twist = base.sweep_icp.solve_twist = false;
     with.neighbour_planes = true;
-    const Accuracy a = run(with), base = run(OdometryConfig{});
-    // Measured: ATE 0.038 m, end drift 0.058 m (0.061 / 0.21 without)
+    const Accuracy a = run(with), b = run(base);
+    // Measured: ATE 0.014 m, end drift 0.020 m (0.019 / 0.030 without); before the plane
+    // spread test and floor share 0.038 / 0.058 (0.061 / 0.21 without)
     EXPECT_LT(a.ate, 0.08);
     EXPECT_LT(a.end_drift, 0.15);
-    EXPECT_LT(a.ate, base.ate);
-    EXPECT_LT(a.end_drift, base.end_drift);
+    EXPECT_LT(a.ate, b.ate);
+    EXPECT_LT(a.end_drift, b.end_drift);
+}
+
+// The simulator's corridor, LiDAR alone: walls on both sides, so only the floor tells pitch.
+// The gait pitches at 2 Hz (up to ~19 deg/s); the velocity between the last two sweeps is
+// 0.1 s late, and deskewing with it grew a gait-rate pitch wobble of the map (+-1.5 deg).
+TEST(LidarOnlyCorridor, solving_the_in_sweep_twist_follows_the_gaits_pitch_along_the_corridor) {
+    sim::SimSequenceConfig cfg;
+    cfg.max_duration_s = 60;  // the bench's window
+    sim::SimSequence sequence(sim::loadSceneShared("corridor"), cfg);
+    std::vector<PointCloud> sweeps;
+    while (auto s = sequence.next()) sweeps.push_back(std::move(s->sweep.cloud));
+    ASSERT_GT(sweeps.size(), 550u);
+    const Accuracy solved = runOn(sequence, sweeps, OdometryConfig{});
+    OdometryConfig constant_velocity;
+    constant_velocity.sweep_icp.solve_twist = false;
+    const Accuracy cv = runOn(sequence, sweeps, constant_velocity);
+    // Measured: solved twist ATE 0.012 m, tilt RMS 0.17 deg; constant-velocity deskew 0.044 m,
+    // 1.14 deg. Goal (#5): ATE <= 0.03 m LiDAR alone.
+    EXPECT_LT(solved.ate, 0.03);
+    EXPECT_LT(solved.tilt_rms_deg, 0.4);
+    EXPECT_LT(solved.ate, 0.7 * cv.ate);
+    EXPECT_LT(solved.tilt_rms_deg, 0.5 * cv.tilt_rms_deg);
+    EXPECT_LT(solved.not_ok, 10);
+    std::printf("corridor 60 s LiDAR alone: solved twist ATE %.4f m tilt %.2f deg; constant velocity %.4f m %.2f deg\n",
+                solved.ate, solved.tilt_rms_deg, cv.ate, cv.tilt_rms_deg);
 }
 
 }  // namespace
