@@ -220,8 +220,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
         std::string pos = "-";
         if (t.frame.pose)
             pos = fmt("%.1f", t.frame.pose->translation().x()) + ", " + fmt("%.1f", t.frame.pose->translation().y());
-        const std::string model = t.assessment ? (t.assessment->status == "failed" ? "failed" :
-                                  t.assessment->label + " (" + std::to_string(t.assessment->severity) + ")") : "-";
+        const std::string model = modelText(t);
         h += row({std::to_string(t.frame.index), htmlEscape(offsetText(frameOffset(s, t.frame))), pos,
                   "<span class=\"caption\">" + htmlEscape(t.caption ? t.caption->text : "") + "</span>",
                   htmlEscape(model), htmlEscape(t.override_ ? t.override_->label : ""), htmlEscape(effectiveLabel(t)),

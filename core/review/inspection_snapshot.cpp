@@ -56,6 +56,13 @@ std::string effectiveLabel(const FrameTrace& t) {
     return "";
 }
 
+std::string modelText(const FrameTrace& t) {
+    if (t.assessment)
+        return t.assessment->status == "failed" ? std::string("failed")
+                                                : t.assessment->label + " (" + std::to_string(t.assessment->severity) + ")";
+    return t.skip ? "skipped" : "-";
+}
+
 double frameOffset(const InspectionSnapshot& s, const FrameRecord& f) {
     if (s.frames.empty()) return 0;
     return f.stamp - s.frames.front().frame.stamp;

@@ -38,6 +38,9 @@ InspectionSnapshot loadSnapshot(const InspectionStore& store, const ProgressFn& 
 
 // The verdict that counts: the inspector's override when there is one, else the model's.
 std::string effectiveLabel(const FrameTrace& t);
+// The model's side of a frame for the reports' frame tables: "unsafe (4)", "failed",
+// "skipped" (the frame selection left it out as a near-duplicate) or "-" (not analysed).
+std::string modelText(const FrameTrace& t);
 // Seconds from the first frame's capture to this one's.
 double frameOffset(const InspectionSnapshot& s, const FrameRecord& f);
 // Trace labels as in the paper (section 7.1) and the trace panel: "B16-1" caption,

@@ -158,6 +158,7 @@ std::string exportJson(const InspectionSnapshot& s, const JsonExportOptions& opt
                                              {"who", t.override_->who},
                                              {"at_ns", t.override_->at.ns}}
                                       : Json(nullptr);
+        jf["skip"] = t.skip ? Json{{"reason", t.skip->reason}, {"at_ns", t.skip->at.ns}} : Json(nullptr);
         jf["verdict"] = effectiveLabel(t);
         frames.push_back(std::move(jf));
         if (progress && !progress(++done, static_cast<int>(s.frames.size()))) return {};

@@ -167,6 +167,8 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
                                {num<std::int64_t>(jo, "at_ns")}},
                               /*log_edit=*/false);
         }
+        if (has(jf, "skip"))
+            store.markSkipped(fid, str(jf["skip"], "reason"), Timestamp{num<std::int64_t>(jf["skip"], "at_ns")});
     }
 
     std::optional<Id> report_id;

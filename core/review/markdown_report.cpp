@@ -67,9 +67,7 @@ std::string exportMarkdown(const InspectionSnapshot& s) {
 
     m += "## Appendix: frames\n\n| Frame | Time | Model | Override | Verdict | Trace | Caption |\n|---|---|---|---|---|---|---|\n";
     for (const auto& t : s.frames) {
-        const std::string model = t.assessment ? (t.assessment->status == "failed" ? std::string("failed")
-                                                  : t.assessment->label + " (" + std::to_string(t.assessment->severity) + ")")
-                                               : "-";
+        const std::string model = modelText(t);
         m += "| " + std::to_string(t.frame.index) + " | " + esc(offsetText(frameOffset(s, t.frame))) + " | " + esc(model) +
              " | " + esc(t.override_ ? t.override_->label : "") + " | " + esc(effectiveLabel(t)) + " | " +
              esc(traceLabel(t, 3)) + " | " + esc(t.caption ? t.caption->text : "") + " |\n";

@@ -273,8 +273,7 @@ std::string exportPdf(const InspectionSnapshot& s, const ProgressFn& progress) {
         const std::string pos = t.frame.pose ? fixed(t.frame.pose->translation().x(), 1) + ", " +
                                                    fixed(t.frame.pose->translation().y(), 1)
                                              : "-";
-        const std::string model = t.assessment ? (t.assessment->status == "failed" ? std::string("failed") :
-                                  t.assessment->label + " (" + std::to_string(t.assessment->severity) + ")") : "-";
+        const std::string model = modelText(t);
         rows.push_back({std::to_string(t.frame.index), offsetText(frameOffset(s, t.frame)), pos, model,
                         t.override_ ? t.override_->label : "", effectiveLabel(t), traceLabel(t, 3),
                         t.caption ? t.caption->text : ""});

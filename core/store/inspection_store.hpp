@@ -77,8 +77,9 @@ public:
 
     // Frames the frame selection skipped: not analysed, nearly the same image and place as the
     // frame before. An assessment of the frame (a later run) wins over its skip. An inspection
-    // of schema 3 opened read-only has none (the table came with schema 4).
-    void markSkipped(Id frame_id, const std::string& reason);
+    // of schema 3 opened read-only has none (the table came with schema 4). `at` defaults to now
+    // (a JSON import passes the skip's own time).
+    void markSkipped(Id frame_id, const std::string& reason, std::optional<Timestamp> at = std::nullopt);
     std::optional<FrameSkip> skip(Id frame_id) const;
     std::vector<FrameSkip> skips() const;   // frame order
 

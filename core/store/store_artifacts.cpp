@@ -207,10 +207,10 @@ namespace {
 constexpr int kSkipsSince = 4;  // schema version that added frame_skips
 }
 
-void InspectionStore::markSkipped(Id frame_id, const std::string& reason) {
+void InspectionStore::markSkipped(Id frame_id, const std::string& reason, std::optional<Timestamp> at) {
     sql::Stmt(db_, "INSERT INTO frame_skips (frame_id, reason, at_ns) VALUES (?, ?, ?) "
                    "ON CONFLICT(frame_id) DO UPDATE SET reason = excluded.reason, at_ns = excluded.at_ns")
-        .bind(1, frame_id).bind(2, reason).bind(3, wallNow().ns).run();
+        .bind(1, frame_id).bind(2, reason).bind(3, at.value_or(wallNow()).ns).run();
 }
 
 std::optional<FrameSkip> InspectionStore::skip(Id frame_id) const {

@@ -5,6 +5,7 @@
 #include "core/review/exporter.hpp"
 #include "core/review/json_export.hpp"
 #include "core/review/json_import.hpp"
+#include "core/review/report_exporters.hpp"
 #include "core/review/review_session.hpp"
 #include "review_fixture.hpp"
 
@@ -78,6 +79,47 @@ TEST(JsonRoundTrip, the_export_holds_the_whole_trace) {
     EXPECT_EQ(j["findings"][0]["frames"], nlohmann::json::array({1, 2, 3}));
     EXPECT_FALSE(j["audit_log"].empty());
     EXPECT_EQ(j["model_calls"].back()["stage"], "B4");
+}
+
+// A frame the frame selection left out (a near-duplicate) keeps its skip through export and
+// import: without it a re-imported inspection shows the frame as still waiting for analysis.
+TEST(JsonRoundTrip, a_skipped_frame_stays_skipped_through_export_and_import) {
+    TempDir a("rt-skip-a"), b("rt-skip-b");
+    auto s = makeSample(a.path());
+    FrameRecord f;
+    f.index = 6;
+    f.stamp = Timestamp::fromSeconds(25.5);
+    f.width = 160;
+    f.height = 120;
+    f.source = "sim:A";
+    const Id skipped = s.store->addFrame(f, makeJpeg(160, 120, 6));
+    const std::string reason = "near-duplicate of frame 5 (image 0.99 alike, moved 0.02 m)";
+    s.store->markSkipped(skipped, reason, Timestamp{1'766'500'000'123'456'789});
+
+    const std::string first = exportOf(*s.store);
+    const auto j = nlohmann::json::parse(first);
+    ASSERT_EQ(j["frames"].size(), 7u);
+    EXPECT_TRUE(j["frames"][0]["skip"].is_null());
+    EXPECT_EQ(j["frames"][6]["skip"]["reason"], reason);
+    EXPECT_EQ(j["frames"][6]["skip"]["at_ns"], 1'766'500'000'123'456'789LL);
+    EXPECT_TRUE(j["frames"][6]["assessment"].is_null());
+
+    auto imported = importJson(first, b.path());
+    const auto frames = imported->frames();
+    ASSERT_EQ(frames.size(), 7u);
+    const auto back = imported->skip(frames[6].id);
+    ASSERT_TRUE(back.has_value()) << "the import lost the skip";
+    EXPECT_EQ(back->reason, reason);
+    EXPECT_EQ(back->at.ns, 1'766'500'000'123'456'789LL);
+    EXPECT_FALSE(imported->skip(frames[5].id).has_value());
+    EXPECT_TRUE(exportOf(*imported) == first) << "the second export differs from the first";
+
+    // The reports' frame tables say so too, instead of "-" (not analysed).
+    const std::string md = exportMarkdown(loadSnapshot(*imported));
+    const auto row = md.find("\n| 6 | ", md.find("## Appendix: frames"));
+    ASSERT_NE(row, std::string::npos) << md;
+    const std::string line = md.substr(row + 1, md.find('\n', row + 1) - row - 1);
+    EXPECT_NE(line.find("| skipped |"), std::string::npos) << line;
 }
 
 TEST(JsonImport, refuses_a_newer_schema_and_leaves_nothing_behind) {
