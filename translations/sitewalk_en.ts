@@ -1097,6 +1097,10 @@ Ollama: %5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Embedding regulations %v/%m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Hybrid retrieval is ready: the regulations were embedded in %1 s.</source>
         <translation type="unfinished"></translation>
     </message>

@@ -1101,6 +1101,10 @@ Ollama: %8</translation>
         <translation>Preparando normas…</translation>
     </message>
     <message>
+        <source>Embedding regulations %v/%m</source>
+        <translation>Preparando normas %v/%m</translation>
+    </message>
+    <message>
         <source>Hybrid retrieval is ready: the regulations were embedded in %1 s.</source>
         <translation>La búsqueda híbrida está lista: los embeddings de las normas se calcularon en %1 s.</translation>
     </message>

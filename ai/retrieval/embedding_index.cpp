@@ -18,13 +18,16 @@ static void normalise(std::vector<float>& v) {
         for (float& x : v) x = static_cast<float>(x / n);
 }
 
-EmbeddingIndex EmbeddingIndex::build(const Corpus& corpus, Embedder& embedder, int batch) {
+EmbeddingIndex EmbeddingIndex::build(const Corpus& corpus, Embedder& embedder, int batch,
+                                     const BuildProgress& progress) {
     EmbeddingIndex index(corpus);
     index.model_id_ = embedder.modelId();
     index.fingerprint_ = corpus.fingerprint();
     const auto& clauses = corpus.clauses();
     const std::size_t step = static_cast<std::size_t>(std::max(1, batch));
     std::size_t dim = 0;
+    const int total = static_cast<int>(clauses.size());
+    if (progress) progress(0, total);
     for (std::size_t i = 0; i < clauses.size(); i += step) {
         std::vector<std::string> texts;
         for (std::size_t j = i; j < std::min(clauses.size(), i + step); ++j)
@@ -40,6 +43,7 @@ EmbeddingIndex EmbeddingIndex::build(const Corpus& corpus, Embedder& embedder, i
             normalise(v);
             index.vectors_.push_back(std::move(v));
         }
+        if (progress) progress(static_cast<int>(index.vectors_.size()), total);
     }
     return index;
 }
@@ -66,13 +70,13 @@ bool EmbeddingIndex::tryLoad(const Corpus& corpus, const std::string& model_id, 
 }
 
 EmbeddingIndex EmbeddingIndex::loadOrBuild(const Corpus& corpus, Embedder& embedder, const fs::path& cache_file,
-                                           bool* rebuilt) {
+                                           bool* rebuilt, const BuildProgress& progress) {
     EmbeddingIndex cached(corpus);
     if (tryLoad(corpus, embedder.modelId(), cache_file, cached)) {
         if (rebuilt) *rebuilt = false;
         return cached;
     }
-    EmbeddingIndex fresh = build(corpus, embedder);
+    EmbeddingIndex fresh = build(corpus, embedder, 32, progress);
     fresh.save(cache_file);
     if (rebuilt) *rebuilt = true;
     return fresh;

@@ -3,6 +3,7 @@
 // keyed by the model id and the corpus fingerprint: a changed corpus or model rebuilds it.
 // Building calls the Embedder (blocking); searching is const and thread-safe.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,15 +18,20 @@ struct EmbeddingHit {
     double similarity = 0;  // cosine
 };
 
+// Clauses embedded so far and in all, called once before the first batch and after each.
+using BuildProgress = std::function<void(int done, int total)>;
+
 class EmbeddingIndex {
 public:
     // Embeds every clause's display text, `batch` texts per call.
-    static EmbeddingIndex build(const Corpus& corpus, Embedder& embedder, int batch = 32);
+    static EmbeddingIndex build(const Corpus& corpus, Embedder& embedder, int batch = 32,
+                                const BuildProgress& progress = {});
     // Loads `cache_file` when it matches corpus and model, else builds and saves it there.
-    // `rebuilt` (optional) tells which happened. Throws EmbedError if building fails.
+    // `rebuilt` (optional) tells which happened; `progress` is called only when it builds.
+    // Throws EmbedError if building fails.
     static EmbeddingIndex loadOrBuild(const Corpus& corpus, Embedder& embedder,
                                       const std::filesystem::path& cache_file,
-                                      bool* rebuilt = nullptr);
+                                      bool* rebuilt = nullptr, const BuildProgress& progress = {});
 
     // Writes the cache file atomically (temp file + rename).
     void save(const std::filesystem::path& cache_file) const;

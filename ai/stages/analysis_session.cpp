@@ -28,9 +28,10 @@ AnalysisSession::AnalysisSession(core::InspectionStore& store, SessionOptions op
             if (!check.missing.empty())
                 throw retrieval::EmbedError("the embedding model " + model + " is not installed in Ollama");
             dense_ = std::make_unique<retrieval::EmbeddingIndex>(
-                options.embedding_cache.empty() ? retrieval::EmbeddingIndex::build(*corpus_, *embedder_)
-                                                : retrieval::EmbeddingIndex::loadOrBuild(*corpus_, *embedder_,
-                                                                                          options.embedding_cache));
+                options.embedding_cache.empty()
+                    ? retrieval::EmbeddingIndex::build(*corpus_, *embedder_, 32, options.embedding_progress)
+                    : retrieval::EmbeddingIndex::loadOrBuild(*corpus_, *embedder_, options.embedding_cache, nullptr,
+                                                             options.embedding_progress));
         } catch (const std::exception& e) {
             dense_.reset();
             const QString m = QString::fromStdString(model);

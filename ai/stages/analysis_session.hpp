@@ -39,6 +39,9 @@ struct SessionOptions {
     std::string retrieval_mode = "bm25";
     std::string embedding_model = kDefaultEmbeddingModel;
     std::filesystem::path embedding_cache;  // empty: built each run, not cached
+    // Called on the session's thread while hybrid retrieval embeds the corpus (not when
+    // the cache is used): clauses done so far, and in all.
+    std::function<void(int done, int total)> embedding_progress;
 };
 
 struct SessionOutcome {

@@ -129,7 +129,10 @@ bool AiWorker::ensureSession() {
     clock.start();
     opening_ = true;
     try {
-        session_ = std::make_unique<ai::stages::AnalysisSession>(*store_, options_.session);
+        ai::stages::SessionOptions session_options = options_.session;
+        if (embeds_corpus)
+            session_options.embedding_progress = [this](int done, int total) { emit retrievalProgress(done, total); };
+        session_ = std::make_unique<ai::stages::AnalysisSession>(*store_, session_options);
         opening_ = false;
     } catch (const std::exception& e) {
         opening_ = false;

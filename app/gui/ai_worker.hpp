@@ -75,6 +75,8 @@ signals:
     // back to keywords, and problem() says why).
     void retrievalPreparing(const QString& embedding_model);
     void retrievalPrepared(bool hybrid, double seconds);
+    // While the regulations are embedded: clauses done so far, and in all.
+    void retrievalProgress(int done, int total);
     // True while frames wait because the analysis stopped (Ollama down, models missing).
     void stalledChanged(bool stalled, int waiting);
 

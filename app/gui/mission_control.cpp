@@ -67,8 +67,13 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
     connect(ai_, &AiWorker::retrievalPreparing, this, [this](const QString& model) {
         const QString details = tr("Preparing hybrid retrieval: the regulations are embedded with %1, once (later "
                                    "analyses reuse them); the frames wait meanwhile.").arg(model);
+        embedding_details_ = details;
         panels_.indicators->setQueueNote(tr("Embedding regulations…"), details);
         panels_.say(details);
+    });
+    connect(ai_, &AiWorker::retrievalProgress, this, [this](int done, int total) {
+        // %v and %m are the bar's own: clauses embedded so far, and in all.
+        panels_.indicators->setQueueNote(tr("Embedding regulations %v/%m"), embedding_details_, done, total);
     });
     connect(ai_, &AiWorker::retrievalPrepared, this, [this](bool hybrid, double seconds) {
         panels_.indicators->setQueueNote({});

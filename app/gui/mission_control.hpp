@@ -132,6 +132,7 @@ private:
     MissionProgress progress_;
     std::optional<core::nav::Mission> scene_route_;  // the simulator scene's route, as loaded
     QString inspection_dir_;
+    QString embedding_details_;  // the analysis bar's tooltip while the regulations are embedded
     int waiting_ = 0;
     core::nav::RouteRecorderConfig recorder_config_{1.0, 0.7854, 0.3};  // 1 m, 45° turns after 0.3 m
     core::nav::RouteRecorder recorder_;

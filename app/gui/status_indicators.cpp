@@ -108,17 +108,19 @@ void StatusIndicators::setQueue(int done, int total) {
     showQueue();
 }
 
-void StatusIndicators::setQueueNote(const QString& note, const QString& details) {
+void StatusIndicators::setQueueNote(const QString& note, const QString& details, int done, int total) {
     queue_note_ = note;
     queue_details_ = details;
+    note_done_ = done;
+    note_total_ = total;
     showQueue();
 }
 
 void StatusIndicators::showQueue() {
     const bool note = !queue_note_.isEmpty();
     queue_->setVisible(note || queue_total_ > 0);
-    queue_->setRange(0, std::max(1, queue_total_));
-    queue_->setValue(queue_done_);
+    queue_->setRange(0, std::max(1, note ? note_total_ : queue_total_));
+    queue_->setValue(note ? note_done_ : queue_done_);
     queue_->setFormat(note ? queue_note_ : tr("Analysis %v/%m"));
     queue_->setToolTip(note ? queue_details_ : QString());
 }

@@ -21,7 +21,9 @@ public:
     void setQueue(int done, int total);   // total 0 hides the bar
     // Words on the analysis bar instead of its count while the analysis prepares (e.g. hybrid
     // retrieval embedding the regulations), the long form in its tooltip; empty: the count again.
-    void setQueueNote(const QString& note, const QString& details = {});
+    // Words on the analysis bar instead of the count (e.g. while the regulations are embedded);
+    // with `total` > 0 the bar fills to done/total and the words may use %v and %m. Empty: the count.
+    void setQueueNote(const QString& note, const QString& details = {}, int done = 0, int total = 0);
     QString queueNote() const { return queue_note_; }
     void setJob(const QString& what, int percent);  // percent < 0 hides (import, export)
 
@@ -41,6 +43,7 @@ private:
     QProgressBar *queue_, *job_;
     void showQueue();
     QString link_text_, localization_text_, ollama_text_, job_text_, queue_note_, queue_details_;
+    int note_done_ = 0, note_total_ = 0;
     int queue_done_ = 0, queue_total_ = 0;
     bool link_ok_ = false, ollama_ok_ = false;
     double battery_percent_ = -1;

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <unistd.h>
 #include <functional>
+#include <utility>
+#include <vector>
 
 #include "ai/retrieval/retriever.hpp"
 
@@ -143,6 +145,34 @@ TEST(EmbeddingCache, is_rebuilt_when_the_model_changes_or_the_file_is_damaged) {
     fs::resize_file(file, fs::file_size(file) / 2);
     EmbeddingIndex::loadOrBuild(c, emb, file, &rebuilt);
     EXPECT_TRUE(rebuilt);
+}
+
+// The console shows "Embedding regulations 2/3" from these calls: one before the first batch,
+// one after each batch, ending at the corpus's size; none when the cache is used.
+TEST(EmbeddingIndex, building_reports_the_clauses_done_after_each_batch) {
+    const fs::path file = cacheFile("progress.bin");
+    fs::remove(file);
+    const Corpus c = corpus("\n(d) A ladder shall be secured.\n\n(e) Mess halls are kept clean.\n");
+    ConceptEmbedder emb;
+    std::vector<std::pair<int, int>> seen;
+    const auto record = [&](int done, int total) { seen.emplace_back(done, total); };
+    const auto built = EmbeddingIndex::build(c, emb, 2, record);
+    ASSERT_EQ(built.size(), 5u);
+    const std::vector<std::pair<int, int>> expected{{0, 5}, {2, 5}, {4, 5}, {5, 5}};
+    EXPECT_EQ(seen, expected);
+    EXPECT_EQ(emb.calls, 3);
+
+    seen.clear();
+    bool rebuilt = false;
+    EmbeddingIndex::loadOrBuild(c, emb, file, &rebuilt, record);
+    EXPECT_TRUE(rebuilt);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_EQ(seen.front(), std::make_pair(0, 5));
+    EXPECT_EQ(seen.back(), std::make_pair(5, 5));
+    seen.clear();
+    EmbeddingIndex::loadOrBuild(c, emb, file, &rebuilt, record);
+    EXPECT_FALSE(rebuilt);
+    EXPECT_TRUE(seen.empty()) << "a cached index is not built, so there is nothing to count";
 }
 
 TEST(EmbeddingIndex, vectors_of_differing_length_are_an_error) {

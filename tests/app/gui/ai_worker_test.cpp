@@ -3,6 +3,8 @@
 // down or a malformed reply loses no frame and a retry analyses them.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <QBuffer>
 #include <QComboBox>
 #include <QLineEdit>
@@ -378,6 +380,10 @@ TEST(AiWorker, the_first_hybrid_analysis_says_it_embeds_the_regulations_before_t
         EXPECT_GE(seconds, 0.0);
     });
     QObject::connect(&worker, &AiWorker::frameAnalysed, [&](const FrameVerdict&) { events.push_back("verdict"); });
+    // The count of clauses embedded, each with how many events came before it.
+    std::vector<std::tuple<int, int, std::size_t>> counts;
+    QObject::connect(&worker, &AiWorker::retrievalProgress,
+                     [&](int done, int total) { counts.emplace_back(done, total, events.size()); });
     worker.configure(o);
     worker.setRecording(true);
     worker.offerFrame(frame(2.0, 0), core::Pose3::Identity());
@@ -386,6 +392,19 @@ TEST(AiWorker, the_first_hybrid_analysis_says_it_embeds_the_regulations_before_t
     EXPECT_EQ(events[0], "preparing nomic-embed-text");
     EXPECT_EQ(events[1], "ready");
     EXPECT_EQ(events[2], "verdict");
+    // Between "preparing" and "ready" it counts up to the whole corpus (hundreds of clauses).
+    ASSERT_GE(counts.size(), 3u);
+    const int corpus_size = std::get<1>(counts.front());
+    EXPECT_GT(corpus_size, 100);
+    EXPECT_EQ(std::get<0>(counts.front()), 0);
+    EXPECT_EQ(std::get<0>(counts.back()), corpus_size);
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        EXPECT_EQ(std::get<1>(counts[i]), corpus_size);
+        EXPECT_EQ(std::get<2>(counts[i]), 1u) << "count " << i << " came outside preparing..ready";
+        if (i > 0) {
+            EXPECT_GT(std::get<0>(counts[i]), std::get<0>(counts[i - 1]));
+        }
+    }
     worker.close();
 
     // The index is cached now: the next inspection starts without that wait, and without the words.
@@ -394,6 +413,7 @@ TEST(AiWorker, the_first_hybrid_analysis_says_it_embeds_the_regulations_before_t
     AiWorker again;
     QObject::connect(&again, &AiWorker::retrievalPreparing, [&](const QString&) { events.push_back("preparing"); });
     QObject::connect(&again, &AiWorker::frameAnalysed, [&](const FrameVerdict&) { events.push_back("verdict"); });
+    QObject::connect(&again, &AiWorker::retrievalProgress, [&](int, int) { events.push_back("count"); });
     again.configure(o);
     again.setRecording(true);
     again.offerFrame(frame(2.0, 1), core::Pose3::Identity());

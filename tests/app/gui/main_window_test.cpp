@@ -523,6 +523,12 @@ TEST(MainWindow, the_analysis_bar_says_when_the_regulations_are_being_embedded) 
     EXPECT_TRUE(bar->toolTip().contains("embedded with nomic-embed-text, once")) << bar->toolTip().toStdString();
     ASSERT_FALSE(said.isEmpty());
     EXPECT_TRUE(said.last().at(0).toString().contains("Preparing hybrid retrieval"));
+    // Then it counts the clauses, filling the bar, and keeps the sentence in the tooltip.
+    emit ai->retrievalProgress(64, 412);
+    ASSERT_TRUE(test::waitFor([&] { return bar->text() == "Embedding regulations 64/412"; }, 3000)) << bar->text().toStdString();
+    EXPECT_EQ(bar->value(), 64);
+    EXPECT_EQ(bar->maximum(), 412);
+    EXPECT_TRUE(bar->toolTip().contains("embedded with nomic-embed-text, once")) << bar->toolTip().toStdString();
     emit ai->retrievalPrepared(true, 42.0);
     ASSERT_TRUE(test::waitFor([&] { return bar->text() == "Analysis 0/3"; }, 3000)) << bar->text().toStdString();
     EXPECT_TRUE(bar->toolTip().isEmpty());
@@ -537,6 +543,9 @@ TEST(MainWindow, the_analysis_bar_says_when_the_regulations_are_being_embedded) 
     ASSERT_TRUE(test::waitFor([&] { return bar->text() == QString::fromUtf8("Preparando normas…"); }, 3000))
         << bar->text().toStdString();
     EXPECT_TRUE(said.last().at(0).toString().contains(QString::fromUtf8("Preparando la búsqueda híbrida")));
+    emit ai->retrievalProgress(400, 412);
+    ASSERT_TRUE(test::waitFor([&] { return bar->text() == QString::fromUtf8("Preparando normas 400/412"); }, 3000))
+        << bar->text().toStdString();
     emit ai->retrievalPrepared(false, 1.0);  // fell back: problem() says why, no "ready"
     ASSERT_TRUE(test::waitFor([&] { return bar->text() == QString::fromUtf8("Análisis 0/3"); }, 3000));
     EXPECT_FALSE(said.last().at(0).toString().contains(QString::fromUtf8("lista")));
