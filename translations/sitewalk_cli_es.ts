@@ -735,9 +735,5 @@ Ajustes: %3</translation>
         <source>sitewalk-cli bench go2: --points takes 1-4000000.</source>
         <translation>sitewalk-cli bench go2: --points admite de 1 a 4000000.</translation>
     </message>
-    <message>
-        <source>Frame %1 was skipped as a near-duplicate, but that could not be saved: %2</source>
-        <translation>El fotograma %1 se saltó por casi repetido, pero no se pudo guardar: %2</translation>
-    </message>
 </context>
 </TS>

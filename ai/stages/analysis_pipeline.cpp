@@ -150,6 +150,15 @@ void AnalysisPipeline::startJob(std::shared_ptr<FrameJob> job) {
         std::string reason;
         if (filter_ && !filter_->keep(job->frame, job->image, &reason)) {
             ++stats_.frames_skipped;
+            // Stored, so a reopened or exported inspection tells a skipped near-duplicate from
+            // a frame still waiting. Losing the note loses no analysis: go on.
+            try {
+                store_.markSkipped(job->frame.id, reason);
+            } catch (const std::exception& e) {
+                emit message(QStringLiteral("Frame %1 was skipped as a near-duplicate, but that could not be saved: %2")
+                                 .arg(job->frame.id)
+                                 .arg(QString::fromUtf8(e.what())));
+            }
             emit frameSkipped(job->frame.id, QString::fromStdString(reason));
             endJob(job);
             return;

@@ -54,7 +54,7 @@ public slots:
 
 signals:
     void stageStarted(qint64 frame_id, const QString& stage);
-    void frameSkipped(qint64 frame_id, const QString& reason);
+    void frameSkipped(qint64 frame_id, const QString& reason);  // already stored (markSkipped)
     void frameDone(qint64 frame_id, const QString& status, const QString& label, int severity);
     void progress(int done, int total);
     void reportReady(qint64 report_id);

@@ -2,28 +2,11 @@
 #include "app/cli/cli_text.hpp"
 
 #include <QCoreApplication>
-#include <cstdio>
-#include <exception>
 
 #include "ai/ollama/ollama_config.hpp"
 
 namespace sitewalk::cli {
 
-
-void recordSkippedFrames(ai::stages::AnalysisSession& session, core::InspectionStore& store) {
-    QObject::connect(&session.pipeline(), &ai::stages::AnalysisPipeline::frameSkipped, &session.pipeline(),
-                     [&store](qint64 frame_id, const QString& why) {
-                         try {
-                             store.markSkipped(frame_id, why.toStdString());
-                         } catch (const std::exception& e) {
-                             std::fprintf(stderr, "%s\n",
-                                          qPrintable(tr("Frame %1 was skipped as a near-duplicate, but that "
-                                                        "could not be saved: %2")
-                                                         .arg(frame_id)
-                                                         .arg(QString::fromUtf8(e.what()))));
-                         }
-                     });
-}
 
 void addAnalysisOptions(QCommandLineParser& p) {
     p.addOption({"endpoint", tr("The Ollama server (default http://127.0.0.1:11434)."), "URL", "http://127.0.0.1:11434"});

@@ -81,7 +81,6 @@ int runAnalyze(const QStringList& args) {
                         .arg(result.frames_written));
         }
         ai::stages::AnalysisSession session(*store, options);
-        recordSkippedFrames(session, *store);
         const auto outcome = session.runAll(say);
         say(outcome.message);
         const auto s = outcome.stats;

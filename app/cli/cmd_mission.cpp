@@ -175,7 +175,6 @@ int runMission(const QStringList& args) {
                 return 2;
             }
             analysis = std::make_unique<ai::stages::AnalysisSession>(*store, options);
-            recordSkippedFrames(*analysis, *store);
             analysis->start([json](const QString& line) {
                 if (!json) std::printf("  AI %s\n", qPrintable(line));
             });

@@ -167,14 +167,8 @@ bool AiWorker::ensureSession() {
     connect(&p, &ai::stages::AnalysisPipeline::frameSkipped, session_context_.get(),
             [this](qint64 id, const QString& why) {
         skipped_.insert(id);
-        // Stored, so a reopened inspection still tells a skipped near-duplicate from a frame
-        // still waiting (the timeline shows it live from the verdict below either way).
+        // The pipeline has stored the skip (a reopened inspection shows it); the timeline shows it now.
         std::optional<core::FrameSkip> skip = core::FrameSkip{id, why.toStdString(), core::wallNow()};
-        try {
-            store_->markSkipped(id, skip->reason);
-        } catch (const std::exception& e) {
-            qCWarning(lcAiWorker) << "frame" << id << "skipped, but the skip could not be stored:" << e.what();
-        }
         if (const auto frame = store_->frame(id))
             emit frameAnalysed(verdictFor(*frame, t0_, std::nullopt, store_->override_(id), skip));
         emitQueue();

@@ -130,6 +130,13 @@ TEST_F(PipelineTest, frames_the_filter_rejects_are_not_sent_to_the_model) {
     EXPECT_EQ(server_->chatCount("[template b1_caption"), 2);
     EXPECT_EQ(last_stats_.frames_skipped, 2);
     EXPECT_EQ(store_->latestAssessments().size(), 2u);
+    // The skips are stored with the filter's reason, for a reopened or exported inspection.
+    const auto skips = store_->skips();
+    ASSERT_EQ(skips.size(), 2u);
+    const auto frames = store_->frames();
+    EXPECT_EQ(skips[0].frame_id, frames[1].id);
+    EXPECT_EQ(skips[1].frame_id, frames[3].id);
+    EXPECT_EQ(skips[0].reason, "duplicate");
 }
 
 TEST_F(PipelineTest, the_checklist_and_log_formats_use_their_own_templates) {
