@@ -182,6 +182,35 @@ TEST(MainWindow, saves_its_layout_on_close) {
     EXPECT_FALSE(s.value("window/state").toByteArray().isEmpty());
 }
 
+// The layout saved on close comes back at the next start (a panel the inspector closed stays
+// closed), and View > Reset layout brings the default back.
+TEST(MainWindow, restores_the_saved_layout_at_the_next_start_and_resets_it) {
+    test::app();
+    {
+        MainWindow w(quietServices());
+        w.show();
+        QDockWidget* trace = w.findChild<QDockWidget*>("traceDock");
+        ASSERT_NE(trace, nullptr);
+        ASSERT_FALSE(trace->isHidden());
+        trace->close();
+        ASSERT_TRUE(trace->isHidden());
+        w.close();
+    }
+    MainWindow w(quietServices());
+    w.show();
+    QDockWidget* trace = w.findChild<QDockWidget*>("traceDock");
+    ASSERT_NE(trace, nullptr);
+    EXPECT_TRUE(trace->isHidden()) << "the closed panel came back: the saved layout was not restored";
+    EXPECT_FALSE(w.findChild<QDockWidget*>("cameraDock")->isHidden());
+    QAction* reset = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text() == "&Reset layout") reset = a;
+    ASSERT_NE(reset, nullptr);
+    reset->trigger();
+    EXPECT_FALSE(trace->isHidden()) << "Reset layout did not bring the trace panel back";
+    w.close();
+}
+
 TEST(MainWindow, live_robot_fills_status_map_and_camera_and_space_stops_it) {
     test::app();
     test::FakeRobotLink* link = nullptr;
