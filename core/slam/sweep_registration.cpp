@@ -158,8 +158,17 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
         if (info_floor > 0 && config.floor_share < 1)
             floor_gain = std::clamp(config.floor_share / (1.0 - config.floor_share) * info_rest / info_floor, 1.0,
                                     std::max(1.0, config.floor_max_gain));
-        H += floor_gain * H_floor;
-        g += floor_gain * g_floor;
+        // The extra weight goes only to what a floor tells: z, roll and pitch (and their rates).
+        // Scaled whole, the floor rows' terms in x, y and yaw (a fitted normal is never exactly
+        // vertical) were scaled up to floor_max_gain times too, and at floor_share 0.5 the
+        // synthetic corridor's map drifted along its weak axis (relocalization 2.9 m off).
+        constexpr std::array<int, 6> kFloorTold{2, 3, 4, 8, 9, 10};
+        H += H_floor;
+        g += g_floor;
+        for (const int a : kFloorTold) {
+            g(a) += (floor_gain - 1.0) * g_floor(a);
+            for (const int b : kFloorTold) H(a, b) += (floor_gain - 1.0) * H_floor(a, b);
+        }
         // Priors: the pose stays near the guess when the scene cannot tell, the twist near its guess
         Vec12 dev;
         dev << log(T * initial.inverse()), twist - twist_guess;

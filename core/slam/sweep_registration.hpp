@@ -36,13 +36,16 @@ struct SweepIcpConfig {
     bool wide = false;               // search 27 voxels per point (recovery from a poor guess; slower)
     double horizontal_normal_z = 0.9;  // |n.z| above: a floor/ceiling match (constrains z, roll, pitch only)
     // Floor matches (planar, horizontal, floor_below or more under the sensor) carry at least this
-    // share of the roll/pitch information (their rows weighted up, at most floor_max_gain times).
-    // LiDAR alone the walls' many matches hold roll/pitch where the map's earlier sweeps had it:
-    // the floor is what the gait's tilt shows against (bench, 60 s LiDAR alone, with the plane
-    // spread test: B ATE 0.23 -> 0.024 m, C 0.35 -> 0.020 m, tilt error RMS 1.7 -> 0.5-0.6 deg).
-    // 0.5 did as well on the simulator but drifts the synthetic corridor's map (4 Hz gait pitch)
-    // past the relocalization test's bound (0.63 m > 0.4). 0: the floor counts as any match.
-    double floor_share = 0.3;
+    // share of the roll/pitch information (their z, roll and pitch terms weighted up, at most
+    // floor_max_gain times). LiDAR alone the walls' many matches hold roll/pitch where the map's
+    // earlier sweeps had it: the floor is what the gait's tilt shows against (bench, 60 s LiDAR
+    // alone, with the plane spread test: B ATE 0.23 -> 0.024 m, C 0.35 -> 0.020 m, tilt error RMS
+    // 1.7 -> 0.5-0.6 deg). 0.5 rather than 0.3 (solved twist, 120 s of the simulator's corridor
+    // LiDAR alone): 0.3 loses pitch at 78 s (ATE 0.063 m, tilt 1.4 deg), 0.5 holds it (0.012 m,
+    // 0.12 deg). 0.5 needs the weight kept to z, roll and pitch (see alignSweep): weighting the
+    // floor rows whole drifted the synthetic corridor's map (relocalization test 2.9 m > 0.4).
+    // 0: the floor counts as any match.
+    double floor_share = 0.5;
     double floor_below = 0.35;       // m under the sensor (0.52 m high on the standing Go2)
     double floor_max_gain = 100.0;
 };

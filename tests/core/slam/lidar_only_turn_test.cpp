@@ -131,8 +131,9 @@ TEST(LidarOnlyCorridor, solving_the_in_sweep_twist_follows_the_gaits_pitch_along
     OdometryConfig constant_velocity;
     constant_velocity.sweep_icp.solve_twist = false;
     const Accuracy cv = runOn(sequence, sweeps, constant_velocity);
-    // Measured: solved twist ATE 0.012 m, tilt RMS 0.17 deg; constant-velocity deskew 0.044 m,
-    // 1.14 deg. Goal (#5): ATE <= 0.03 m LiDAR alone.
+    // Measured: solved twist ATE 0.008 m, tilt RMS 0.13 deg; constant-velocity deskew 0.022 m,
+    // 0.91 deg (0.012 / 0.17 and 0.044 / 1.14 at floor share 0.3). Goal (#5): ATE <= 0.03 m
+    // LiDAR alone.
     EXPECT_LT(solved.ate, 0.03);
     EXPECT_LT(solved.tilt_rms_deg, 0.4);
     EXPECT_LT(solved.ate, 0.7 * cv.ate);
@@ -140,6 +141,23 @@ TEST(LidarOnlyCorridor, solving_the_in_sweep_twist_follows_the_gaits_pitch_along
     EXPECT_LT(solved.not_ok, 10);
     std::printf("corridor 60 s LiDAR alone: solved twist ATE %.4f m tilt %.2f deg; constant velocity %.4f m %.2f deg\n",
                 solved.ate, solved.tilt_rms_deg, cv.ate, cv.tilt_rms_deg);
+}
+
+// Two minutes along the same corridor: at floor share 0.3 the estimate lost pitch at 78 s
+// (one poorly matched sweep grown into the map; ATE 0.063 m, tilt RMS 1.4 deg over 120 s).
+TEST(LidarOnlyCorridor, the_floor_holds_the_pitch_for_two_minutes) {
+    sim::SimSequenceConfig cfg;
+    cfg.max_duration_s = 120;
+    sim::SimSequence sequence(sim::loadSceneShared("corridor"), cfg);
+    std::vector<PointCloud> sweeps;
+    while (auto s = sequence.next()) sweeps.push_back(std::move(s->sweep.cloud));
+    ASSERT_GT(sweeps.size(), 1150u);
+    const Accuracy a = runOn(sequence, sweeps, OdometryConfig{});
+    // Measured: ATE 0.012 m, tilt RMS 0.12 deg
+    EXPECT_LT(a.ate, 0.03);
+    EXPECT_LT(a.tilt_rms_deg, 0.4);
+    EXPECT_LT(a.not_ok, 10);
+    std::printf("corridor 120 s LiDAR alone: ATE %.4f m tilt %.2f deg\n", a.ate, a.tilt_rms_deg);
 }
 
 }  // namespace
