@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <QLabel>
+#include <QStatusBar>
+#include <QTextDocumentFragment>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QRegularExpression>
@@ -154,7 +156,9 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
         return finished.count() > 0;
     }, route_ms)) << "the route did not finish: " << panel->statusText().toStdString();
     QStringList status;
-    for (const QLabel* l : w.indicators()->findChildren<QLabel*>()) status << l->text();
+    // The indicators' labels belong to the status bar (the indicators object only fills them).
+    for (const QLabel* l : w.statusBar()->findChildren<QLabel*>())
+        if (!l->text().isEmpty()) status << QTextDocumentFragment::fromHtml(l->text()).toPlainText();
     std::printf("[ mission ] %s; status bar: %s\n", qPrintable(panel->statusText()), qPrintable(status.join(" | ")));
     EXPECT_TRUE(finished.at(0).at(0).toBool()) << panel->statusText().toStdString();
     EXPECT_TRUE(panel->statusText().contains("Route complete")) << panel->statusText().toStdString();
