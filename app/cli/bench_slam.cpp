@@ -249,10 +249,10 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
         t.gt.push_back(gt);
         if (trace)
             std::fprintf(stderr,
-                         "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d rmse=%.3f ms=%6.1f %s guess_%s gt=(%.2f %.2f "
-                         "%.1f)%s%s\n",
+                         "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d rmse=%.3f ms=%6.1f map=%zu sigma=%.3f %s guess_%s "
+                         "gt=(%.2f %.2f %.1f)%s%s\n",
                          k, r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, r.correspondences,
-                         r.rmse, cost, errorText(est, gt).c_str(),
+                         r.rmse, cost, odom.map().pointCount(), odom.sigma(), errorText(est, gt).c_str(),
                          errorText(r.predicted * E.inverse(), gt).c_str(), gt.translation().x(),
                          gt.translation().y(), std::atan2(gt.linear()(1, 0), gt.linear()(0, 0)) * 57.3,
                          r.note.empty() ? "" : " ", r.note.c_str());

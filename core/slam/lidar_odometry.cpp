@@ -159,6 +159,10 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     // "no motion", then tighten again
     SweepIcpConfig icp_cfg = config_.sweep_icp;
     icp_cfg.solve_twist = icp_cfg.solve_twist && config_.deskew && !twist_given;
+    // The longer solve is for a tracked guess; after an untracked sweep or a gap (velocity
+    // forgotten) keep the shorter one
+    if (state_ != TrackingState::Ok || dt > config_.max_gap)
+        icp_cfg.twist_iterations = std::min(icp_cfg.twist_iterations, icp_cfg.recovery_twist_iterations);
     const double sigma = threshold_.sigma();
     const double max_corr = 3.0 * sigma, kernel = sigma / 3.0;
     auto judged = [&](const SweepIcpResult& x) {

@@ -26,8 +26,19 @@ struct SweepIcpConfig {
     // sweep's motion (better than the data: A 0.005 m with it, 0.007 solved).
     bool solve_twist = true;
     // Iterations when the twist is solved: the 12 unknowns converge slower, and cut short at 12
-    // (or 20) the corridor's pitch wobble came back after 24 (50) s (ATE 0.027, 0.023 m).
-    int twist_iterations = 30;
+    // (or 20) the corridor's pitch wobble came back after 24 (50) s (ATE 0.027, 0.023 m). 60, not
+    // 30: along the simulator's corridor the sweeps needed more and more iterations as the map
+    // grew (10 at the start, the 30 cap from ~75 s on), and stopped at 30 they kept part of the
+    // constant-velocity guess's gait pitch error (+-2-3 deg). From ~175 s (the corridor's end,
+    // the 180 deg turn) one sweep in five kept -1.5..-2.9 deg, after the turn +5 deg / +0.2 m, was
+    // grown into the map (fitness 0.75-0.9), and the map broke (pitch 18-22 deg at 230-240 s).
+    // Whole route (240 s) LiDAR alone, odometry only: ATE 0.081 -> 0.020 m, tilt RMS 3.2 -> 0.11
+    // deg, median 7.3 -> 6.0 ms (converged sweeps stop earlier); with loop closure 0.084 -> 0.021 m.
+    int twist_iterations = 60;
+    // LidarOdometry's cap when the previous sweep was not tracked (lost, degraded, a gap): from a
+    // stale guess the longer solve slid further (SlamBadInput frozen-sensor test: 0.17 m > 0.12
+    // at 60, passes at 30)
+    int recovery_twist_iterations = 30;
     double point_sigma = 0.02;       // m: expected residual of a good match
     double twist_sigma_t = 0.3;      // m/s: how far the in-sweep twist may stray from its guess
     double twist_sigma_r = 0.5;      // rad/s

@@ -160,5 +160,23 @@ TEST(LidarOnlyCorridor, the_floor_holds_the_pitch_for_two_minutes) {
     std::printf("corridor 120 s LiDAR alone: ATE %.4f m tilt %.2f deg\n", a.ate, a.tilt_rms_deg);
 }
 
+// The whole route (out 30 m, the 180 deg turn, back): stopped at 30 iterations the sweeps kept
+// part of the gait's pitch error from ~175 s on, and after the turn sweeps 5 deg / 0.2 m off grew
+// into the map (ATE 0.081 m, tilt RMS 3.2 deg; pitch 18-22 deg at 230-240 s).
+TEST(LidarOnlyCorridor, the_whole_route_and_its_180_degree_turn_keep_the_pitch) {
+    sim::SimSequenceConfig cfg;
+    cfg.max_duration_s = 240;  // the bench's default
+    sim::SimSequence sequence(sim::loadSceneShared("corridor"), cfg);
+    std::vector<PointCloud> sweeps;
+    while (auto s = sequence.next()) sweeps.push_back(std::move(s->sweep.cloud));
+    ASSERT_GT(sweeps.size(), 2350u);
+    const Accuracy a = runOn(sequence, sweeps, OdometryConfig{});
+    // Measured: ATE 0.020 m, tilt RMS 0.11 deg (twist_iterations 30: 0.081 m, 3.2 deg)
+    EXPECT_LT(a.ate, 0.03);
+    EXPECT_LT(a.tilt_rms_deg, 0.4);
+    EXPECT_LT(a.not_ok, 10);
+    std::printf("corridor 240 s LiDAR alone: ATE %.4f m tilt %.2f deg\n", a.ate, a.tilt_rms_deg);
+}
+
 }  // namespace
 }  // namespace sitewalk::core::slam
