@@ -118,20 +118,23 @@ bool AiWorker::ensureSession() {
     if (opening_) return false;  // being built further up the stack (see store())
     session_context_.reset();
     session_.reset();
-    // Without its cache, hybrid retrieval embeds every regulation clause before the first frame.
-    std::error_code ec;
-    const auto& cache = options_.session.embedding_cache;
-    const bool embeds_corpus = options_.session.retrieval_mode == "hybrid" &&
-                               (cache.empty() || !std::filesystem::is_regular_file(cache, ec) ||
-                                std::filesystem::file_size(cache, ec) == 0);
-    if (embeds_corpus) emit retrievalPreparing(QString::fromStdString(options_.session.embedding_model));
+    // Without a cache that fits (none yet, or one of another model or corpus), hybrid retrieval
+    // embeds every regulation clause before the first frame. The index says so with its first
+    // count; it alone knows whether its cache fits.
+    bool embeds_corpus = false;
     QElapsedTimer clock;
     clock.start();
     opening_ = true;
     try {
         ai::stages::SessionOptions session_options = options_.session;
-        if (embeds_corpus)
-            session_options.embedding_progress = [this](int done, int total) { emit retrievalProgress(done, total); };
+        if (session_options.retrieval_mode == "hybrid")
+            session_options.embedding_progress = [this, &embeds_corpus](int done, int total) {
+                if (!embeds_corpus) {
+                    embeds_corpus = true;
+                    emit retrievalPreparing(QString::fromStdString(options_.session.embedding_model));
+                }
+                emit retrievalProgress(done, total);
+            };
         session_ = std::make_unique<ai::stages::AnalysisSession>(*store_, session_options);
         opening_ = false;
     } catch (const std::exception& e) {

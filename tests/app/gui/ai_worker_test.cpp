@@ -422,6 +422,54 @@ TEST(AiWorker, the_first_hybrid_analysis_says_it_embeds_the_regulations_before_t
     again.close();
 }
 
+// A cache of another embedding model does not fit: choosing a new model in Settings embeds the
+// regulations again, and the user is told and shown the count then too (the console once
+// judged by the cache file's existence and waited in silence).
+TEST(AiWorker, a_new_embedding_model_embeds_the_regulations_again_and_says_so) {
+    gui::test::app();
+    auto script = sitewalk::test::FakeScript::defaults();
+    script.models.push_back({"mxbai-embed-large:latest", "sha256:468836162de7", 512});
+    sitewalk::test::FakeOllamaServer server(script);
+    ASSERT_TRUE(server.listen());
+    QTemporaryDir tmp;
+    AppSettings s;
+    s.ollama_endpoint = server.url();
+    AiWorkerOptions o = analysisWorkerOptions(s, StartChoice{}, tmp.path());
+    o.session.embedding_cache = tmp.filePath("embeddings.bin").toStdString();
+    o.session.ollama.max_retries = 0;
+    {
+        AiWorker first;  // builds the cache with nomic-embed-text
+        int verdicts = 0;
+        QObject::connect(&first, &AiWorker::frameAnalysed, [&](const FrameVerdict&) { ++verdicts; });
+        first.configure(o);
+        first.setRecording(true);
+        first.offerFrame(frame(2.0, 0), core::Pose3::Identity());
+        ASSERT_TRUE(gui::test::waitFor([&] { return verdicts > 0; }, 30000));
+        first.close();
+    }
+    ASSERT_TRUE(std::filesystem::exists(o.session.embedding_cache));
+
+    o.session.embedding_model = "mxbai-embed-large:latest";
+    std::vector<QString> events;
+    int counts = 0;
+    AiWorker worker;
+    QObject::connect(&worker, &AiWorker::retrievalPreparing, [&](const QString& model) { events.push_back("preparing " + model); });
+    QObject::connect(&worker, &AiWorker::retrievalProgress, [&](int, int) { ++counts; });
+    QObject::connect(&worker, &AiWorker::retrievalPrepared, [&](bool hybrid, double) {
+        events.push_back(hybrid ? "ready" : "fell back");
+    });
+    QObject::connect(&worker, &AiWorker::frameAnalysed, [&](const FrameVerdict&) { events.push_back("verdict"); });
+    worker.configure(o);
+    worker.setRecording(true);
+    worker.offerFrame(frame(2.0, 1), core::Pose3::Identity());
+    ASSERT_TRUE(gui::test::waitFor([&] { return !events.empty() && events.back() == "verdict"; }, 30000));
+    ASSERT_GE(events.size(), 3u);
+    EXPECT_EQ(events[0], "preparing mxbai-embed-large:latest");
+    EXPECT_EQ(events[1], "ready");
+    EXPECT_GE(counts, 2);
+    worker.close();
+}
+
 // Building the first hybrid session embeds the regulations in a local event loop, so frames
 // keep arriving meanwhile. Each of them is analysed (before, the frames stored during the
 // build started a second session of their own and were lost with it: left pending), and the
