@@ -53,6 +53,7 @@ void LidarOdometry::resetTo(const Pose3& pose, bool clear_local_map) {
     state_ = TrackingState::Initializing;
     if (clear_local_map && !static_map_) {
         map_.clear();
+        trimmed_at_.reset();
         started_ = false;
     }
 }
@@ -230,7 +231,12 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     r.frame = deskewPoints(fine.points, fine.times, icp.twist);
     if (!static_map_ && fitness >= config_.grow_fitness) {
         map_.addPoints(transformed(r.frame, pose_));
-        map_.removeFarFrom(pose_.translation());
+        const Eigen::Vector3d at = pose_.translation();
+        if (!trimmed_at_ || (at - *trimmed_at_).norm() >= config_.trim_every ||
+            (config_.max_map_points > 0 && map_.pointCount() > config_.max_map_points)) {
+            map_.removeFarFrom(at);
+            trimmed_at_ = at;
+        }
     }
     return r;
 }

@@ -24,6 +24,10 @@ struct OdometryConfig {
     int max_points_per_voxel = 20;
     double map_radius = 30.0;        // m: local-map voxels farther from the sensor are dropped
     std::size_t max_map_points = 400000;  // local-map point budget (the farthest voxels go first)
+    // m: the local map is trimmed (map_radius) once the sensor moved this far since the last
+    // trim, and whenever it is over its point budget: the trim walks every voxel, and done
+    // every sweep it cost ~8 % of the odometry's time for voxels only a few cm past the radius
+    double trim_every = 1.0;
     // Map voxels that hold a single scan line take the plane of their 3x3x3 block. LiDAR alone
     // this stops the rings of earlier sweeps from pinning roll/pitch (bench B ATE 0.31 -> 0.16 m,
     // C -> 0.11 m) but lets the synthetic corridor's map drift along its axis (relocalization
@@ -115,6 +119,7 @@ private:
     TrackingState state_ = TrackingState::Initializing;
     int bad_in_row_ = 0;
     std::optional<Eigen::Vector3d> frame_up_;  // "up" in the odometry frame, from the first hint
+    std::optional<Eigen::Vector3d> trimmed_at_;  // sensor position at the last local-map trim
 };
 
 }  // namespace sitewalk::core::slam

@@ -32,16 +32,21 @@ IcpResult alignToMap(const Points& source, const VoxelHashMap& map, const Pose3&
     if (source.empty() || map.empty()) return result;
     const double max2 = max_distance * max_distance;
     const double k2 = kernel * kernel;
+    // Solved in a frame centred on the guess's position, so an update rotates about the sensor
+    // and its size (the convergence test) does not grow with the distance from the map origin
+    // (see alignSweep)
+    const Eigen::Vector3d centre = initial.translation();
     Pose3 T = initial;
+    T.translation() -= centre;
     VoxelHashMap::Neighbor nn;
     for (int it = 0; it < config.max_iterations; ++it) {
         Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
         Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
         int n = 0;
         for (const auto& p : source) {
-            const Eigen::Vector3d q = T * p;
-            if (!map.nearest(q, wide, nn) || nn.dist2 > max2) continue;
-            const Eigen::Vector3d r = q - nn.point;
+            const Eigen::Vector3d q = T * p;  // centred frame
+            if (!map.nearest(q + centre, wide, nn) || nn.dist2 > max2) continue;
+            const Eigen::Vector3d r = q + centre - nn.point;
             // Left perturbation: d(q)/d(rho, phi) = [I, -[q]x]
             Eigen::Matrix<double, 3, 6> J;
             J.leftCols<3>().setIdentity();
@@ -73,6 +78,7 @@ IcpResult alignToMap(const Points& source, const VoxelHashMap& map, const Pose3&
             break;
         }
     }
+    T.translation() += centre;
     const IcpResult score = scoreAlignment(source, map, T, config);
     result.pose = T;
     result.fitness = score.fitness;

@@ -10,6 +10,7 @@ namespace sitewalk::core::slam {
 namespace {
 
 constexpr int kBins = 128;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 // Poses at evenly spaced times across the sweep: exp() per point would cost more than ICP.
 struct TimeBins {
@@ -42,6 +43,48 @@ void poseTable(const TimeBins& bins, const Pose3& T, const Vector6d& twist, std:
         out[b] = {S.linear(), S.translation()};
     }
 }
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+    Eigen::Matrix3d m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+}
+
+// One time bin's share of the normal equations in the pose's 6 unknowns. A point's twist
+// Jacobian is its pose Jacobian moved into the sensor frame of its bin and scaled by the bin's
+// time, so rows are summed in 6 unknowns and expanded to the 12 (pose, twist) once per bin,
+// not as a 12x12 outer product per row (that was ~30 % of the odometry's time).
+struct BinNormal {
+    Matrix6d A;
+    Vector6d b;
+    bool used = false;
+
+    void start() {
+        if (used) return;
+        A.setZero();
+        b.setZero();
+        used = true;
+    }
+    // Point to plane: residual e along n
+    void addPlane(const Eigen::Vector3d& q, const Eigen::Vector3d& n, double e, double w) {
+        start();
+        Vector6d J;
+        J << n, q.cross(n);
+        A.noalias() += (w * J) * J.transpose();
+        b.noalias() += (w * e) * J;
+    }
+    // Point to point: residual r, one row per axis a with J = (e_a, q x e_a), summed in closed form
+    void addPoint(const Eigen::Vector3d& q, const Eigen::Vector3d& r, double w) {
+        start();
+        const Eigen::Matrix3d Q = skew(q);
+        A.topLeftCorner<3, 3>().diagonal().array() += w;
+        A.block<3, 3>(0, 3).noalias() += w * Q.transpose();
+        A.block<3, 3>(3, 0).noalias() += w * Q;
+        A.block<3, 3>(3, 3).noalias() += w * (q.squaredNorm() * Eigen::Matrix3d::Identity() - q * q.transpose());
+        b.head<3>() += w * r;
+        b.tail<3>() += w * q.cross(r);
+    }
+};
 
 double gemanMcClure(double e2, double k2) {
     const double s = k2 / (k2 + e2);
@@ -83,23 +126,35 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
         Eigen::Vector3d::Constant(s2 / (config.twist_sigma_t * config.twist_sigma_t)),
         Eigen::Vector3d::Constant(s2 / (config.twist_sigma_r * config.twist_sigma_r));
     const double half = 0.5 * bins.span;  // twist error -> displacement at the sweep's ends
-    Pose3 T = initial;
+    // The pose is solved in a frame centred on the guess's position, not on the map origin: the
+    // update rotates about the sensor. About the origin, a rotation of d rad moved a sensor r m
+    // away by r * d, so the translation part of each update (and the convergence test on it)
+    // grew with the distance travelled: along the simulator's corridor, LiDAR alone, 10
+    // iterations per sweep 1 m from the start, 25 at 10 m, 40 at 30 m, for the same pose
+    // error. The pose prior (pose_sigma_t) likewise now means metres at the sensor.
+    const Eigen::Vector3d centre = initial.translation();
+    Pose3 shift = Pose3::Identity();
+    shift.translation() = -centre;
+    const Pose3 initial_c = shift * initial;  // the guess in the centred frame
+    Pose3 T = initial_c;
     Vector6d twist = twist_guess;
     std::array<Motion, kBins + 1> table;
     VoxelHashMap::Neighbor nn;
+    std::array<BinNormal, kBins + 1> rest_bins, floor_bins;  // per time bin: floor matches and the rest
     const bool solve = config.solve_twist;
     const int iterations = solve ? std::max(config.max_iterations, config.twist_iterations) : config.max_iterations;
     for (int it = 0; it < iterations; ++it) {
         poseTable(bins, T, twist, table);
-        Mat12 H = Mat12::Zero(), H_floor = Mat12::Zero();
-        Vec12 g = Vec12::Zero(), g_floor = Vec12::Zero();
+        for (auto& b : rest_bins) b.used = false;
+        for (auto& b : floor_bins) b.used = false;
         int n = 0, matched = 0, matched_flat = 0;
         double sum2 = 0;
         for (std::size_t i = 0; i < points.size(); ++i) {
-            const Motion& S = table[bins.bin[i]];
-            const Eigen::Vector3d& p = points[i];
-            const Eigen::Vector3d q = S.R * p + S.t;
-            if (!(config.wide ? map.nearest(q, true, nn) : map.match(q, nn))) continue;
+            const std::uint8_t bin = bins.bin[i];
+            const Motion& S = table[bin];
+            const Eigen::Vector3d q = S.R * points[i] + S.t;  // centred frame
+            if (!(config.wide ? map.nearest(q + centre, true, nn) : map.match(q + centre, nn))) continue;
+            nn.point -= centre;
             if (config.wide && nn.planar) nn.dist2 = std::pow(nn.normal.dot(q - nn.point), 2);
             if (nn.dist2 > max2) continue;
             if (nn.dist2 < q2) {
@@ -110,39 +165,41 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
                               : nn.level && q.z() - T.translation().z() < -config.floor_below)
                     ++matched_flat;
             }
-            const double tau = solve ? bins.tau[bins.bin[i]] : 0.0;
             const double w = gemanMcClure(nn.dist2, k2);
             const bool floor_row = config.floor_share > 0 && nn.planar &&
                                    std::abs(nn.normal.z()) > config.horizontal_normal_z &&
                                    q.z() - T.translation().z() < -config.floor_below;
-            Mat12& HH = floor_row ? H_floor : H;
-            Vec12& gg = floor_row ? g_floor : g;
-            // One row per residual direction: n for a plane, each axis for a point (d(n.q)/d(pose,
-            // twist) with left pose perturbation and body twist; small fixed outer products only)
-            auto addRow = [&](const Eigen::Vector3d& nrm, double e) {
-                Vec12 J;
-                J.head<3>() = nrm;
-                J.segment<3>(3) = q.cross(nrm);
-                if (solve) {
-                    const Eigen::Vector3d m = S.R.transpose() * nrm;
-                    J.segment<3>(6) = tau * m;
-                    J.segment<3>(9) = tau * p.cross(m);
-                    HH.noalias() += (w * J) * J.transpose();
-                    gg.noalias() += (w * e) * J;
-                } else {
-                    const Vector6d J6 = J.head<6>();
-                    HH.topLeftCorner<6, 6>().noalias() += (w * J6) * J6.transpose();
-                    gg.head<6>().noalias() += (w * e) * J6;
-                }
-            };
-            if (nn.planar) {
-                addRow(nn.normal, nn.normal.dot(q - nn.point));
-            } else {
-                const Eigen::Vector3d r = q - nn.point;
-                for (int a = 0; a < 3; ++a) addRow(Eigen::Vector3d::Unit(a), r(a));
-            }
+            BinNormal& acc = (floor_row ? floor_bins : rest_bins)[solve ? bin : 0];
+            if (nn.planar)
+                acc.addPlane(q, nn.normal, nn.normal.dot(q - nn.point), w);
+            else
+                acc.addPoint(q, q - nn.point, w);
             ++n;
         }
+        // Expand to the 12 unknowns (left pose perturbation, body twist): the twist row of a
+        // point in bin k is tau_k * L_k times its pose row, L_k taking the map-frame (centred)
+        // Jacobian into the bin's sensor frame (m = R^T n, p x m = R^T (q x n - t x n))
+        Mat12 H = Mat12::Zero(), H_floor = Mat12::Zero();
+        Vec12 g = Vec12::Zero(), g_floor = Vec12::Zero();
+        auto expand = [&](const std::array<BinNormal, kBins + 1>& sums, Mat12& HH, Vec12& gg) {
+            for (std::size_t k = 0; k <= kBins; ++k) {
+                const BinNormal& s = sums[k];
+                if (!s.used) continue;
+                HH.topLeftCorner<6, 6>() += s.A;
+                gg.head<6>() += s.b;
+                if (!solve) continue;
+                const Eigen::Matrix3d Rt = bins.tau[k] * table[k].R.transpose();
+                Matrix6d B;
+                B << Rt, Eigen::Matrix3d::Zero(), -Rt * skew(table[k].t), Rt;
+                const Matrix6d BA = B * s.A;
+                HH.block<6, 6>(6, 0) += BA;
+                HH.block<6, 6>(0, 6) += BA.transpose();
+                HH.bottomRightCorner<6, 6>().noalias() += BA * B.transpose();
+                gg.tail<6>().noalias() += B * s.b;
+            }
+        };
+        expand(rest_bins, H, g);
+        expand(floor_bins, H_floor, g_floor);
         result.iterations = it + 1;
         result.correspondences = n;
         result.fitness = static_cast<double>(matched) / static_cast<double>(points.size());
@@ -171,7 +228,7 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
         }
         // Priors: the pose stays near the guess when the scene cannot tell, the twist near its guess
         Vec12 dev;
-        dev << log(T * initial.inverse()), twist - twist_guess;
+        dev << log(T * initial_c.inverse()), twist - twist_guess;
         // Gravity: residual R * up_sensor - up_map, d/d(rotation) = -[v]x (left perturbation);
         // weighted as a share of what the points say about roll and pitch
         if (gravity && gravity->share > 0 && gravity->share < 1) {
@@ -200,7 +257,7 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
             break;
         }
     }
-    result.pose = T;
+    result.pose = shift.inverse() * T;
     result.twist = twist;
     return result;
 }

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tsl/robin_set.h>
 
 namespace sitewalk::core::slam {
 
@@ -72,7 +71,14 @@ void VoxelHashMap::fitPlane(const Voxel& v, Bucket& b) const {
 
 void VoxelHashMap::addPoints(const Points& points) {
     const auto cap = static_cast<std::size_t>(std::max(1, config_.max_points_per_voxel));
-    tsl::robin_set<Voxel, VoxelHash> changed;
+    // Voxels whose statistics changed, each once (a flag in the bucket: a hash set of them
+    // cost as much as the insertion itself)
+    std::vector<Voxel> changed;
+    auto refit = [&](const Voxel& v, Bucket& b) {
+        if (b.dirty) return;
+        b.dirty = true;
+        changed.push_back(v);
+    };
     for (const auto& p : points) {
         const Voxel v = toVoxel(p, inv_size_);
         auto it = voxels_.find(v);
@@ -82,9 +88,10 @@ void VoxelHashMap::addPoints(const Points& points) {
             b.points.push_back(p);
             b.origin = p;
             b.samples = 1;
+            b.dirty = true;
             voxels_.emplace(v, std::move(b));
             ++points_;
-            changed.insert(v);
+            changed.push_back(v);
             continue;
         }
         Bucket& b = it.value();
@@ -96,7 +103,7 @@ void VoxelHashMap::addPoints(const Points& points) {
             // Refit while young, then each time the statistics grew by a quarter
             if (b.samples < 12 || b.samples >= b.fitted + std::max(4, b.fitted / 4) ||
                 b.samples == config_.max_plane_samples)
-                changed.insert(v);
+                refit(v, b);
         }
         if (b.points.size() >= cap) continue;
         bool crowded = false;
@@ -110,7 +117,11 @@ void VoxelHashMap::addPoints(const Points& points) {
             ++points_;
         }
     }
-    for (const Voxel& v : changed) fitPlane(v, voxels_.find(v).value());
+    for (const Voxel& v : changed) {
+        Bucket& b = voxels_.find(v).value();
+        b.dirty = false;
+        fitPlane(v, b);
+    }
 }
 
 void VoxelHashMap::removeFarFrom(const Eigen::Vector3d& origin) {

@@ -77,6 +77,7 @@ private:
         Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
         bool planar = false;
         bool level = false;
+        bool dirty = false;  // addPoints refits it at its end
     };
     void scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket, const Eigen::Vector3d*& best,
                     double& best2) const;
