@@ -147,7 +147,7 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
         poseTable(bins, T, twist, table);
         for (auto& b : rest_bins) b.used = false;
         for (auto& b : floor_bins) b.used = false;
-        int n = 0, matched = 0, matched_flat = 0;
+        int n = 0, matched = 0, matched_flat = 0, floor_rows = 0;
         double sum2 = 0;
         for (std::size_t i = 0; i < points.size(); ++i) {
             const std::uint8_t bin = bins.bin[i];
@@ -169,6 +169,7 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
             const bool floor_row = config.floor_share > 0 && nn.planar &&
                                    std::abs(nn.normal.z()) > config.horizontal_normal_z &&
                                    q.z() - T.translation().z() < -config.floor_below;
+            floor_rows += floor_row;
             BinNormal& acc = (floor_row ? floor_bins : rest_bins)[solve ? bin : 0];
             if (nn.planar)
                 acc.addPlane(q, nn.normal, nn.normal.dot(q - nn.point), w);
@@ -212,7 +213,7 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
         // Floor: at least floor_share of the roll/pitch information (see SweepIcpConfig)
         const double info_rest = H(3, 3) + H(4, 4), info_floor = H_floor(3, 3) + H_floor(4, 4);
         double floor_gain = 1.0;
-        if (info_floor > 0 && config.floor_share < 1)
+        if (info_floor > 0 && config.floor_share < 1 && floor_rows >= config.floor_min_matches)
             floor_gain = std::clamp(config.floor_share / (1.0 - config.floor_share) * info_rest / info_floor, 1.0,
                                     std::max(1.0, config.floor_max_gain));
         // The extra weight goes only to what a floor tells: z, roll and pitch (and their rates).

@@ -58,7 +58,18 @@ struct SweepIcpConfig {
     // 0: the floor counts as any match.
     double floor_share = 0.5;
     double floor_below = 0.35;       // m under the sensor (0.52 m high on the standing Go2)
-    double floor_max_gain = 100.0;
+    // At most this gain, and none with fewer floor matches than floor_min_matches (a few points
+    // below the sensor are no floor to hold the tilt by). 100 was too low: at the start of a walk
+    // the map is one standing view whose walls are single scan lines (matched point to point,
+    // 1600 of 2000 matches), and the ~90 floor matches stayed under their share at the cap. The
+    // first walking sweeps then kept the gait's roll (-0.8 deg), grew it into the map, and the
+    // whole route carried a 0.45 deg tilt (bench, scene A, 240 s LiDAR alone, odometry only:
+    // ATE 0.064 m, z -0.09 m at 15 m). Cap 100 -> 1e4 with the 20-match minimum, same bench:
+    // A 0.064 -> 0.037 m (tilt RMS 0.36 -> 0.23 deg), B 0.038 -> 0.020, C 0.008 -> 0.014,
+    // corridor 0.019 -> 0.017 m. (No cap and no minimum: A 0.031, B 0.027, C 0.016, corridor
+    // 0.017; the minimum is kept so a few points under the sensor never hold half the tilt.)
+    double floor_max_gain = 1e4;
+    int floor_min_matches = 20;
 };
 
 struct SweepIcpResult {

@@ -102,19 +102,44 @@ TEST_F(LidarOnlyTurn, lidar_alone_follows_the_gaits_roll_and_pitch) {
     EXPECT_LT(a.tilt_rms_deg, 0.7 * run(old).tilt_rms_deg);
 }
 
-TEST_F(LidarOnlyTurn, neighbour_planes_cut_the_error_the_scan_rings_cause_in_the_turns) {
-    // With the constant-velocity deskew, where the rings' error shows (the solved in-sweep
-    // twist, the default, leaves none for them to cut: ATE 0.012 m with and without)
+TEST_F(LidarOnlyTurn, neighbour_planes_stay_as_good_as_without_in_the_turns) {
+    // With the constant-velocity deskew, where the rings' error showed (the solved in-sweep
+    // twist, the default, leaves none). Neighbour planes used to cut it (ATE 0.014 m against
+    // 0.019, end drift 0.020 against 0.030); since the floor gets its whole roll/pitch share
+    // (SweepIcpConfig::floor_max_gain 100 -> 1e4) the rings no longer hold the tilt, and both
+    // runs reach it alone. Measured: 0.0118 m / 0.022 m with, 0.0114 / 0.021 without (at the cap
+    // of 100: 0.0119 / 0.021 and 0.0131 / 0.023, so the comparison is gone, not the option).
     OdometryConfig with, base;
     with.sweep_icp.solve_twist = base.sweep_icp.solve_twist = false;
     with.neighbour_planes = true;
     const Accuracy a = run(with), b = run(base);
-    // Measured: ATE 0.014 m, end drift 0.020 m (0.019 / 0.030 without); before the plane
-    // spread test and floor share 0.038 / 0.058 (0.061 / 0.21 without)
-    EXPECT_LT(a.ate, 0.08);
-    EXPECT_LT(a.end_drift, 0.15);
-    EXPECT_LT(a.ate, b.ate);
-    EXPECT_LT(a.end_drift, b.end_drift);
+    std::printf("constant-velocity deskew: neighbour planes ATE %.4f m, end drift %.4f m; without %.4f / %.4f\n", a.ate,
+                a.end_drift, b.ate, b.end_drift);
+    EXPECT_LT(b.ate, 0.016);
+    EXPECT_LT(b.end_drift, 0.03);
+    EXPECT_LT(a.ate, 0.016);
+    EXPECT_LT(a.end_drift, 0.03);
+}
+
+// Scene A, LiDAR alone, from the standing start into the walk. The map is then one standing
+// view: its walls are single scan lines, matched point to point (1600 of ~2000 matches), which
+// hold roll and pitch where that view had them. With the floor's extra weight capped at 100 the
+// ~90 floor matches stayed under their share, the first walking sweeps kept the gait's roll
+// (-0.8 deg at 2.2 s), grew it into the map, and the estimate carried a 0.45 deg tilt from
+// then on (over the bench's 240 s: ATE 0.064 m, z -0.09 m 15 m from the start).
+TEST(LidarOnlyWalkStart, the_first_walking_sweeps_do_not_tilt_the_map) {
+    sim::SimSequenceConfig cfg;
+    cfg.max_duration_s = 30;
+    sim::SimSequence sequence(sim::loadSceneShared("A"), cfg);
+    std::vector<PointCloud> sweeps;
+    while (auto s = sequence.next()) sweeps.push_back(std::move(s->sweep.cloud));
+    ASSERT_GT(sweeps.size(), 280u);
+    const Accuracy a = runOn(sequence, sweeps, OdometryConfig{});
+    std::printf("scene A 30 s LiDAR alone: ATE %.4f m tilt %.2f deg\n", a.ate, a.tilt_rms_deg);
+    // Measured: tilt RMS 0.23 deg, ATE 0.010 m (floor gain capped at 100: 0.36 deg, 0.013 m)
+    EXPECT_LT(a.tilt_rms_deg, 0.3);
+    EXPECT_LT(a.ate, 0.03);
+    EXPECT_LT(a.not_ok, 10);
 }
 
 // The simulator's corridor, LiDAR alone: walls on both sides, so only the floor tells pitch.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
 #include <iterator>
 #include <map>
 #include <unistd.h>
@@ -85,6 +86,8 @@ TEST_F(CorridorLocalization, a_teleported_robot_is_found_again_on_the_saved_map_
     ASSERT_TRUE(relocalized) << u.note;
     for (int k = 0; k < 10; ++k, t += 0.1) u = loc.processSweep(test::simulateSweep(scene_, teleported, t, ScanPattern{}, rng_));
     EXPECT_EQ(u.state, TrackingState::Ok) << u.note;
+    std::printf("found again: %.3f m from the saved map's place, %.3f m from the truth\n",
+                mapError(u, u.stamp.seconds() + jump), poseError(u, teleported));
     EXPECT_LT(mapError(u, u.stamp.seconds() + jump), 0.2);
     EXPECT_LT(poseError(u, teleported), 0.4);  // the map itself has drifted a little there
     // The loaded map is the saved one, in memory and on disk
