@@ -342,6 +342,39 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotr
     return j;
 }
 
+// The same route with a front end that drifts: our odometry no longer drifts on the simulator
+// (end drift a few mm over the corridor's 89 m), so the run above cannot show what the loops
+// correct. This one uses the front end as it was before the floor share, the plane spread test
+// and the solved in-sweep twist (constant-velocity deskew, every thin voxel a plane): its tilt
+// drifts by degrees, and the loops must take that out.
+nlohmann::json driftingFrontEndRun(const std::string& scene, double max_s) {
+    nlohmann::json j;
+    sim::SimSequenceConfig cfg;
+    cfg.max_duration_s = max_s;
+    sim::SimSequence seq(sim::loadSceneShared(scene), cfg);
+    slam::SlamConfig c;
+    c.lidar_extrinsic = seq.lidarExtrinsic();
+    c.odometry.sweep_icp.solve_twist = false;
+    c.odometry.sweep_icp.floor_share = 0;
+    c.odometry.min_plane_spread = 0;
+    Run with;
+    with.system = std::make_unique<slam::SlamSystem>(c);
+    std::size_t k = 0;
+    while (auto s = seq.next()) {
+        const slam::SlamUpdate u = with.system->processSweep(s->sweep.cloud);
+        if (u.processed) with.stamps.push_back(u.stamp);
+        if (++k % 1000 == 0)
+            std::fprintf(stderr, "drifting front end: %zu sweeps, %.0f%% of the route, %d loops\n", k,
+                         100 * s->progress, with.system->stats().loops_accepted);
+    }
+    j["front_end"] = "constant-velocity deskew, no floor share, no plane spread test";
+    j["with_loop_closure"] = accuracy(with, seq, true);
+    j["without_loop_closure"] = accuracy(with, seq, false);
+    const double a = j["with_loop_closure"].value("end_drift_m", 0.0), b = j["without_loop_closure"].value("end_drift_m", 0.0);
+    j["end_drift_ratio"] = b > 0 ? a / b : 0.0;
+    return j;
+}
+
 nlohmann::json longRun(const std::string& scene, double minutes, double every_s, int columns) {
     nlohmann::json j;
     sim::SimSequenceConfig cfg;
@@ -419,6 +452,8 @@ nlohmann::json benchSlamBackend(const QStringList& args) {
     nlohmann::json out;
     try {
         if (!args.contains("--no-loop-run")) out["loop_closure"] = loopClosureRun(scene, max_s, args.contains("--isotropic-loops"), args.contains("--print-loops"));
+        if (!args.contains("--no-loop-run") && !args.contains("--no-drifting-run"))
+            out["drifting_front_end"] = driftingFrontEndRun(scene, max_s);
         if (long_minutes > 0) out["long_run"] = longRun(scene, long_minutes, every, long_columns);
     } catch (const std::exception& e) {
         out["error"] = e.what();
