@@ -34,6 +34,8 @@ struct SweepIcpConfig {
     // grown into the map (fitness 0.75-0.9), and the map broke (pitch 18-22 deg at 230-240 s).
     // Whole route (240 s) LiDAR alone, odometry only: ATE 0.081 -> 0.020 m, tilt RMS 3.2 -> 0.11
     // deg, median 7.3 -> 6.0 ms (converged sweeps stop earlier); with loop closure 0.084 -> 0.021 m.
+    // (The growth was the update rotating about the map origin, not the map: solved about the
+    // sensor since, the corridor's sweeps take 10-16 iterations on average and rarely reach 30.)
     int twist_iterations = 60;
     // LidarOdometry's cap when the previous sweep was not tracked (lost, degraded, a gap): from a
     // stale guess the longer solve slid further (SlamBadInput frozen-sensor test: 0.17 m > 0.12
