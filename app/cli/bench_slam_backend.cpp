@@ -291,6 +291,33 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
     return j;
 }
 
+// One pass over the sequence through a SlamSystem with `c` (the LiDAR extrinsic set here),
+// timing each sweep and printing progress every `every` sweeps.
+Run runRoute(sim::SimSequence& seq, slam::SlamConfig c, const char* label, std::size_t every) {
+    c.lidar_extrinsic = seq.lidarExtrinsic();
+    Run run;
+    run.system = std::make_unique<slam::SlamSystem>(c);
+    std::size_t k = 0;
+    while (auto s = seq.next()) {
+        const double t0 = threadCpuMs();
+        const slam::SlamUpdate u = run.system->processSweep(s->sweep.cloud);
+        run.ms.push_back(threadCpuMs() - t0);
+        if (u.processed) run.stamps.push_back(u.stamp);
+        if (++k % every == 0)
+            std::fprintf(stderr, "%s: %zu sweeps, %.0f%% of the route, %d loops\n", label, k, 100 * s->progress,
+                         run.system->stats().loops_accepted);
+    }
+    return run;
+}
+
+// The run's trajectory with and without the loop-closure corrections, and their end drifts' ratio
+void loopEffect(const Run& run, const sim::SimSequence& seq, nlohmann::json& j) {
+    j["with_loop_closure"] = accuracy(run, seq, true);
+    j["without_loop_closure"] = accuracy(run, seq, false);
+    const double a = j["with_loop_closure"].value("end_drift_m", 0.0), b = j["without_loop_closure"].value("end_drift_m", 0.0);
+    j["end_drift_ratio"] = b > 0 ? a / b : 0.0;
+}
+
 // One run; its trajectory with and without the loop-closure corrections.
 nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotropic_loops, bool print_loops) {
     nlohmann::json j;
@@ -298,26 +325,11 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotr
     cfg.max_duration_s = max_s;
     sim::SimSequence seq(sim::loadSceneShared(scene), cfg);
     slam::SlamConfig c;
-    c.lidar_extrinsic = seq.lidarExtrinsic();
     c.loop.geometric_information = !isotropic_loops;
     // Without loop closure = the same run's odometry without the pose graph's corrections
-    Run with;
-    with.system = std::make_unique<slam::SlamSystem>(c);
-    std::size_t k = 0;
-    while (auto s = seq.next()) {
-        const double t0 = threadCpuMs();
-        const slam::SlamUpdate u = with.system->processSweep(s->sweep.cloud);
-        with.ms.push_back(threadCpuMs() - t0);
-        if (u.processed) with.stamps.push_back(u.stamp);
-        if (++k % 500 == 0)
-            std::fprintf(stderr, "loop closure run: %zu sweeps, %.0f%% of the route, %d loops\n", k, 100 * s->progress,
-                         with.system->stats().loops_accepted);
-    }
+    const Run with = runRoute(seq, c, "loop closure run", 500);
     j["scene"] = scene;
-    j["with_loop_closure"] = accuracy(with, seq, true);
-    j["without_loop_closure"] = accuracy(with, seq, false);
-    const double a = j["with_loop_closure"].value("end_drift_m", 0.0), b = j["without_loop_closure"].value("end_drift_m", 0.0);
-    j["end_drift_ratio"] = b > 0 ? a / b : 0.0;
+    loopEffect(with, seq, j);
     if (with.stamps.empty()) return j;
     j["graph_check"] = graphCheck(*with.system, seq, seq.gtBasePoseAt(with.stamps.front()), print_loops);
     // Maps of the loop-closed run: build cost and size, then the files
@@ -353,25 +365,11 @@ nlohmann::json driftingFrontEndRun(const std::string& scene, double max_s) {
     cfg.max_duration_s = max_s;
     sim::SimSequence seq(sim::loadSceneShared(scene), cfg);
     slam::SlamConfig c;
-    c.lidar_extrinsic = seq.lidarExtrinsic();
     c.odometry.sweep_icp.solve_twist = false;
     c.odometry.sweep_icp.floor_share = 0;
     c.odometry.min_plane_spread = 0;
-    Run with;
-    with.system = std::make_unique<slam::SlamSystem>(c);
-    std::size_t k = 0;
-    while (auto s = seq.next()) {
-        const slam::SlamUpdate u = with.system->processSweep(s->sweep.cloud);
-        if (u.processed) with.stamps.push_back(u.stamp);
-        if (++k % 1000 == 0)
-            std::fprintf(stderr, "drifting front end: %zu sweeps, %.0f%% of the route, %d loops\n", k,
-                         100 * s->progress, with.system->stats().loops_accepted);
-    }
     j["front_end"] = "constant-velocity deskew, no floor share, no plane spread test";
-    j["with_loop_closure"] = accuracy(with, seq, true);
-    j["without_loop_closure"] = accuracy(with, seq, false);
-    const double a = j["with_loop_closure"].value("end_drift_m", 0.0), b = j["without_loop_closure"].value("end_drift_m", 0.0);
-    j["end_drift_ratio"] = b > 0 ? a / b : 0.0;
+    loopEffect(runRoute(seq, c, "drifting front end", 1000), seq, j);
     return j;
 }
 

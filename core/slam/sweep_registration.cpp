@@ -44,12 +44,6 @@ void poseTable(const TimeBins& bins, const Pose3& T, const Vector6d& twist, std:
     }
 }
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-    Eigen::Matrix3d m;
-    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return m;
-}
-
 // One time bin's share of the normal equations in the pose's 6 unknowns. A point's twist
 // Jacobian is its pose Jacobian moved into the sensor frame of its bin and scaled by the bin's
 // time, so rows are summed in 6 unknowns and expanded to the 12 (pose, twist) once per bin,
@@ -133,9 +127,8 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
     // iterations per sweep 1 m from the start, 25 at 10 m, 40 at 30 m, for the same pose
     // error. The pose prior (pose_sigma_t) likewise now means metres at the sensor.
     const Eigen::Vector3d centre = initial.translation();
-    Pose3 shift = Pose3::Identity();
-    shift.translation() = -centre;
-    const Pose3 initial_c = shift * initial;  // the guess in the centred frame
+    Pose3 initial_c = initial;  // the guess in the centred frame
+    initial_c.translation() -= centre;
     Pose3 T = initial_c;
     Vector6d twist = twist_guess;
     std::array<Motion, kBins + 1> table;
@@ -258,7 +251,8 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
             break;
         }
     }
-    result.pose = shift.inverse() * T;
+    T.translation() += centre;
+    result.pose = T;
     result.twist = twist;
     return result;
 }
