@@ -154,6 +154,22 @@ sin ventana. Todo se ejecuta en este equipo.</translation>
         <translation>Pruebas de rendimiento:</translation>
     </message>
     <message>
+        <source>Usage: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M]</source>
+        <translation>Uso: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M]</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli bench slam: unknown option &apos;%1&apos;.</source>
+        <translation>sitewalk-cli bench slam: opción desconocida &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli bench slam: %1 needs a value.</source>
+        <translation>sitewalk-cli bench slam: %1 necesita un valor.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli bench slam: %1 takes a number above 0, not &apos;%2&apos;.</source>
+        <translation>sitewalk-cli bench slam: %1 necesita un número mayor que 0, no &apos;%2&apos;.</translation>
+    </message>
+    <message>
         <source>sitewalk-cli bench: no benchmark named &apos;%1&apos;.</source>
         <translation>sitewalk-cli bench: no hay ninguna prueba llamada &apos;%1&apos;.</translation>
     </message>

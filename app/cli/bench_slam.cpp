@@ -17,6 +17,7 @@
 #pragma GCC diagnostic ignored "-Wstringop-overflow"
 #include <QStringList>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -30,6 +31,7 @@
 #include <vector>
 
 #include "app/cli/bench_stats.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/thread_clock.hpp"
 #include "app/cli/bench.hpp"
 #include "app/cli/bench_slam_backend.hpp"
@@ -250,12 +252,13 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
         if (trace)
             std::fprintf(stderr,
                          "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d rmse=%.3f ms=%6.1f map=%zu sigma=%.3f %s guess_%s "
-                         "gt=(%.2f %.2f %.1f)%s%s\n",
+                         "gt=(%.2f %.2f %.1f) gt_rp(%+.2f %+.2f)%s%s\n",
                          k, r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, r.correspondences,
                          r.rmse, cost, odom.map().pointCount(), odom.sigma(), errorText(est, gt).c_str(),
                          errorText(r.predicted * E.inverse(), gt).c_str(), gt.translation().x(),
                          gt.translation().y(), std::atan2(gt.linear()(1, 0), gt.linear()(0, 0)) * 57.3,
-                         r.note.empty() ? "" : " ", r.note.c_str());
+                         std::atan2(gt.linear()(2, 1), gt.linear()(2, 2)) * 57.3,
+                         -std::asin(std::clamp(gt.linear()(2, 0), -1.0, 1.0)) * 57.3, r.note.empty() ? "" : " ", r.note.c_str());
     }
     Figures f;
     f.sweeps = data.sweeps.size();
@@ -327,7 +330,53 @@ nlohmann::json toJson(const Figures& f) {
 
 }  // namespace
 
+namespace {
+
+// Every option `bench slam` and its back-end runs (bench_slam_backend) read. An option that is
+// not here is refused: a mistyped one used to be ignored and the whole 15-minute bench ran.
+constexpr std::array kSlamFlags = {"--json",           "--no-gicp",         "--odometry-only", "--trace",
+                                   "--neighbour-planes", "--lidar-only",     "--backend-only",  "--no-backend",
+                                   "--no-loop-run",    "--no-drifting-run", "--isotropic-loops", "--print-loops"};
+constexpr std::array kSlamValued = {"--max-seconds",  "--sequences",   "--backend-scene", "--backend-seconds",
+                                    "--long-minutes", "--long-columns", "--report-every"};
+
+void slamUsage(std::FILE* to) {
+    std::fprintf(to, "%s\n", qPrintable(tr("Usage: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] "
+                                            "[--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] "
+                                            "[--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M]")));
+}
+
+// Empty when the options are usable, else what is wrong with them.
+QString slamOptionError(const QStringList& args) {
+    auto known = [](const auto& list, const QString& a) {
+        return std::any_of(list.begin(), list.end(), [&](const char* k) { return a == QLatin1String(k); });
+    };
+    for (int i = 0; i < args.size(); ++i) {
+        if (known(kSlamFlags, args[i])) continue;
+        if (!known(kSlamValued, args[i]))
+            return tr("sitewalk-cli bench slam: unknown option '%1'.").arg(args[i]);
+        if (i + 1 >= args.size()) return tr("sitewalk-cli bench slam: %1 needs a value.").arg(args[i]);
+        const QString& v = args[++i];
+        bool number = false;
+        const double x = v.toDouble(&number);
+        if (args[i - 1] != "--sequences" && args[i - 1] != "--backend-scene" && (!number || !(x > 0)))
+            return tr("sitewalk-cli bench slam: %1 takes a number above 0, not '%2'.").arg(args[i - 1], v);
+    }
+    return {};
+}
+
+}  // namespace
+
 int benchSlam(const QStringList& args) {
+    if (args.contains("--help") || args.contains("-h")) {
+        slamUsage(stdout);
+        return 0;
+    }
+    if (const QString error = slamOptionError(args); !error.isEmpty()) {
+        std::fprintf(stderr, "%s\n", qPrintable(error));
+        slamUsage(stderr);
+        return 2;
+    }
     const bool json = args.contains("--json");
     const bool gicp = !args.contains("--no-gicp");
     const bool odometry_only = args.contains("--odometry-only");

@@ -72,6 +72,22 @@ TEST(CliLanguage, a_language_we_do_not_have_falls_back_to_english_and_says_so) {
     EXPECT_FALSE(has(locale, "translation")) << locale.out;
 }
 
+// A mistyped benchmark option is refused at once (it used to be ignored and the whole SLAM
+// bench, about 15 minutes, ran), in the user's language, with the usage line.
+TEST(CliLanguage, bench_slam_refuses_an_option_it_does_not_know_before_running_anything) {
+    const CliRun en = cli("", "bench slam --jsn");
+    EXPECT_EQ(en.rc, 2);
+    EXPECT_TRUE(has(en, "unknown option '--jsn'")) << en.out;
+    EXPECT_TRUE(has(en, "Usage: sitewalk-cli bench slam")) << en.out;
+    EXPECT_FALSE(has(en, "\"benchmark\"")) << en.out;
+    const CliRun es = cli("SITEWALK_LANG=es", "bench slam --max-seconds abc");
+    EXPECT_EQ(es.rc, 2);
+    EXPECT_TRUE(has(es, "--max-seconds necesita un número mayor que 0, no 'abc'")) << es.out;
+    const CliRun help = cli("", "bench slam --help");
+    EXPECT_EQ(help.rc, 0);
+    EXPECT_TRUE(has(help, "--lidar-only")) << help.out;
+}
+
 // Every message has a finished Spanish translation with the source's %1..%n placeholders.
 TEST(Translations, every_spanish_message_is_translated_and_keeps_its_placeholders) {
     const QRegularExpression placeholder(QStringLiteral("%(\\d+)"));
