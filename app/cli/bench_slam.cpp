@@ -50,15 +50,21 @@ namespace {
 
 double percentile(const std::vector<double>& v, double p) { return nearestRankPercentile(v, p); }
 
+constexpr double kDeg = 180.0 / M_PI;
+
+// Roll, pitch and yaw (rad) of R = Rz(yaw) Ry(pitch) Rx(roll)
+Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
+    return {std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+}
+
 // One trace line's error part: position error in the true base frame (along, left, up) and
 // the heading error (deg).
 std::string errorText(const Pose3& est, const Pose3& gt) {
     const Eigen::Vector3d d = gt.linear().transpose() * (est.translation() - gt.translation());
-    const Eigen::Matrix3d R = gt.linear().transpose() * est.linear();
+    const Eigen::Vector3d rpy = rollPitchYaw(gt.linear().transpose() * est.linear()) * kDeg;
     char buf[160];
     std::snprintf(buf, sizeof(buf), "err=%.3f (%+.3f %+.3f %+.3f) rpy(%+.2f %+.2f %+.2f)", d.norm(), d.x(), d.y(),
-                  d.z(), std::atan2(R(2, 1), R(2, 2)) * 57.2958, -std::asin(std::clamp(R(2, 0), -1.0, 1.0)) * 57.2958,
-                  std::atan2(R(1, 0), R(0, 0)) * 57.2958);
+                  d.z(), rpy.x(), rpy.y(), rpy.z());
     return buf;
 }
 
@@ -88,13 +94,12 @@ void accuracy(const Trajectories& t, Figures& f) {
     std::vector<double> path(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         se += (t.est[i].translation() - t.gt[i].translation()).squaredNorm();
-        const Eigen::Matrix3d R = t.gt[i].linear().transpose() * t.est[i].linear();
-        const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
-        tilt2 += 0.5 * (roll * roll + pitch * pitch);
+        const Eigen::Vector3d rpy = rollPitchYaw(t.gt[i].linear().transpose() * t.est[i].linear());
+        tilt2 += 0.5 * (rpy.x() * rpy.x() + rpy.y() * rpy.y());
         if (i) path[i] = path[i - 1] + (t.gt[i].translation() - t.gt[i - 1].translation()).norm();
     }
     f.ate = std::sqrt(se / static_cast<double>(n));
-    f.tilt_rms_deg = std::sqrt(tilt2 / static_cast<double>(n)) * 180.0 / M_PI;
+    f.tilt_rms_deg = std::sqrt(tilt2 / static_cast<double>(n)) * kDeg;
     f.path_m = path.back();
     f.end_drift = (t.est[n - 1].translation() - t.gt[n - 1].translation()).norm();
     // RTE: translation error over 10 m segments (every start pose with 10 m of path after it),
@@ -249,16 +254,17 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
         const Pose3 gt = gt0inv * seq.gtBasePoseAt(r.stamp), est = r.pose * E.inverse();
         t.est.push_back(est);
         t.gt.push_back(gt);
-        if (trace)
+        if (trace) {
+            const Eigen::Vector3d gt_rpy = rollPitchYaw(gt.linear()) * kDeg;
             std::fprintf(stderr,
                          "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d rmse=%.3f ms=%6.1f map=%zu sigma=%.3f %s guess_%s "
                          "gt=(%.2f %.2f %.1f) gt_rp(%+.2f %+.2f)%s%s\n",
                          k, r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, r.correspondences,
                          r.rmse, cost, odom.map().pointCount(), odom.sigma(), errorText(est, gt).c_str(),
                          errorText(r.predicted * E.inverse(), gt).c_str(), gt.translation().x(),
-                         gt.translation().y(), std::atan2(gt.linear()(1, 0), gt.linear()(0, 0)) * 57.3,
-                         std::atan2(gt.linear()(2, 1), gt.linear()(2, 2)) * 57.3,
-                         -std::asin(std::clamp(gt.linear()(2, 0), -1.0, 1.0)) * 57.3, r.note.empty() ? "" : " ", r.note.c_str());
+                         gt.translation().y(), gt_rpy.z(), gt_rpy.x(), gt_rpy.y(), r.note.empty() ? "" : " ",
+                         r.note.c_str());
+        }
     }
     Figures f;
     f.sweeps = data.sweeps.size();
@@ -327,10 +333,6 @@ nlohmann::json toJson(const Figures& f) {
             {"end_drift_m", f.end_drift}, {"path_m", f.path_m}, {"rte_segment_m", f.rte_segment_m},
             {"rte_segments", f.rte_segments}, {"tilt_rms_deg", f.tilt_rms_deg}};
 }
-
-}  // namespace
-
-namespace {
 
 // Every option `bench slam` and its back-end runs (bench_slam_backend) read. An option that is
 // not here is refused: a mistyped one used to be ignored and the whole 15-minute bench ran.

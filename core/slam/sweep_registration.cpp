@@ -150,18 +150,16 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
             nn.point -= centre;
             if (config.wide && nn.planar) nn.dist2 = std::pow(nn.normal.dot(q - nn.point), 2);
             if (nn.dist2 > max2) continue;
+            const bool horizontal = nn.planar && std::abs(nn.normal.z()) > config.horizontal_normal_z;
+            const bool below = q.z() - T.translation().z() < -config.floor_below;
             if (nn.dist2 < q2) {
                 ++matched;
                 sum2 += nn.dist2;
                 // Floor and ceiling planes, and single scan lines on the floor (no plane, but floor)
-                if (nn.planar ? std::abs(nn.normal.z()) > config.horizontal_normal_z
-                              : nn.level && q.z() - T.translation().z() < -config.floor_below)
-                    ++matched_flat;
+                if (nn.planar ? horizontal : nn.level && below) ++matched_flat;
             }
             const double w = gemanMcClure(nn.dist2, k2);
-            const bool floor_row = config.floor_share > 0 && nn.planar &&
-                                   std::abs(nn.normal.z()) > config.horizontal_normal_z &&
-                                   q.z() - T.translation().z() < -config.floor_below;
+            const bool floor_row = config.floor_share > 0 && horizontal && below;
             floor_rows += floor_row;
             BinNormal& acc = (floor_row ? floor_bins : rest_bins)[solve ? bin : 0];
             if (nn.planar)
