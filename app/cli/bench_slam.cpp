@@ -36,6 +36,7 @@
 #include "app/cli/bench.hpp"
 #include "app/cli/bench_slam_backend.hpp"
 #include "core/slam/slam_system.hpp"
+#include "core/slam/trajectory_error.hpp"
 #include "robot/sim/sim_sequence.hpp"
 
 namespace sitewalk::cli {
@@ -52,16 +53,11 @@ double percentile(const std::vector<double>& v, double p) { return nearestRankPe
 
 constexpr double kDeg = 180.0 / M_PI;
 
-// Roll, pitch and yaw (rad) of R = Rz(yaw) Ry(pitch) Rx(roll)
-Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
-    return {std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
-}
-
 // One trace line's error part: position error in the true base frame (along, left, up) and
 // the heading error (deg).
 std::string errorText(const Pose3& est, const Pose3& gt) {
     const Eigen::Vector3d d = gt.linear().transpose() * (est.translation() - gt.translation());
-    const Eigen::Vector3d rpy = rollPitchYaw(gt.linear().transpose() * est.linear()) * kDeg;
+    const Eigen::Vector3d rpy = core::rollPitchYaw(gt.linear().transpose() * est.linear()) * kDeg;
     char buf[160];
     std::snprintf(buf, sizeof(buf), "err=%.3f (%+.3f %+.3f %+.3f) rpy(%+.2f %+.2f %+.2f)", d.norm(), d.x(), d.y(),
                   d.z(), rpy.x(), rpy.y(), rpy.z());
@@ -78,47 +74,10 @@ struct Trajectories {
 };
 
 struct Figures {
-    double ate = 0, rte = 0, median_ms = 0, p95_ms = 0, end_drift = 0, path_m = 0;
-    double tilt_rms_deg = 0;  // roll/pitch error, RMS over both (the gait's tilt is +-2.5 / +-1.5 deg)
-    double rte_segment_m = 0;  // segment length RTE used: 10 m, less only when the path is shorter
-    std::size_t rte_segments = 0;
+    slam::TrajectoryError error;
+    double median_ms = 0, p95_ms = 0;
     std::size_t sweeps = 0, dropped = 0;
 };
-
-// Accuracy of an estimated trajectory against ground truth, both expressed relative to
-// their first pose (the map frame is the base at the start).
-void accuracy(const Trajectories& t, Figures& f) {
-    const std::size_t n = std::min(t.est.size(), t.gt.size());
-    if (n < 2) return;
-    double se = 0, tilt2 = 0;
-    std::vector<double> path(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        se += (t.est[i].translation() - t.gt[i].translation()).squaredNorm();
-        const Eigen::Vector3d rpy = rollPitchYaw(t.gt[i].linear().transpose() * t.est[i].linear());
-        tilt2 += 0.5 * (rpy.x() * rpy.x() + rpy.y() * rpy.y());
-        if (i) path[i] = path[i - 1] + (t.gt[i].translation() - t.gt[i - 1].translation()).norm();
-    }
-    f.ate = std::sqrt(se / static_cast<double>(n));
-    f.tilt_rms_deg = std::sqrt(tilt2 / static_cast<double>(n)) * kDeg;
-    f.path_m = path.back();
-    f.end_drift = (t.est[n - 1].translation() - t.gt[n - 1].translation()).norm();
-    // RTE: translation error over 10 m segments (every start pose with 10 m of path after it),
-    // as a percentage of the segment length; a path under 10 m uses half its length (reported)
-    const double seg = path.back() >= 10.0 ? 10.0 : 0.5 * path.back();
-    f.rte_segment_m = seg;
-    double sum = 0;
-    std::size_t count = 0;
-    std::size_t j = 0;
-    for (std::size_t i = 0; i < n && seg > 0.5; ++i) {
-        while (j < n && path[j] - path[i] < seg) ++j;
-        if (j >= n) break;
-        const Pose3 de = t.est[i].inverse() * t.est[j], dg = t.gt[i].inverse() * t.gt[j];
-        sum += (de.translation() - dg.translation()).norm() / (path[j] - path[i]) * 100.0;
-        ++count;
-    }
-    f.rte = count ? sum / static_cast<double>(count) : 0;
-    f.rte_segments = count;
-}
 
 // Real-time arrival at the sweep rate, one pending slot, newest wins (as the autonomy worker
 // runs): a sweep that arrives while one is processing waits in the slot; a newer arrival
@@ -222,7 +181,7 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inp
             t.gt.push_back(gt0inv * seq.gtBasePoseAt(s));
         }
     }
-    accuracy(t, f);
+    f.error = slam::trajectoryError(t.est, t.gt);
     return f;
 }
 
@@ -255,7 +214,7 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
         t.est.push_back(est);
         t.gt.push_back(gt);
         if (trace) {
-            const Eigen::Vector3d gt_rpy = rollPitchYaw(gt.linear()) * kDeg;
+            const Eigen::Vector3d gt_rpy = core::rollPitchYaw(gt.linear()) * kDeg;
             std::fprintf(stderr,
                          "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d rmse=%.3f ms=%6.1f map=%zu sigma=%.3f %s guess_%s "
                          "gt=(%.2f %.2f %.1f) gt_rp(%+.2f %+.2f)%s%s\n",
@@ -270,7 +229,7 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
     f.sweeps = data.sweeps.size();
     f.median_ms = percentile(ms, 0.5);
     f.p95_ms = percentile(ms, 0.95);
-    accuracy(t, f);
+    f.error = slam::trajectoryError(t.est, t.gt);
     return f;
 }
 
@@ -323,15 +282,17 @@ Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
     f.dropped = dropped;
     f.median_ms = percentile(ms, 0.5);
     f.p95_ms = percentile(ms, 0.95);
-    accuracy(t, f);
+    f.error = slam::trajectoryError(t.est, t.gt);
     return f;
 }
 
 nlohmann::json toJson(const Figures& f) {
-    return {{"ate_m", f.ate},         {"rte_percent", f.rte}, {"median_ms", f.median_ms},
-            {"p95_ms", f.p95_ms},     {"sweeps", f.sweeps},  {"dropped_sweeps", f.dropped},
-            {"end_drift_m", f.end_drift}, {"path_m", f.path_m}, {"rte_segment_m", f.rte_segment_m},
-            {"rte_segments", f.rte_segments}, {"tilt_rms_deg", f.tilt_rms_deg}};
+    const slam::TrajectoryError& e = f.error;
+    return {{"ate_m", e.ate_m},         {"ate_aligned_m", e.ate_aligned_m}, {"rte_percent", e.rte_percent},
+            {"median_ms", f.median_ms}, {"p95_ms", f.p95_ms},               {"sweeps", f.sweeps},
+            {"dropped_sweeps", f.dropped}, {"end_drift_m", e.end_drift_m},  {"path_m", e.path_m},
+            {"rte_segment_m", e.rte_segment_m}, {"rte_segments", e.rte_segments},
+            {"tilt_rms_deg", e.tilt_rms_deg}};
 }
 
 // Every option `bench slam` and its back-end runs (bench_slam_backend) read. An option that is
@@ -396,6 +357,8 @@ int benchSlam(const QStringList& args) {
     out["benchmark"] = "slam";
     out["cpu_time"] = "thread CPU time per sweep, one core";
     out["gicp_voxel_m"] = 0.2;
+    out["ate"] = "ate_m: RMS position error, both trajectories from their first pose (the map as shown); "
+                 "ate_aligned_m: the same after the best rigid fit of the estimate onto the truth (TUM / evo --align)";
     out["neighbour_planes"] = g_neighbour_planes;
     out["dropped"] = "sweeps replaced in the one waiting slot (newest wins) under real-time arrival";
     out["inputs"] = inputs == Inputs::WithOdometry
@@ -432,7 +395,7 @@ int benchSlam(const QStringList& args) {
             if (name == "corridor") {
                 const Figures no_loops = runSlam(seq, data, false, inputs);
                 entry["without_loop_closure"] = toJson(no_loops);
-                entry["loop_closure_drift_ratio"] = no_loops.end_drift > 0 ? ours.end_drift / no_loops.end_drift : 0.0;
+                entry["loop_closure_drift_ratio"] = no_loops.error.end_drift_m > 0 ? ours.error.end_drift_m / no_loops.error.end_drift_m : 0.0;
             }
             if (gicp) {
                 const Figures base = runGicp(seq, data, 0.2);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/slam/slam_system.hpp"
+#include "core/slam/trajectory_error.hpp"
 #include "robot/sim/route_follower.hpp"
 #include "robot/sim/sim_sequence.hpp"
 
@@ -93,22 +94,18 @@ nlohmann::json accuracy(const Run& run, const sim::SimSequence& seq, bool loop_c
     nlohmann::json j;
     if (run.stamps.size() < 2) return j;
     const Pose3 map_in_world = seq.gtBasePoseAt(run.stamps.front());
-    double se = 0, path = 0;
-    std::size_t n = 0;
-    Eigen::Vector3d last_gt = Eigen::Vector3d::Zero(), end_err = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < run.stamps.size(); ++i) {
-        const auto est = loop_corrected ? run.system->poseAt(run.stamps[i]) : run.system->odometryPoseAt(run.stamps[i]);
-        if (!est) continue;
-        const Pose3 gt = map_in_world.inverse() * seq.gtBasePoseAt(run.stamps[i]);
-        if (n) path += (gt.translation() - last_gt).norm();
-        last_gt = gt.translation();
-        end_err = est->translation() - gt.translation();
-        se += end_err.squaredNorm();
-        ++n;
+    std::vector<Pose3> est, gt;
+    for (const Timestamp& t : run.stamps) {
+        const auto pose = loop_corrected ? run.system->poseAt(t) : run.system->odometryPoseAt(t);
+        if (!pose) continue;
+        est.push_back(*pose);
+        gt.push_back(map_in_world.inverse() * seq.gtBasePoseAt(t));
     }
-    j["ate_m"] = n ? std::sqrt(se / static_cast<double>(n)) : 0.0;
-    j["end_drift_m"] = end_err.norm();
-    j["path_m"] = path;
+    const slam::TrajectoryError e = slam::trajectoryError(est, gt);
+    j["ate_m"] = e.ate_m;
+    j["ate_aligned_m"] = e.ate_aligned_m;
+    j["end_drift_m"] = e.end_drift_m;
+    j["path_m"] = e.path_m;
     if (!loop_corrected) return j;
     j["median_ms"] = percentile(run.ms, 0.5);
     j["p95_ms"] = percentile(run.ms, 0.95);

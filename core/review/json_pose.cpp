@@ -1,6 +1,5 @@
 #include "core/review/json_pose.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace sitewalk::core::review {
@@ -16,11 +15,11 @@ double roundMicro(double v) {
 }  // namespace
 
 nlohmann::ordered_json poseToJson(const Pose3& pose) {
-    const Eigen::Matrix3d R = pose.rotation();
-    double yaw = roundMicro(std::atan2(R(1, 0), R(0, 0)) * kDeg);
+    const Eigen::Vector3d rpy = rollPitchYaw(pose.rotation()) * kDeg;
+    double yaw = roundMicro(rpy.z());
     if (yaw >= 180.0) yaw = roundMicro(yaw - 360.0);
-    const double pitch = roundMicro(std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * kDeg);
-    const double roll = roundMicro(std::atan2(R(2, 1), R(2, 2)) * kDeg);
+    const double pitch = roundMicro(rpy.y());
+    const double roll = roundMicro(rpy.x());
     const Eigen::Vector3d t = pose.translation();
     auto clean = [](double v) { return v == 0 ? 0.0 : v; };
     return {{"x", clean(t.x())}, {"y", clean(t.y())}, {"z", clean(t.z())},

@@ -2,7 +2,7 @@ find_package(tsl-robin-map REQUIRED)
 add_library(sitewalk_core_slam STATIC
   adaptive_threshold.cpp lidar_odometry.cpp preprocessing.cpp registration.cpp sweep_registration.cpp
   voxel_hash_map.cpp
-  trajectory.cpp pose_graph.cpp place_recognition.cpp point_map.cpp
+  trajectory.cpp trajectory_error.cpp pose_graph.cpp place_recognition.cpp point_map.cpp
   occupancy_grid_builder.cpp octomap_builder.cpp map_io.cpp slam_system.cpp
   scan_context.cpp loop_closure.cpp slam_system_maps.cpp slam_system_relocalize.cpp slam_system_loops.cpp
 )

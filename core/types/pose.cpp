@@ -1,5 +1,7 @@
 #include "core/types/pose.hpp"
 
+#include <algorithm>
+
 namespace sitewalk::core {
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
@@ -51,6 +53,10 @@ Pose3 interpolate(const Pose3& a, const Pose3& b, double t) {
     out.linear() = qa.slerp(t, qb).toRotationMatrix();
     out.translation() = (1 - t) * a.translation() + t * b.translation();
     return out;
+}
+
+Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
+    return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
 }
 
 double wrapAngle(double a) {

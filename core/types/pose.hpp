@@ -21,6 +21,8 @@ Eigen::Vector3d logSO3(const Eigen::Matrix3d& R);
 Pose3 interpolate(const Pose3& a, const Pose3& b, double t);
 // Keeps an angle in (-pi, pi].
 double wrapAngle(double a);
+// Roll, pitch and yaw (rad) of R = Rz(yaw) Ry(pitch) Rx(roll); pitch in [-pi/2, pi/2].
+Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R);
 
 struct Pose2 {
     double x = 0, y = 0, yaw = 0;

@@ -1,6 +1,5 @@
 #include "robot/sim/odometry_model.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace sitewalk::robot::sim {
@@ -51,9 +50,9 @@ void OdometryModel::step(double dt, const Eigen::Vector2d& v, double yaw_rate, c
 
 void OdometryModel::settle(const core::Pose3& T) {
     height_ = T.translation().z();
-    const Eigen::Matrix3d& R = T.linear();
-    roll_ = std::atan2(R(2, 1), R(2, 2));
-    pitch_ = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+    const Eigen::Vector3d rpy = core::rollPitchYaw(T.linear());
+    roll_ = rpy.x();
+    pitch_ = rpy.y();
 }
 
 core::Pose3 OdometryModel::pose() const {
