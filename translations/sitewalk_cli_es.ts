@@ -154,8 +154,8 @@ sin ventana. Todo se ejecuta en este equipo.</translation>
         <translation>Pruebas de rendimiento:</translation>
     </message>
     <message>
-        <source>Usage: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M]</source>
-        <translation>Uso: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M]</translation>
+        <source>Usage: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N]</source>
+        <translation>Uso: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N]</translation>
     </message>
     <message>
         <source>sitewalk-cli bench slam: unknown option &apos;%1&apos;.</source>

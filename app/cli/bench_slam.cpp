@@ -1,5 +1,7 @@
 // sitewalk-cli bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
-//                        [--lidar-only] [--trace] [--odometry-only] [--neighbour-planes]
+//                        [--lidar-only] [--trace] [--odometry-only] [--neighbour-planes] [--seed N]
+// --seed: the simulator's noise seed (range noise, odometry noise; default 1), to see how much
+// a figure owes to one draw of the noise.
 // --neighbour-planes: the odometry's local-map voxels holding one scan line take the plane of
 // their 3x3x3 block (OdometryConfig::neighbour_planes, off by default).
 // A sweep that arrives while one is processing waits (one slot, newest wins) and counts as
@@ -300,13 +302,13 @@ nlohmann::json toJson(const Figures& f) {
 constexpr std::array kSlamFlags = {"--json",           "--no-gicp",         "--odometry-only", "--trace",
                                    "--neighbour-planes", "--lidar-only",     "--backend-only",  "--no-backend",
                                    "--no-loop-run",    "--no-drifting-run", "--isotropic-loops", "--print-loops"};
-constexpr std::array kSlamValued = {"--max-seconds",  "--sequences",   "--backend-scene", "--backend-seconds",
-                                    "--long-minutes", "--long-columns", "--report-every"};
+constexpr std::array kSlamValued = {"--max-seconds",  "--sequences",    "--backend-scene", "--backend-seconds",
+                                    "--long-minutes", "--long-columns", "--report-every",  "--seed"};
 
 void slamUsage(std::FILE* to) {
     std::fprintf(to, "%s\n", qPrintable(tr("Usage: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] "
                                             "[--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] "
-                                            "[--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M]")));
+                                            "[--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N]")));
 }
 
 // Empty when the options are usable, else what is wrong with them.
@@ -347,9 +349,11 @@ int benchSlam(const QStringList& args) {
     g_neighbour_planes = args.contains("--neighbour-planes");
     const Inputs inputs = args.contains("--lidar-only") ? Inputs::LidarOnly : Inputs::WithOdometry;
     double max_seconds = 240;
+    std::uint64_t seed = sim::SimConfig{}.seed;
     QStringList names = {"A", "B", "C", "corridor"};
     for (int i = 0; i + 1 < args.size(); ++i) {
         if (args[i] == "--max-seconds") max_seconds = args[i + 1].toDouble();
+        if (args[i] == "--seed") seed = args[i + 1].toULongLong();
         if (args[i] == "--sequences") names = args[i + 1].split(',');
     }
     if (args.contains("--backend-only")) names.clear();  // loop closure / long run only (bench_slam_backend)
@@ -357,6 +361,7 @@ int benchSlam(const QStringList& args) {
     out["benchmark"] = "slam";
     out["cpu_time"] = "thread CPU time per sweep, one core";
     out["gicp_voxel_m"] = 0.2;
+    out["seed"] = seed;
     out["ate"] = "ate_m: RMS position error, both trajectories from their first pose (the map as shown); "
                  "ate_aligned_m: the same after the best rigid fit of the estimate onto the truth (TUM / evo --align)";
     out["neighbour_planes"] = g_neighbour_planes;
@@ -370,6 +375,7 @@ int benchSlam(const QStringList& args) {
         try {
             sim::SimSequenceConfig cfg;
             cfg.max_duration_s = max_seconds;
+            cfg.sim.seed = seed;
             sim::SimSequence seq(sim::loadSceneShared(name.toStdString()), cfg);
             SequenceData data;
             data.extrinsic = seq.lidarExtrinsic();

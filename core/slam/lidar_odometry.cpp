@@ -146,6 +146,8 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
         started_ = true;
         r.frame = deskewPoints(fine.points, fine.times, twist_guess);
         map_.addPoints(transformed(r.frame, pose_));
+        map_start_ = pose_.translation();
+        floor_isotropy_.reset();
         state_ = TrackingState::Ok;
         r.accepted = true;
         r.state = state_;
@@ -164,6 +166,11 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     // forgotten) keep the shorter one
     if (state_ != TrackingState::Ok || dt > config_.max_gap)
         icp_cfg.twist_iterations = std::min(icp_cfg.twist_iterations, icp_cfg.recovery_twist_iterations);
+    // A young map and a floor all round, no IMU: the floor holds the tilt (see OdometryConfig)
+    r.floor_held_tilt = !static_map_ && !g && config_.young_floor_share > icp_cfg.floor_share && floor_isotropy_ &&
+                        *floor_isotropy_ >= config_.broad_floor_isotropy &&
+                        (predicted.translation() - map_start_).norm() < config_.young_map_distance;
+    if (r.floor_held_tilt) icp_cfg.floor_share = config_.young_floor_share;
     const double sigma = threshold_.sigma();
     const double max_corr = 3.0 * sigma, kernel = sigma / 3.0;
     auto judged = [&](const SweepIcpResult& x) {
@@ -192,6 +199,9 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     r.iterations = icp.iterations;
     r.correspondences = icp.correspondences;
     r.sweep_twist = icp.twist;
+    if (icp.floor_isotropy && fitness >= config_.ok_fitness)
+        floor_isotropy_ = floor_isotropy_ ? *floor_isotropy_ + config_.floor_isotropy_weight * (*icp.floor_isotropy - *floor_isotropy_)
+                                          : *icp.floor_isotropy;
 
     // Tracking state (a view of nothing but floor cannot tell x, y or yaw: degraded)
     const bool floor_only = icp.structure_points < config_.min_structure_points;

@@ -50,6 +50,20 @@ struct OdometryConfig {
     std::size_t min_structure_points = 150;  // fewer non-floor points: judged on all points
     double retry_distance = 1.0;     // m: correspondence bound of the wide retry after a poor match
     double gravity_share = 0.5;      // share of the roll/pitch information given to the IMU's "up" (0: ignore it)
+    // Without the IMU's "up": while the sensor is within young_map_distance of where the map
+    // began, and the floor around it tells roll and pitch alike, the floor holds young_floor_share
+    // of the roll/pitch information instead of SweepIcpConfig::floor_share. A young map is one
+    // standing view: at the true pose the first walking sweep's walls ask for -0.3 deg of roll
+    // against it (its scan lines pull the sweep to the standing attitude), the floor for ~0, and
+    // what the first metres pick up stays in the map. "Alike": the running mean (weight
+    // floor_isotropy_weight per sweep) of SweepIcpResult::floor_isotropy is at least
+    // broad_floor_isotropy. The simulator's rooms show 0.3-0.9 per sweep, its corridor 0.1-0.3,
+    // the tests' 2 m corridor (floor seen from 1 m out) 0.05-0.22: there a strip of floor holds
+    // roll worse than the walls do, and the boost there moved its map 0.6 m off.
+    double young_map_distance = 3.0;  // m
+    double young_floor_share = 0.95;  // 0: no boost
+    double broad_floor_isotropy = 0.3;
+    double floor_isotropy_weight = 0.2;
 };
 
 // What the robot's other sensors (leg odometry, IMU) say about one sweep; all optional.
@@ -76,6 +90,7 @@ struct OdometryResult {
     int correspondences = 0;         // of the registration's last iteration
     Pose3 predicted = Pose3::Identity();  // the initial guess the registration started from
     std::size_t valid_points = 0;
+    bool floor_held_tilt = false;    // registered with the young map's floor share (OdometryConfig::young_floor_share)
     Points frame;                    // deskewed, map-resolution points, sensor frame at `stamp`
     std::string note;                // why skipped or degraded, for the log / UI
 };
@@ -120,6 +135,8 @@ private:
     int bad_in_row_ = 0;
     std::optional<Eigen::Vector3d> frame_up_;  // "up" in the odometry frame, from the first hint
     std::optional<Eigen::Vector3d> trimmed_at_;  // sensor position at the last local-map trim
+    Eigen::Vector3d map_start_ = Eigen::Vector3d::Zero();  // sensor position when the map began
+    std::optional<double> floor_isotropy_;  // running mean of the sweeps' SweepIcpResult::floor_isotropy
 };
 
 }  // namespace sitewalk::core::slam

@@ -1,6 +1,7 @@
 #include "core/slam/sweep_registration.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -201,6 +202,12 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
                                        : 0.0;
         result.rmse = matched ? std::sqrt(sum2 / matched) : 0.0;
         if (n < config.min_correspondences) break;
+        result.floor_isotropy.reset();
+        if (floor_rows >= config.floor_min_matches) {
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(H_floor.block<2, 2>(3, 3), Eigen::EigenvaluesOnly);
+            const Eigen::Vector2d ev = es.eigenvalues();  // ascending
+            if (ev(1) > 0) result.floor_isotropy = std::max(0.0, ev(0)) / ev(1);
+        }
         // Floor: at least floor_share of the roll/pitch information (see SweepIcpConfig)
         const double info_rest = H(3, 3) + H(4, 4), info_floor = H_floor(3, 3) + H_floor(4, 4);
         double floor_gain = 1.0;

@@ -4,6 +4,7 @@
 // together (12 unknowns, Gauss-Newton), so gait pitch and roll that change from one sweep to
 // the next are undone by the data, not guessed from the previous sweep. Point-to-plane where
 // the map voxel is planar, point-to-point elsewhere, Geman-McClure kernel. Pure function.
+#include <optional>
 #include <vector>
 
 #include "core/slam/voxel_hash_map.hpp"
@@ -82,6 +83,10 @@ struct SweepIcpResult {
     double fitness = 0;            // share of points within quality_distance of the map
     double structure_fitness = 0;  // the same, floor and ceiling matches left out (scan lines on the floor too)
     std::size_t structure_points = 0;  // points not matched to a floor or ceiling
+    // How evenly the floor matches tell roll and pitch: the smaller eigenvalue of their
+    // roll/pitch information over the larger (1: a floor seen all round, near 0: a strip, as in
+    // a corridor). Unset with fewer than floor_min_matches floor matches.
+    std::optional<double> floor_isotropy;
     double rmse = 0;               // m, over matched points
     bool converged = false;
 };

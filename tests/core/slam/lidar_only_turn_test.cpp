@@ -126,7 +126,9 @@ TEST_F(LidarOnlyTurn, neighbour_planes_stay_as_good_as_without_in_the_turns) {
 // hold roll and pitch where that view had them. With the floor's extra weight capped at 100 the
 // ~90 floor matches stayed under their share, the first walking sweeps kept the gait's roll
 // (-0.8 deg at 2.2 s), grew it into the map, and the estimate carried a 0.45 deg tilt from
-// then on (over the bench's 240 s: ATE 0.064 m, z -0.09 m 15 m from the start).
+// then on (over the bench's 240 s: ATE 0.064 m, z -0.09 m 15 m from the start). Uncapped, about
+// -0.3 deg stayed; while the map is young the floor now holds 0.95 of the tilt
+// (OdometryConfig::young_floor_share).
 TEST(LidarOnlyWalkStart, the_first_walking_sweeps_do_not_tilt_the_map) {
     sim::SimSequenceConfig cfg;
     cfg.max_duration_s = 30;
@@ -135,9 +137,15 @@ TEST(LidarOnlyWalkStart, the_first_walking_sweeps_do_not_tilt_the_map) {
     while (auto s = sequence.next()) sweeps.push_back(std::move(s->sweep.cloud));
     ASSERT_GT(sweeps.size(), 280u);
     const Accuracy a = runOn(sequence, sweeps, OdometryConfig{});
-    std::printf("scene A 30 s LiDAR alone: ATE %.4f m tilt %.2f deg\n", a.ate, a.tilt_rms_deg);
-    // Measured: tilt RMS 0.23 deg, ATE 0.010 m (floor gain capped at 100: 0.36 deg, 0.013 m)
-    EXPECT_LT(a.tilt_rms_deg, 0.3);
+    OdometryConfig walls_too;  // the floor's share of the tilt as anywhere else (no young-map boost)
+    walls_too.young_floor_share = 0;
+    const Accuracy w = runOn(sequence, sweeps, walls_too);
+    std::printf("scene A 30 s LiDAR alone: ATE %.4f m tilt %.2f deg (without the young map's floor: %.4f m %.2f deg)\n",
+                a.ate, a.tilt_rms_deg, w.ate, w.tilt_rms_deg);
+    // Measured: tilt RMS 0.14 deg, ATE 0.008 m; without the young map's floor share 0.23 deg,
+    // 0.010 m (and with the floor gain capped at 100: 0.36 deg, 0.013 m)
+    EXPECT_LT(a.tilt_rms_deg, 0.2);
+    EXPECT_LT(a.tilt_rms_deg, 0.8 * w.tilt_rms_deg);
     EXPECT_LT(a.ate, 0.03);
     EXPECT_LT(a.not_ok, 10);
 }

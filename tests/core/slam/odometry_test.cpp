@@ -77,6 +77,40 @@ TEST(LidarOdometry, the_robots_odometry_and_imu_tighten_tracking_to_three_centim
     EXPECT_EQ(odom.state(), TrackingState::Ok);
 }
 
+// LiDAR alone, a young map is one standing view whose scan lines hold roll and pitch where that
+// view had them; while the sensor is near where the map began and the floor is seen all round,
+// the floor holds the tilt (OdometryConfig::young_floor_share). Not in a corridor, whose strip
+// of floor tells roll worse than its walls, not with the IMU's "up", and not once the map has
+// grown past young_map_distance.
+TEST(LidarOdometry, a_young_maps_floor_holds_the_tilt_in_a_room_not_in_a_corridor_nor_with_the_imu) {
+    auto held = [](const SyntheticScene& scene, const test::Trajectory& trajectory, int sweeps, bool imu,
+                   double* beyond_young = nullptr) {
+        std::mt19937 rng(2);
+        LidarOdometry odom;
+        int count = 0;
+        for (int k = 0; k < sweeps; ++k) {
+            const double t = 0.1 * k;
+            const PointCloud sweep = test::simulateSweep(scene, trajectory, t, ScanPattern{}, rng);
+            const auto r = imu ? odom.registerSweep(sweep, trueHints(t, 0.1, k == 0)) : odom.registerSweep(sweep);
+            EXPECT_TRUE(r.accepted) << k << " " << r.note;
+            count += r.floor_held_tilt;
+            const double from_start = (trajectory(t).translation() - trajectory(0).translation()).norm();
+            if (beyond_young && from_start > odom.config().young_map_distance + 0.3 && r.floor_held_tilt)
+                *beyond_young = from_start;
+        }
+        return count;
+    };
+    const SyntheticScene room = SyntheticScene::room();
+    double held_at = 0;
+    const int walked = 140;  // 14 s at 0.5 m/s, 7 m: well past the 3 m of a young map
+    const int in_room = held(room, test::roomTrajectory, walked, false, &held_at);
+    EXPECT_GT(in_room, 30);
+    EXPECT_LT(in_room, walked - 20);
+    EXPECT_EQ(held_at, 0) << "the floor still held the tilt " << held_at << " m from the start";
+    EXPECT_EQ(held(room, test::roomTrajectory, 30, true), 0);
+    EXPECT_EQ(held(SyntheticScene::corridorLoop(), test::corridorTrajectory, 30, false), 0);
+}
+
 class OdometryBadInput : public ::testing::Test {
 protected:
     PointCloud sweepAt(double t) { return test::simulateSweep(scene, still, t, ScanPattern{}, rng); }

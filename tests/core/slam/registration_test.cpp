@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "core/slam/preprocessing.hpp"
@@ -133,6 +134,42 @@ TEST(SweepRegistration, recovers_pose_and_in_sweep_twist) {
     EXPECT_LT((r.twist.tail<3>() - w).norm(), 0.15) << r.twist.transpose();
     EXPECT_GT(r.fitness, 0.9);
     EXPECT_GT(r.structure_fitness, 0.9);
+}
+
+// How evenly the floor tells roll and pitch (SweepIcpResult::floor_isotropy, which decides
+// whether a young map's floor may hold the tilt): a room's floor is seen all round, the 2 m
+// corridor's is a strip along it.
+TEST(SweepRegistration, reports_how_evenly_the_floor_tells_roll_and_pitch) {
+    auto isotropyAt = [](const SyntheticScene& scene, const Pose3& at) {
+        std::mt19937 rng(3);
+        VoxelHashMap map({0.3, 20, 30.0});
+        const ScanPattern pattern;
+        auto still = [&](double) { return at; };
+        for (int k = 0; k < 3; ++k) {
+            const PointCloud sweep = test::simulateSweep(scene, still, 0.0, pattern, rng);
+            Points pts;
+            for (const auto& p : sweep.points) pts.push_back(at * p.cast<double>());
+            map.addPoints(pts);
+        }
+        const FilteredSweep f = voxelDownsample(filterSweep(test::simulateSweep(scene, still, 0.0, pattern, rng), {}), 0.3);
+        SweepIcpConfig cfg;
+        cfg.solve_twist = false;
+        return alignSweep(f.points, f.times, map, at, Vector6d::Zero(), 0.5, 0.1, cfg).floor_isotropy;
+    };
+    const auto room = isotropyAt(SyntheticScene::room(), test::roomTrajectory(0.0));
+    const auto corridor = isotropyAt(SyntheticScene::corridorLoop(), test::corridorTrajectory(0.0));
+    ASSERT_TRUE(room && corridor);
+    std::printf("floor isotropy: room %.2f, corridor %.2f\n", *room, *corridor);
+    EXPECT_GT(*room, 0.3);
+    EXPECT_LT(*corridor, 0.25);
+    EXPECT_LE(*room, 1.0);
+    // No floor under the sensor (too few floor matches): no figure
+    VoxelHashMap wall_map({0.3, 20, 30.0});
+    std::mt19937 rng(4);
+    const Points w = wall(3.0, 400, rng);
+    wall_map.addPoints(w);
+    std::vector<double> times(w.size(), 0.0);
+    EXPECT_FALSE(alignSweep(w, times, wall_map, Pose3::Identity(), Vector6d::Zero(), 0.5, 0.1, {}).floor_isotropy);
 }
 
 TEST(SweepRegistration, empty_input_returns_the_guess) {
