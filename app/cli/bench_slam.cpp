@@ -308,7 +308,8 @@ constexpr std::array kSlamValued = {"--max-seconds",  "--sequences",    "--backe
 void slamUsage(std::FILE* to) {
     std::fprintf(to, "%s\n", qPrintable(tr("Usage: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] "
                                             "[--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] "
-                                            "[--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N]")));
+                                            "[--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] "
+                                            "[--seed N]")));
 }
 
 // Empty when the options are usable, else what is wrong with them.
@@ -401,7 +402,8 @@ int benchSlam(const QStringList& args) {
             if (name == "corridor") {
                 const Figures no_loops = runSlam(seq, data, false, inputs);
                 entry["without_loop_closure"] = toJson(no_loops);
-                entry["loop_closure_drift_ratio"] = no_loops.error.end_drift_m > 0 ? ours.error.end_drift_m / no_loops.error.end_drift_m : 0.0;
+                const double with = ours.error.end_drift_m, without = no_loops.error.end_drift_m;
+                entry["loop_closure_drift_ratio"] = without > 0 ? with / without : 0.0;
             }
             if (gicp) {
                 const Figures base = runGicp(seq, data, 0.2);

@@ -199,9 +199,10 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     r.iterations = icp.iterations;
     r.correspondences = icp.correspondences;
     r.sweep_twist = icp.twist;
-    if (icp.floor_isotropy && fitness >= config_.ok_fitness)
-        floor_isotropy_ = floor_isotropy_ ? *floor_isotropy_ + config_.floor_isotropy_weight * (*icp.floor_isotropy - *floor_isotropy_)
-                                          : *icp.floor_isotropy;
+    if (icp.floor_isotropy && fitness >= config_.ok_fitness) {
+        const double x = *icp.floor_isotropy;
+        floor_isotropy_ = floor_isotropy_ ? *floor_isotropy_ + config_.floor_isotropy_weight * (x - *floor_isotropy_) : x;
+    }
 
     // Tracking state (a view of nothing but floor cannot tell x, y or yaw: degraded)
     const bool floor_only = icp.structure_points < config_.min_structure_points;

@@ -9,7 +9,7 @@
 //   10 m out. This is the stricter figure.
 // - ate_aligned_m, after the best rigid fit of the estimated positions onto the true ones
 //   (rotation and translation, no scale; Umeyama's closed form). This is ATE as the TUM RGB-D
-//   benchmark and evo's `--align` define it, the figure published odometry results quote.
+//   benchmark's tool and evo's `--align` compute it.
 //   A constant tilt or heading error drops out; drift along the route does not.
 #include <cstddef>
 #include <vector>

@@ -151,7 +151,8 @@ TEST(SweepRegistration, reports_how_evenly_the_floor_tells_roll_and_pitch) {
             for (const auto& p : sweep.points) pts.push_back(at * p.cast<double>());
             map.addPoints(pts);
         }
-        const FilteredSweep f = voxelDownsample(filterSweep(test::simulateSweep(scene, still, 0.0, pattern, rng), {}), 0.3);
+        const PointCloud sweep = test::simulateSweep(scene, still, 0.0, pattern, rng);
+        const FilteredSweep f = voxelDownsample(filterSweep(sweep, {}), 0.3);
         SweepIcpConfig cfg;
         cfg.solve_twist = false;
         return alignSweep(f.points, f.times, map, at, Vector6d::Zero(), 0.5, 0.1, cfg).floor_isotropy;
