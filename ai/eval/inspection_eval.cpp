@@ -15,14 +15,17 @@ std::string scenarioName(const core::InspectionStore& store) {
 std::vector<FrameOutcome> collectOutcomes(const core::InspectionStore& store, const EvalOptions& options) {
     std::unordered_map<core::Id, core::AssessmentRecord> latest;
     for (auto& a : store.latestAssessments()) latest.emplace(a.frame_id, std::move(a));
+    std::unordered_map<core::Id, core::SafetyLabel> ground_truth;
+    for (const auto& t : store.frameTruths())
+        if (t.label) ground_truth.emplace(t.frame_id, *t.label);
     std::vector<FrameOutcome> out;
     for (const auto& f : store.frames()) {
         FrameOutcome o;
         o.index = f.index;
         o.image_path = f.image_path;
         // Truth: simulator ground truth, a labels file, an inspector's override (when asked).
-        if (f.gt_label) {
-            o.truth = f.gt_label;
+        if (auto it = ground_truth.find(f.id); it != ground_truth.end()) {
+            o.truth = it->second;
             o.truth_source = "gt";
         }
         if (options.labels && (!o.truth || options.labels_override_gt)) {
@@ -32,17 +35,19 @@ std::vector<FrameOutcome> collectOutcomes(const core::InspectionStore& store, co
             }
         }
         if (options.use_overrides) {
-            if (auto ov = store.override_(f.id); ov && (ov->label == "safe" || ov->label == "unsafe")) {
-                o.truth = ov->label;
-                o.truth_source = "override";
+            if (auto ov = store.override_(f.id)) {
+                if (auto label = core::safetyLabelFromString(ov->label)) {
+                    o.truth = label;
+                    o.truth_source = "override";
+                }
             }
         }
         if (auto it = latest.find(f.id); it != latest.end()) {
             o.status = it->second.status;
-            if (o.status != "failed" && (it->second.label == "safe" || it->second.label == "unsafe"))
-                o.predicted = it->second.label;
-            else if (o.status != "failed")
-                o.status = "failed";  // an assessment without a usable label counts as failed
+            if (o.status != "failed") {
+                o.predicted = core::safetyLabelFromString(it->second.label);
+                if (!o.predicted) o.status = "failed";  // an assessment without a usable label counts as failed
+            }
         }
         out.push_back(std::move(o));
     }
@@ -61,7 +66,7 @@ ScenarioScore scoreOutcomes(const std::string& scenario, const std::vector<Frame
         } else if (!o.truth) {
             ++s.unlabelled;
         } else {
-            s.matrix.add(*o.truth == "unsafe", o.predicted && *o.predicted == "unsafe");
+            s.matrix.add(*o.truth == core::SafetyLabel::Unsafe, o.predicted == core::SafetyLabel::Unsafe);
         }
     }
     return s;

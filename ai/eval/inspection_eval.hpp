@@ -1,8 +1,8 @@
 #pragma once
-// Scores inspections: the model's latest assessment per frame against the truth
-// (simulator ground truth per frame, a labels file, or, when asked, the inspector's
-// override), per scenario and overall. Frames whose analysis failed, that were never
-// assessed, or that have no truth label are counted apart, not scored.
+// Scores inspections: the model's latest assessment per frame against the truth (the
+// simulator's ground truth, which the store keeps apart from the frames, a labels file, or,
+// when asked, the inspector's override), per scenario and overall. Frames whose analysis
+// failed, that were never assessed, or that have no truth label are counted apart, not scored.
 #include <map>
 #include <optional>
 #include <string>
@@ -15,7 +15,7 @@
 namespace sitewalk::ai::eval {
 
 struct EvalOptions {
-    std::optional<LabelsTable> labels;  // used for frames without gt_label (and over it when set)
+    std::optional<LabelsTable> labels;  // used for frames without ground truth (and over it when set)
     bool labels_override_gt = true;     // labels file wins over simulator ground truth
     bool use_overrides = false;         // an inspector's override is the truth for its frame
 };
@@ -24,10 +24,10 @@ struct EvalOptions {
 struct FrameOutcome {
     int index = 0;
     std::string image_path;
-    std::optional<std::string> truth;      // "safe" | "unsafe"
-    std::string truth_source;              // "gt" | "labels" | "override" | ""
-    std::optional<std::string> predicted;  // "safe" | "unsafe" (held counts as its label)
-    std::string status;                    // assessment status: ok | failed | held | "" (none)
+    std::optional<core::SafetyLabel> truth;
+    std::string truth_source;                    // "gt" | "labels" | "override" | ""
+    std::optional<core::SafetyLabel> predicted;  // held counts as its label
+    std::string status;                          // assessment status: ok | failed | held | "" (none)
 };
 
 struct ScenarioScore {

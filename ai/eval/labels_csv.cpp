@@ -26,14 +26,14 @@ static std::string baseName(std::string_view path) {
     return std::string(slash == std::string_view::npos ? path : path.substr(slash + 1));
 }
 
-std::optional<std::string> normalizeLabel(std::string_view label) {
+std::optional<core::SafetyLabel> normalizeLabel(std::string_view label) {
     const std::string l = lower(trim(label));
-    if (l == "unsafe" || l == "hazard" || l == "1" || l == "true" || l == "yes") return "unsafe";
-    if (l == "safe" || l == "ok" || l == "0" || l == "false" || l == "no") return "safe";
+    if (l == "unsafe" || l == "hazard" || l == "1" || l == "true" || l == "yes") return core::SafetyLabel::Unsafe;
+    if (l == "safe" || l == "ok" || l == "0" || l == "false" || l == "no") return core::SafetyLabel::Safe;
     return std::nullopt;
 }
 
-std::optional<std::string> LabelsTable::lookup(int index, std::string_view image_path) const {
+std::optional<core::SafetyLabel> LabelsTable::lookup(int index, std::string_view image_path) const {
     if (auto it = by_index.find(index); it != by_index.end()) return it->second;
     if (auto it = by_file.find(baseName(image_path)); it != by_file.end()) return it->second;
     return std::nullopt;

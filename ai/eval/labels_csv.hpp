@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/store/records.hpp"
+
 namespace sitewalk::ai::eval {
 
 class LabelsError : public std::runtime_error {
@@ -18,11 +20,11 @@ public:
 };
 
 struct LabelsTable {
-    std::map<int, std::string> by_index;          // label is "safe" | "unsafe"
-    std::map<std::string, std::string> by_file;   // file name (no folder) -> label
+    std::map<int, core::SafetyLabel> by_index;
+    std::map<std::string, core::SafetyLabel> by_file;   // file name (no folder) -> label
 
     // The label of a frame, by index first, then by the file name of `image_path`.
-    std::optional<std::string> lookup(int index, std::string_view image_path) const;
+    std::optional<core::SafetyLabel> lookup(int index, std::string_view image_path) const;
     bool empty() const { return by_index.empty() && by_file.empty(); }
 };
 
@@ -30,7 +32,8 @@ struct LabelsTable {
 LabelsTable parseLabelsCsv(std::string_view text);
 LabelsTable loadLabelsCsv(const std::filesystem::path& file);
 
-// "unsafe"/"hazard"/"1"/"true" -> "unsafe", "safe"/"ok"/"0"/"false" -> "safe", else nullopt.
-std::optional<std::string> normalizeLabel(std::string_view label);
+// "unsafe"/"hazard"/"1"/"true"/"yes" -> Unsafe, "safe"/"ok"/"0"/"false"/"no" -> Safe (any case),
+// else nullopt.
+std::optional<core::SafetyLabel> normalizeLabel(std::string_view label);
 
 }  // namespace sitewalk::ai::eval

@@ -47,6 +47,7 @@ InspectionSnapshot loadSnapshot(const InspectionStore& store, const ProgressFn& 
     }
     s.audit = store.auditLog();
     s.map_files = store.mapFiles();
+    s.truths = store.frameTruths();
     return s;
 }
 

@@ -28,6 +28,7 @@ struct InspectionSnapshot {
     std::vector<FindingRecord> findings;            // id order
     std::vector<AuditEntry> audit;                  // log order
     std::vector<MapFileRecord> map_files;
+    std::vector<FrameTruth> truths;                 // frame order; only the JSON export writes it out
 
     const FrameTrace* frameById(Id id) const;
     // Reads a frame's image file; empty when it is missing.

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/review/json_pose.hpp"
+#include "core/review/json_truth.hpp"
 #include "core/review/text_codec.hpp"
 
 namespace sitewalk::core::review {
@@ -17,11 +18,6 @@ Json parsedOrText(const std::string& text) {
 }
 
 Json optionalNs(const std::optional<Timestamp>& t) { return t ? Json(t->ns) : Json(nullptr); }
-
-template <class T>
-Json orNull(const std::optional<T>& v) {
-    return v ? Json(*v) : Json(nullptr);
-}
 
 }  // namespace
 
@@ -98,8 +94,6 @@ std::string exportJson(const InspectionSnapshot& s, const JsonExportOptions& opt
         jf["height"] = f.height;
         jf["source"] = f.source;
         jf["pose"] = f.pose ? poseToJson(*f.pose) : Json(nullptr);
-        jf["gt_label"] = orNull(f.gt_label);
-        jf["gt_hazards"] = f.gt_hazards;
         if (options.embed_images) {
             const auto bytes = s.readImage(f);
             jf["image"] = bytes.empty() ? Json(nullptr)
@@ -164,6 +158,12 @@ std::string exportJson(const InspectionSnapshot& s, const JsonExportOptions& opt
         if (progress && !progress(++done, static_cast<int>(s.frames.size()))) return {};
     }
     root["frames"] = std::move(frames);
+
+    // The simulator's truth, apart from the frames it describes (json_truth.hpp).
+    Json truths = Json::array();
+    for (const auto& t : s.truths)
+        if (auto it = frame_index.find(t.frame_id); it != frame_index.end()) truths.push_back(truthToJson(t, it->second));
+    root["frame_truth"] = std::move(truths);
 
     root["report"] = s.report ? Json{{"format", s.report->format},
                                      {"rendered_text", s.report->rendered_text},

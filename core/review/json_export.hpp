@@ -9,7 +9,7 @@
 namespace sitewalk::core::review {
 
 inline constexpr const char* kJsonSchemaName = "sitewalk.inspection";
-inline constexpr int kJsonSchemaVersion = 1;
+inline constexpr int kJsonSchemaVersion = 2;
 
 struct JsonExportOptions {
     bool embed_images = true;  // frame JPEGs as base64 (needed to re-import the frames)

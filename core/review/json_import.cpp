@@ -5,6 +5,7 @@
 
 #include "core/review/json_export.hpp"
 #include "core/review/json_pose.hpp"
+#include "core/review/json_truth.hpp"
 #include "core/review/text_codec.hpp"
 
 namespace sitewalk::core::review {
@@ -70,8 +71,6 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
             f.pose = poseFromJson(jf["pose"]);
             if (!f.pose) fail("frame " + std::to_string(f.index) + " has a malformed pose");
         }
-        if (jf.contains("gt_label") && jf["gt_label"].is_string()) f.gt_label = jf["gt_label"].get<std::string>();
-        f.gt_hazards = strings(jf, "gt_hazards");
         std::vector<std::uint8_t> image;
         if (has(jf, "image") && !base64Decode(str(jf["image"], "base64"), image))
             fail("the image of frame " + std::to_string(f.index) + " is not valid base64");
@@ -85,6 +84,21 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
         if (it == frame_id.end()) fail("a reference to frame " + j.dump() + ", which the file does not hold");
         return it->second;
     };
+
+    // The simulator's truth: the "frame_truth" list, or in exports of schema version 1 the
+    // frames' own gt_label / gt_hazards (a file holding both: the list wins).
+    std::map<int, FrameTruth> truths;  // frame index -> truth
+    auto addTruth = [&](const Json& entry) {
+        std::string error;
+        auto t = truthFromJson(entry, error);
+        if (!t) fail(error);
+        t->truth.frame_id = frameRef(entry["frame"]).value_or(0);
+        truths[t->frame_index] = std::move(t->truth);
+    };
+    for (const auto& jf : frames)
+        if (const Json old = oldFrameTruthEntry(jf); !old.is_null()) addTruth(old);
+    for (const auto& entry : arr(root, "frame_truth")) addTruth(entry);
+    for (const auto& kv : truths) store.setFrameTruth(kv.second);
 
     std::map<int, Id> call_id;
     for (const auto& c : arr(root, "model_calls")) {

@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/store/schema.hpp"
@@ -262,41 +261,44 @@ Id InspectionStore::addFrameRecord(const FrameRecord& in) {
     FrameRecord frame = in;
     if (frame.index < 0) frame.index = nextFrameIndex();
     sql::Stmt ins(db_, "INSERT INTO frames (idx, stamp_ns, image_path, width, height, has_pose, px, py, pz, "
-                       "qw, qx, qy, qz, source, gt_label, gt_hazards) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+                       "qw, qx, qy, qz, source) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     ins.bind(1, frame.index).bind(2, frame.stamp.ns).bind(3, frame.image_path).bind(4, frame.width);
     ins.bind(5, frame.height).bind(6, frame.pose ? 1 : 0);
-    if (frame.pose) {
-        const Eigen::Vector3d t = frame.pose->translation();
-        const Eigen::Quaterniond q(frame.pose->rotation());
-        ins.bind(7, t.x()).bind(8, t.y()).bind(9, t.z()).bind(10, q.w()).bind(11, q.x()).bind(12, q.y()).bind(13, q.z());
-    } else {
-        for (int i = 7; i <= 13; ++i) ins.bindNull(i);
-    }
-    ins.bind(14, frame.source).bind(15, frame.gt_label).bind(16, nlohmann::json(frame.gt_hazards).dump());
+    rows::bindPose(ins, 7, frame.pose);
+    ins.bind(14, frame.source);
     ins.run();
     return sqlite3_last_insert_rowid(db_);
 }
 
 static constexpr const char* kFrameColumns =
-    "SELECT id, idx, stamp_ns, image_path, width, height, has_pose, px, py, pz, qw, qx, qy, qz, source, "
-    "gt_label, gt_hazards FROM frames ";
+    "SELECT id, idx, stamp_ns, image_path, width, height, has_pose, px, py, pz, qw, qx, qy, qz, source FROM frames ";
+
+void rows::bindPose(sql::Stmt& q, int first, const std::optional<Pose3>& pose) {
+    if (pose) {
+        const Eigen::Vector3d t = pose->translation();
+        const Eigen::Quaterniond r(pose->rotation());
+        q.bind(first, t.x()).bind(first + 1, t.y()).bind(first + 2, t.z());
+        q.bind(first + 3, r.w()).bind(first + 4, r.x()).bind(first + 5, r.y()).bind(first + 6, r.z());
+    } else {
+        for (int i = first; i < first + 7; ++i) q.bindNull(i);
+    }
+}
+
+Pose3 rows::pose(const sql::Stmt& q, int first) {
+    Pose3 p = Pose3::Identity();
+    p.linear() = Eigen::Quaterniond(q.f64(first + 3), q.f64(first + 4), q.f64(first + 5), q.f64(first + 6))
+                     .normalized()
+                     .toRotationMatrix();
+    p.translation() = Eigen::Vector3d(q.f64(first), q.f64(first + 1), q.f64(first + 2));
+    return p;
+}
 
 FrameRecord rows::frame(const sql::Stmt& q) {
     FrameRecord f;
     f.id = q.i64(0); f.index = static_cast<int>(q.i64(1)); f.stamp = {q.i64(2)}; f.image_path = q.text(3);
     f.width = static_cast<int>(q.i64(4)); f.height = static_cast<int>(q.i64(5));
-    if (q.i64(6)) {
-        Pose3 p = Pose3::Identity();
-        p.linear() = Eigen::Quaterniond(q.f64(10), q.f64(11), q.f64(12), q.f64(13)).normalized().toRotationMatrix();
-        p.translation() = Eigen::Vector3d(q.f64(7), q.f64(8), q.f64(9));
-        f.pose = p;
-    }
+    if (q.i64(6)) f.pose = rows::pose(q, 7);
     f.source = q.text(14);
-    if (!q.isNull(15)) f.gt_label = q.text(15);
-    const auto hz = nlohmann::json::parse(q.text(16), nullptr, false);
-    if (hz.is_array())
-        for (const auto& h : hz)
-            if (h.is_string()) f.gt_hazards.push_back(h.get<std::string>());
     return f;
 }
 

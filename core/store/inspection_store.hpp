@@ -21,7 +21,7 @@ namespace sitewalk::core {
 class InspectionStore {
 public:
     enum class Mode { ReadWrite, ReadOnly };
-    static constexpr int kSchemaVersion = 4;
+    static constexpr int kSchemaVersion = 5;
     static constexpr const char* kDatabaseName = "inspection.sqlite";
 
     // Creates a new inspection in `dir` (made if missing; must be empty or absent).
@@ -82,6 +82,13 @@ public:
     void markSkipped(Id frame_id, const std::string& reason, std::optional<Timestamp> at = std::nullopt);
     std::optional<FrameSkip> skip(Id frame_id) const;
     std::vector<FrameSkip> skips() const;   // frame order
+
+    // The simulator's truth about a frame, kept apart from the frame: only evaluation reads it
+    // (and the JSON export and import carry it). An inspection of schema 3 or 4 opened
+    // read-only reads it from the frame columns it was stored in then (without a pose).
+    void setFrameTruth(const FrameTruth& truth);             // insert or replace; throws StoreError if the frame does not exist
+    std::optional<FrameTruth> frameTruth(Id frame_id) const;
+    std::vector<FrameTruth> frameTruths() const;             // all, in frame order
 
     // Human overrides of a frame's verdict (kept beside the model's verdict).
     // log_edit = false only when restoring a saved audit log (JSON import) that already has it.

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/types/pose.hpp"
@@ -12,6 +13,17 @@
 namespace sitewalk::core {
 
 using Id = std::int64_t;
+
+// Whether a frame shows a hazard. Spelled "safe" / "unsafe" in SQL and JSON.
+enum class SafetyLabel { Safe, Unsafe };
+
+inline const char* toString(SafetyLabel label) { return label == SafetyLabel::Unsafe ? "unsafe" : "safe"; }
+
+inline std::optional<SafetyLabel> safetyLabelFromString(std::string_view text) {
+    if (text == "safe") return SafetyLabel::Safe;
+    if (text == "unsafe") return SafetyLabel::Unsafe;
+    return std::nullopt;
+}
 
 struct InspectionInfo {
     std::string uuid;           // set by the store on create
@@ -33,8 +45,16 @@ struct FrameRecord {
     int width = 0, height = 0;
     std::optional<Pose3> pose;  // robot (base) pose in the map frame at capture
     std::string source;         // "sim:A", "video:site.mp4", "go2:front"
-    std::optional<std::string> gt_label;        // "safe" | "unsafe" (ground truth)
-    std::vector<std::string> gt_hazards;        // visible hazard ids (ground truth)
+};
+
+// What the simulator knew when a frame was taken. Only evaluation reads it (and the JSON
+// export and import, which carry it through); it is stored apart from the frame, in its own
+// table, so nothing that analyses or shows a frame can use it by mistake.
+struct FrameTruth {
+    Id frame_id = 0;
+    std::optional<Pose3> pose;          // true robot (base) pose, scene frame
+    std::optional<SafetyLabel> label;   // any hazard in view
+    std::vector<std::string> hazards;   // ids of the hazards in view
 };
 
 struct ClauseRecord {

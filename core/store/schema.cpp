@@ -153,7 +153,25 @@ CREATE TABLE frame_skips (
   reason TEXT NOT NULL DEFAULT '', at_ns INTEGER NOT NULL);
 )SQL";
 
-constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4};
+// Version 5: the simulator's truth leaves the frame record for a table of its own, which only
+// evaluation reads. A frame's truth row exists when anything is known (a label or a hazard); the
+// true pose is new, so frames moved from version 4 have none. An inspection of version 3 or 4
+// opened read-only still reads its truth from the old frames columns (InspectionStore does that).
+constexpr const char* kV5 = R"SQL(
+CREATE TABLE frame_truth (
+  frame_id INTEGER PRIMARY KEY REFERENCES frames(id) ON DELETE CASCADE,
+  label TEXT CHECK (label IN ('safe', 'unsafe')),
+  hazards TEXT NOT NULL DEFAULT '[]',
+  px REAL, py REAL, pz REAL, qw REAL, qx REAL, qy REAL, qz REAL,
+  CHECK ((px IS NULL) = (py IS NULL) AND (px IS NULL) = (pz IS NULL) AND (px IS NULL) = (qw IS NULL) AND
+         (px IS NULL) = (qx IS NULL) AND (px IS NULL) = (qy IS NULL) AND (px IS NULL) = (qz IS NULL)));
+INSERT INTO frame_truth (frame_id, label, hazards)
+  SELECT id, gt_label, gt_hazards FROM frames WHERE gt_label IS NOT NULL OR gt_hazards <> '[]';
+ALTER TABLE frames DROP COLUMN gt_label;
+ALTER TABLE frames DROP COLUMN gt_hazards;
+)SQL";
+
+constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4, kV5};
 
 int userVersion(sqlite3* db) {
     sql::Stmt q(db, "PRAGMA user_version");

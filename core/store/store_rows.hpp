@@ -6,5 +6,8 @@
 namespace sitewalk::core::rows {
 
 FrameRecord frame(const sql::Stmt& q);
+// A pose as seven columns px, py, pz, qw, qx, qy, qz from `first` on (all null: no pose).
+void bindPose(sql::Stmt& q, int first, const std::optional<Pose3>& pose);
+Pose3 pose(const sql::Stmt& q, int first);
 
 }  // namespace sitewalk::core::rows

@@ -3,21 +3,22 @@
 #include "ai/eval/labels_csv.hpp"
 
 using namespace sitewalk::ai::eval;
+using sitewalk::core::SafetyLabel;
 
 TEST(LabelsCsv, reads_indices_and_file_names_after_a_header) {
     const auto t = parseLabelsCsv("frame,label\n0,safe\n12,UNSAFE\nframe_000003_t0000003.000s.jpg,unsafe\n\n# note\n");
-    EXPECT_EQ(t.by_index.at(0), "safe");
-    EXPECT_EQ(t.by_index.at(12), "unsafe");
-    EXPECT_EQ(t.lookup(3, "frames/frame_000003_t0000003.000s.jpg"), "unsafe");
-    EXPECT_EQ(t.lookup(12, "whatever.jpg"), "unsafe");
+    EXPECT_EQ(t.by_index.at(0), SafetyLabel::Safe);
+    EXPECT_EQ(t.by_index.at(12), SafetyLabel::Unsafe);
+    EXPECT_EQ(t.lookup(3, "frames/frame_000003_t0000003.000s.jpg"), SafetyLabel::Unsafe);
+    EXPECT_EQ(t.lookup(12, "whatever.jpg"), SafetyLabel::Unsafe);
     EXPECT_FALSE(t.lookup(7, "frames/other.jpg").has_value());
 }
 
 TEST(LabelsCsv, accepts_other_spellings_separators_and_crlf) {
     const auto t = parseLabelsCsv("1;hazard\r\n2;ok\r\n3;1\r\n");
-    EXPECT_EQ(t.by_index.at(1), "unsafe");
-    EXPECT_EQ(t.by_index.at(2), "safe");
-    EXPECT_EQ(t.by_index.at(3), "unsafe");
+    EXPECT_EQ(t.by_index.at(1), SafetyLabel::Unsafe);
+    EXPECT_EQ(t.by_index.at(2), SafetyLabel::Safe);
+    EXPECT_EQ(t.by_index.at(3), SafetyLabel::Unsafe);
 }
 
 TEST(LabelsCsv, a_bad_label_names_its_line) {

@@ -59,7 +59,7 @@ TEST(JsonRoundTrip, the_export_holds_the_whole_trace) {
     reviewSample(s);
     const auto j = nlohmann::json::parse(exportOf(*s.store));
     EXPECT_EQ(j["schema"], "sitewalk.inspection");
-    EXPECT_EQ(j["schema_version"], 1);
+    EXPECT_EQ(j["schema_version"], 2);
     EXPECT_EQ(j["inspection"]["inspector"], "Ana Ruiz");
     EXPECT_EQ(j["inspection"]["settings"]["b1_model"], "gemma3:12b");
     ASSERT_EQ(j["frames"].size(), 6u);
@@ -120,6 +120,101 @@ TEST(JsonRoundTrip, a_skipped_frame_stays_skipped_through_export_and_import) {
     ASSERT_NE(row, std::string::npos) << md;
     const std::string line = md.substr(row + 1, md.find('\n', row + 1) - row - 1);
     EXPECT_NE(line.find("| skipped |"), std::string::npos) << line;
+}
+
+// The simulator's truth travels apart from the frame records ("frame_truth", keyed by frame
+// index) and comes back into the store's truth table, pose included.
+TEST(JsonRoundTrip, the_ground_truth_is_written_apart_from_the_frames_and_restored) {
+    TempDir a("rt-truth-a"), b("rt-truth-b");
+    auto s = makeSample(a.path());
+    const std::string first = exportOf(*s.store);
+    const auto j = nlohmann::json::parse(first);
+    for (const auto& f : j["frames"]) {
+        EXPECT_FALSE(f.contains("gt_label")) << "frame " << f["index"];
+        EXPECT_FALSE(f.contains("gt_hazards")) << "frame " << f["index"];
+        EXPECT_FALSE(f.contains("truth")) << "frame " << f["index"];
+    }
+    const auto& truth = j["frame_truth"];
+    ASSERT_EQ(truth.size(), 5u);  // frame 4 has none
+    EXPECT_EQ(truth[0]["frame"], 0);
+    EXPECT_EQ(truth[0]["label"], "safe");
+    EXPECT_EQ(truth[0]["hazards"], nlohmann::json::array());
+    EXPECT_TRUE(truth[0]["pose"].is_object());
+    EXPECT_EQ(truth[3]["frame"], 3);
+    EXPECT_EQ(truth[3]["label"], "unsafe");
+    EXPECT_EQ(truth[3]["hazards"], nlohmann::json::array({"ladder_1"}));
+    EXPECT_DOUBLE_EQ(truth[3]["pose"]["x"].get<double>(), 1.5 * 3 + 0.09);
+    EXPECT_EQ(truth[4]["frame"], 5);
+    EXPECT_TRUE(truth[4]["pose"].is_null());
+
+    auto imported = importJson(first, b.path());
+    const auto before = s.store->frameTruths();
+    const auto after = imported->frameTruths();
+    ASSERT_EQ(after.size(), before.size());
+    const auto frames = imported->frames();
+    for (std::size_t i = 0; i < after.size(); ++i) {
+        const auto frame = imported->frame(after[i].frame_id);
+        ASSERT_TRUE(frame.has_value());
+        EXPECT_EQ(frame->index, s.store->frame(before[i].frame_id)->index);
+        EXPECT_EQ(after[i].label, before[i].label);
+        EXPECT_EQ(after[i].hazards, before[i].hazards);
+        ASSERT_EQ(after[i].pose.has_value(), before[i].pose.has_value());
+        if (before[i].pose) {
+            EXPECT_TRUE(after[i].pose->isApprox(*before[i].pose, 1e-6));
+        }
+    }
+    EXPECT_FALSE(imported->frameTruth(frames[4].id).has_value());
+    EXPECT_TRUE(exportOf(*imported) == first) << "the second export differs from the first";
+}
+
+// Exports of schema version 1 kept the truth in the frame records (gt_label, gt_hazards).
+TEST(JsonImport, reads_the_ground_truth_of_a_version_one_export) {
+    TempDir a("imp-v1-a"), b("imp-v1-b");
+    auto s = makeSample(a.path());
+    auto j = nlohmann::json::parse(exportOf(*s.store));
+    j["schema_version"] = 1;
+    j.erase("frame_truth");
+    for (auto& f : j["frames"]) {
+        const int i = f["index"].get<int>();
+        f["gt_label"] = i == 2 ? nlohmann::json(nullptr) : nlohmann::json(i % 2 ? "unsafe" : "safe");
+        f["gt_hazards"] = i % 2 ? nlohmann::json::array({"ladder_1"}) : nlohmann::json::array();
+    }
+    auto imported = importJson(j.dump(), b.path());
+    const auto frames = imported->frames();
+    ASSERT_EQ(frames.size(), 6u);
+    const auto truths = imported->frameTruths();
+    ASSERT_EQ(truths.size(), 5u);  // frame 2 said nothing (no label, no hazards)
+    EXPECT_FALSE(imported->frameTruth(frames[2].id).has_value());
+    const auto t3 = imported->frameTruth(frames[3].id);
+    ASSERT_TRUE(t3.has_value());
+    EXPECT_EQ(t3->label, SafetyLabel::Unsafe);
+    EXPECT_EQ(t3->hazards, std::vector<std::string>{"ladder_1"});
+    EXPECT_FALSE(t3->pose.has_value());
+    EXPECT_EQ(imported->frameTruth(frames[4].id)->label, SafetyLabel::Safe);
+    // Exported again, it is a version 2 file with the truth apart.
+    const auto again = nlohmann::json::parse(exportOf(*imported));
+    EXPECT_EQ(again["schema_version"], 2);
+    EXPECT_EQ(again["frame_truth"].size(), 5u);
+    EXPECT_FALSE(again["frames"][3].contains("gt_label"));
+}
+
+TEST(JsonImport, a_malformed_ground_truth_fails_cleanly) {
+    TempDir a("imp-truth-src"), b("imp-truth-bad");
+    auto s = makeSample(a.path());
+    const auto good = nlohmann::json::parse(exportOf(*s.store));
+    for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
+             {"label", "dangerous"}, {"hazards", "ladder_1"}, {"pose", {{"x", 1}}}, {"frame", 42}}) {
+        auto j = good;
+        j["frame_truth"][1][key] = value;
+        try {
+            importJson(j.dump(), b.path());
+            FAIL() << "imported a bad " << key;
+        } catch (const ImportError& e) {
+            EXPECT_NE(std::string(e.what()).find("not a SiteWalk inspection export we can read"), std::string::npos)
+                << e.what();
+        }
+        EXPECT_FALSE(std::filesystem::exists(b.path())) << key;
+    }
 }
 
 TEST(JsonImport, refuses_a_newer_schema_and_leaves_nothing_behind) {

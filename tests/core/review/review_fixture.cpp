@@ -64,9 +64,20 @@ Sample makeSample(const std::filesystem::path& dir, const std::string& caption_e
         p.linear() = Eigen::AngleAxisd(0.3 * i - 0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         f.pose = p;
         f.source = "sim:A";
-        f.gt_label = i % 2 ? "unsafe" : "safe";
-        f.gt_hazards = i % 2 ? std::vector<std::string>{"ladder_1"} : std::vector<std::string>{};
         s.frames.push_back(st.addFrame(f, makeJpeg(160, 120, i)));
+        // The simulator's truth: the true pose is off the estimated one by a few centimetres;
+        // frame 4 has none (as if its truth were not known), frame 5 a label but no pose.
+        if (i == 4) continue;
+        FrameTruth truth;
+        truth.frame_id = s.frames.back();
+        truth.label = i % 2 ? SafetyLabel::Unsafe : SafetyLabel::Safe;
+        if (i % 2) truth.hazards = {"ladder_1"};
+        if (i != 5) {
+            Pose3 t = p;
+            t.translation() += Eigen::Vector3d(0.03 * i, -0.02, 0.0);
+            truth.pose = t;
+        }
+        st.setFrameTruth(truth);
     }
     for (int i = 0; i < 6; ++i) {
         const Id fid = s.frames[static_cast<std::size_t>(i)];

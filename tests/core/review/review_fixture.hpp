@@ -1,6 +1,7 @@
 #pragma once
 // A small inspection built directly with the store, for the review and export tests:
-// frames with real JPEGs and poses, captions, rules, assessments, a report, findings.
+// frames with real JPEGs and poses, the simulator's truth (all frames but 4), captions,
+// rules, assessments, a report, findings.
 #include <filesystem>
 #include <memory>
 #include <string>

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/store/inspection_store.hpp"
@@ -12,6 +13,21 @@ using sitewalk::core::test::TempDir;
 
 namespace {
 
+// The column names of `table`, in order.
+std::vector<std::string> columnsOf(sqlite3* db, const std::string& table) {
+    std::vector<std::string> out;
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db, ("PRAGMA table_info(" + table + ")").c_str(), -1, &st, nullptr);
+    while (sqlite3_step(st) == SQLITE_ROW) out.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(st, 1)));
+    sqlite3_finalize(st);
+    return out;
+}
+
+bool hasColumn(sqlite3* db, const std::string& table, const std::string& column) {
+    const auto cols = columnsOf(db, table);
+    return std::find(cols.begin(), cols.end(), column) != cols.end();
+}
+
 struct Pipeline {
     Id frame, caption, retrieval, rules, assessment, finding;
 };
@@ -19,10 +35,8 @@ struct Pipeline {
 // One frame through all four stages, as the AI pipeline writes it.
 Pipeline writeFullChain(InspectionStore& s, double t) {
     Pipeline p{};
-    auto f = test::sampleFrame(t);
-    f.gt_label = "unsafe";
-    f.gt_hazards = {"A1", "A4"};
-    p.frame = s.addFrame(f, test::fakeJpeg(100));
+    p.frame = s.addFrame(test::sampleFrame(t), test::fakeJpeg(100));
+    s.setFrameTruth({p.frame, std::nullopt, SafetyLabel::Unsafe, {"A1", "A4"}});
     s.upsertClause({"1926.1053(b)(1)", "1926.1053", "Ladders.", "Ladders shall extend at least 3 feet ..."});
     s.upsertClause({"1926.25(a)", "1926.25", "Housekeeping.", "Form and scrap lumber ... shall be kept cleared"});
     ModelCallRecord call;
@@ -95,12 +109,10 @@ TEST(InspectionStore, InspectionInfoRoundTripsWithSettingsSnapshot) {
     EXPECT_EQ(back.ended_at->ns, 123456789);
 }
 
-TEST(InspectionStore, FramesKeepPoseGroundTruthAndImageFile) {
+TEST(InspectionStore, FramesKeepPoseAndImageFile) {
     TempDir tmp;
     auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
-    auto f = test::sampleFrame(1.5);
-    f.gt_label = "unsafe";
-    f.gt_hazards = {"A2"};
+    const auto f = test::sampleFrame(1.5);
     const auto bytes = test::fakeJpeg(50);
     const Id id = s->addFrame(f, bytes);
     const auto back = s->frame(id);
@@ -109,8 +121,6 @@ TEST(InspectionStore, FramesKeepPoseGroundTruthAndImageFile) {
     EXPECT_EQ(back->stamp.ns, f.stamp.ns);
     ASSERT_TRUE(back->pose);
     EXPECT_TRUE(back->pose->isApprox(*f.pose, 1e-9));
-    EXPECT_EQ(back->gt_label, "unsafe");
-    EXPECT_EQ(back->gt_hazards, std::vector<std::string>{"A2"});
     EXPECT_NE(back->image_path.find("t0000001.500s"), std::string::npos);  // time stamp in the name
     std::ifstream in(s->absolute(back->image_path), std::ios::binary);
     std::vector<std::uint8_t> read((std::istreambuf_iterator<char>(in)), {});
@@ -385,10 +395,161 @@ TEST(InspectionStore, SchemaThreeInspectionReadsWithoutSkipsAndUpgradesToStoreTh
         EXPECT_EQ(ro->latestAssessments().size(), 1u);
     }
     auto s = InspectionStore::open(dir);
-    EXPECT_EQ(s->schemaVersion(), 4);
+    EXPECT_EQ(s->schemaVersion(), InspectionStore::kSchemaVersion);
     EXPECT_TRUE(std::filesystem::exists(dir / "inspection.sqlite.v3.bak"));
     s->markSkipped(2, "near-duplicate of frame 1");
     ASSERT_EQ(s->skips().size(), 1u);
     EXPECT_EQ(s->skips()[0].frame_id, 2);
     EXPECT_EQ(s->integrityCheck(), "ok");
+}
+
+TEST(InspectionStore, FrameTruthIsKeptApartFromTheFrameAndReadInFrameOrder) {
+    TempDir tmp;
+    Id late = 0, early = 0, bare = 0;
+    Pose3 true_pose = toPose3({4.0, -1.5, 0.3}, 1.2);
+    {
+        auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+        auto f = test::sampleFrame(1);
+        f.index = 5;  // added first, but later in capture order
+        late = s->addFrameRecord(f);
+        f.index = 2;
+        early = s->addFrameRecord(f);
+        f.index = 3;
+        bare = s->addFrameRecord(f);
+        s->setFrameTruth({late, std::nullopt, SafetyLabel::Safe, {}});
+        s->setFrameTruth({early, true_pose, SafetyLabel::Unsafe, {"ladder_1", "cord_2"}});
+        s->setFrameTruth({late, std::nullopt, SafetyLabel::Unsafe, {"edge_3"}});  // replaces the first
+        try {
+            s->setFrameTruth({999, std::nullopt, SafetyLabel::Safe, {}});
+            FAIL() << "truth for a frame that does not exist must be refused";
+        } catch (const StoreError& e) {
+            EXPECT_EQ(e.kind(), StoreError::Kind::Invalid);
+        }
+        // Nothing of the truth is in the frame record or its table.
+        EXPECT_FALSE(hasColumn(s->handle(), "frames", "gt_label"));
+        EXPECT_FALSE(hasColumn(s->handle(), "frames", "gt_hazards"));
+    }
+    auto s = InspectionStore::open(tmp.path() / "i", InspectionStore::Mode::ReadOnly);
+    const auto all = s->frameTruths();
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[0].frame_id, early);  // index 2 before index 5
+    EXPECT_EQ(all[0].label, SafetyLabel::Unsafe);
+    EXPECT_EQ(all[0].hazards, (std::vector<std::string>{"ladder_1", "cord_2"}));
+    ASSERT_TRUE(all[0].pose.has_value());
+    EXPECT_TRUE(all[0].pose->isApprox(true_pose, 1e-12));
+    EXPECT_EQ(all[1].frame_id, late);
+    EXPECT_EQ(all[1].label, SafetyLabel::Unsafe);
+    EXPECT_EQ(all[1].hazards, std::vector<std::string>{"edge_3"});
+    EXPECT_FALSE(all[1].pose.has_value());
+    ASSERT_TRUE(s->frameTruth(late).has_value());
+    EXPECT_EQ(s->frameTruth(late)->hazards, std::vector<std::string>{"edge_3"});
+    EXPECT_FALSE(s->frameTruth(bare).has_value());
+    EXPECT_FALSE(s->frameTruth(999).has_value());
+}
+
+TEST(InspectionStore, AFramesTruthGoesWithTheFrame) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    const Id kept = s->addFrameRecord(test::sampleFrame(1));
+    const Id gone = s->addFrameRecord(test::sampleFrame(2));
+    s->setFrameTruth({kept, std::nullopt, SafetyLabel::Safe, {}});
+    s->setFrameTruth({gone, std::nullopt, SafetyLabel::Unsafe, {"A1"}});
+    ASSERT_EQ(sqlite3_exec(s->handle(), ("DELETE FROM frames WHERE id = " + std::to_string(gone)).c_str(), nullptr,
+                           nullptr, nullptr),
+              SQLITE_OK);
+    ASSERT_EQ(s->frameTruths().size(), 1u);
+    EXPECT_EQ(s->frameTruths()[0].frame_id, kept);
+}
+
+TEST(InspectionStore, SafetyLabelsAreSpelledAsInSqlAndJson) {
+    EXPECT_STREQ(toString(SafetyLabel::Safe), "safe");
+    EXPECT_STREQ(toString(SafetyLabel::Unsafe), "unsafe");
+    EXPECT_EQ(safetyLabelFromString("safe"), SafetyLabel::Safe);
+    EXPECT_EQ(safetyLabelFromString("unsafe"), SafetyLabel::Unsafe);
+    EXPECT_FALSE(safetyLabelFromString("Unsafe").has_value());
+    EXPECT_FALSE(safetyLabelFromString("").has_value());
+}
+
+// An inspection written by the previous version (schema 4) kept the simulator's truth in two
+// columns of `frames`. Built here from that version's own CREATE statements, it opens
+// read-only with its truth intact (read from the old columns), and opened for writing it is
+// upgraded: the truth moves to its own table, the columns leave `frames`, a backup stays.
+TEST(InspectionStore, SchemaFourInspectionKeepsItsTruthReadOnlyAndThroughTheUpgrade) {
+    TempDir tmp;
+    const auto dir = tmp.path() / "v4";
+    std::filesystem::create_directories(dir / "frames");
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open((dir / "inspection.sqlite").c_str(), &db), SQLITE_OK);
+        for (int v = 0; v < 4; ++v)
+            ASSERT_EQ(sqlite3_exec(db, schema::migrations()[v], nullptr, nullptr, nullptr), SQLITE_OK) << v;
+        ASSERT_TRUE(hasColumn(db, "frames", "gt_label"));  // the layout of version 4
+        ASSERT_TRUE(hasColumn(db, "frames", "gt_hazards"));
+        const std::string setup =
+            "PRAGMA user_version = 4; PRAGMA application_id = " + std::to_string(schema::kApplicationId) + ";"
+            "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, started_at_ns) "
+            "VALUES (1, 'u', 'v4 site', 'simulator', 'A', 'go2', 5);"
+            "INSERT INTO frames (idx, stamp_ns, image_path, has_pose, px, py, pz, qw, qx, qy, qz, source, gt_label, "
+            "gt_hazards) VALUES (0, 1, 'frames/0.jpg', 1, 1.0, 2.0, 0.3, 1, 0, 0, 0, 'sim:A', 'unsafe', "
+            "'[\"ladder_1\",\"cord_2\"]');"
+            "INSERT INTO frames (idx, stamp_ns, image_path, gt_label) VALUES (1, 2, 'frames/1.jpg', 'safe');"
+            "INSERT INTO frames (idx, stamp_ns, image_path) VALUES (2, 3, 'frames/2.jpg');"  // no truth (a video)
+            "INSERT INTO frames (idx, stamp_ns, image_path, gt_hazards) VALUES (3, 4, 'frames/3.jpg', '[\"edge_3\"]');"
+            "INSERT INTO assessments (frame_id, status, severity, label, reason) VALUES (1, 'ok', 4, 'unsafe', 'ladder');"
+            "INSERT INTO frame_skips (frame_id, reason, at_ns) VALUES (2, 'near-duplicate of frame 1', 7);";
+        ASSERT_EQ(sqlite3_exec(db, setup.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(db);
+    }
+    auto expectTruth = [](const InspectionStore& s) {
+        const auto all = s.frameTruths();
+        ASSERT_EQ(all.size(), 3u);
+        EXPECT_EQ(all[0].frame_id, 1);
+        EXPECT_EQ(all[0].label, SafetyLabel::Unsafe);
+        EXPECT_EQ(all[0].hazards, (std::vector<std::string>{"ladder_1", "cord_2"}));
+        EXPECT_FALSE(all[0].pose.has_value());  // version 4 never stored the true pose apart
+        EXPECT_EQ(all[1].frame_id, 2);
+        EXPECT_EQ(all[1].label, SafetyLabel::Safe);
+        EXPECT_TRUE(all[1].hazards.empty());
+        EXPECT_EQ(all[2].frame_id, 4);
+        EXPECT_FALSE(all[2].label.has_value());
+        EXPECT_EQ(all[2].hazards, std::vector<std::string>{"edge_3"});
+        EXPECT_FALSE(s.frameTruth(3).has_value());
+        ASSERT_TRUE(s.frameTruth(1).has_value());
+        EXPECT_EQ(s.frameTruth(1)->label, SafetyLabel::Unsafe);
+        // The rest of the inspection reads as before.
+        const auto frames = s.frames();
+        ASSERT_EQ(frames.size(), 4u);
+        ASSERT_TRUE(frames[0].pose.has_value());
+        EXPECT_DOUBLE_EQ(frames[0].pose->translation().y(), 2.0);
+        EXPECT_EQ(frames[0].source, "sim:A");
+        EXPECT_EQ(s.latestAssessments().size(), 1u);
+        EXPECT_EQ(s.skips().size(), 1u);
+        EXPECT_TRUE(s.traceFrame(1).assessment.has_value());
+    };
+    {
+        auto ro = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+        EXPECT_EQ(ro->schemaVersion(), 4);
+        expectTruth(*ro);
+        try {
+            ro->setFrameTruth({2, std::nullopt, SafetyLabel::Unsafe, {}});
+            FAIL() << "a read-only inspection must refuse new truth";
+        } catch (const StoreError& e) {
+            EXPECT_EQ(e.kind(), StoreError::Kind::ReadOnly);
+        }
+    }
+    {
+        auto rw = InspectionStore::open(dir);
+        EXPECT_EQ(rw->schemaVersion(), InspectionStore::kSchemaVersion);
+        EXPECT_TRUE(std::filesystem::exists(dir / "inspection.sqlite.v4.bak"));
+        EXPECT_FALSE(hasColumn(rw->handle(), "frames", "gt_label"));
+        EXPECT_FALSE(hasColumn(rw->handle(), "frames", "gt_hazards"));
+        EXPECT_EQ(rw->integrityCheck(), "ok");
+        expectTruth(*rw);
+        rw->setFrameTruth({3, toPose3({0.5, 0.5, 0.3}, 0.1), SafetyLabel::Safe, {}});
+        EXPECT_EQ(rw->frameTruths().size(), 4u);
+    }
+    auto again = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+    ASSERT_TRUE(again->frameTruth(3).has_value());
+    EXPECT_TRUE(again->frameTruth(3)->pose.has_value());
+    EXPECT_EQ(again->frameTruth(1)->hazards, (std::vector<std::string>{"ladder_1", "cord_2"}));
 }
