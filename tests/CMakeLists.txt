@@ -23,7 +23,7 @@ function(sitewalk_add_gtest name)
     ENVIRONMENT_MODIFICATION "SITEWALK_BINARY_DIR=set:${PROJECT_BINARY_DIR}")
 endfunction()
 
-foreach(part core robot ai app packaging)
+foreach(part core robot ai runtime app packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -4,6 +4,14 @@
 <context>
     <name>sitewalk::cli</name>
     <message>
+        <source>The SLAM map was not saved:</source>
+        <translation>El mapa SLAM no se guardó:</translation>
+    </message>
+    <message>
+        <source>SLAM map saved in %1; frames stored with the SLAM pose, %2 m RMS from the truth.</source>
+        <translation>Mapa SLAM guardado en %1; fotogramas guardados con la pose de SLAM, a %2 m RMS de la verdad.</translation>
+    </message>
+    <message>
         <source>Usage: sitewalk-cli &lt;command&gt; [options]</source>
         <translation>Uso: sitewalk-cli &lt;orden&gt; [opciones]</translation>
     </message>

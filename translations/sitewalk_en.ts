@@ -4,6 +4,10 @@
 <context>
     <name>sitewalk::gui::AiWorker</name>
     <message>
+        <source>The SLAM map could not be recorded with the inspection: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The inspection could not be created in %1: %2. Frames are not being recorded; check the folder in the settings or free some disk space.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -37,6 +41,10 @@
 </context>
 <context>
     <name>sitewalk::gui::AutonomyWorker</name>
+    <message>
+        <source>There is no map to save yet: SLAM has not had a LiDAR sweep.</source>
+        <translation type="unfinished"></translation>
+    </message>
     <message>
         <source>relocalized</source>
         <translation type="unfinished"></translation>
@@ -921,6 +929,10 @@ Ollama: %5</source>
 </context>
 <context>
     <name>sitewalk::gui::MissionControl</name>
+    <message>
+        <source>The SLAM map was not saved with the inspection: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
     <message>
         <source>The report is written: its findings are in the Report panel.</source>
         <translation type="unfinished"></translation>

@@ -4,6 +4,10 @@
 <context>
     <name>sitewalk::gui::AiWorker</name>
     <message>
+        <source>The SLAM map could not be recorded with the inspection: %1</source>
+        <translation>El mapa SLAM no pudo registrarse con la inspección: %1</translation>
+    </message>
+    <message>
         <source>The inspection could not be created in %1: %2. Frames are not being recorded; check the folder in the settings or free some disk space.</source>
         <translation>No se pudo crear la inspección en %1: %2. No se están guardando fotogramas; revise la carpeta en la configuración o libere espacio en el disco.</translation>
     </message>
@@ -37,6 +41,10 @@
 </context>
 <context>
     <name>sitewalk::gui::AutonomyWorker</name>
+    <message>
+        <source>There is no map to save yet: SLAM has not had a LiDAR sweep.</source>
+        <translation>Aún no hay mapa que guardar: SLAM no ha recibido ningún barrido del LiDAR.</translation>
+    </message>
     <message>
         <source>relocalized</source>
         <translation>relocalizado</translation>
@@ -925,6 +933,10 @@ Ollama: %8</translation>
 </context>
 <context>
     <name>sitewalk::gui::MissionControl</name>
+    <message>
+        <source>The SLAM map was not saved with the inspection: %1</source>
+        <translation>El mapa SLAM no se guardó con la inspección: %1</translation>
+    </message>
     <message>
         <source>The report is written: its findings are in the Report panel.</source>
         <translation>El informe está escrito: sus hallazgos están en el panel Informe.</translation>

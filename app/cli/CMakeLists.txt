@@ -13,7 +13,6 @@ add_executable(sitewalk-cli
   bench_retrieval.cpp
   bench_selection.cpp
   bench_plan.cpp
-  nav_motion_driver.cpp
   bench_slam.cpp
   bench_slam_backend.cpp
   cmd_analyze.cpp
@@ -24,7 +23,7 @@ add_executable(sitewalk-cli
   cmd_go2.cpp
   bench_go2.cpp
 )
-target_link_libraries(sitewalk-cli PRIVATE sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
+target_link_libraries(sitewalk-cli PRIVATE sitewalk_runtime sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
 target_link_libraries(sitewalk-cli PRIVATE sitewalk::pcl_registration sitewalk::pcl_filters sitewalk::pcl_search
                       sitewalk::pcl_kdtree sitewalk::pcl_common)

@@ -40,14 +40,14 @@ SceneResult runScene(const std::string& name, double fps, int width, const ai::v
     ai::video::FrameSelector selector(sel_cfg);
     mission.addFrameSink([&](const robot::sim::SimCameraFrame& f) {
         ++r.frames;
-        for (const auto& h : f.frame.gt_visible_hazards) r.seen.insert(h);
+        for (const auto& h : f.visible_hazards) r.seen.insert(h);
         const auto t0 = std::chrono::steady_clock::now();
-        const auto d = selector.offer(f.frame.image, f.frame.gt_pose);
+        const auto d = selector.offer(f.frame.image, f.gt_base);
         r.selector_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         ++r.reasons[d.reason];
         if (!d.keep) return;
         ++r.selected;
-        for (const auto& h : f.frame.gt_visible_hazards) r.covered.insert(h);
+        for (const auto& h : f.visible_hazards) r.covered.insert(h);
     });
     const auto summary = mission.run();
     r.sim_seconds = summary.sim_seconds;

@@ -11,6 +11,7 @@
 #include "app/cli/cli_text.hpp"
 #include "app/cli/analysis_options.hpp"
 #include "app/cli/command.hpp"
+#include "runtime/inspection_setup.hpp"
 #include "core/store/inspection_store.hpp"
 
 namespace sitewalk::cli {
@@ -61,13 +62,12 @@ int runAnalyze(const QStringList& args) {
             const ai::video::VideoInfo info = ai::video::probeVideo(video);
             say(tr("Video: %1 x %2, %3 s at %4 fps.").arg(info.width).arg(info.height)
                     .arg(info.duration_s, 0, 'f', 1).arg(info.fps, 0, 'f', 1));
-            core::InspectionInfo ii;
-            ii.site = "Video " + video.filename().string();
-            ii.source_kind = "video";
-            ii.source = video.string();
-            ii.started_at = core::wallNow();
-            ii.settings_json = options.settings.toJson().dump();
-            store = core::InspectionStore::create(out, ii);
+            runtime::InspectionSetup setup;
+            setup.kind = runtime::SourceKind::Video;
+            setup.site = "Video " + video.filename().string();
+            setup.source = video.string();
+            setup.settings = options.settings.toJson();
+            store = runtime::createInspection(out, setup);
             ai::video::ExtractOptions ex;
             ex.fps = fps;
             const auto result = ai::video::importVideo(video, *store, ex, [](int done, int total) {

@@ -1,39 +1,22 @@
 // sitewalk-cli mission --scene A --out DIR: a whole inspection walk on the simulator,
-// headless. The robot follows the scene's route, frames are captured as it walks and stored
-// in a new inspection (with pose and ground truth), and a summary is printed at the end.
+// headless, run by the runtime's HeadlessMission (the walk, SLAM, the recorder, the live
+// analysis, the map); this file reads the options and prints the summary.
 #include <QCommandLineParser>
-#include <QCoreApplication>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <memory>
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "ai/stages/analysis_session.hpp"
-#include "app/cli/cli_text.hpp"
 #include "app/cli/analysis_options.hpp"
+#include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
-#include "app/cli/nav_motion_driver.hpp"
 #include "core/nav/mission_json.hpp"
-#include "core/store/inspection_store.hpp"
 #include "robot/sim/scene_error.hpp"
-#include "robot/sim/scene_loader.hpp"
-#include "robot/sim/sim_mission.hpp"
 #include "robot/sim/virtual_display.hpp"
+#include "runtime/headless_mission.hpp"
 
 namespace sitewalk::cli {
-
-namespace {
-
-
-// The AI hook: a per-frame callback that receives the stored frame's id with the frame. The
-// analysis pipeline plugs in here (one call per captured frame, in capture order); with
-// --no-ai the list stays empty.
-using FrameHook = std::function<void(core::Id frame_id, const robot::sim::SimCameraFrame& frame)>;
-
-}  // namespace
 
 int runMission(const QStringList& args) {
     QCommandLineParser p;
@@ -122,100 +105,52 @@ int runMission(const QStringList& args) {
         return 1;
     }
     try {
-        auto scene = std::make_shared<const robot::sim::Scene>(robot::sim::loadSceneByName(scene_name));
-        robot::sim::MissionConfig cfg;
-        cfg.sim.seed = seed;
-        cfg.sim.camera_config.rate_hz = fps;
-        cfg.speedup = speedup;
-        cfg.max_duration_s = max_s;
-        robot::sim::SimMission mission(scene, cfg);
-        NavMotionDriver* nav = nullptr;
-        if (p.isSet("nav")) {
-            NavDriverOptions o;
-            o.localization = p.isSet("slam") || p.isSet("slam-map") ? NavLocalization::Slam : NavLocalization::GroundTruth;
-            o.slam_map = p.isSet("slam-map");
-            o.lidar_extrinsic = mission.world().lidarExtrinsic();
-            o.start_pose = mission.world().gtBasePose();  // where the robot is put down on the site
-            o.mission = nav_mission;
-            o.watch_collisions = true;  // the report says whether the true footprint touched the scene
-            if (p.isSet("save-mission")) {
-                try {
-                    core::nav::saveMission(nav_mission ? *nav_mission : NavMotionDriver::routeMission(*scene),
-                                           p.value("save-mission").toStdString());
-                } catch (const core::nav::MissionFileError& e) {
-                    std::fprintf(stderr, "sitewalk-cli mission: %s\n", e.what());
-                    return 1;
-                }
-            }
-            auto driver = std::make_unique<NavMotionDriver>(*scene, o);
-            nav = driver.get();
-            mission.setDriver(std::move(driver));
-        }
-
-        const nlohmann::json settings{{"scene", scene->id},   {"scene_file", scene->source_file}, {"seed", seed},
-                                      {"fps", fps},           {"speedup", speedup},               {"ai", !p.isSet("no-ai")},
-                                      {"camera", {{"width", cfg.sim.camera_config.width},
-                                                  {"height", cfg.sim.camera_config.height},
-                                                  {"hfov_deg", cfg.sim.camera_config.hfov_deg}}}};
-        core::InspectionInfo info;
-        info.site = scene->name;
-        info.source_kind = "simulator";
-        info.source = scene->id;
-        info.robot = "Unitree Go2 EDU (simulated)";
-        info.started_at = core::wallNow();
-        info.settings_json = settings.dump();
-        auto store = core::InspectionStore::create(out, info);
-
-        std::vector<FrameHook> hooks;  // empty with --no-ai
-        std::unique_ptr<ai::stages::AnalysisSession> analysis;
+        runtime::HeadlessMissionOptions options;
+        options.scene = scene_name;
+        options.seed = seed;
+        options.fps = fps;
+        options.speedup = speedup;
+        options.max_seconds = max_s;
+        options.snapshots = snapshots;
+        const bool slam = p.isSet("slam") || p.isSet("slam-map");
+        if (p.isSet("nav"))
+            options.navigation = runtime::HeadlessNavigation{
+                slam ? runtime::NavLocalization::Slam : runtime::NavLocalization::GroundTruth, p.isSet("slam-map"),
+                nav_mission};
         if (!p.isSet("no-ai")) {
-            ai::stages::SessionOptions options;
-            if (const auto error = readAnalysisOptions(p, options)) {
+            ai::stages::SessionOptions analysis;
+            if (const auto error = readAnalysisOptions(p, analysis)) {
                 std::fprintf(stderr, "sitewalk-cli mission: %s\n", qPrintable(*error));
                 return 2;
             }
-            analysis = std::make_unique<ai::stages::AnalysisSession>(*store, options);
-            analysis->start([json](const QString& line) {
+            options.analysis = analysis;
+        }
+        runtime::HeadlessMission run(out, options);
+        if (p.isSet("nav") && p.isSet("save-mission")) {
+            try {
+                core::nav::saveMission(run.navigationMission(), p.value("save-mission").toStdString());
+            } catch (const core::nav::MissionFileError& e) {
+                std::fprintf(stderr, "sitewalk-cli mission: %s\n", e.what());
+                return 1;
+            }
+        }
+        const runtime::HeadlessMissionResult result = run.run(
+            [json, last_pct = -1, &run](double progress, const std::string& status, int frames) mutable {
+                const int pct = int(progress * 100);
+                if (json || pct == last_pct) return;
+                last_pct = pct;
+                std::printf("[%3d%%] t=%6.1fs  frames %d  %s\n", pct, run.simulation().world().now().seconds(), frames,
+                            status.c_str());
+                std::fflush(stdout);
+            },
+            [json](const QString& line) {
                 if (!json) std::printf("  AI %s\n", qPrintable(line));
             });
-            hooks.push_back([&analysis](core::Id frame_id, const robot::sim::SimCameraFrame&) {
-                analysis->pipeline().enqueueFrame(frame_id);
-                QCoreApplication::processEvents();  // let the analysis run while the robot walks
-            });
-        }
-
-        const std::string source = "sim:" + scene->id;
-        mission.addFrameSink([&](const robot::sim::SimCameraFrame& f) {
-            core::FrameRecord rec;
-            rec.index = store->nextFrameIndex();
-            rec.stamp = f.frame.image.stamp;
-            rec.width = f.frame.image.width;
-            rec.height = f.frame.image.height;
-            rec.pose = f.frame.gt_pose;
-            rec.source = source;
-            rec.gt_label = f.frame.gt_unsafe.value_or(false) ? "unsafe" : "safe";
-            rec.gt_hazards = f.frame.gt_visible_hazards;
-            const core::Id id = store->addFrame(rec, f.frame.image.bytes, "jpg");
-            if (!snapshots.empty()) {
-                char name[64];
-                std::snprintf(name, sizeof name, "%s_%05d.jpg", scene->id.c_str(), rec.index);
-                std::ofstream(snapshots / name, std::ios::binary)
-                    .write(reinterpret_cast<const char*>(f.frame.image.bytes.data()), std::streamsize(f.frame.image.bytes.size()));
-            }
-            for (auto& h : hooks) h(id, f);
-        });
-        int last_pct = -1;
-        mission.setProgress([&](double progress, const std::string& status) {
-            const int pct = int(progress * 100);
-            if (json || pct == last_pct) return;
-            last_pct = pct;
-            std::printf("[%3d%%] t=%6.1fs  frames %d  %s\n", pct, mission.world().now().seconds(), store->frameCount(), status.c_str());
-            std::fflush(stdout);
-        });
-        const robot::sim::MissionSummary sum = mission.run();
-        store->setEnded(core::wallNow());
-        std::optional<ai::stages::SessionOutcome> outcome;
-        if (analysis) outcome = analysis->finishAndWait();
+        const robot::sim::MissionSummary& sum = result.walk;
+        const robot::sim::Scene& scene = run.scene();
+        auto* store = &run.store();
+        const std::optional<runtime::NavDriverStats>& nav = result.navigation;
+        const std::optional<ai::stages::SessionOutcome>& outcome = result.analysis;
 
         nlohmann::json waypoints = nlohmann::json::array();
         for (const auto& w : sum.waypoints)
@@ -225,7 +160,7 @@ int runMission(const QStringList& args) {
         for (const auto& [id, n] : sum.hazard_frames) hazards[id] = n;
         const nlohmann::json j{{"inspection", store->dir().string()},
                                {"uuid", store->info().uuid},
-                               {"scene", scene->id},
+                               {"scene", scene.id},
                                {"seed", seed},
                                {"frames", sum.frames},
                                {"unsafe_frames", sum.unsafe_frames},
@@ -241,11 +176,17 @@ int runMission(const QStringList& args) {
                                {"wall_seconds", sum.wall_seconds},
                                {"speed_x_realtime", sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0},
                                {"distance_m", sum.distance_m},
-                               {"battery_used_percent", sum.battery_used_percent}};
+                               {"battery_used_percent", sum.battery_used_percent},
+                               {"localization", {{"frames_with_pose", result.pose_error.frames},
+                                                 {"frames_without_pose", result.frames_without_pose},
+                                                 {"frame_pose_error_rms_m", result.pose_error.rms},
+                                                 {"frame_pose_error_max_m", result.pose_error.max},
+                                                 {"map_saved", result.map_error.empty()},
+                                                 {"map_error", result.map_error}}}};
         nlohmann::json j_out = j;
         if (nav) {
-            const NavDriverStats st = nav->stats();
-            nlohmann::json n{{"localization", p.isSet("slam") || p.isSet("slam-map") ? "slam" : "ground_truth"},
+            const runtime::NavDriverStats& st = *nav;
+            nlohmann::json n{{"localization", slam ? "slam" : "ground_truth"},
                              {"global_map", p.isSet("slam-map") ? "slam_grid" : "scene_ground_truth"},
                              {"sweeps", st.sweeps},
                              {"replans", st.replans},
@@ -255,7 +196,7 @@ int runMission(const QStringList& args) {
                              {"collision_cycles", st.collision_cycles}};
             if (st.first_collision)
                 n["first_collision"] = {{"x", st.first_collision->x}, {"y", st.first_collision->y}};
-            if (p.isSet("slam") || p.isSet("slam-map"))
+            if (slam)
                 n["slam"] = {{"pose_error_rms_m", st.pose_error_rms}, {"pose_error_max_m", st.pose_error_max},
                              {"pose_error_final_m", st.pose_error_final}, {"yaw_error_max_rad", st.yaw_error_max},
                              {"pose_samples", st.pose_samples}, {"lost_sweeps", st.slam_lost_sweeps},
@@ -290,12 +231,18 @@ int runMission(const QStringList& args) {
                                                       num(sum.wall_seconds > 0 ? sum.sim_seconds / sum.wall_seconds : 0.0, 2),
                                                       num(sum.distance_m, 1), num(sum.battery_used_percent, 1))));
             std::printf("  %s: %d / %zu\n", qPrintable(tr("waypoints reached")), sum.waypoints_reached, sum.waypoints.size());
+            if (result.map_error.empty())
+                std::printf("  %s\n", qPrintable(tr("SLAM map saved in %1; frames stored with the SLAM pose, %2 m RMS from the truth.")
+                                                     .arg(QString::fromStdString((store->dir() / "maps").string()),
+                                                          num(result.pose_error.rms, 3))));
+            else
+                std::printf("  %s %s\n", qPrintable(tr("The SLAM map was not saved:")), result.map_error.c_str());
             if (sum.end == robot::sim::MissionEnd::NavigationFailed)
                 std::printf("  %s %s\n", qPrintable(tr("Navigation failed:")), sum.failure.c_str());
             else if (!sum.route_completed)
                 std::printf("  %s\n", qPrintable(tr("The route was not completed (time limit reached).")));
             if (nav) {
-                const NavDriverStats st = nav->stats();
+                const runtime::NavDriverStats& st = *nav;
                 std::printf("  %s: %d, %s: %d, %s: %d\n", qPrintable(tr("replans")), st.replans,
                             qPrintable(tr("recoveries")), st.recoveries, qPrintable(tr("localization lost")),
                             st.localization_lost);

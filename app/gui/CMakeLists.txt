@@ -22,7 +22,6 @@ add_library(sitewalk_gui STATIC
   map_scene.cpp map_scene.hpp
   map_view.cpp map_view.hpp
   mission_control.cpp mission_control.hpp
-  odometry_history.cpp odometry_history.hpp
   media_sources.cpp media_sources.hpp
   mission_panel.cpp mission_panel.hpp
   mission_worker.cpp mission_worker.hpp
@@ -51,7 +50,7 @@ add_library(sitewalk_gui STATIC
   waypoint_list.cpp waypoint_list.hpp
 )
 # Qt6::Multimedia (the laptop camera) is checked in cmake/SitewalkDependencies.cmake.
-target_link_libraries(sitewalk_gui PUBLIC sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version
+target_link_libraries(sitewalk_gui PUBLIC sitewalk_runtime sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version
                       sitewalk_app_common
                       Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network Qt6::Concurrent Qt6::Multimedia
                       VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore

@@ -1,10 +1,10 @@
 #include "app/gui/ai_worker.hpp"
 
-#include <QDateTime>
 #include <QElapsedTimer>
 #include <QLoggingCategory>
-#include <QRegularExpression>
 #include <nlohmann/json.hpp>
+
+#include "runtime/inspection_map.hpp"
 
 Q_LOGGING_CATEGORY(lcAiWorker, "sitewalk.gui.ai")
 
@@ -19,14 +19,16 @@ AiWorker::~AiWorker() { close(); }
 
 void AiWorker::configure(const AiWorkerOptions& options) { options_ = options; }
 
-void AiWorker::setMapFromOdom(const core::Pose3& map_from_odom) {
+void AiWorker::setMapFromOdom(const core::Pose3& map_from_odom, bool tracking) {
     const std::lock_guard lock(intake_mutex_);
     map_from_odom_ = map_from_odom;
+    tracking_ = tracking;
 }
 
-void AiWorker::offerFrame(std::shared_ptr<const robot::CameraFrame> frame, const core::Pose3& odom_base) {
+void AiWorker::offerFrame(std::shared_ptr<const robot::CameraFrame> frame, const core::Pose3& odom_base,
+                          std::shared_ptr<const core::FrameTruth> truth) {
     if (!frame || frame->image.bytes.empty()) return;
-    core::Pose3 pose;
+    std::optional<core::Pose3> pose;
     {
         const std::lock_guard lock(intake_mutex_);
         const double t = frame->image.stamp.seconds();
@@ -35,9 +37,11 @@ void AiWorker::offerFrame(std::shared_ptr<const robot::CameraFrame> frame, const
         if (!burst && !(recording_ && t - last_taken_s_ >= period * 0.95)) return;
         if (burst) --burst_;
         last_taken_s_ = t;
-        pose = map_from_odom_ * odom_base;
+        if (tracking_) pose = map_from_odom_ * odom_base;
     }
-    QMetaObject::invokeMethod(this, [this, frame = std::move(frame), pose] { store(frame, pose); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, frame = std::move(frame), pose, truth = std::move(truth)] { store(frame, pose, truth); },
+        Qt::QueuedConnection);
 }
 
 QString AiWorker::inspectionDir() const {
@@ -46,47 +50,35 @@ QString AiWorker::inspectionDir() const {
 
 bool AiWorker::ensureStore(const robot::CameraFrame& first) {
     if (store_) return true;
-    QString label = options_.label;
-    label.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "-");
-    const QString stem = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + "-" + label;
-    std::filesystem::path dir = options_.inspections / stem.toStdString();
-    for (int n = 2; std::filesystem::exists(dir); ++n) dir = options_.inspections / (stem + QString("-%1").arg(n)).toStdString();
-    core::InspectionInfo info = options_.info;
-    info.started_at = core::wallNow();
-    if (info.settings_json.empty() || info.settings_json == "{}") {
-        nlohmann::json settings{{"analysis", options_.session.settings.toJson()},
-                                {"frame_rate", options_.frame_rate},
-                                {"retrieval", options_.session.retrieval_mode},
-                                {"ollama", options_.session.ollama.endpoint.toString().toStdString()}};
-        if (options_.session.retrieval_mode == "hybrid") settings["embedding_model"] = options_.session.embedding_model;
-        info.settings_json = settings.dump();
+    const std::filesystem::path dir = runtime::newInspectionFolder(options_.inspections, options_.label.toStdString());
+    runtime::InspectionSetup setup = options_.setup;
+    if (setup.settings.empty()) {
+        setup.settings = {{"analysis", options_.session.settings.toJson()},
+                          {"frame_rate", options_.frame_rate},
+                          {"retrieval", options_.session.retrieval_mode},
+                          {"ollama", options_.session.ollama.endpoint.toString().toStdString()}};
+        if (options_.session.retrieval_mode == "hybrid") setup.settings["embedding_model"] = options_.session.embedding_model;
     }
     try {
-        store_ = core::InspectionStore::create(dir, info);
+        store_ = runtime::createInspection(dir, setup);
     } catch (const std::exception& e) {
         emit problem(tr("The inspection could not be created in %1: %2. Frames are not being recorded; "
                         "check the folder in the settings or free some disk space.")
                          .arg(QString::fromStdString(dir.string()), QString::fromUtf8(e.what())));
         return false;
     }
+    recorder_ = std::make_unique<runtime::FrameRecorder>(*store_, runtime::frameSource(setup.kind, setup.source));
     t0_ = first.image.stamp.seconds();
     emit inspectionCreated(QString::fromStdString(store_->dir().string()));
     return true;
 }
 
-void AiWorker::store(std::shared_ptr<const robot::CameraFrame> frame, core::Pose3 pose) {
+void AiWorker::store(std::shared_ptr<const robot::CameraFrame> frame, std::optional<core::Pose3> pose,
+                     std::shared_ptr<const core::FrameTruth> truth) {
     if (!ensureStore(*frame)) return;
     core::FrameRecord rec;
-    rec.index = store_->nextFrameIndex();
-    rec.stamp = frame->image.stamp;
-    rec.width = frame->image.width;
-    rec.height = frame->image.height;
-    rec.pose = pose;
-    rec.source = options_.info.source_kind == "simulator" ? "sim:" + options_.info.source : options_.info.source_kind;
-    if (frame->gt_unsafe) rec.gt_label = *frame->gt_unsafe ? "unsafe" : "safe";
-    rec.gt_hazards = frame->gt_visible_hazards;
     try {
-        rec.id = store_->addFrame(rec, frame->image.bytes, "jpg");
+        rec = recorder_->record({frame->image, pose, truth ? std::optional<core::FrameTruth>(*truth) : std::nullopt});
     } catch (const std::exception& e) {
         emit problem(tr("A frame could not be saved: %1").arg(QString::fromUtf8(e.what())));
         return;
@@ -265,6 +257,7 @@ void AiWorker::close() {
     session_context_.reset();
     session_.reset();
     if (store_) store_->setEnded(core::wallNow());
+    recorder_.reset();
     store_.reset();
     order_.clear();
     done_.clear();
@@ -272,6 +265,15 @@ void AiWorker::close() {
     held_.clear();
     stalled_ = session_ended_ = report_wanted_ = finish_held_ = false;
     t0_ = -1;
+}
+
+void AiWorker::recordMap() {
+    if (!store_) return;
+    try {
+        runtime::recordMapFiles(*store_);
+    } catch (const std::exception& e) {
+        emit problem(tr("The SLAM map could not be recorded with the inspection: %1").arg(QString::fromUtf8(e.what())));
+    }
 }
 
 void AiWorker::emitQueue() {

@@ -22,6 +22,9 @@
 #include "app/gui/verdict.hpp"
 #include "core/store/inspection_store.hpp"
 #include "robot/link/robot_link.hpp"
+#include "runtime/frame_recorder.hpp"
+#include "runtime/inspection_setup.hpp"
+#include "runtime/meta_types.hpp"
 
 namespace sitewalk::gui {
 
@@ -30,7 +33,7 @@ struct AiWorkerOptions {
     double frame_rate = 1.0;             // frames per second (robot clock) kept while recording
     std::filesystem::path inspections;   // parent folder of new inspections
     QString label = QStringLiteral("live");  // folder name suffix ("sim-A", "go2")
-    core::InspectionInfo info;           // site, source, robot ...
+    runtime::InspectionSetup setup;      // kind, site, source, robot; settings filled in if empty
 };
 
 class AiWorker : public QObject {
@@ -39,13 +42,16 @@ public:
     explicit AiWorker(QObject* parent = nullptr);
     ~AiWorker() override;
 
-    // Any thread: a camera frame with the odometry at its arrival. Kept when recording (at
-    // the frame rate) or when a burst capture asked for it; the rest is dropped here.
-    void offerFrame(std::shared_ptr<const robot::CameraFrame> frame, const core::Pose3& odom_base);
+    // Any thread: a camera frame with the odometry at its arrival (and, from the simulator,
+    // its truth for evaluation). Kept when recording (at the frame rate) or when a burst
+    // capture asked for it; the rest is dropped here.
+    void offerFrame(std::shared_ptr<const robot::CameraFrame> frame, const core::Pose3& odom_base,
+                    std::shared_ptr<const core::FrameTruth> truth = nullptr);
     // Any thread.
     void setRecording(bool on) { recording_ = on; }
     void captureBurst(int frames) { burst_ += frames; }
-    void setMapFromOdom(const core::Pose3& map_from_odom);
+    // Any thread: the newest localization; frames taken while it is not tracking are stored without a pose.
+    void setMapFromOdom(const core::Pose3& map_from_odom, bool tracking = true);
 
     // Worker thread (tests, diagnostics)
     QString inspectionDir() const;
@@ -60,6 +66,8 @@ public slots:
     void retry();
     // Ends the inspection (the next recorded frame starts a new one).
     void close();
+    // Records the map files SLAM wrote into the inspection's maps/.
+    void recordMap();
 
 signals:
     void inspectionCreated(const QString& dir);
@@ -81,7 +89,8 @@ signals:
     void stalledChanged(bool stalled, int waiting);
 
 private:
-    void store(std::shared_ptr<const robot::CameraFrame> frame, core::Pose3 odom_base);
+    void store(std::shared_ptr<const robot::CameraFrame> frame, std::optional<core::Pose3> pose,
+               std::shared_ptr<const core::FrameTruth> truth);
     bool ensureStore(const robot::CameraFrame& first);
     bool ensureSession();
     void drainHeld();  // after ensureSession(): queue the frames stored while it was built
@@ -92,6 +101,7 @@ private:
 
     AiWorkerOptions options_;
     std::unique_ptr<core::InspectionStore> store_;
+    std::unique_ptr<runtime::FrameRecorder> recorder_;
     std::unique_ptr<ai::stages::AnalysisSession> session_;
     std::unique_ptr<QObject> session_context_;  // owns the connections to the session's pipeline
     bool session_ended_ = false, report_wanted_ = false, stalled_ = false;
@@ -111,6 +121,7 @@ private:
     std::mutex intake_mutex_;
     double last_taken_s_ = -1e18;
     core::Pose3 map_from_odom_ = core::Pose3::Identity();
+    bool tracking_ = false;  // no pose until localization gives one
 };
 
 }  // namespace sitewalk::gui

@@ -1,10 +1,9 @@
 #include "app/gui/autonomy_worker.hpp"
 
+#include <QElapsedTimer>
 #include <QLoggingCategory>
 #include <algorithm>
 
-#include "core/nav/local_costmap.hpp"
-#include "core/nav/occupancy_transform.hpp"
 
 Q_LOGGING_CATEGORY(lcAutonomy, "sitewalk.gui.autonomy", QtInfoMsg)
 
@@ -13,16 +12,7 @@ namespace sitewalk::gui {
 using core::slam::TrackingState;
 
 namespace {
-constexpr int kPublishMs = 500;   // map and state to the GUI at most twice a second
-constexpr int kCostmapMs = 2000;  // global costmap rebuilt at most every two seconds
-
-// Where `t` falls in the sweep's firing span, 0..1 (0.5 without per-point times).
-double sweepFraction(const core::PointCloud& sweep, core::Timestamp t) {
-    if (!sweep.hasTimes()) return 0.5;
-    const auto [lo, hi] = std::minmax_element(sweep.time_offset.begin(), sweep.time_offset.end());
-    const double first = *lo, span = *hi - *lo;
-    return span > 0 ? std::clamp(((t - sweep.stamp) - first) / span, 0.0, 1.0) : 0.5;
-}
+constexpr int kPublishMs = 500;  // map and state to the GUI at most twice a second
 }  // namespace
 
 AutonomyWorker::AutonomyWorker(QObject* parent) : QObject(parent) {
@@ -45,7 +35,7 @@ QString AutonomyWorker::stateText(TrackingState state, bool relocalized) {
 }
 
 void AutonomyWorker::offerSweep(std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom_base,
-                                const core::Pose3& lidar_extrinsic, const SweepOdometry& motion) {
+                                const core::Pose3& lidar_extrinsic, const runtime::SweepOdometry& motion) {
     {
         const std::lock_guard lock(mutex_);
         if (pending_) dropped_.fetch_add(1);  // SLAM is behind: the older sweep goes
@@ -67,7 +57,7 @@ void AutonomyWorker::processLatest() {
     scheduled_ = false;
     std::shared_ptr<const core::PointCloud> sweep;
     core::Pose3 odom, extrinsic;
-    SweepOdometry motion;
+    runtime::SweepOdometry motion;
     {
         const std::lock_guard lock(mutex_);
         sweep = std::move(pending_);
@@ -83,78 +73,52 @@ void AutonomyWorker::processLatest() {
         publish_timer_->setInterval(kPublishMs);
         connect(publish_timer_, &QTimer::timeout, this, &AutonomyWorker::publish);
         publish_timer_->start();
-        costmap_clock_.start();
     }
     if (!slam_ || !extrinsic_.isApprox(extrinsic)) {
-        core::slam::SlamConfig config;
+        runtime::LocalizationConfig config;
         config.lidar_extrinsic = extrinsic;
-        config.grid.min_hits = 2;  // one stray point does not make a wall the route must avoid
-        // As the CLI's nav driver (app/cli/nav_motion_driver.hpp): SLAM's pitch drift puts
-        // floor rings 3-4 m out into the obstacle band at the default 1.5 cm/m.
-        config.grid.floor_slope = 0.03;
         extrinsic_ = extrinsic;
-        slam_ = std::make_unique<core::slam::SlamSystem>(config);
+        slam_ = std::make_unique<runtime::Localization>(config);
         points_.clear();
         map_version_ = 0;
-        published_version_ = costmap_version_ = ~0ULL;
+        published_version_ = ~0ULL;
     }
     QElapsedTimer clock;
     clock.start();
-    // With the odometry at the sweep's firing times (as the CLI's nav driver): deskew by the
-    // robot's motion and the IMU's "up"; SLAM's pose is then at the sweep's middle, so the
-    // correction pairs it with the odometry at that time. Without: the old motion hint.
-    const bool with_odometry = motion.complete();
-    const core::slam::SlamUpdate u = with_odometry
-                                         ? slam_->processSweep(*sweep, motion.middle, motion.first, motion.last)
-                                         : slam_->processSweep(*sweep, odom);
-    if (with_odometry) {
-        with_odometry_.fetch_add(1);
-        odom = core::interpolate(*motion.first, *motion.last, sweepFraction(*sweep, u.stamp));
-    }
+    const runtime::LocalizationUpdate u = slam_->onSweep(*sweep, motion, odom);
+    if (u.with_odometry) with_odometry_.fetch_add(1);
     processed_.fetch_add(1);
-    state_ = u.state;
-    if (u.relocalized) relocalized_ = true;
-    else if (u.state != TrackingState::Ok) relocalized_ = false;
-    qCDebug(lcAutonomy) << "sweep" << processed_.load() << core::slam::toString(u.state) << "fitness" << u.fitness
-                        << clock.elapsed() << "ms" << QString::fromStdString(u.note);
-    const bool tracking = u.processed && (u.state == TrackingState::Ok || u.state == TrackingState::Degraded);
-    core::Pose3 correction;
+    state_ = u.slam.state;
+    relocalized_ = slam_->relocalized();
+    qCDebug(lcAutonomy) << "sweep" << processed_.load() << core::slam::toString(u.slam.state) << "fitness"
+                        << u.slam.fitness << clock.elapsed() << "ms" << QString::fromStdString(u.slam.note);
     {
         const std::lock_guard lock(mutex_);
-        if (tracking) map_from_odom_ = u.pose * odom.inverse();
-        correction = map_from_odom_;
+        map_from_odom_ = u.map_from_odom;
     }
-    emit mapFromOdomChanged(correction, tracking);
+    emit mapFromOdomChanged(u.map_from_odom, u.tracking);
 
     // Map points: apply what is new since our version (a loop closure resets the lot).
-    if (slam_->mapVersion() != map_version_) {
-        core::slam::PointMapDelta delta = slam_->mapDelta(map_version_);
+    const core::slam::SlamSystem& slam = slam_->slam();
+    if (slam.mapVersion() != map_version_) {
+        core::slam::PointMapDelta delta = slam.mapDelta(map_version_);
         if (delta.reset) points_.clear();
         points_.insert(points_.end(), delta.points.begin(), delta.points.end());
         map_version_ = delta.to_version;
     }
-    if (costmap_clock_.elapsed() >= kCostmapMs && map_version_ != costmap_version_) {
-        costmap_clock_.restart();
-        rebuildCostmap();
+    if (auto costmap = slam_->costmapIfDue(u.slam.stamp)) {
+        qCDebug(lcAutonomy) << "global costmap" << costmap->width() << "x" << costmap->height() << "after"
+                            << clock.elapsed() << "ms";
+        emit costmapUpdated(std::move(costmap));
     }
 }
 
-void AutonomyWorker::rebuildCostmap() {
-    QElapsedTimer clock;
-    clock.start();
-    const core::slam::OccupancyGrid slam_grid = slam_->occupancyGrid();
-    if (slam_grid.empty()) return;
-    costmap_version_ = map_version_;
-    // Navigation plans at its own (finer) resolution: the local costmap is overlaid cell by
-    // cell, so both must share it.
-    const Eigen::Vector2d lo = slam_grid.origin;
-    const Eigen::Vector2d hi = lo + slam_grid.resolution * Eigen::Vector2d(slam_grid.width, slam_grid.height);
-    const core::slam::OccupancyGrid grid = core::nav::transformGrid(
-        slam_grid, core::Pose2{}, Eigen::AlignedBox2d(lo, hi), core::nav::LocalCostmapConfig{}.resolution);
-    auto costmap = std::make_shared<const core::nav::Costmap2D>(costmap_builder_.build(grid));
-    qCDebug(lcAutonomy) << "global costmap" << costmap->width() << "x" << costmap->height() << "in"
-                        << clock.elapsed() << "ms";
-    emit costmapUpdated(std::move(costmap));
+bool AutonomyWorker::saveMap(const std::filesystem::path& dir, std::string* error) const {
+    if (!slam_ || slam_->sweeps() == 0) {
+        if (error) *error = tr("There is no map to save yet: SLAM has not had a LiDAR sweep.").toStdString();
+        return false;
+    }
+    return slam_->saveMap(dir, error);
 }
 
 void AutonomyWorker::publish() {
@@ -179,7 +143,7 @@ void AutonomyWorker::reset() {
     slam_.reset();
     points_.clear();
     map_version_ = 0;
-    published_version_ = costmap_version_ = ~0ULL;
+    published_version_ = ~0ULL;
     state_ = TrackingState::Initializing;
     relocalized_ = false;
     dropped_ = 0;

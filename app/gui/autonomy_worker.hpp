@@ -1,24 +1,24 @@
 #pragma once
-// The mapping side of the console on its own QThread: runs SLAM (core/slam SlamSystem) on
-// the LiDAR sweeps. Newest sweep wins when SLAM falls behind (the drops are counted and
-// shown); nothing queues without bound. It publishes, at most twice a second, the SLAM
+// The mapping side of the console on its own QThread: the runtime's Localization (SLAM with
+// the robot's odometry) on the LiDAR sweeps. Newest sweep wins when SLAM falls behind (the
+// drops are counted and shown); nothing queues without bound. It publishes, at most twice a second, the SLAM
 // point map and the localization state, after every sweep the map <- odom correction (so
 // the GUI and the mission worker place the robot's 50 Hz odometry in the SLAM map), and
 // every two seconds the global costmap the navigation plans on.
 // Threads: offerSweep() and mapFromOdom() from any thread; everything else runs on the
 // worker's thread (queued calls).
-#include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
 #include <atomic>
+#include <filesystem>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
-#include "app/gui/robot_worker.hpp"
 #include "core/nav/costmap.hpp"
-#include "core/nav/global_costmap.hpp"
-#include "core/slam/slam_system.hpp"
+#include "runtime/localization.hpp"
+#include "runtime/meta_types.hpp"
 
 namespace sitewalk::gui {
 
@@ -34,7 +34,7 @@ public:
     // deskews by the robot's own motion and the IMU's "up" holds roll and pitch (the link's
     // odometry frame is level); without, SLAM takes `odom_base` as a motion hint only.
     void offerSweep(std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom_base,
-                    const core::Pose3& lidar_extrinsic, const SweepOdometry& motion = {});
+                    const core::Pose3& lidar_extrinsic, const runtime::SweepOdometry& motion = {});
     // How many sweeps SLAM took with the robot's odometry at their firing times.
     int sweepsWithOdometry() const { return with_odometry_.load(); }
     int droppedSweeps() const { return dropped_.load(); }
@@ -46,6 +46,10 @@ public:
 
     // Plain words for a tracking state ("tracking", "degraded", "lost", "relocalized", ...).
     static QString stateText(core::slam::TrackingState state, bool relocalized);
+
+    // Worker thread: writes the SLAM map into `dir` (an inspection's maps/); false with a
+    // sentence in `error` (nothing mapped yet, the disk).
+    bool saveMap(const std::filesystem::path& dir, std::string* error) const;
 
 public slots:
     // Forgets the map: the next sweep starts a new one.
@@ -62,26 +66,23 @@ signals:
 private:
     void processLatest();
     void publish();
-    void rebuildCostmap();
 
     mutable std::mutex mutex_;  // guards pending_*, map_from_odom_
     std::shared_ptr<const core::PointCloud> pending_;
     core::Pose3 pending_odom_ = core::Pose3::Identity(), pending_extrinsic_ = core::Pose3::Identity();
-    SweepOdometry pending_motion_;
+    runtime::SweepOdometry pending_motion_;
     core::Pose3 map_from_odom_ = core::Pose3::Identity();
     std::atomic<bool> scheduled_{false};
     std::atomic<int> dropped_{0}, processed_{0}, with_odometry_{0};
 
     // Worker thread only
-    std::unique_ptr<core::slam::SlamSystem> slam_;
+    std::unique_ptr<runtime::Localization> slam_;
     core::Pose3 extrinsic_ = core::Pose3::Identity();
     core::slam::TrackingState state_ = core::slam::TrackingState::Initializing;
     bool relocalized_ = false;
     std::vector<Eigen::Vector3f> points_;
-    std::uint64_t map_version_ = 0, published_version_ = ~0ULL, costmap_version_ = ~0ULL;
+    std::uint64_t map_version_ = 0, published_version_ = ~0ULL;
     QString published_state_;
-    core::nav::GlobalCostmapBuilder costmap_builder_;
-    QElapsedTimer costmap_clock_;
     QTimer* publish_timer_ = nullptr;
 };
 

@@ -2,9 +2,9 @@
 
 #include <QBuffer>
 #include <exception>
-#include <span>
 
 #include "core/store/inspection_store.hpp"
+#include "runtime/inspection_setup.hpp"
 
 namespace sitewalk::gui {
 CameraRecorder::CameraRecorder(QObject* parent) : QObject(parent) {}
@@ -29,14 +29,12 @@ QImage CameraRecorder::toImage(const QVideoFrame& frame) {
 void CameraRecorder::begin(const QString& dir, const QString& camera_name, const CameraRecorderConfig& config) {
     finish();
     config_ = config;
-    core::InspectionInfo info;
-    info.site = tr("Walk-through with %1").arg(camera_name).toStdString();
-    info.source_kind = "camera";
-    info.source = camera_name.toStdString();
-    info.robot = "none (on foot)";
-    info.started_at = core::wallNow();
+    runtime::InspectionSetup setup;
+    setup.kind = runtime::SourceKind::Camera;
+    setup.site = tr("Walk-through with %1").arg(camera_name).toStdString();
+    setup.source = camera_name.toStdString();
     try {
-        store_ = core::InspectionStore::create(dir.toStdString(), info);
+        store_ = runtime::createInspection(dir.toStdString(), setup);
     } catch (const std::exception& e) {
         emit failed(tr("Cannot create the inspection folder for the walk-through: %1 Choose a folder you can "
                        "write to, with free space.")
@@ -44,8 +42,8 @@ void CameraRecorder::begin(const QString& dir, const QString& camera_name, const
         return;
     }
     dir_ = dir;
-    source_ = QStringLiteral("camera:") + camera_name;
-    start_wall_ = info.started_at;
+    recorder_ = std::make_unique<runtime::FrameRecorder>(*store_, runtime::frameSource(setup.kind, setup.source));
+    start_wall_ = store_->info().started_at;
     clock_.start();
     first_us_.reset();
     last_kept_us_.reset();
@@ -83,16 +81,14 @@ void CameraRecorder::offerFrame(const QVideoFrame& frame) {
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
     if (!image.save(&buffer, "JPG", config_.jpeg_quality)) return;
-    core::FrameRecord rec;
-    rec.index = stored_;
-    rec.stamp = core::Timestamp{start_wall_.ns + (t - *first_us_) * 1000};
-    rec.width = image.width();
-    rec.height = image.height();
-    rec.source = source_.toStdString();
+    runtime::FrameCapture capture;  // on foot: no robot, no pose
+    capture.image.stamp = core::Timestamp{start_wall_.ns + (t - *first_us_) * 1000};
+    capture.image.width = image.width();
+    capture.image.height = image.height();
+    capture.image.bytes.assign(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                               reinterpret_cast<const std::uint8_t*>(bytes.constData()) + bytes.size());
     try {
-        rec.index = store_->nextFrameIndex();
-        store_->addFrame(rec, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
-                                                            static_cast<std::size_t>(bytes.size())));
+        recorder_->record(capture);
     } catch (const std::exception& e) {
         write_failed_ = true;  // e.g. the disk is full: stop, keep what is stored
         emit failed(tr("The walk-through stopped storing frames: %1 The %2 frame(s) stored so far are kept.")
@@ -110,6 +106,7 @@ void CameraRecorder::finish() {
         store_->setEnded(core::wallNow());
     } catch (const std::exception&) {
     }
+    recorder_.reset();
     store_.reset();
     emit finished(dir_, stored_);
 }

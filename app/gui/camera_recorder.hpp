@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "core/types/time.hpp"
+#include "runtime/frame_recorder.hpp"
 
 namespace sitewalk::core {
 class InspectionStore;
@@ -60,7 +61,8 @@ private:
 
     CameraRecorderConfig config_;
     std::unique_ptr<core::InspectionStore> store_;
-    QString dir_, source_;
+    std::unique_ptr<runtime::FrameRecorder> recorder_;
+    QString dir_;
     core::Timestamp start_wall_;
     QElapsedTimer clock_;
     std::optional<qint64> first_us_, last_kept_us_, last_preview_us_;

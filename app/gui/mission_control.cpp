@@ -5,6 +5,7 @@
 #include <QTimer>
 #include <QFutureWatcher>
 #include <QMessageBox>
+#include <filesystem>
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -54,7 +55,8 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
             });
     connect(autonomy, &AutonomyWorker::mapFromOdomChanged, mission_, &MissionWorker::setMapFromOdom);
     connect(autonomy, &AutonomyWorker::mapFromOdomChanged, autonomy,
-            [ai](const core::Pose3& correction, bool) { ai->setMapFromOdom(correction); }, Qt::DirectConnection);
+            [ai](const core::Pose3& correction, bool tracking) { ai->setMapFromOdom(correction, tracking); },
+            Qt::DirectConnection);
     connect(autonomy, &AutonomyWorker::costmapUpdated, mission_, &MissionWorker::setGlobalCostmap);
 
     connect(ai_, &AiWorker::frameStored, this, [this](const FrameVerdict& v) { panels_.timeline->upsertFrame(v); });
@@ -160,17 +162,15 @@ AiWorkerOptions analysisWorkerOptions(const AppSettings& settings, const StartCh
     o.inspections = (inspections_dir.isEmpty() ? app::defaultInspectionsDir() : inspections_dir).toStdString();
     if (choice.kind == StartChoice::Kind::Go2) {
         o.label = QStringLiteral("go2");
-        o.info.site = "Go2 on " + choice.go2_interface.toStdString();
-        o.info.source_kind = "go2";
-        o.info.source = choice.go2_interface.toStdString();
-        o.info.robot = "Unitree Go2 EDU";
+        o.setup.kind = runtime::SourceKind::Go2;
+        o.setup.site = "Go2 on " + choice.go2_interface.toStdString();
+        o.setup.source = choice.go2_interface.toStdString();
     } else {
         const std::string scene = choice.scene.isEmpty() ? "A" : choice.scene.toStdString();
         o.label = QStringLiteral("sim-%1").arg(QString::fromStdString(scene));
-        o.info.site = "Scene " + scene + " (simulated)";
-        o.info.source_kind = "simulator";
-        o.info.source = scene;
-        o.info.robot = "Unitree Go2 EDU (simulated)";
+        o.setup.kind = runtime::SourceKind::Simulator;
+        o.setup.site = "Scene " + scene + " (simulated)";
+        o.setup.source = scene;
     }
     return o;
 }
@@ -189,13 +189,14 @@ void MissionControl::attachRobot(RobotWorker* robot, const StartChoice& choice) 
     // Sweeps and frames go straight from the link's thread to the workers (newest wins there).
     c << connect(robot, &RobotWorker::sweepArrived, autonomy,
                  [autonomy, mission](std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom,
-                                     const core::Pose3& extrinsic, const SweepOdometry& motion) {
-                     mission->offerSweep(sweep, odom, extrinsic);
+                                     const core::Pose3& extrinsic, const runtime::SweepOdometry& motion) {
+                     mission->offerSweep(sweep, odom, extrinsic, motion);
                      autonomy->offerSweep(std::move(sweep), odom, extrinsic, motion);
                  },
                  Qt::DirectConnection);
     c << connect(robot, &RobotWorker::cameraFrameArrived, ai,
-                 [ai](std::shared_ptr<const robot::CameraFrame> f, const core::Pose3& odom) { ai->offerFrame(std::move(f), odom); },
+                 [ai](std::shared_ptr<const robot::CameraFrame> f, const core::Pose3& odom,
+                      std::shared_ptr<const core::FrameTruth> truth) { ai->offerFrame(std::move(f), odom, std::move(truth)); },
                  Qt::DirectConnection);
     c << connect(robot, &RobotWorker::stateChanged, mission_, &MissionWorker::setRobotState);
     c << connect(robot, &RobotWorker::stateChanged, this, &MissionControl::onRobotState);
@@ -353,9 +354,34 @@ void MissionControl::onProgress(const MissionProgress& p) {
         panels_.map->setGoal(std::nullopt);
         // The input of this mission is complete: the report stage runs over its frames.
         QMetaObject::invokeMethod(ai_, &AiWorker::finishInput, Qt::QueuedConnection);
+        saveMapToInspection();
         emit missionFinished(p.state == MissionState::Succeeded, panels_.mission->statusText());
     }
     updateActions();
+}
+
+void MissionControl::saveMapToInspection() {
+    if (inspection_dir_.isEmpty()) return;
+    // SLAM's thread writes the files, the analysis thread (which owns the store) records them.
+    const std::filesystem::path maps = std::filesystem::path(inspection_dir_.toStdString()) / "maps";
+    AutonomyWorker* autonomy = panels_.autonomy;
+    QPointer<AiWorker> ai = ai_;
+    QPointer<MissionControl> self = this;
+    QMetaObject::invokeMethod(
+        autonomy,
+        [autonomy, ai, self, maps] {
+            std::string error;
+            if (autonomy->saveMap(maps, &error)) {
+                if (ai) QMetaObject::invokeMethod(ai, &AiWorker::recordMap, Qt::QueuedConnection);
+                return;
+            }
+            const QString why = QString::fromStdString(error);
+            if (self)
+                QMetaObject::invokeMethod(self, [self, why] {
+                    if (self) self->panels_.say(tr("The SLAM map was not saved with the inspection: %1").arg(why));
+                });
+        },
+        Qt::QueuedConnection);
 }
 
 void MissionControl::onNote(const MissionNote& n) {

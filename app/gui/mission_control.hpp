@@ -109,6 +109,8 @@ protected:
 
 private:
     void onProgress(const MissionProgress& p);
+    // The SLAM map into the live inspection's maps/ (when a mission ends).
+    void saveMapToInspection();
     void onNote(const MissionNote& note);
     void onRobotState(const robot::RobotState& state);
     void startRecording();

@@ -1,20 +1,20 @@
 #pragma once
-// Navigation on its own QThread: the core/nav MissionExecutor driven by the robot's state
-// (one control cycle per state update, ~20 Hz, on the robot's clock), placed in the SLAM
-// map by the map <- odom correction, with the global costmap from SLAM and a rolling local
-// costmap from the newest sweep. It is separate from SLAM so a slow sweep (60-150 ms) never
-// delays a control cycle. Velocity commands leave as signals for the robot worker.
+// Navigation on its own QThread: the runtime's Navigation driven by the robot's state (one
+// control cycle per state update, ~20 Hz, on the robot's clock), placed in the SLAM map by
+// the map <- odom correction, with the global costmap from SLAM and a rolling local costmap
+// from the newest sweep. It is separate from SLAM so a slow sweep (a loop closure, a map
+// rebuild) never delays a control cycle. Velocity commands leave as signals for the robot worker.
 // Threads: offerSweep() and haltNow() from any thread; the slots run on the worker's thread.
 #include <QObject>
 #include <atomic>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <vector>
 
-#include "core/nav/local_costmap.hpp"
 #include "core/nav/mission_executor.hpp"
 #include "robot/link/robot_link.hpp"
+#include "runtime/meta_types.hpp"
+#include "runtime/navigation.hpp"
 
 namespace sitewalk::gui {
 
@@ -43,15 +43,16 @@ public:
     static core::nav::ExecutorConfig defaultConfig();
     explicit MissionWorker(core::nav::ExecutorConfig config = defaultConfig(), QObject* parent = nullptr);
 
-    // Any thread: the newest sweep for the local costmap (older ones are dropped).
+    // Any thread: the newest sweep for the local costmap (older ones are dropped), with the
+    // odometry when it arrived and at its firing times.
     void offerSweep(std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom_base,
-                    const core::Pose3& lidar_extrinsic);
+                    const core::Pose3& lidar_extrinsic, const runtime::SweepOdometry& motion = {});
     // Any thread, at once: no velocity command leaves from now until the next start or
     // goal; the mission itself is aborted by the queued abort() that follows.
     void haltNow() { halted_ = true; }
 
     // Worker thread (tests)
-    const core::nav::MissionExecutor& executor() const { return exec_; }
+    const core::nav::MissionExecutor& executor() const { return nav_.executor(); }
 
 public slots:
     void setRobotState(const sitewalk::robot::RobotState& state);
@@ -79,21 +80,18 @@ private:
     bool begin();
     void emitProgress();
     void emitPath();
-    std::optional<core::Pose2> mapPose(const core::Pose3& odom_base) const;
     void applyConfig();
 
     core::nav::ExecutorConfig config_;
-    core::nav::MissionExecutor exec_;
-    core::nav::LocalCostmap local_;
-    std::shared_ptr<const core::nav::Costmap2D> global_;
-    core::Pose3 map_from_odom_ = core::Pose3::Identity();
-    bool tracking_ = false, have_local_ = false, was_running_ = false, goal_ = false;
+    runtime::Navigation nav_;
+    bool was_running_ = false, goal_ = false;
     int reached_ = 0;
     std::atomic<bool> halted_{false};
 
     std::mutex mutex_;  // guards the pending sweep
     std::shared_ptr<const core::PointCloud> sweep_;
     core::Pose3 sweep_odom_ = core::Pose3::Identity(), sweep_extrinsic_ = core::Pose3::Identity();
+    runtime::SweepOdometry sweep_motion_;
 };
 
 }  // namespace sitewalk::gui

@@ -5,6 +5,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "robot/sim/sim_link.hpp"
+#include "runtime/sim_truth.hpp"
 
 namespace sitewalk::gui {
 
@@ -13,6 +14,7 @@ RobotWorker::RobotWorker(RobotLinkFactory factory) : factory_(std::move(factory)
     qRegisterMetaType<std::shared_ptr<const sitewalk::core::PointCloud>>();
     qRegisterMetaType<sitewalk::core::Pose3>();
     qRegisterMetaType<std::shared_ptr<const sitewalk::robot::CameraFrame>>();
+    qRegisterMetaType<std::shared_ptr<const sitewalk::core::FrameTruth>>();
 }
 
 RobotWorker::~RobotWorker() {
@@ -60,20 +62,24 @@ void RobotWorker::connectLink() {
         emit stateChanged(s);
     };
     robot::RobotLink* raw = link_.get();
-    listener.on_camera = [this, raw](const robot::CameraFrame& f) {
-        emit cameraFrameArrived(std::make_shared<const robot::CameraFrame>(f), raw->latestState().odom_pose);
-        // Drop frames while one is still being decoded: the newest wins.
-        if (camera_busy_.exchange(true)) return;
-        QImage img = QImage::fromData(f.image.bytes.data(), static_cast<int>(f.image.bytes.size()));
-        camera_busy_ = false;
-        if (!img.isNull()) emit cameraImage(img, f.image.stamp.ns);
-    };
+    if (auto* sim = dynamic_cast<robot::sim::SimLink*>(raw)) {
+        // The simulator's frames come with their truth, on the side channel only it has; the
+        // SLAM map frame is the base where the robot was put down.
+        sim->setSimSink({}, [this, scene_from_map = sim->groundTruthPose()](const robot::sim::SimCameraFrame& f) {
+            onCamera(f.frame, f.odom_base,
+                     std::make_shared<const core::FrameTruth>(runtime::simFrameTruth(f, scene_from_map)));
+        });
+    } else {
+        listener.on_camera = [this, raw](const robot::CameraFrame& f) {
+            onCamera(f, raw->latestState().odom_pose, nullptr);
+        };
+    }
     listener.on_sweep = [this, raw](const core::PointCloud& c) {
         // A link that never reports a state still maps, after 20 sweeps (about 2 s).
         if (!have_state_ && sweeps_without_state_.fetch_add(1) < 20) return;
         auto copy = std::make_shared<const core::PointCloud>(c);
         const core::Pose3 odom = raw->latestState().odom_pose, extrinsic = raw->lidarExtrinsic();
-        SweepOdometry motion;
+        runtime::SweepOdometry motion;
         {
             const std::lock_guard lock(odometry_mutex_);
             motion = odometry_.forSweep(c);
@@ -92,6 +98,16 @@ void RobotWorker::connectLink() {
     }
     const auto* sim = dynamic_cast<const robot::sim::SimLink*>(link_.get());
     emit connected(QString::fromStdString(link_->name()), sim ? QString::fromStdString(sim->scene().id) : QString());
+}
+
+void RobotWorker::onCamera(const robot::CameraFrame& f, const core::Pose3& odom_base,
+                           std::shared_ptr<const core::FrameTruth> truth) {
+    emit cameraFrameArrived(std::make_shared<const robot::CameraFrame>(f), odom_base, std::move(truth));
+    // Drop frames while one is still being decoded: the newest wins.
+    if (camera_busy_.exchange(true)) return;
+    QImage img = QImage::fromData(f.image.bytes.data(), static_cast<int>(f.image.bytes.size()));
+    camera_busy_ = false;
+    if (!img.isNull()) emit cameraImage(img, f.image.stamp.ns);
 }
 
 void RobotWorker::disconnectLink() {

@@ -10,7 +10,9 @@
 #include <memory>
 #include <mutex>
 
-#include "app/gui/odometry_history.hpp"
+#include "core/store/records.hpp"
+#include "runtime/meta_types.hpp"
+#include "runtime/odometry_history.hpp"
 #include "robot/link/robot_link.hpp"
 
 namespace sitewalk::gui {
@@ -59,16 +61,17 @@ signals:
     // (from the link's stamped states; empty when the link gives none for that time), for
     // SLAM. Emitted on the link's thread.
     void sweepArrived(std::shared_ptr<const sitewalk::core::PointCloud> sweep, const sitewalk::core::Pose3& odom_base,
-                      const sitewalk::core::Pose3& lidar_extrinsic, const sitewalk::gui::SweepOdometry& motion);
-    // The camera frame as sent (JPEG and what the source knows), with the odometry when it
-    // arrived; emitted on the link's thread, for recording.
+                      const sitewalk::core::Pose3& lidar_extrinsic, const sitewalk::runtime::SweepOdometry& motion);
+    // The camera frame as sent (the JPEG), with the odometry when it arrived and, from the
+    // simulator only, its truth (null from a real robot); emitted on the link's thread, for recording.
     void cameraFrameArrived(std::shared_ptr<const sitewalk::robot::CameraFrame> frame,
-                            const sitewalk::core::Pose3& odom_base);
+                            const sitewalk::core::Pose3& odom_base, std::shared_ptr<const sitewalk::core::FrameTruth> truth);
     void alarm(const QString& text);
     void commandFailed(const QString& what, const QString& why);
 
 private:
     void report(const char* what, const robot::CommandResult& r);
+    void onCamera(const robot::CameraFrame& frame, const core::Pose3& odom_base, std::shared_ptr<const core::FrameTruth> truth);
 
     RobotLinkFactory factory_;
     std::shared_ptr<robot::RobotLink> link_;  // written on the worker thread only
@@ -79,7 +82,7 @@ private:
     std::atomic<bool> have_state_{false};
     std::atomic<int> sweeps_without_state_{0};
     std::mutex odometry_mutex_;  // the link's state and sweep callbacks may run on two threads
-    OdometryHistory odometry_;
+    runtime::OdometryHistory odometry_;
     std::atomic<bool> camera_busy_{false};
     std::atomic<bool> halted_{false};
     QString last_failure_;        // worker thread: the same failure is reported once per 3 s
@@ -88,7 +91,3 @@ private:
 
 }  // namespace sitewalk::gui
 
-Q_DECLARE_METATYPE(sitewalk::robot::RobotState)
-Q_DECLARE_METATYPE(std::shared_ptr<const sitewalk::core::PointCloud>)
-Q_DECLARE_METATYPE(sitewalk::core::Pose3)
-Q_DECLARE_METATYPE(std::shared_ptr<const sitewalk::robot::CameraFrame>)

@@ -52,7 +52,7 @@ struct FrameRecord {
 // table, so nothing that analyses or shows a frame can use it by mistake.
 struct FrameTruth {
     Id frame_id = 0;
-    std::optional<Pose3> pose;          // true robot (base) pose, scene frame
+    std::optional<Pose3> pose;          // true robot (base) pose, in the map frame of the stored poses
     std::optional<SafetyLabel> label;   // any hazard in view
     std::vector<std::string> hazards;   // ids of the hazards in view
 };

@@ -52,13 +52,10 @@ struct VelocityLimits {
     double yaw_rate = 1.0;  // rad/s
 };
 
-// A camera frame with what the source knows about it. Ground truth is filled by the
-// simulator only.
+// A camera frame as the robot sends it. (The simulator's truth about a frame travels apart,
+// in robot/sim's SimCameraFrame, and only evaluation reads it.)
 struct CameraFrame {
     core::EncodedImage image;
-    std::optional<core::Pose3> gt_pose;           // true camera-base pose (simulator)
-    std::optional<bool> gt_unsafe;                // any hazard visible (simulator)
-    std::vector<std::string> gt_visible_hazards;  // hazard ids (simulator)
 };
 
 struct CommandResult {

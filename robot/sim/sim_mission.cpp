@@ -29,12 +29,16 @@ MissionSummary SimMission::run() {
     const double battery0 = world_->state().battery_percent;
     world_->setSink({
         .on_state = {},
-        .on_sweep = [this](const LidarSweep& s) { driver_->onSweep(s); },
+        .on_sweep =
+            [this](const LidarSweep& s) {
+                for (auto& sink : sweep_sinks_) sink(s);
+                driver_->onSweep(s);
+            },
         .on_camera =
             [&](const SimCameraFrame& f) {
                 ++sum.frames;
-                if (f.frame.gt_unsafe.value_or(false)) ++sum.unsafe_frames;
-                for (const auto& id : f.frame.gt_visible_hazards) ++sum.hazard_frames[id];
+                if (!f.visible_hazards.empty()) ++sum.unsafe_frames;
+                for (const auto& id : f.visible_hazards) ++sum.hazard_frames[id];
                 for (auto& s : sinks_) s(f);
             },
     });

@@ -60,6 +60,8 @@ public:
     SimMission(std::shared_ptr<const Scene> scene, MissionConfig cfg);
     void setDriver(std::unique_ptr<MotionDriver> driver) { driver_ = std::move(driver); }
     void addFrameSink(FrameSink sink) { sinks_.push_back(std::move(sink)); }
+    // Each LiDAR sweep, before the driver gets it (localization that runs whatever drives).
+    void addSweepSink(std::function<void(const LidarSweep&)> sink) { sweep_sinks_.push_back(std::move(sink)); }
     void setProgress(Progress p) { progress_ = std::move(p); }
     void cancel() { cancel_ = true; }
 
@@ -71,6 +73,7 @@ private:
     std::unique_ptr<SimWorld> world_;
     std::unique_ptr<MotionDriver> driver_;
     std::vector<FrameSink> sinks_;
+    std::vector<std::function<void(const LidarSweep&)>> sweep_sinks_;
     Progress progress_;
     std::atomic<bool> cancel_{false};
 };

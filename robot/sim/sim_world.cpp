@@ -155,9 +155,8 @@ SimCameraFrame SimWorld::makeCameraFrame(core::Timestamp t) {
     f.gt_camera = base * cameraExtrinsic();
     f.frame.image = camera_->render(f.gt_camera, t);
     f.hazard_views = visibility_.evaluate(f.gt_camera);
-    f.frame.gt_visible_hazards = HazardVisibility::visibleIds(f.hazard_views);
-    f.frame.gt_unsafe = !f.frame.gt_visible_hazards.empty();
-    f.frame.gt_pose = base;
+    f.visible_hazards = HazardVisibility::visibleIds(f.hazard_views);
+    f.gt_base = base;
     f.odom_base = history_.back().odom;
     return f;
 }

@@ -57,10 +57,12 @@ struct LidarSweep {
     core::Pose3 odom_middle;                  // odom <- base half way through the sweep
 };
 
-// One camera frame: the RobotLink frame (JPEG + ground truth) plus poses.
+// One camera frame: what the real link would send (the JPEG) and the simulator's truth.
 struct SimCameraFrame {
-    CameraFrame frame;                   // frame.gt_pose = world <- base at capture
+    CameraFrame frame;
+    core::Pose3 gt_base;                 // world <- base at capture
     core::Pose3 gt_camera;               // world <- camera at capture
+    std::vector<std::string> visible_hazards;  // ids of the hazards in view
     core::Pose3 odom_base;               // odom <- base at capture
     std::vector<HazardView> hazard_views; // every hazard: how much of it the camera sees
 };

@@ -46,8 +46,15 @@ std::shared_ptr<const robot::CameraFrame> frame(double t, int variant) {
     f->image.width = img.width();
     f->image.height = img.height();
     f->image.stamp = core::Timestamp::fromSeconds(t);
-    f->gt_unsafe = variant % 2 == 1;
     return f;
+}
+
+// What the simulator would say of that frame: odd variants show the hazard.
+std::shared_ptr<const core::FrameTruth> truth(int variant) {
+    auto t = std::make_shared<core::FrameTruth>();
+    t->label = variant % 2 ? core::SafetyLabel::Unsafe : core::SafetyLabel::Safe;
+    if (variant % 2) t->hazards = {"cord"};
+    return t;
 }
 
 quint16 freePort() {
@@ -75,9 +82,9 @@ struct AiHarness {
         o.frame_rate = 1.0;
         o.inspections = dir.path().toStdString();
         o.label = "test";
-        o.info.site = "test site";
-        o.info.source_kind = "simulator";
-        o.info.source = "T";
+        o.setup.site = "test site";
+        o.setup.kind = runtime::SourceKind::Simulator;
+        o.setup.source = "T";
         worker.configure(o);
     }
     std::vector<FrameVerdict> verdicts() const {
@@ -108,7 +115,8 @@ TEST(AiWorker, records_at_the_frame_rate_while_recording_analyses_live_and_repor
     // Frames at 4 Hz for 2 s: at 1 frame/s, three are kept (t = 2, 3, 4).
     core::Pose3 map_from_odom = core::toPose3(core::Pose2{1.0, 2.0, 0.0});
     h.worker.setMapFromOdom(map_from_odom);
-    for (int i = 0; i <= 8; ++i) h.worker.offerFrame(frame(2.0 + 0.25 * i, i / 4), core::toPose3(core::Pose2{0.1 * i, 0, 0}));
+    for (int i = 0; i <= 8; ++i)
+        h.worker.offerFrame(frame(2.0 + 0.25 * i, i / 4), core::toPose3(core::Pose2{0.1 * i, 0, 0}), truth(i / 4));
     ASSERT_TRUE(gui::test::waitFor([&] { return h.stored.count() == 3; }, 5000));
     const auto first = h.stored.at(0).at(0).value<FrameVerdict>();
     EXPECT_EQ(first.verdict, Verdict::Pending);
@@ -134,7 +142,13 @@ TEST(AiWorker, records_at_the_frame_rate_while_recording_analyses_live_and_repor
     // Stored with the SLAM pose: map <- odom applied to the odometry at capture (t = 3: i = 4).
     EXPECT_NEAR(frames[1].pose->translation().x(), 1.4, 1e-6);
     EXPECT_NEAR(frames[1].pose->translation().y(), 2.0, 1e-6);
-    EXPECT_EQ(frames[1].gt_label, std::optional<std::string>("unsafe"));
+    // The truth went to its own table, beside the frame, not into it.
+    ASSERT_TRUE(store->frameTruth(frames[1].id));
+    EXPECT_EQ(store->frameTruth(frames[1].id)->label, core::SafetyLabel::Unsafe);
+    EXPECT_EQ(store->frameTruth(frames[1].id)->hazards, std::vector<std::string>{"cord"});
+    EXPECT_EQ(store->frameTruth(frames[0].id)->label, core::SafetyLabel::Safe);
+    EXPECT_EQ(store->info().source_kind, "simulator");
+    EXPECT_EQ(frames[1].source, "sim:T");
     EXPECT_FALSE(store->findings().empty());
 }
 

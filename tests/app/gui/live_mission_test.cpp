@@ -19,6 +19,7 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTreeWidget>
+#include <filesystem>
 #include <unordered_map>
 
 #include "app/common/load_average.hpp"
@@ -38,6 +39,8 @@
 #include "stall_sampler.hpp"
 #include "robot/sim/scene_loader.hpp"
 #include "robot/sim/sim_link.hpp"
+#include "runtime/headless_mission.hpp"
+#include "tests/runtime/pose_agreement.hpp"
 
 using namespace sitewalk;
 using namespace sitewalk::gui;
@@ -202,12 +205,20 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
     ASSERT_EQ(static_cast<int>(snap.findings.size()), w.findingsPanel()->count());
     std::unordered_map<core::Id, const core::FrameRecord*> frame_by_id;
     for (const auto& f : snap.frames) frame_by_id[f.id] = &f;
+    // The simulator's truth, read apart from the frames (as only evaluation does).
+    const std::filesystem::path dir = w.missionControl()->analysisDir().toStdString();
+    const std::vector<core::FrameTruth> truths =
+        core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly)->frameTruths();
+    std::unordered_map<core::Id, const core::FrameTruth*> truth_by_id;
+    for (const auto& t : truths) truth_by_id[t.frame_id] = &t;
+    ASSERT_EQ(truths.size(), snap.frames.size()) << "the simulator's truth is kept for every frame";
     int row = -1;
     for (std::size_t i = 0; i < snap.findings.size(); ++i) {
         const auto& f = snap.findings[i];
         int gt_unsafe = 0;
         for (core::Id id : f.frame_ids)
-            if (auto it = frame_by_id.find(id); it != frame_by_id.end() && it->second->gt_label == "unsafe") ++gt_unsafe;
+            if (auto it = truth_by_id.find(id); it != truth_by_id.end() && it->second->label == core::SafetyLabel::Unsafe)
+                ++gt_unsafe;
         std::printf("[ finding ] 4.%zu %s (%s, severity %d): %zu frame(s), %d with a hazard in view by the simulator\n",
                     i + 1, f.title.c_str(), f.category.c_str(), f.severity, f.frame_ids.size(), gt_unsafe);
         EXPECT_FALSE(f.frame_ids.empty()) << f.title;
@@ -292,4 +303,44 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
     if (qEnvironmentVariableIsSet("SITEWALK_STRICT_LATENCY")) {
         EXPECT_LT(probe.worstMs(), 50.0);
     }
+
+    // The runtime kept what the robot believed and what was true apart: every frame has the
+    // pose SLAM estimated, close to the simulator's truth (its own table) but not equal to it,
+    // and the SLAM map is in the inspection's maps/.
+    const runtime::test::PoseAgreement console = runtime::test::storedPosesAgainstTruth(snap.frames, truths);
+    std::printf("[ runtime ] console: %d frames, stored pose vs truth RMS %.3f m, max %.3f m\n", console.frames,
+                console.rms, console.max);
+    EXPECT_EQ(console.frames, static_cast<int>(snap.frames.size())) << "a frame without a pose or truth";
+    EXPECT_LT(console.rms, 0.05);
+    EXPECT_GT(console.rms, 0.0) << "the stored poses are the truth's, not SLAM's";
+    ASSERT_TRUE(test::waitFor([&] { return std::filesystem::is_regular_file(dir / "maps" / "map.pcd"); }, 10000))
+        << "no SLAM map in " << dir;
+    ASSERT_TRUE(test::waitFor([&] {
+        auto store = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
+        return !store->mapFiles().empty();
+    }, 10000)) << "the map files are not recorded in the store";
+
+    // The same route and seed walked headless, as `sitewalk-cli mission --nav --slam-map` does:
+    // the same waypoints reached, its frames as close to the truth, its map in maps/ too.
+    runtime::HeadlessMissionOptions headless;
+    headless.scene = "A";
+    headless.seed = 1;
+    headless.fps = 2;
+    headless.max_seconds = 120;
+    core::nav::Mission route;
+    const robot::sim::Scene scene_a = robot::sim::loadSceneByName("A");
+    for (int i = 0; i < keep; ++i) route.waypoints.push_back({scene_a.route[static_cast<std::size_t>(i)].pose,
+                                                              scene_a.route[static_cast<std::size_t>(i)].face, {}, {}});
+    headless.navigation = runtime::HeadlessNavigation{runtime::NavLocalization::Slam, true, route};
+    runtime::HeadlessMission cli_run(std::filesystem::path(inspections.path().toStdString()) / "headless", headless);
+    const runtime::HeadlessMissionResult r = cli_run.run();
+    std::printf("[ runtime ] headless: %d of %zu waypoints, %d frames, stored pose vs truth RMS %.3f m\n",
+                r.walk.waypoints_reached, r.walk.waypoints.size(), r.pose_error.frames, r.pose_error.rms);
+    EXPECT_EQ(r.walk.waypoints_reached, keep) << r.walk.failure;
+    EXPECT_EQ(w.missionControl()->progress().state, core::nav::MissionState::Succeeded) << "the console reached them all";
+    const runtime::test::PoseAgreement cli =
+        runtime::test::storedPosesAgainstTruth(cli_run.store().frames(), cli_run.store().frameTruths());
+    EXPECT_LT(cli.rms, 0.05);
+    EXPECT_TRUE(r.map_error.empty()) << r.map_error;
+    EXPECT_TRUE(std::filesystem::is_regular_file(cli_run.store().dir() / "maps" / "map.pcd"));
 }

@@ -8,6 +8,7 @@
 #include "app/gui/autonomy_worker.hpp"
 #include "app/gui/mission_worker.hpp"
 #include "gui_test_support.hpp"
+#include "tests/runtime/room.hpp"
 
 using namespace sitewalk;
 using namespace sitewalk::gui;
@@ -86,31 +87,6 @@ core::nav::Mission route(std::initializer_list<std::pair<double, double>> points
     for (auto [x, y] : points) m.waypoints.push_back({{x, y, 0}, false, {}, {}});
     m.loops = loops;
     return m;
-}
-
-core::PointCloud roomSweep(const core::Pose3& sensor_in_world) {
-    // Walls of an irregular 12 x 8 m room with a pillar, seen from the sensor.
-    core::PointCloud c;
-    const core::Pose3 inv = sensor_in_world.inverse();
-    auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
-        for (int i = 0; i <= 300; ++i)
-            for (int k = 0; k < 12; ++k) {
-                const Eigen::Vector2d p = a + (b - a) * (i / 300.0);
-                c.points.push_back((inv * Eigen::Vector3d(p.x(), p.y(), -0.3 + 0.2 * k)).cast<float>());
-            }
-    };
-    wall({-6, -4}, {6, -4});
-    wall({6, -4}, {6, 4});
-    wall({6, 4}, {-2, 4});
-    wall({-2, 4}, {-6, 1});
-    wall({-6, 1}, {-6, -4});
-    wall({1, -1}, {1.5, -1});
-    wall({1.5, -1}, {1.5, 0.5});
-    for (int i = 0; i < 2000; ++i) {  // floor
-        const double x = -5.5 + 11 * ((i * 37) % 100) / 100.0, y = -3.5 + 7 * ((i * 53) % 100) / 100.0;
-        c.points.push_back((inv * Eigen::Vector3d(x, y, -0.32)).cast<float>());
-    }
-    return c;
 }
 
 }  // namespace
@@ -200,6 +176,27 @@ TEST(MissionWorker, halt_stops_every_command_at_once_and_abort_ends_the_mission)
     EXPECT_TRUE(h.last.goal);
 }
 
+// SLAM lost: the executor has no pose, says so once, and the robot stands (every command
+// while lost is zero); SLAM back, the route goes on to its end.
+TEST(MissionWorker, stands_still_while_localization_is_lost_and_goes_on_when_it_is_back) {
+    test::app();
+    Harness h(freeMap());
+    h.worker.startMission(route({{2.0, 0.0}}));
+    h.run(2);
+    ASSERT_GT(h.robot.commands, 10);
+    const core::Pose2 where = h.robot.pose;
+    ASSERT_GT(where.x, 0.05) << "it was walking";
+    h.worker.setMapFromOdom(core::Pose3::Identity(), false);
+    h.run(2);
+    EXPECT_EQ(h.count(MissionEvent::Type::LocalizationLost), 1);
+    EXPECT_LT(h.robot.pose.distanceTo(where), 0.02) << "the robot stood while lost";
+    EXPECT_EQ(h.last.state, MissionState::Running) << "lost is a pause, not a failure, while it lasts";
+    h.worker.setMapFromOdom(core::Pose3::Identity(), true);
+    h.run(120);
+    EXPECT_EQ(h.last.state, MissionState::Succeeded);
+    EXPECT_NEAR(h.robot.pose.x, 2.0, 0.15);
+}
+
 TEST(MissionWorker, pause_holds_the_robot_and_resume_goes_on) {
     test::app();
     Harness h(freeMap());
@@ -251,8 +248,7 @@ TEST(AutonomyWorker, maps_a_room_with_slam_reports_tracking_and_counts_dropped_s
     // The robot walks 1 m along x; odometry says so too (with a small drift).
     for (int i = 0; i < 30; ++i) {
         const core::Pose3 truth = core::toPose3(core::Pose2{0.05 * i, 0.0, 0.01 * i});
-        core::PointCloud sweep = roomSweep(truth);
-        sweep.stamp = core::Timestamp::fromSeconds(1.0 + 0.1 * i);
+        core::PointCloud sweep = runtime::test::roomSweep(truth, core::Timestamp::fromSeconds(1.0 + 0.1 * i), false);
         const core::Pose3 odom = core::toPose3(core::Pose2{0.052 * i, 0.001 * i, 0.01 * i});
         w.offerSweep(std::make_shared<const core::PointCloud>(std::move(sweep)), odom, extrinsic);
         test::waitFor([&] { return w.processedSweeps() > i; }, 5000);
@@ -275,8 +271,8 @@ TEST(AutonomyWorker, maps_a_room_with_slam_reports_tracking_and_counts_dropped_s
 
     // Sweeps offered faster than SLAM runs: the newest wins and the drop is counted.
     for (int i = 0; i < 5; ++i) {
-        core::PointCloud sweep = roomSweep(core::toPose3(core::Pose2{1.5, 0.0, 0.29}));
-        sweep.stamp = core::Timestamp::fromSeconds(4.1 + 0.1 * i);
+        core::PointCloud sweep =
+            runtime::test::roomSweep(core::toPose3(core::Pose2{1.5, 0.0, 0.29}), core::Timestamp::fromSeconds(4.1 + 0.1 * i), false);
         w.offerSweep(std::make_shared<const core::PointCloud>(std::move(sweep)), last_odom, extrinsic);
     }
     test::waitFor([&] { return w.processedSweeps() >= 31; }, 5000);
@@ -295,12 +291,9 @@ TEST(AutonomyWorker, takes_the_robots_odometry_at_the_sweeps_firing_times_when_t
     const core::Pose3 extrinsic = core::Pose3::Identity();
     for (int i = 0; i < 30; ++i) {
         const core::Pose3 truth = core::toPose3(core::Pose2{0.05 * i, 0.0, 0.01 * i});
-        core::PointCloud sweep = roomSweep(truth);
-        sweep.stamp = core::Timestamp::fromSeconds(1.0 + 0.1 * i);
+        core::PointCloud sweep = runtime::test::roomSweep(truth, core::Timestamp::fromSeconds(1.0 + 0.1 * i));
         const core::Pose3 odom = core::toPose3(core::Pose2{0.052 * i, 0.001 * i, 0.01 * i});
-        for (std::size_t k = 0; k < sweep.points.size(); ++k)  // fired over 90 ms, standing still
-            sweep.time_offset.push_back(0.09f * static_cast<float>(k) / static_cast<float>(sweep.points.size()));
-        SweepOdometry motion;
+        runtime::SweepOdometry motion;
         motion.first = motion.middle = motion.last = odom;
         w.offerSweep(std::make_shared<const core::PointCloud>(std::move(sweep)), odom, extrinsic, motion);
         test::waitFor([&] { return w.processedSweeps() > i; }, 5000);
@@ -314,8 +307,8 @@ TEST(AutonomyWorker, takes_the_robots_odometry_at_the_sweeps_firing_times_when_t
     EXPECT_NEAR(slam.x, 0.05 * 29, 0.15);
     EXPECT_NEAR(slam.y, 0.0, 0.10);
     // A sweep the link has no odometry for takes the old way (the odometry when it arrived).
-    core::PointCloud sweep = roomSweep(core::toPose3(core::Pose2{1.5, 0.0, 0.3}));
-    sweep.stamp = core::Timestamp::fromSeconds(4.1);
+    core::PointCloud sweep =
+        runtime::test::roomSweep(core::toPose3(core::Pose2{1.5, 0.0, 0.3}), core::Timestamp::fromSeconds(4.1));
     w.offerSweep(std::make_shared<const core::PointCloud>(std::move(sweep)), core::toPose3(core::Pose2{1.56, 0.03, 0.3}),
                  extrinsic);
     EXPECT_TRUE(test::waitFor([&] { return w.processedSweeps() == 31; }, 5000));

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "app/cli/nav_motion_driver.hpp"
+#include "runtime/nav_motion_driver.hpp"
 #include "core/nav/footprint.hpp"
 #include "robot/sim/camera_renderer.hpp"
 #include "robot/sim/mesh.hpp"
@@ -15,9 +15,9 @@
 
 using namespace sitewalk;
 using namespace sitewalk::robot::sim;
-using cli::NavDriverOptions;
-using cli::NavLocalization;
-using cli::NavMotionDriver;
+using runtime::NavDriverOptions;
+using runtime::NavLocalization;
+using runtime::NavMotionDriver;
 
 namespace {
 
@@ -94,7 +94,7 @@ private:
 
 struct NavRun {
     MissionSummary summary;
-    cli::NavDriverStats stats;
+    runtime::NavDriverStats stats;
     bool collided = false;
     double moved_while_blind = 0;
 };

@@ -58,9 +58,9 @@ TEST(CameraRenderer, renders_jpeg_frames_at_the_configured_rate_with_ground_trut
         EXPECT_EQ(fr.frame.image.bytes[0], 0xFF);
         EXPECT_EQ(fr.frame.image.bytes[1], 0xD8);  // JPEG start-of-image
         EXPECT_EQ(fr.frame.image.width, 320);
-        ASSERT_TRUE(fr.frame.gt_unsafe.has_value());
-        EXPECT_EQ(*fr.frame.gt_unsafe, !fr.frame.gt_visible_hazards.empty());
-        EXPECT_TRUE(fr.frame.gt_pose.has_value());
+        EXPECT_EQ(fr.visible_hazards, HazardVisibility::visibleIds(fr.hazard_views));
+        // The camera rides on the base: the same mount in every frame.
+        EXPECT_TRUE((fr.gt_base.inverse() * fr.gt_camera).isApprox(f.front().gt_base.inverse() * f.front().gt_camera, 1e-9));
     }
     // The robot turns, so the view changes.
     EXPECT_NE(f.front().frame.image.bytes, f.back().frame.image.bytes);
@@ -74,6 +74,6 @@ TEST(CameraRenderer, same_seed_gives_the_same_image_bytes) {
         EXPECT_EQ(std::hash<std::string>()(std::string(a[i].frame.image.bytes.begin(), a[i].frame.image.bytes.end())),
                   std::hash<std::string>()(std::string(b[i].frame.image.bytes.begin(), b[i].frame.image.bytes.end())))
             << "frame " << i;
-        EXPECT_EQ(a[i].frame.gt_visible_hazards, b[i].frame.gt_visible_hazards);
+        EXPECT_EQ(a[i].visible_hazards, b[i].visible_hazards);
     }
 }

@@ -33,12 +33,15 @@ TEST(SimMission, captures_frames_with_ground_truth_while_walking_the_route) {
     EXPECT_NEAR(s.frames, 40, 1);
     EXPECT_GT(s.distance_m, 3.0);
     EXPECT_GT(progress_calls, 30);
-    // Frames are in capture order, carry poses and labels that agree with the visible ids.
-    for (std::size_t i = 1; i < frames.size(); ++i) {
-        EXPECT_GT(frames[i].frame.image.stamp, frames[i - 1].frame.image.stamp);
-        ASSERT_TRUE(frames[i].frame.gt_pose.has_value());
-        EXPECT_EQ(frames[i].frame.gt_unsafe.value(), !frames[i].frame.gt_visible_hazards.empty());
+    // Frames are in capture order; the truth's count of unsafe frames is the summary's.
+    int unsafe = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        if (i > 0) {
+            EXPECT_GT(frames[i].frame.image.stamp, frames[i - 1].frame.image.stamp);
+        }
+        if (!frames[i].visible_hazards.empty()) ++unsafe;
     }
+    EXPECT_EQ(unsafe, s.unsafe_frames);
     // Walking east from the start the robot faces the cord in the wet area (A4) at 13 m.
     EXPECT_GT(s.hazard_frames.count("A4"), 0u);
 }

@@ -1,8 +1,8 @@
-#include "app/gui/odometry_history.hpp"
+#include "runtime/odometry_history.hpp"
 
 #include <algorithm>
 
-namespace sitewalk::gui {
+namespace sitewalk::runtime {
 
 void OdometryHistory::add(core::Timestamp stamp, const core::Pose3& odom_base) {
     if (!samples_.empty()) {
@@ -45,4 +45,4 @@ SweepOdometry OdometryHistory::forSweep(const core::PointCloud& sweep) const {
     return o;
 }
 
-}  // namespace sitewalk::gui
+}  // namespace sitewalk::runtime

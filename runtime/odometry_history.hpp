@@ -11,7 +11,7 @@
 #include "core/types/pose.hpp"
 #include "core/types/time.hpp"
 
-namespace sitewalk::gui {
+namespace sitewalk::runtime {
 
 // The odometry (odom <- base) at a sweep's first firing, its middle and its last firing.
 struct SweepOdometry {
@@ -50,4 +50,4 @@ private:
     std::deque<Sample> samples_;
 };
 
-}  // namespace sitewalk::gui
+}  // namespace sitewalk::runtime

@@ -1,0 +1,124 @@
+#include "runtime/headless_mission.hpp"
+
+#include <QCoreApplication>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "robot/sim/scene_loader.hpp"
+#include "runtime/frame_recorder.hpp"
+#include "runtime/inspection_map.hpp"
+#include "runtime/inspection_setup.hpp"
+#include "runtime/sim_truth.hpp"
+
+namespace sitewalk::runtime {
+
+HeadlessMission::HeadlessMission(const std::filesystem::path& out, HeadlessMissionOptions options)
+    : options_(std::move(options)) {
+    scene_ = std::make_shared<const robot::sim::Scene>(robot::sim::loadSceneByName(options_.scene));
+    robot::sim::MissionConfig cfg;
+    cfg.sim.seed = options_.seed;
+    cfg.sim.camera_config.rate_hz = options_.fps;
+    cfg.speedup = options_.speedup;
+    cfg.max_duration_s = options_.max_seconds;
+    mission_ = std::make_unique<robot::sim::SimMission>(scene_, cfg);
+    // The SLAM map frame is the base where the robot was put down on the site.
+    scene_from_map_ = mission_->world().gtBasePose();
+    const core::Pose3 lidar = mission_->world().lidarExtrinsic();
+    if (options_.navigation) {
+        NavDriverOptions o;
+        o.localization = options_.navigation->localization;
+        o.slam_map = options_.navigation->slam_map;
+        if (o.slam_map) o.localization = NavLocalization::Slam;
+        o.lidar_extrinsic = lidar;
+        o.start_pose = scene_from_map_;
+        o.mission = options_.navigation->mission;
+        o.watch_collisions = true;  // the report says whether the true footprint touched the scene
+        auto driver = std::make_unique<NavMotionDriver>(*scene_, o);
+        nav_ = driver.get();
+        mission_->setDriver(std::move(driver));
+    }
+    if (!nav_ || !nav_->localization()) {
+        // SLAM runs whatever drives: every frame is stored with the pose the robot believed.
+        LocalizationConfig cfg_slam;
+        cfg_slam.lidar_extrinsic = lidar;
+        cfg_slam.floor_z = (scene_from_map_.inverse() * Eigen::Vector3d(0, 0, scene_->floor_z.value_or(0.0))).z();
+        own_slam_ = std::make_unique<Localization>(cfg_slam);
+        mission_->addSweepSink([this](const robot::sim::LidarSweep& s) {
+            own_slam_->onSweep(s.cloud, SweepOdometry{s.odom_start, s.odom_middle, s.odom_end});
+        });
+    }
+
+    InspectionSetup setup;
+    setup.kind = SourceKind::Simulator;
+    setup.site = scene_->name;
+    setup.source = scene_->id;
+    setup.settings = {{"scene", scene_->id},
+                      {"scene_file", scene_->source_file},
+                      {"seed", options_.seed},
+                      {"fps", options_.fps},
+                      {"speedup", options_.speedup},
+                      {"ai", options_.analysis.has_value()},
+                      {"navigation", !options_.navigation ? "route_follower"
+                                     : options_.navigation->slam_map ? "slam_map"
+                                     : options_.navigation->localization == NavLocalization::Slam ? "slam"
+                                                                                                   : "ground_truth"},
+                      {"camera", {{"width", cfg.sim.camera_config.width},
+                                  {"height", cfg.sim.camera_config.height},
+                                  {"hfov_deg", cfg.sim.camera_config.hfov_deg}}}};
+    store_ = createInspection(out, setup);
+}
+
+HeadlessMission::~HeadlessMission() = default;
+
+core::nav::Mission HeadlessMission::navigationMission() const {
+    if (options_.navigation && options_.navigation->mission) return *options_.navigation->mission;
+    return NavMotionDriver::routeMission(*scene_);
+}
+
+HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::function<void(const QString&)>& analysis_line) {
+    HeadlessMissionResult result;
+    std::unique_ptr<ai::stages::AnalysisSession> analysis;
+    if (options_.analysis) {
+        analysis = std::make_unique<ai::stages::AnalysisSession>(*store_, *options_.analysis);
+        analysis->start(analysis_line);
+    }
+    const Localization& slam = own_slam_ ? *own_slam_ : *nav_->localization();
+    FrameRecorder recorder(*store_, frameSource(SourceKind::Simulator, scene_->id));
+    if (analysis)
+        recorder.addSink([&analysis](const core::FrameRecord& rec) {
+            analysis->pipeline().enqueueFrame(rec.id);
+            QCoreApplication::processEvents();  // let the analysis run while the robot walks
+        });
+    double squared = 0;
+    mission_->addFrameSink([&](const robot::sim::SimCameraFrame& f) {
+        FrameCapture capture{f.frame.image, slam.mapPose(f.odom_base), simFrameTruth(f, scene_from_map_)};
+        if (!capture.pose) ++result.frames_without_pose;
+        const core::FrameRecord rec = recorder.record(capture);
+        if (capture.pose && capture.truth->pose) {
+            const double e = (capture.pose->translation() - capture.truth->pose->translation()).norm();
+            squared += e * e;
+            result.pose_error.max = std::max(result.pose_error.max, e);
+            ++result.pose_error.frames;
+        }
+        if (!options_.snapshots.empty()) {
+            char name[64];
+            std::snprintf(name, sizeof name, "%s_%05d.jpg", scene_->id.c_str(), rec.index);
+            std::ofstream(options_.snapshots / name, std::ios::binary)
+                .write(reinterpret_cast<const char*>(f.frame.image.bytes.data()),
+                       static_cast<std::streamsize>(f.frame.image.bytes.size()));
+        }
+    });
+    if (progress)
+        mission_->setProgress([&](double p, const std::string& status) { progress(p, status, recorder.stored()); });
+    result.walk = mission_->run();
+    store_->setEnded(core::wallNow());
+    if (result.pose_error.frames > 0) result.pose_error.rms = std::sqrt(squared / result.pose_error.frames);
+    std::string error;
+    if (!saveInspectionMap(slam, *store_, &error)) result.map_error = error;
+    if (nav_) result.navigation = nav_->stats();
+    if (analysis) result.analysis = analysis->finishAndWait();
+    return result;
+}
+
+}  // namespace sitewalk::runtime

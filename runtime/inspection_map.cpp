@@ -1,0 +1,29 @@
+#include "runtime/inspection_map.hpp"
+
+#include <set>
+
+namespace sitewalk::runtime {
+
+bool saveInspectionMap(const Localization& localization, core::InspectionStore& store, std::string* error) {
+    if (localization.sweeps() == 0) {
+        if (error) *error = "There is no map to save: SLAM had no LiDAR sweep.";
+        return false;
+    }
+    if (!localization.saveMap(mapsFolder(store), error)) return false;
+    recordMapFiles(store);
+    return true;
+}
+
+void recordMapFiles(core::InspectionStore& store) {
+    std::set<std::string> known;
+    for (const core::MapFileRecord& f : store.mapFiles()) known.insert(f.path);
+    const core::Timestamp now = core::wallNow();
+    for (const auto& [kind, name] : {std::pair{"points_pcd", "map.pcd"}, std::pair{"octomap_bt", "map.bt"},
+                                     std::pair{"pose_graph_json", "graph.json"}}) {
+        const std::string path = std::string("maps/") + name;
+        if (!known.count(path) && std::filesystem::is_regular_file(store.dir() / path))
+            store.addMapFile({0, kind, path, now});
+    }
+}
+
+}  // namespace sitewalk::runtime

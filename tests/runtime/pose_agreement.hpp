@@ -1,0 +1,36 @@
+#pragma once
+// How far an inspection's stored poses (what the robot believed) lie from the simulator's
+// truth for the same frames, in the inspection's map frame.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "core/store/records.hpp"
+
+namespace sitewalk::runtime::test {
+
+struct PoseAgreement {
+    int frames = 0;  // frames with both a stored pose and a true one
+    double rms = 0, max = 0;
+};
+
+inline PoseAgreement storedPosesAgainstTruth(const std::vector<core::FrameRecord>& frames,
+                                             const std::vector<core::FrameTruth>& truths) {
+    std::unordered_map<core::Id, const core::FrameTruth*> truth_of;
+    for (const auto& t : truths) truth_of[t.frame_id] = &t;
+    PoseAgreement a;
+    double squared = 0;
+    for (const auto& f : frames) {
+        const auto it = truth_of.find(f.id);
+        if (!f.pose || it == truth_of.end() || !it->second->pose) continue;
+        const double e = (f.pose->translation() - it->second->pose->translation()).norm();
+        squared += e * e;
+        a.max = std::max(a.max, e);
+        ++a.frames;
+    }
+    if (a.frames > 0) a.rms = std::sqrt(squared / a.frames);
+    return a;
+}
+
+}  // namespace sitewalk::runtime::test
