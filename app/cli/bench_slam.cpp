@@ -1,9 +1,7 @@
 // sitewalk-cli bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
-//                        [--lidar-only] [--trace] [--odometry-only] [--neighbour-planes] [--seed N]
+//                        [--lidar-only] [--trace] [--odometry-only] [--seed N]
 // --seed: the simulator's noise seed (range noise, odometry noise; default 1), to see how much
 // a figure owes to one draw of the noise.
-// --neighbour-planes: the odometry's local-map voxels holding one scan line take the plane of
-// their 3x3x3 block (OdometryConfig::neighbour_planes, off by default).
 // A sweep that arrives while one is processing waits (one slot, newest wins) and counts as
 // dropped when a newer one replaces it. RTE uses 10 m segments (`rte_segment_m` says so; half
 // the path when it is shorter than 10 m).
@@ -136,11 +134,8 @@ struct SequenceData {
 // odometry + IMU as the console and the navigation driver pass it.
 enum class Inputs { LidarOnly, WithOdometry };
 
-bool g_neighbour_planes = false;  // --neighbour-planes
-
 Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inputs inputs, bool trace = false) {
     slam::SlamConfig cfg;
-    cfg.odometry.neighbour_planes = g_neighbour_planes;
     cfg.lidar_extrinsic = data.extrinsic;
     cfg.loop_closure = loops;
     slam::SlamSystem system(cfg);
@@ -190,9 +185,7 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inp
 // LidarOdometry alone (no keyframes or loops), with an optional per-sweep trace on stderr:
 // where the time goes and where the error comes from.
 Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inputs, bool trace) {
-    slam::OdometryConfig ocfg;
-    ocfg.neighbour_planes = g_neighbour_planes;
-    slam::LidarOdometry odom(ocfg);
+    slam::LidarOdometry odom(slam::OdometryConfig{});
     odom.resetTo(data.extrinsic, true);
     const Pose3& E = data.extrinsic;
     std::vector<double> ms;
@@ -299,9 +292,9 @@ nlohmann::json toJson(const Figures& f) {
 
 // Every option `bench slam` and its back-end runs (bench_slam_backend) read. An option that is
 // not here is refused: a mistyped one used to be ignored and the whole 15-minute bench ran.
-constexpr std::array kSlamFlags = {"--json",           "--no-gicp",         "--odometry-only", "--trace",
-                                   "--neighbour-planes", "--lidar-only",     "--backend-only",  "--no-backend",
-                                   "--no-loop-run",    "--no-drifting-run", "--isotropic-loops", "--print-loops"};
+constexpr std::array kSlamFlags = {"--json",        "--no-gicp",         "--odometry-only",   "--trace",
+                                   "--lidar-only",  "--backend-only",    "--no-backend",      "--no-loop-run",
+                                   "--no-drifting-run", "--isotropic-loops", "--print-loops"};
 constexpr std::array kSlamValued = {"--max-seconds",  "--sequences",    "--backend-scene", "--backend-seconds",
                                     "--long-minutes", "--long-columns", "--report-every",  "--seed"};
 
@@ -347,7 +340,6 @@ int benchSlam(const QStringList& args) {
     const bool gicp = !args.contains("--no-gicp");
     const bool odometry_only = args.contains("--odometry-only");
     const bool trace = args.contains("--trace");
-    g_neighbour_planes = args.contains("--neighbour-planes");
     const Inputs inputs = args.contains("--lidar-only") ? Inputs::LidarOnly : Inputs::WithOdometry;
     double max_seconds = 240;
     std::uint64_t seed = sim::SimConfig{}.seed;
@@ -365,7 +357,6 @@ int benchSlam(const QStringList& args) {
     out["seed"] = seed;
     out["ate"] = "ate_m: RMS position error, both trajectories from their first pose (the map as shown); "
                  "ate_aligned_m: the same after the best rigid fit of the estimate onto the truth (TUM / evo --align)";
-    out["neighbour_planes"] = g_neighbour_planes;
     out["dropped"] = "sweeps replaced in the one waiting slot (newest wins) under real-time arrival";
     out["inputs"] = inputs == Inputs::WithOdometry
                         ? "LiDAR + the robot's leg odometry/IMU as motion prior (as the console and nav pass it); "

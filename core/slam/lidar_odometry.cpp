@@ -28,7 +28,6 @@ static VoxelMapConfig mapConfig(const OdometryConfig& c) {
     m.max_points_per_voxel = c.max_points_per_voxel;
     m.max_distance = c.map_radius;
     m.max_points = c.max_map_points;
-    m.neighbour_planes = c.neighbour_planes;
     m.min_plane_spread = c.min_plane_spread;
     return m;
 }

@@ -24,15 +24,9 @@ struct OdometryConfig {
     int max_points_per_voxel = 20;
     double map_radius = 30.0;        // m: local-map voxels farther from the sensor are dropped
     std::size_t max_map_points = 400000;  // local-map point budget (the farthest voxels go first)
-    // m: the local map is trimmed (map_radius) once the sensor moved this far since the last
-    // trim, and whenever it is over its point budget: the trim walks every voxel, and done
-    // every sweep it cost ~8 % of the odometry's time for voxels only a few cm past the radius
+    // m: the local map is trimmed to map_radius once the sensor has moved this far since the
+    // last trim (the trim walks every voxel), and whenever it is over its point budget
     double trim_every = 1.0;
-    // Map voxels that hold a single scan line take the plane of their 3x3x3 block. LiDAR alone
-    // this stops the rings of earlier sweeps from pinning roll/pitch (bench B ATE 0.31 -> 0.16 m,
-    // C -> 0.11 m) but lets the synthetic corridor's map drift along its axis (relocalization
-    // test 0.56 m off, bound 0.4): off until that is understood.
-    bool neighbour_planes = false;
     double min_plane_spread = 0.03;  // m: VoxelMapConfig::min_plane_spread (one scan line is no plane)
     double map_voxel_factor = 0.5;   // frame inserted into the map at voxel_size * this
     double source_voxel_factor = 1.5;  // frame registered at voxel_size * this
@@ -53,13 +47,10 @@ struct OdometryConfig {
     // Without the IMU's "up": while the sensor is within young_map_distance of where the map
     // began, and the floor around it tells roll and pitch alike, the floor holds young_floor_share
     // of the roll/pitch information instead of SweepIcpConfig::floor_share. A young map is one
-    // standing view: at the true pose the first walking sweep's walls ask for -0.3 deg of roll
-    // against it (its scan lines pull the sweep to the standing attitude), the floor for ~0, and
-    // what the first metres pick up stays in the map. "Alike": the running mean (weight
-    // floor_isotropy_weight per sweep) of SweepIcpResult::floor_isotropy is at least
-    // broad_floor_isotropy. The simulator's rooms show 0.3-0.9 per sweep, its corridor 0.1-0.3,
-    // the tests' 2 m corridor (floor seen from 1 m out) 0.05-0.22: there a strip of floor holds
-    // roll worse than the walls do, and the boost there moved its map 0.6 m off.
+    // standing view, whose scan lines pull a walking sweep towards the standing attitude; the
+    // floor does not. "Alike": the running mean (weight floor_isotropy_weight per sweep) of
+    // SweepIcpResult::floor_isotropy is at least broad_floor_isotropy, which the strip of floor
+    // a narrow corridor shows is not (there the walls hold roll better). See docs/BENCHMARKS.md.
     double young_map_distance = 3.0;  // m
     double young_floor_share = 0.95;  // 0: no boost
     double broad_floor_isotropy = 0.3;

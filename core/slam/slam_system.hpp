@@ -40,14 +40,12 @@ struct SlamConfig {
     PlaceConfig place;
     PoseGraphConfig graph;
     double odom_sigma_t = 0.02, odom_sigma_r = 0.005;  // per keyframe edge
-    // ... growing with the edge's turn: LiDAR odometry loses most heading in turns (9 degrees
-    // in the corridor's 180-degree in-place turns), and edges as stiff as straight ones made
-    // the pose graph switch off the right loops that correct it.
+    // ... growing with the edge's turn: LiDAR odometry loses most heading in turns, and edges
+    // as stiff as straight ones made the pose graph switch off the right loops that correct it.
     double odom_sigma_r_per_rad = 0.1, odom_sigma_t_per_rad = 0.1;
     double loop_sigma_t = 0.05, loop_sigma_r = 0.01;
     // Roll and pitch of a loop edge (about the current sensor's level axes); the heading has
-    // loop_sigma_r. ICP between two gait-shaken keyframe clouds gets them to about a degree,
-    // but weighing them less (0.03) moved the corridor test's map further off: same as the heading.
+    // loop_sigma_r. See docs/BENCHMARKS.md for why it is not weaker.
     double loop_sigma_tilt = 0.01;
     double display_voxel = 0.1;                  // m, point map for display
     GridConfig grid;

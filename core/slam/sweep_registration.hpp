@@ -17,30 +17,14 @@ struct SweepIcpConfig {
     double convergence = 5e-4;       // stop when the update is smaller (m, rad, m/s, rad/s scaled)
     double quality_distance = 0.1;   // m: a point closer than this to the map counts as matched
     int min_correspondences = 30;
-    // Also solve the in-sweep twist. LiDAR alone the twist guess is the velocity between the
-    // last two sweeps, 0.1 s (a fifth of the 2 Hz gait) late: its pitch rate is off by up to
-    // ~20 deg/s, so the sweep's ends were deskewed ~1 deg wrong, and on the simulator's corridor
-    // (pitch told by the floor alone) that error grew into a +-1.5 deg, +-6 cm gait-rate wobble
-    // of the map. Bench, 60 s LiDAR alone, constant-velocity deskew -> solved twist: corridor
-    // ATE 0.044 -> 0.012 m, tilt RMS 1.14 -> 0.17 deg; A 0.027 -> 0.010, B 0.024 -> 0.009,
-    // C 0.020 -> 0.013 m. LidarOdometry turns it off when the robot's odometry gives the
-    // sweep's motion (better than the data: A 0.005 m with it, 0.007 solved).
+    // Also solve the in-sweep twist. Otherwise the twist is the velocity between the last two
+    // sweeps, which lags the gait's pitch and roll by a tenth of a second. LidarOdometry turns
+    // it off when the robot's odometry gives the sweep's motion. See docs/BENCHMARKS.md.
     bool solve_twist = true;
-    // Iterations when the twist is solved: the 12 unknowns converge slower, and cut short at 12
-    // (or 20) the corridor's pitch wobble came back after 24 (50) s (ATE 0.027, 0.023 m). 60, not
-    // 30: along the simulator's corridor the sweeps needed more and more iterations as the map
-    // grew (10 at the start, the 30 cap from ~75 s on), and stopped at 30 they kept part of the
-    // constant-velocity guess's gait pitch error (+-2-3 deg). From ~175 s (the corridor's end,
-    // the 180 deg turn) one sweep in five kept -1.5..-2.9 deg, after the turn +5 deg / +0.2 m, was
-    // grown into the map (fitness 0.75-0.9), and the map broke (pitch 18-22 deg at 230-240 s).
-    // Whole route (240 s) LiDAR alone, odometry only: ATE 0.081 -> 0.020 m, tilt RMS 3.2 -> 0.11
-    // deg, median 7.3 -> 6.0 ms (converged sweeps stop earlier); with loop closure 0.084 -> 0.021 m.
-    // (The growth was the update rotating about the map origin, not the map: solved about the
-    // sensor since, the corridor's sweeps take 10-16 iterations on average and rarely reach 30.)
+    // Iteration cap when the twist is solved: the 12 unknowns converge slower than the pose alone.
     int twist_iterations = 60;
     // LidarOdometry's cap when the previous sweep was not tracked (lost, degraded, a gap): from a
-    // stale guess the longer solve slid further (SlamBadInput frozen-sensor test: 0.17 m > 0.12
-    // at 60, passes at 30)
+    // stale guess a longer solve slides further.
     int recovery_twist_iterations = 30;
     double point_sigma = 0.02;       // m: expected residual of a good match
     double twist_sigma_t = 0.3;      // m/s: how far the in-sweep twist may stray from its guess
@@ -50,27 +34,14 @@ struct SweepIcpConfig {
     bool wide = false;               // search 27 voxels per point (recovery from a poor guess; slower)
     double horizontal_normal_z = 0.9;  // |n.z| above: a floor/ceiling match (constrains z, roll, pitch only)
     // Floor matches (planar, horizontal, floor_below or more under the sensor) carry at least this
-    // share of the roll/pitch information (their z, roll and pitch terms weighted up, at most
-    // floor_max_gain times). LiDAR alone the walls' many matches hold roll/pitch where the map's
-    // earlier sweeps had it: the floor is what the gait's tilt shows against (bench, 60 s LiDAR
-    // alone, with the plane spread test: B ATE 0.23 -> 0.024 m, C 0.35 -> 0.020 m, tilt error RMS
-    // 1.7 -> 0.5-0.6 deg). 0.5 rather than 0.3 (solved twist, 120 s of the simulator's corridor
-    // LiDAR alone): 0.3 loses pitch at 78 s (ATE 0.063 m, tilt 1.4 deg), 0.5 holds it (0.012 m,
-    // 0.12 deg). 0.5 needs the weight kept to z, roll and pitch (see alignSweep): weighting the
-    // floor rows whole drifted the synthetic corridor's map (relocalization test 2.9 m > 0.4).
-    // 0: the floor counts as any match.
+    // share of the roll/pitch information: their z, roll and pitch terms (only those) are weighted
+    // up, at most floor_max_gain times. LiDAR alone the walls' many matches hold roll/pitch where
+    // the map's earlier sweeps had it; the floor is what the gait's tilt shows against.
+    // 0: the floor counts as any match. See docs/BENCHMARKS.md.
     double floor_share = 0.5;
     double floor_below = 0.35;       // m under the sensor (0.52 m high on the standing Go2)
     // At most this gain, and none with fewer floor matches than floor_min_matches (a few points
-    // below the sensor are no floor to hold the tilt by). 100 was too low: at the start of a walk
-    // the map is one standing view whose walls are single scan lines (matched point to point,
-    // 1600 of 2000 matches), and the ~90 floor matches stayed under their share at the cap. The
-    // first walking sweeps then kept the gait's roll (-0.8 deg), grew it into the map, and the
-    // whole route carried a 0.45 deg tilt (bench, scene A, 240 s LiDAR alone, odometry only:
-    // ATE 0.064 m, z -0.09 m at 15 m). Cap 100 -> 1e4 with the 20-match minimum, same bench:
-    // A 0.064 -> 0.037 m (tilt RMS 0.36 -> 0.23 deg), B 0.038 -> 0.020, C 0.008 -> 0.014,
-    // corridor 0.019 -> 0.017 m. (No cap and no minimum: A 0.031, B 0.027, C 0.016, corridor
-    // 0.017; the minimum is kept so a few points under the sensor never hold half the tilt.)
+    // below the sensor are no floor to hold the tilt by).
     double floor_max_gain = 1e4;
     int floor_min_matches = 20;
 };

@@ -27,7 +27,7 @@ bool VoxelHashMap::planeOf(const Eigen::Vector3d& sum, const Eigen::Matrix3d& sc
     return normal.allFinite();
 }
 
-void VoxelHashMap::fitPlane(const Voxel& v, Bucket& b) const {
+void VoxelHashMap::fitPlane(Bucket& b) const {
     b.fitted = b.samples;
     b.planar = false;
     const double n = b.samples;
@@ -35,38 +35,7 @@ void VoxelHashMap::fitPlane(const Voxel& v, Bucket& b) const {
     const double mz = b.sum.z() / n;
     b.level = b.samples >= 3 &&
               b.scatter(2, 2) / n - mz * mz < config_.max_plane_thickness * config_.max_plane_thickness;
-    if (b.samples >= 6 && planeOf(b.sum, b.scatter, n, b.normal)) {
-        b.planar = true;
-        return;
-    }
-    if (!config_.neighbour_planes) return;
-    // A voxel alone often holds one scan line (a ring across a wall, an arc on the floor): a
-    // line, no plane. Matched point to point, such lines pin the sweep's roll and pitch to the
-    // rings of the sweeps that built the map. The plane through it and its 26 neighbours is
-    // what the surface really is (0.6 m across); corners and clutter stay non-planar.
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    double total = 0;
-    for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz) {
-                const auto it = voxels_.find(v + Voxel(dx, dy, dz));
-                if (it == voxels_.end()) continue;
-                const Bucket& o = it->second;
-                const Eigen::Vector3d d = o.origin - b.origin;  // moves o's statistics to b's origin
-                const double k = o.samples;
-                sum += o.sum + k * d;
-                scatter += o.scatter + o.sum * d.transpose() + d * o.sum.transpose() + k * d * d.transpose();
-                total += k;
-            }
-    if (total < 12) return;
-    Eigen::Vector3d normal;
-    if (!planeOf(sum, scatter, total, normal)) return;
-    // The plane's point nearest this voxel's own mean: the answer stays local
-    const Eigen::Vector3d centre = b.origin + sum / total;
-    b.normal = normal;
-    b.mean = b.mean - normal * normal.dot(b.mean - centre);
-    b.planar = true;
+    b.planar = b.samples >= 6 && planeOf(b.sum, b.scatter, n, b.normal);
 }
 
 void VoxelHashMap::addPoints(const Points& points) {
@@ -120,7 +89,7 @@ void VoxelHashMap::addPoints(const Points& points) {
     for (const Voxel& v : changed) {
         Bucket& b = voxels_.find(v).value();
         b.dirty = false;
-        fitPlane(v, b);
+        fitPlane(b);
     }
 }
 

@@ -20,12 +20,10 @@ struct VoxelMapConfig {
     int max_plane_samples = 200;   // points a voxel's plane statistics average at most
     double max_plane_thickness = 0.03;  // m: thicker voxels are not planes (corners, clutter)
     // m: a plane's points must also spread this much (standard deviation) across its second
-    // direction. One scan line widened by the 1 cm range noise is a ribbon that is thin in the
-    // third direction: on a wall, a horizontal ribbon passed as a floor plane at the ring's
-    // height (LiDAR alone, 1110 of B's 1606 "floor" matches at a standstill), and these pinned
-    // z, roll and pitch to the rings of the sweeps that built the map.
+    // direction. One scan line widened by range noise is thin in the third direction too; on
+    // a wall it would pass as a floor plane at the ring's height and pin z, roll and pitch to
+    // the sweeps that built the map.
     double min_plane_spread = 0.0;  // 0: off here; LidarOdometry sets 0.03 (OdometryConfig)
-    bool neighbour_planes = false;  // a voxel that is no plane alone takes the plane of its 3x3x3 block
 };
 
 class VoxelHashMap {
@@ -81,7 +79,7 @@ private:
     };
     void scanBucket(const Voxel& v, const Eigen::Vector3d& q, const Bucket*& best_bucket, const Eigen::Vector3d*& best,
                     double& best2) const;
-    void fitPlane(const Voxel& v, Bucket& b) const;
+    void fitPlane(Bucket& b) const;
     bool planeOf(const Eigen::Vector3d& sum, const Eigen::Matrix3d& scatter, double n, Eigen::Vector3d& normal) const;
     static void answer(const Bucket& b, const Eigen::Vector3d& q, Neighbor& out);
 

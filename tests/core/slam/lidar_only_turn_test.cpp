@@ -102,21 +102,14 @@ TEST_F(LidarOnlyTurn, lidar_alone_follows_the_gaits_roll_and_pitch) {
     EXPECT_LT(a.tilt_rms_deg, 0.7 * run(old).tilt_rms_deg);
 }
 
-TEST_F(LidarOnlyTurn, neighbour_planes_stay_as_good_as_without_in_the_turns) {
-    // With the constant-velocity deskew, where the rings' error showed (the solved in-sweep
-    // twist, the default, leaves none). Neighbour planes used to cut it (ATE 0.014 m against
-    // 0.019, end drift 0.020 against 0.030); since the floor gets its whole roll/pitch share
-    // (SweepIcpConfig::floor_max_gain 100 -> 1e4) the rings no longer hold the tilt, and both
-    // runs reach it alone. Measured: 0.0118 m / 0.022 m with, 0.0114 / 0.021 without (at the cap
-    // of 100: 0.0119 / 0.021 and 0.0131 / 0.023, so the comparison is gone, not the option).
-    OdometryConfig with, base;
-    with.sweep_icp.solve_twist = base.sweep_icp.solve_twist = false;
-    with.neighbour_planes = true;
-    const Accuracy a = run(with), b = run(base);
-    std::printf("constant-velocity deskew: neighbour planes ATE %.4f m, end drift %.4f m; without %.4f / %.4f\n", a.ate,
-                a.end_drift, b.ate, b.end_drift);
-    EXPECT_LT(b.ate, 0.016);
-    EXPECT_LT(b.end_drift, 0.03);
+TEST_F(LidarOnlyTurn, constant_velocity_deskew_stays_within_bounds_in_the_turns) {
+    // The in-sweep twist taken from the last two sweeps instead of solved (as when the robot's
+    // odometry gives no sweep motion and solve_twist is off). Measured: ATE 0.0097 m, end drift
+    // 0.018 m.
+    OdometryConfig cfg;
+    cfg.sweep_icp.solve_twist = false;
+    const Accuracy a = run(cfg);
+    std::printf("constant-velocity deskew: ATE %.4f m, end drift %.4f m\n", a.ate, a.end_drift);
     EXPECT_LT(a.ate, 0.016);
     EXPECT_LT(a.end_drift, 0.03);
 }
