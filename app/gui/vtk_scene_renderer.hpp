@@ -1,6 +1,7 @@
 #pragma once
 // Renders a MapScene with VTK into an offscreen window and reads the pixels back into a
-// QImage (Debian's VTK Qt module is Qt 5, so no VTK widget: see STACK.md).
+// QImage. No VTK widget: Debian's VTK Qt module is built against Qt 5, which a Qt 6
+// process must never load.
 // Threads: create, use and destroy on one thread (the view's render thread).
 #include <QImage>
 #include <QSize>
