@@ -31,14 +31,11 @@ endif()
 
 enable_testing()
 
+# The libraries (core; robot and ai on core), the programs (app/, bench/), their tests.
 add_subdirectory(core)
 add_subdirectory(robot)
 add_subdirectory(ai)
 add_subdirectory(app)
+add_subdirectory(bench)
 add_subdirectory(tests)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/CMakeLists.txt)
-  add_subdirectory(packaging)
-endif()
+add_subdirectory(packaging)

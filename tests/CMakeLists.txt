@@ -23,15 +23,16 @@ function(sitewalk_add_gtest name)
     ENVIRONMENT_MODIFICATION "SITEWALK_BINARY_DIR=set:${PROJECT_BINARY_DIR}")
 endfunction()
 
-foreach(part core robot ai app packaging)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(core)
+add_subdirectory(robot)
+add_subdirectory(ai)
+add_subdirectory(app)
+add_subdirectory(bench)
+add_subdirectory(packaging)
 
 # No binary may load Qt 5 (Debian's VTK Qt module and PCL's visualisation pull it in).
-set(_sitewalk_binaries $<TARGET_FILE:sitewalk-cli>)
-if(TARGET sitewalk)
+set(_sitewalk_binaries $<TARGET_FILE:sitewalk-cli> $<TARGET_FILE:sitewalk-bench>)
+if(SITEWALK_BUILD_GUI)
   list(APPEND _sitewalk_binaries $<TARGET_FILE:sitewalk>)
 endif()
 add_test(NAME no_binary_loads_qt5

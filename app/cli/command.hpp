@@ -17,7 +17,6 @@ std::span<const Command> commands();
 
 // Subcommands (keep in the order of commands.cpp).
 int runInfo(const QStringList& args);
-int runBench(const QStringList& args);
 int runPaths(const QStringList& args);
 int runExport(const QStringList& args);
 int runImport(const QStringList& args);

@@ -7,7 +7,6 @@ namespace sitewalk::cli {
 std::span<const Command> commands() {
     static const Command table[] = {
         {"info", QT_TRANSLATE_NOOP("sitewalk::cli", "Show an inspection's summary and check its database"), runInfo},
-        {"bench", QT_TRANSLATE_NOOP("sitewalk::cli", "Run a benchmark and print its figures (--json)"), runBench},
         {"paths", QT_TRANSLATE_NOOP("sitewalk::cli", "Show where SiteWalk keeps its data and yours"), runPaths},
         {"export", QT_TRANSLATE_NOOP("sitewalk::cli", "Export an inspection: pdf, html, md, csv or json"), runExport},
         {"import", QT_TRANSLATE_NOOP("sitewalk::cli", "Restore an inspection from its JSON export"), runImport},

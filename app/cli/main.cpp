@@ -27,6 +27,14 @@ QString unknownCommand(const QString& name) {
     return tr("sitewalk-cli: unknown command '%1'. Run 'sitewalk-cli --help' for the list.").arg(name);
 }
 
+// `bench` was a command until the benchmarks became a program of their own.
+QString benchMoved(const QStringList& args) {
+    const QString rest = args.isEmpty() ? tr("<name>") : args.join(QLatin1Char(' '));
+    return tr("sitewalk-cli: the benchmarks are now a program of their own (built with the sources, not "
+              "installed): run 'sitewalk-bench %1'.")
+        .arg(rest);
+}
+
 }  // namespace
 }  // namespace sitewalk::cli
 
@@ -51,6 +59,10 @@ int main(int argc, char** argv) {
     const QByteArray name = all[1].toUtf8();
     for (const auto& c : commands()) {
         if (std::strcmp(c.name, name.constData()) == 0) return c.run(all.mid(2));
+    }
+    if (all[1] == "bench") {
+        std::fprintf(stderr, "%s\n", qPrintable(sitewalk::cli::benchMoved(all.mid(2))));
+        return 2;
     }
     std::fprintf(stderr, "%s\n", qPrintable(sitewalk::cli::unknownCommand(all[1])));
     return 2;

@@ -1,13 +1,9 @@
 #pragma once
-// CPU time of the calling thread, for figures measured "on one core" on a shared machine.
-#include <ctime>
+// The thread CPU clock (app/common/thread_clock.hpp) under the name nav_motion_driver.cpp uses.
+#include "app/common/thread_clock.hpp"
 
 namespace sitewalk::cli {
 
-inline double threadCpuMs() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
+using app::threadCpuMs;
 
 }  // namespace sitewalk::cli

@@ -1,5 +1,5 @@
 #pragma once
-// How far an estimated trajectory is from the truth: the figures `sitewalk-cli bench slam`
+// How far an estimated trajectory is from the truth: the figures `sitewalk-bench slam`
 // prints. Both trajectories are base poses in the map frame (the base at the start), pose i
 // of one taken at the same time as pose i of the other.
 //

@@ -1,10 +1,20 @@
 #!/usr/bin/env bash
-# Installs the build into a temporary prefix, moves nothing else, and runs the installed CLI
-# with the source tree out of reach: it must find resources and regulations in the prefix.
+# Installs the build into a temporary prefix, moves nothing else, checks that only sitewalk and
+# sitewalk-cli were installed, and runs the installed CLI with the source tree out of reach: it
+# must find resources and regulations in the prefix.
 set -euo pipefail
 build="$1"; src="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+# The package carries the console and the CLI only: the benchmarks (sitewalk-bench) and the
+# test programs stay in the build tree.
+for bin in "$tmp/prefix/bin"/*; do
+  case "$(basename "$bin")" in
+    sitewalk | sitewalk-cli) ;;
+    *) echo "installed a program the package must not carry: $bin" >&2; exit 1 ;;
+  esac
+done
+[[ -x "$tmp/prefix/bin/sitewalk-cli" ]] || { echo "sitewalk-cli not installed" >&2; exit 1; }
 unset SITEWALK_DATA_DIR
 cli="$tmp/prefix/bin/sitewalk-cli"
 data=$("$cli" paths --json | sed -n 's/.*"data_dir": *"\([^"]*\)".*/\1/p')

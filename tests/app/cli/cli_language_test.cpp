@@ -6,8 +6,10 @@
 #include <QRegularExpression>
 #include <QSet>
 #include <QXmlStreamReader>
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -72,20 +74,18 @@ TEST(CliLanguage, a_language_we_do_not_have_falls_back_to_english_and_says_so) {
     EXPECT_FALSE(has(locale, "translation")) << locale.out;
 }
 
-// A mistyped benchmark option is refused at once (it used to be ignored and the whole SLAM
-// bench, about 15 minutes, ran), in the user's language, with the usage line.
-TEST(CliLanguage, bench_slam_refuses_an_option_it_does_not_know_before_running_anything) {
-    const CliRun en = cli("", "bench slam --jsn");
+// The benchmarks left the CLI for a program of their own: `bench` says where they went, in
+// the user's language, as a usage error.
+TEST(CliLanguage, bench_names_the_program_the_benchmarks_moved_to) {
+    const CliRun en = cli("", "bench slam --json");
     EXPECT_EQ(en.rc, 2);
-    EXPECT_TRUE(has(en, "unknown option '--jsn'")) << en.out;
-    EXPECT_TRUE(has(en, "Usage: sitewalk-cli bench slam")) << en.out;
-    EXPECT_FALSE(has(en, "\"benchmark\"")) << en.out;
-    const CliRun es = cli("SITEWALK_LANG=es", "bench slam --max-seconds abc");
+    EXPECT_TRUE(has(en, "run 'sitewalk-bench slam --json'")) << en.out;
+    EXPECT_FALSE(has(en, "unknown command")) << en.out;
+    EXPECT_EQ(std::count(en.out.begin(), en.out.end(), '\n'), 1) << en.out;
+    const CliRun es = cli("SITEWALK_LANG=es", "bench");
     EXPECT_EQ(es.rc, 2);
-    EXPECT_TRUE(has(es, "--max-seconds necesita un número mayor que 0, no 'abc'")) << es.out;
-    const CliRun help = cli("", "bench slam --help");
-    EXPECT_EQ(help.rc, 0);
-    EXPECT_TRUE(has(help, "--lidar-only")) << help.out;
+    EXPECT_TRUE(has(es, "ejecute 'sitewalk-bench <nombre>'")) << es.out;
+    EXPECT_FALSE(has(cli("", "--help"), "bench")) << "the help still lists bench";
 }
 
 // Every message has a finished Spanish translation with the source's %1..%n placeholders.
@@ -96,7 +96,9 @@ TEST(Translations, every_spanish_message_is_translated_and_keeps_its_placeholder
         for (auto it = placeholder.globalMatch(text); it.hasNext();) set.insert(it.next().captured(0));
         return set;
     };
-    for (const char* name : {"sitewalk_es.ts", "sitewalk_cli_es.ts"}) {
+    // The console's, the CLI's and the benchmarks' messages (the last has the fewest).
+    for (const auto& [name, at_least] : {std::pair{"sitewalk_es.ts", 100}, std::pair{"sitewalk_cli_es.ts", 100},
+                                         std::pair{"sitewalk_bench_es.ts", 30}}) {
         QFile file(QStringLiteral(SITEWALK_SOURCE_DIR "/translations/") + QString::fromLatin1(name));
         ASSERT_TRUE(file.open(QIODevice::ReadOnly)) << name;
         QXmlStreamReader xml(&file);
@@ -130,6 +132,6 @@ TEST(Translations, every_spanish_message_is_translated_and_keeps_its_placeholder
             }
         }
         EXPECT_FALSE(xml.hasError()) << name << ": " << xml.errorString().toStdString();
-        EXPECT_GT(messages, 100) << name;
+        EXPECT_GT(messages, at_least) << name;
     }
 }

@@ -1,4 +1,4 @@
-// sitewalk-cli bench export [--frames N] [--json]: how long the exports of a synthetic
+// sitewalk-bench export [--frames N] [--json]: how long the exports of a synthetic
 // inspection take (N frames of 640x480 JPEG, one finding per 8 frames), their sizes,
 // and whether JSON export -> import -> export gives the same bytes.
 #include <unistd.h>
@@ -12,12 +12,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "app/cli/bench.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_text.hpp"
 #include "core/review/exporter.hpp"
 #include "core/review/json_export.hpp"
 #include "core/review/json_import.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 namespace {
 
 namespace fs = std::filesystem;
@@ -73,9 +74,11 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 int benchExport(const QStringList& args) {
     QCommandLineParser p;
-    p.addOption({"frames", "Frames in the synthetic inspection (default 200).", "N", "200"});
-    p.addOption({"json", "Print the figures as JSON."});
-    p.process(QStringList{"sitewalk-cli bench export"} + args);
+    p.setApplicationDescription(tr("Report export time and size per format on a synthetic inspection, and the JSON round trip."));
+    p.addHelpOption();
+    p.addOption({"frames", tr("Frames in the synthetic inspection (default 200)."), "N", "200"});
+    p.addOption({"json", tr("Print JSON.")});
+    if (const auto rc = readOptions(p, "export", args)) return *rc;
     const int frames = std::max(8, p.value("frames").toInt());
     const fs::path root = fs::temp_directory_path() / ("sitewalk-bench-export-" + std::to_string(::getpid()));
     fs::remove_all(root);
@@ -107,7 +110,7 @@ int benchExport(const QStringList& args) {
         out["import_ms"] = msSince(t0);
         out["round_trip_identical"] = core::review::exportJson(core::review::loadSnapshot(*copy)) == json;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "sitewalk-cli bench export: %s\n", e.what());
+        std::fprintf(stderr, "sitewalk-bench export: %s\n", e.what());
         fs::remove_all(root);
         return 1;
     }
@@ -120,4 +123,4 @@ int benchExport(const QStringList& args) {
     return 0;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

@@ -1,11 +1,11 @@
 #pragma once
-// The SLAM back end's part of `sitewalk-cli bench slam`: loop closure on the full corridor
+// The SLAM back end's part of `sitewalk-bench slam`: loop closure on the full corridor
 // route (with and without, fed the same sweeps in one run), save / load / localize with a
 // kidnap, and a bounded-memory long run (--long-minutes M).
 #include <QStringList>
 #include <nlohmann/json.hpp>
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 // Options read from `args`:
 //   --backend-scene NAME   scene for the loop-closure and kidnap runs (default corridor)
@@ -15,4 +15,4 @@ namespace sitewalk::cli {
 // Progress lines go to stderr; the figures come back as JSON.
 nlohmann::json benchSlamBackend(const QStringList& args);
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

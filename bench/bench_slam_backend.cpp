@@ -1,6 +1,4 @@
-#include "app/cli/bench_slam_backend.hpp"
-#include "app/cli/bench_stats.hpp"
-#include "app/cli/thread_clock.hpp"
+#include "bench/bench_slam_backend.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,12 +13,14 @@
 #include <unistd.h>
 #include <vector>
 
+#include "app/common/thread_clock.hpp"
+#include "bench/bench_stats.hpp"
 #include "core/slam/slam_system.hpp"
 #include "core/slam/trajectory_error.hpp"
 #include "robot/sim/route_follower.hpp"
 #include "robot/sim/sim_sequence.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 using core::Pose3;
 using core::Timestamp;
@@ -220,12 +220,12 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
     nlohmann::json j;
     slam::SlamSystem loc;
     std::string error;
-    const double t0 = threadCpuMs();
+    const double t0 = app::threadCpuMs();
     if (!loc.loadMap(dir, &error)) {
         j["error"] = error;
         return j;
     }
-    j["load_ms"] = threadCpuMs() - t0;
+    j["load_ms"] = app::threadCpuMs() - t0;
     const double cut_s = 40, jump_s = 150, end_s = 80;
     sim::SimSequenceConfig before_cfg;
     before_cfg.sim.seed = 11;
@@ -253,9 +253,9 @@ nlohmann::json kidnapRun(const std::string& scene, const std::filesystem::path& 
         }
         if (!s) break;
         const sim::SimSequence& truth = kidnapped ? after : before;
-        const double c0 = threadCpuMs();
+        const double c0 = app::threadCpuMs();
         const slam::SlamUpdate u = loc.processSweep(s->sweep.cloud);
-        const double cost = threadCpuMs() - c0;
+        const double cost = app::threadCpuMs() - c0;
         const double since = s->sweep.cloud.stamp.seconds() - cut.seconds();
         if (u.relocalized) reloc_ms.push_back(cost);
         // A relocalization within the sweep that noticed the loss reports Ok: it counts as noticed
@@ -296,9 +296,9 @@ Run runRoute(sim::SimSequence& seq, slam::SlamConfig c, const char* label, std::
     run.system = std::make_unique<slam::SlamSystem>(c);
     std::size_t k = 0;
     while (auto s = seq.next()) {
-        const double t0 = threadCpuMs();
+        const double t0 = app::threadCpuMs();
         const slam::SlamUpdate u = run.system->processSweep(s->sweep.cloud);
-        run.ms.push_back(threadCpuMs() - t0);
+        run.ms.push_back(app::threadCpuMs() - t0);
         if (u.processed) run.stamps.push_back(u.stamp);
         if (++k % every == 0)
             std::fprintf(stderr, "%s: %zu sweeps, %.0f%% of the route, %d loops\n", label, k, 100 * s->progress,
@@ -330,18 +330,18 @@ nlohmann::json loopClosureRun(const std::string& scene, double max_s, bool isotr
     if (with.stamps.empty()) return j;
     j["graph_check"] = graphCheck(*with.system, seq, seq.gtBasePoseAt(with.stamps.front()), print_loops);
     // Maps of the loop-closed run: build cost and size, then the files
-    double t0 = threadCpuMs();
+    double t0 = app::threadCpuMs();
     const auto tree = with.system->octoMap();
-    j["octomap"] = {{"build_ms", threadCpuMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
+    j["octomap"] = {{"build_ms", app::threadCpuMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
                     {"memory_mb", static_cast<double>(tree->memoryUsage()) / 1048576.0}};
-    t0 = threadCpuMs();
+    t0 = app::threadCpuMs();
     const slam::OccupancyGrid grid = with.system->occupancyGrid();
-    j["occupancy_grid"] = {{"build_ms", threadCpuMs() - t0}, {"width", grid.width}, {"height", grid.height}};
+    j["occupancy_grid"] = {{"build_ms", app::threadCpuMs() - t0}, {"width", grid.width}, {"height", grid.height}};
     const auto dir = std::filesystem::temp_directory_path() / ("sitewalk_bench_map_" + std::to_string(::getpid()));
     std::string error;
-    t0 = threadCpuMs();
+    t0 = app::threadCpuMs();
     if (with.system->saveMap(dir, &error)) {
-        j["saved_map"] = {{"save_ms", threadCpuMs() - t0}, {"bytes", folderBytes(dir)}};
+        j["saved_map"] = {{"save_ms", app::threadCpuMs() - t0}, {"bytes", folderBytes(dir)}};
         j["localization_with_kidnap"] = kidnapRun(scene, dir, seq.gtBasePoseAt(with.stamps.front()),
                                                         mapError(*with.system, seq, seq.gtBasePoseAt(with.stamps.front())));
     } else {
@@ -389,9 +389,9 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s,
     Pose3 map_in_world = Pose3::Identity();
     auto& samples = j["samples"] = nlohmann::json::array();
     while (auto s = seq.next()) {
-        const double t0 = threadCpuMs();
+        const double t0 = app::threadCpuMs();
         const slam::SlamUpdate u = system.processSweep(s->sweep.cloud);
-        ms.push_back(threadCpuMs() - t0);
+        ms.push_back(app::threadCpuMs() - t0);
         slam_ms += ms.back();
         if (u.processed && t_first < 0) t_first = u.stamp.seconds(), map_in_world = seq.gtBasePoseAt(u.stamp);
         const double sim_s = s->sweep.cloud.stamp.seconds() - 1.0;
@@ -424,9 +424,9 @@ nlohmann::json longRun(const std::string& scene, double minutes, double every_s,
     j["peak_rss_mb"] = peak;
     j["loops"] = loopStats(system.stats());
     j["map"] = sizesJson(system);
-    const double t0 = threadCpuMs();
+    const double t0 = app::threadCpuMs();
     const auto tree = system.octoMap();
-    j["octomap"] = {{"build_ms", threadCpuMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
+    j["octomap"] = {{"build_ms", app::threadCpuMs() - t0}, {"leaf_nodes", tree->getNumLeafNodes()},
                     {"memory_mb", static_cast<double>(tree->memoryUsage()) / 1048576.0}};
     return j;
 }
@@ -456,4 +456,4 @@ nlohmann::json benchSlamBackend(const QStringList& args) {
     return out;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

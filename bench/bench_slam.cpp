@@ -1,4 +1,4 @@
-// sitewalk-cli bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
+// sitewalk-bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
 //                        [--lidar-only] [--trace] [--odometry-only] [--neighbour-planes] [--seed N]
 // --seed: the simulator's noise seed (range noise, odometry noise; default 1), to see how much
 // a figure owes to one draw of the noise.
@@ -32,16 +32,16 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/bench_stats.hpp"
-#include "app/cli/cli_text.hpp"
-#include "app/cli/thread_clock.hpp"
-#include "app/cli/bench.hpp"
-#include "app/cli/bench_slam_backend.hpp"
+#include "app/common/thread_clock.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_slam_backend.hpp"
+#include "bench/bench_stats.hpp"
+#include "bench/bench_text.hpp"
 #include "core/slam/slam_system.hpp"
 #include "core/slam/trajectory_error.hpp"
 #include "robot/sim/sim_sequence.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 using core::Pose3;
 using core::Timestamp;
@@ -149,11 +149,11 @@ Figures runSlam(sim::SimSequence& seq, const SequenceData& data, bool loops, Inp
     auto arrival = [&](std::size_t k) { return data.sweeps[k].stamp.seconds() + 0.1; };  // whole at its end
     const std::size_t dropped = runRealTime(data.sweeps.size(), arrival, [&](std::size_t k) {
         const auto& sweep = data.sweeps[k];
-        const double t0 = threadCpuMs();
+        const double t0 = app::threadCpuMs();
         const auto u = inputs == Inputs::WithOdometry
                            ? system.processSweep(sweep, data.odomAtMiddle(k), data.odomInSweep(k, 0), data.odomInSweep(k, 1))
                            : system.processSweep(sweep);
-        const double cost = threadCpuMs() - t0;
+        const double cost = app::threadCpuMs() - t0;
         ms.push_back(cost);
         if (u.processed) stamps.push_back(u.stamp);
         if (trace && !stamps.empty()) {
@@ -199,7 +199,7 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
     Trajectories t;
     Pose3 gt0inv = Pose3::Identity();
     for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
-        const double t0 = threadCpuMs();
+        const double t0 = app::threadCpuMs();
         slam::MotionHints hints;
         if (inputs == Inputs::WithOdometry) {
             const Pose3 mid = data.odomAtMiddle(k);
@@ -208,7 +208,7 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
             hints.up = (mid.linear() * E.linear()).transpose() * Eigen::Vector3d::UnitZ();
         }
         const auto r = odom.registerSweep(data.sweeps[k], hints);
-        const double cost = threadCpuMs() - t0;
+        const double cost = app::threadCpuMs() - t0;
         ms.push_back(cost);
         if (!r.accepted && t.est.empty()) continue;
         if (t.est.empty()) gt0inv = seq.gtBasePoseAt(r.stamp).inverse();
@@ -246,7 +246,7 @@ Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
     auto arrival = [&](std::size_t k) { return data.sweeps[k].stamp.seconds() + 0.1; };
     const std::size_t dropped = runRealTime(data.sweeps.size(), arrival, [&](std::size_t k) {
         const auto& sweep = data.sweeps[k];
-        const double t0 = threadCpuMs();
+        const double t0 = app::threadCpuMs();
         Cloud::Ptr raw(new Cloud), cloud(new Cloud);
         raw->reserve(sweep.size());
         for (const auto& p : sweep.points)
@@ -271,7 +271,7 @@ Figures runGicp(sim::SimSequence& seq, const SequenceData& data, double voxel) {
             pose = pose * last_step;
         }
         previous = cloud;
-        const double cost = threadCpuMs() - t0;
+        const double cost = app::threadCpuMs() - t0;
         ms.push_back(cost);
         const Pose3 gt = seq.gtBasePoseAt(sweep.stamp);
         if (first) gt0inv = gt.inverse(), first = false;
@@ -297,7 +297,7 @@ nlohmann::json toJson(const Figures& f) {
             {"tilt_rms_deg", e.tilt_rms_deg}};
 }
 
-// Every option `bench slam` and its back-end runs (bench_slam_backend) read. An option that is
+// Every option `sitewalk-bench slam` and its back-end runs (bench_slam_backend) read. An option that is
 // not here is refused: a mistyped one used to be ignored and the whole 15-minute bench ran.
 constexpr std::array kSlamFlags = {"--json",           "--no-gicp",         "--odometry-only", "--trace",
                                    "--neighbour-planes", "--lidar-only",     "--backend-only",  "--no-backend",
@@ -306,7 +306,7 @@ constexpr std::array kSlamValued = {"--max-seconds",  "--sequences",    "--backe
                                     "--long-minutes", "--long-columns", "--report-every",  "--seed"};
 
 void slamUsage(std::FILE* to) {
-    std::fprintf(to, "%s\n", qPrintable(tr("Usage: sitewalk-cli bench slam [--json] [--sequences A,B,C,corridor] "
+    std::fprintf(to, "%s\n", qPrintable(tr("Usage: sitewalk-bench slam [--json] [--sequences A,B,C,corridor] "
                                             "[--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] "
                                             "[--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] "
                                             "[--seed N]")));
@@ -320,13 +320,13 @@ QString slamOptionError(const QStringList& args) {
     for (int i = 0; i < args.size(); ++i) {
         if (known(kSlamFlags, args[i])) continue;
         if (!known(kSlamValued, args[i]))
-            return tr("sitewalk-cli bench slam: unknown option '%1'.").arg(args[i]);
-        if (i + 1 >= args.size()) return tr("sitewalk-cli bench slam: %1 needs a value.").arg(args[i]);
+            return tr("sitewalk-bench slam: unknown option '%1'.").arg(args[i]);
+        if (i + 1 >= args.size()) return tr("sitewalk-bench slam: %1 needs a value.").arg(args[i]);
         const QString& v = args[++i];
         bool number = false;
         const double x = v.toDouble(&number);
         if (args[i - 1] != "--sequences" && args[i - 1] != "--backend-scene" && (!number || !(x > 0)))
-            return tr("sitewalk-cli bench slam: %1 takes a number above 0, not '%2'.").arg(args[i - 1], v);
+            return tr("sitewalk-bench slam: %1 takes a number above 0, not '%2'.").arg(args[i - 1], v);
     }
     return {};
 }
@@ -430,4 +430,4 @@ int benchSlam(const QStringList& args) {
     return 0;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

@@ -1,4 +1,4 @@
-// sitewalk-cli bench selection [--json] [--scenes A,B,C] [--fps 1]: how many VLM calls frame
+// sitewalk-bench selection [--json] [--scenes A,B,C] [--fps 1]: how many VLM calls frame
 // selection saves against analysing every frame at a fixed rate on the simulated walks, and
 // whether every hazard the camera saw is still in at least one selected frame.
 #include <QCommandLineParser>
@@ -10,13 +10,13 @@
 #include <set>
 
 #include "ai/video/frame_selector.hpp"
-#include "app/cli/cli_text.hpp"
-#include "app/cli/bench.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_text.hpp"
 #include "robot/sim/scene_loader.hpp"
 #include "robot/sim/sim_mission.hpp"
 #include "robot/sim/virtual_display.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 namespace {
 
@@ -66,11 +66,11 @@ int benchSelection(const QStringList& args) {
     p.addOption({"fps", tr("The fixed capture rate compared against (default 1)."), "FPS", "1"});
     p.addOption({"width", tr("Camera image width in pixels (default 640)."), "PX", "640"});
     p.addOption({"min-difference", tr("Image change that makes a frame new (default 0.08)."), "D"});
-    p.process(QStringList{"sitewalk-cli bench selection"} + args);
+    if (const auto rc = readOptions(p, "selection", args)) return *rc;
     const double fps = p.value("fps").toDouble();
     const int width = p.value("width").toInt();
     if (!(fps > 0) || fps > 30 || width < 64 || width > 4096) {
-        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli bench selection: --fps takes 0-30 and --width 64-4096.")));
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-bench selection: --fps takes 0-30 and --width 64-4096.")));
         return 2;
     }
     ai::video::FrameSelectorConfig sel_cfg;
@@ -78,7 +78,7 @@ int benchSelection(const QStringList& args) {
 
     robot::sim::VirtualDisplay display;  // the simulated camera renders with VTK
     if (auto problem = display.ensure()) {
-        std::fprintf(stderr, "sitewalk-cli bench selection: %s\n", problem->c_str());
+        std::fprintf(stderr, "sitewalk-bench selection: %s\n", problem->c_str());
         return 1;
     }
     nlohmann::json scenes = nlohmann::json::array();
@@ -106,7 +106,7 @@ int benchSelection(const QStringList& args) {
                               {"wall_seconds", r.wall_seconds}});
         }
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "sitewalk-cli bench selection: %s\n", e.what());
+        std::fprintf(stderr, "sitewalk-bench selection: %s\n", e.what());
         return 1;
     }
     const nlohmann::json j{{"fps", fps},
@@ -130,4 +130,4 @@ int benchSelection(const QStringList& args) {
     return 0;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

@@ -1,4 +1,4 @@
-// sitewalk-cli bench go2 [--json] [--points N]: PointCloud2 decoding speed for the layouts a
+// sitewalk-bench go2 [--json] [--points N]: PointCloud2 decoding speed for the layouts a
 // Go2 meets (the built-in L1 LiDAR, a RoboSense driver, a big-endian cloud).
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "app/cli/cli_text.hpp"
-#include "app/cli/bench.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_text.hpp"
 #include "robot/go2/point_cloud2_decoder.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 namespace {
 
 using namespace robot::go2;
@@ -50,10 +50,10 @@ int benchGo2(const QStringList& args) {
     p.addHelpOption();
     p.addOption({"json", tr("Print JSON.")});
     p.addOption({"points", tr("Points per sweep (default 30000)."), "N", "30000"});
-    p.process(QStringList{"sitewalk-cli bench go2"} + args);
+    if (const auto rc = readOptions(p, "go2", args)) return *rc;
     const std::uint32_t n = p.value("points").toUInt();
     if (n == 0 || n > 4'000'000) {
-        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli bench go2: --points takes 1-4000000.")));
+        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-bench go2: --points takes 1-4000000.")));
         return 2;
     }
     const std::vector<Layout> layouts = {
@@ -98,4 +98,4 @@ int benchGo2(const QStringList& args) {
     return 0;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

@@ -1,4 +1,4 @@
-// sitewalk-cli bench plan [--json] [--runs N] [--obstacles F]: global planning time on
+// sitewalk-bench plan [--json] [--runs N] [--obstacles F]: global planning time on
 // 1000x1000 and 2000x2000 grids at 5 cm with random obstacles, corner to corner, for
 // Dijkstra and A*. Each run plans on a fresh map (seed = run number), so figures repeat.
 // Every plan is timed twice: wall clock and the thread's CPU time (CLOCK_THREAD_CPUTIME_ID).
@@ -13,21 +13,21 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "app/cli/cli_text.hpp"
-#include "app/cli/thread_clock.hpp"
 #include "app/common/load_average.hpp"
-#include "app/cli/bench.hpp"
+#include "app/common/thread_clock.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_text.hpp"
 #include "core/nav/grid_planner.hpp"
 #include "core/nav/path_smoother.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 namespace {
 
 using namespace core::nav;
 using app::loadAverage;
 
-double threadCpuSeconds() { return threadCpuMs() * 1e-3; }
+double threadCpuSeconds() { return app::threadCpuMs() * 1e-3; }
 
 double percentile(std::vector<double> v, double q) {
     if (v.empty()) return 0;
@@ -61,7 +61,7 @@ int benchPlan(const QStringList& args) {
     p.addOption({"json", tr("Print JSON.")});
     p.addOption({"runs", tr("Maps planned per size and algorithm (default 15)."), "N", "15"});
     p.addOption({"obstacles", tr("Fraction of cells that are obstacles (default 0.15)."), "F", "0.15"});
-    p.process(QStringList{"sitewalk-cli bench plan"} + args);
+    if (const auto rc = readOptions(p, "plan", args)) return *rc;
     const int runs = std::max(1, p.value("runs").toInt());
     const double fraction = std::clamp(p.value("obstacles").toDouble(), 0.0, 0.5);
 
@@ -139,4 +139,4 @@ int benchPlan(const QStringList& args) {
     return 0;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

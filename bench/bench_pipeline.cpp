@@ -1,4 +1,4 @@
-// sitewalk-cli bench pipeline [--json] [--frames N] [--in-flight 1,2,4] [--model-delay-ms D]:
+// sitewalk-bench pipeline [--json] [--frames N] [--in-flight 1,2,4] [--model-delay-ms D]:
 // our own cost per frame through B1-B3 (+B4 at the end) with model time excluded, and the
 // throughput with N requests in flight, against the test-only fake Ollama server (started
 // from the build tree, or given with --endpoint).
@@ -15,17 +15,17 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ai/stages/analysis_session.hpp"
-#include "app/cli/cli_text.hpp"
-#include "app/cli/bench.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_text.hpp"
 #include "core/store/inspection_store.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 
 static QString findFakeOllama() {
     if (const QString env = qEnvironmentVariable("SITEWALK_FAKE_OLLAMA"); !env.isEmpty()) return env;
     const QDir exe(QCoreApplication::applicationDirPath());
-    for (const char* rel : {"../../tests/ai/fake_ollama/fake-ollama", "fake-ollama"}) {
+    for (const char* rel : {"../tests/ai/fake_ollama/fake-ollama", "fake-ollama"}) {
         const QString path = exe.absoluteFilePath(QString::fromLatin1(rel));
         if (QFileInfo(path).isExecutable()) return QDir::cleanPath(path);
     }
@@ -52,7 +52,7 @@ int benchPipeline(const QStringList& args) {
     p.addOption({"in-flight", tr("Requests in flight to try, comma-separated (default 1,2,4)."), "LIST", "1,2,4"});
     p.addOption({"model-delay-ms", tr("Simulated model time per request on the fake server (default 40)."), "MS", "40"});
     p.addOption({"endpoint", tr("Use this running server instead of starting the fake one."), "URL"});
-    p.process(QStringList{"sitewalk-cli bench pipeline"} + args);
+    if (const auto rc = readOptions(p, "pipeline", args)) return *rc;
     const int frames = std::max(1, p.value("frames").toInt());
     const int delay = std::max(0, p.value("model-delay-ms").toInt());
 
@@ -62,7 +62,7 @@ int benchPipeline(const QStringList& args) {
     if (endpoint.isEmpty()) {
         const QString exe = findFakeOllama();
         if (exe.isEmpty()) {
-            std::fprintf(stderr, "%s\n", qPrintable(tr("bench pipeline: fake-ollama not found; build it (target "
+            std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-bench pipeline: fake-ollama not found; build it (target "
                                                        "fake-ollama), set SITEWALK_FAKE_OLLAMA, or pass --endpoint.")));
             return 1;
         }
@@ -73,7 +73,7 @@ int benchPipeline(const QStringList& args) {
         f.close();
         fake.start(exe, {"--port", "0", "--script", script});
         if (!fake.waitForStarted(5000) || !fake.waitForReadyRead(5000)) {
-            std::fprintf(stderr, "bench pipeline: %s\n", qPrintable(tr("could not start %1").arg(exe)));
+            std::fprintf(stderr, "sitewalk-bench pipeline: %s\n", qPrintable(tr("could not start %1").arg(exe)));
             return 1;
         }
         endpoint = QString::fromUtf8(fake.readLine()).trimmed().section(' ', 2);
@@ -109,7 +109,7 @@ int benchPipeline(const QStringList& args) {
         const auto outcome = session.runAll();
         const double wall_s = static_cast<double>(wall.nsecsElapsed()) / 1e9;
         if (!outcome.ok) {
-            std::fprintf(stderr, "bench pipeline: %s\n", qPrintable(outcome.message));
+            std::fprintf(stderr, "sitewalk-bench pipeline: %s\n", qPrintable(outcome.message));
             return 1;
         }
         const double overhead = static_cast<double>(outcome.stats.overhead_ns) / 1e6 / frames;
@@ -136,4 +136,4 @@ int benchPipeline(const QStringList& args) {
     return 0;
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

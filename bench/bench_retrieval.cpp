@@ -1,4 +1,4 @@
-// sitewalk-cli bench retrieval [--json] [--queries FILE] [--k 5]: recall@k of BM25 retrieval on
+// sitewalk-bench retrieval [--json] [--queries FILE] [--k 5]: recall@k of BM25 retrieval on
 // the labelled hazard query set (regulations/queries/) and the latency per query.
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "ai/retrieval/query_set.hpp"
-#include "app/cli/cli_text.hpp"
-#include "app/cli/bench.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_text.hpp"
 #include "core/types/data_paths.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 int benchRetrieval(const QStringList& args) {
     QCommandLineParser p;
@@ -22,7 +22,7 @@ int benchRetrieval(const QStringList& args) {
     p.addOption({"queries", tr("The query set (default regulations/queries/hazard_queries.json)."), "FILE"});
     p.addOption({"k", tr("Clauses retrieved per query (default 5)."), "N", "5"});
     p.addOption({"repeats", tr("Runs of each query for the latency figures (default 50)."), "N", "50"});
-    p.process(QStringList{"sitewalk-cli bench retrieval"} + args);
+    if (const auto rc = readOptions(p, "retrieval", args)) return *rc;
     const int k = std::max(1, p.value("k").toInt());
     const int repeats = std::max(1, p.value("repeats").toInt());
     try {
@@ -82,9 +82,9 @@ int benchRetrieval(const QStringList& args) {
         }
         return 0;
     } catch (const ai::retrieval::CorpusError& e) {
-        std::fprintf(stderr, "sitewalk-cli bench retrieval: %s\n", e.what());
+        std::fprintf(stderr, "sitewalk-bench retrieval: %s\n", e.what());
         return 1;
     }
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 inline double nearestRankPercentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
@@ -14,4 +14,4 @@ inline double nearestRankPercentile(std::vector<double> v, double p) {
     return v[static_cast<std::size_t>(std::min(last, std::floor(p * last + 0.5)))];
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench

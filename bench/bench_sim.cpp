@@ -1,4 +1,4 @@
-// sitewalk-cli bench sim [--json] [--scene A] [--seconds S]: how fast the simulator runs on
+// sitewalk-bench sim [--json] [--scene A] [--seconds S]: how fast the simulator runs on
 // one core with the LiDAR at 10 Hz and the camera at 2 fps (1280x720), in simulated seconds
 // per wall second, plus the cost of one sweep and one frame.
 #include <QCommandLineParser>
@@ -8,13 +8,14 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "app/cli/bench.hpp"
+#include "bench/bench.hpp"
+#include "bench/bench_text.hpp"
 #include "robot/sim/route_follower.hpp"
 #include "robot/sim/scene_loader.hpp"
 #include "robot/sim/sim_world.hpp"
 #include "robot/sim/virtual_display.hpp"
 
-namespace sitewalk::cli {
+namespace sitewalk::bench {
 
 namespace {
 
@@ -56,17 +57,17 @@ Run walk(const std::shared_ptr<const robot::sim::Scene>& scene, bool lidar, bool
 
 int benchSim(const QStringList& args) {
     QCommandLineParser p;
-    p.setApplicationDescription("Simulator speed: LiDAR 10 Hz + camera 2 fps on one core.");
+    p.setApplicationDescription(tr("Simulator speed: LiDAR 10 Hz + camera 2 fps on one core."));
     p.addHelpOption();
-    p.addOption({"json", "Print the figures as JSON."});
-    p.addOption({"scene", "Scene id or file.", "scene", "A"});
-    p.addOption({"seconds", "Simulated seconds per run.", "s", "20"});
-    p.process(QStringList{"sitewalk-cli bench sim"} + args);
+    p.addOption({"json", tr("Print JSON.")});
+    p.addOption({"scene", tr("Scene id or file (default A)."), "scene", "A"});
+    p.addOption({"seconds", tr("Simulated seconds per run (default 20)."), "s", "20"});
+    if (const auto rc = readOptions(p, "sim", args)) return *rc;
     const double seconds = std::max(2.0, p.value("seconds").toDouble());
     setenv("LP_NUM_THREADS", "1", 1);  // Mesa's software rasteriser on one core too
     robot::sim::VirtualDisplay display;
     if (auto problem = display.ensure()) {
-        std::fprintf(stderr, "sitewalk-cli bench sim: %s\n", problem->c_str());
+        std::fprintf(stderr, "sitewalk-bench sim: %s\n", problem->c_str());
         return 1;
     }
     try {
@@ -112,9 +113,9 @@ int benchSim(const QStringList& args) {
         }
         return 0;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "sitewalk-cli bench sim: %s\n", e.what());
+        std::fprintf(stderr, "sitewalk-bench sim: %s\n", e.what());
         return 1;
     }
 }
 
-}  // namespace sitewalk::cli
+}  // namespace sitewalk::bench
