@@ -1,6 +1,10 @@
-# sitewalk_ai: one sub-library per folder (ollama, retrieval, stages, eval, video),
-# gathered into one target for consumers.
-add_library(sitewalk_ai STATIC version.cpp)
-target_link_libraries(sitewalk_ai PUBLIC sitewalk_core Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
-sitewalk_target_options(sitewalk_ai)
-sitewalk_add_parts(sitewalk_ai PUBLIC ollama retrieval stages eval video)
+# sitewalk_ai: one library per folder (ollama, retrieval, stages, eval, video), gathered into
+# one target for consumers.
+add_subdirectory(ollama)
+add_subdirectory(retrieval)
+add_subdirectory(stages)
+add_subdirectory(eval)
+add_subdirectory(video)
+add_library(sitewalk_ai INTERFACE)
+target_link_libraries(sitewalk_ai INTERFACE sitewalk_ai_ollama sitewalk_ai_retrieval sitewalk_ai_stages
+                      sitewalk_ai_eval sitewalk_ai_video)

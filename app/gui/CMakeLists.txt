@@ -67,12 +67,8 @@ qt_add_translations(sitewalk_gui
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/sitewalk_en.ts ${PROJECT_SOURCE_DIR}/translations/sitewalk_es.ts
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
-# The review engineer's findings editor (app/gui/review) takes the Report dock when present.
-option(SITEWALK_GUI_REVIEW "Build the findings editor (app/gui/review) into the console" ON)
-if(SITEWALK_GUI_REVIEW AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/review/CMakeLists.txt)
-  add_subdirectory(review)
-  target_compile_definitions(sitewalk_gui PRIVATE SITEWALK_HAVE_REVIEW_PANEL=1)
-endif()
+# The review engineer's findings editor (app/gui/review) takes the Report dock.
+add_subdirectory(review)
 
 add_executable(sitewalk main.cpp)
 target_link_libraries(sitewalk PRIVATE sitewalk_gui)

@@ -32,10 +32,8 @@
 #include "app/gui/toolbar_labels.hpp"
 #include "app/gui/trace_panel.hpp"
 #include "app/gui/verdict_timeline.hpp"
-#ifdef SITEWALK_HAVE_REVIEW_PANEL
 #include "app/gui/review/export_menu.hpp"
 #include "app/gui/review/review_panel.hpp"
-#endif
 
 namespace sitewalk::gui {
 namespace {
@@ -58,7 +56,6 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
     buildActions();
     buildMenus();
     wirePanels();
-#ifdef SITEWALK_HAVE_REVIEW_PANEL
     auto* review = new ReviewPanel(this);
     review->setObjectName("reviewPanel");
     review_ = review;
@@ -83,10 +80,8 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
     export_menu_ = exports;
     file_menu_->insertMenu(export_, exports);
     file_menu_->removeAction(export_);
-    export_->setEnabled(true);
     connect(exports, &ExportMenu::message, this, &MainWindow::say);
     connect(export_, &QAction::triggered, this, [this, exports] { exports->popup(mapToGlobal(rect().center())); });
-#endif
 
     // The autonomy worker (display map; SLAM and the mission plug in there) on its thread.
     autonomy_thread_ = new QThread(this);
@@ -197,7 +192,6 @@ void MainWindow::buildActions() {
     import_ = make(QKeySequence(Qt::CTRL | Qt::Key_I));
     camera_action_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
     export_ = make(QKeySequence(Qt::CTRL | Qt::Key_E));
-    export_->setEnabled(false);  // the exporter arrives with the review panel
     quit_ = make(QKeySequence::Quit);
     settings_action_ = make(QKeySequence(Qt::CTRL | Qt::Key_Comma));
     daylight_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));

@@ -35,6 +35,7 @@ class MapView;
 class MissionControl;
 class MissionPanel;
 class OllamaProbe;
+class ReviewPanel;
 class RobotPanel;
 class StatusIndicators;
 class TracePanel;
@@ -86,7 +87,7 @@ public:
     void setReportWidget(QWidget* widget);
     QDockWidget* reportDock() const { return report_dock_; }
     // The review engineer's findings editor when it is built in, else null.
-    QWidget* reviewPanel() const { return review_; }
+    ReviewPanel* reviewPanel() const { return review_; }
 
     // Asynchronous: the inspectionOpened signal says when (and whether) it worked.
     void openInspection(const QString& dir);
@@ -182,7 +183,7 @@ private:
     QByteArray default_layout_;
     bool first_show_ = true, restored_layout_ = false;
     core::Id selected_finding_ = 0;
-    QWidget* review_ = nullptr;
+    ReviewPanel* review_ = nullptr;
     MissionControl* mission_control_ = nullptr;
     QAction* retry_analysis_ = nullptr;
     MediaSources* media_ = nullptr;

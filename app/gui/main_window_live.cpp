@@ -13,9 +13,7 @@
 #include "app/gui/ollama_probe.hpp"
 #include "app/gui/robot_panel.hpp"
 #include "app/gui/verdict_timeline.hpp"
-#ifdef SITEWALK_HAVE_REVIEW_PANEL
 #include "app/gui/review/review_panel.hpp"
-#endif
 
 Q_LOGGING_CATEGORY(lcLive, "sitewalk.gui.live", QtInfoMsg)
 
@@ -81,14 +79,8 @@ void MainWindow::onLiveSnapshot(InspectionSnapshot s, bool with_report) {
             if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false});
     map_->setFindingMarkers(markers);
     lists_ms = clock.elapsed();
-#ifdef SITEWALK_HAVE_REVIEW_PANEL
-    if (auto* review = qobject_cast<ReviewPanel*>(review_); review && with_report) {
-        if (!review->setInspection(QString::fromStdString(snapshot_.dir.string())))
-            say(tr("The report can be read but not edited: %1").arg(review->lastError()));
-    }
-#else
-    (void)with_report;
-#endif
+    if (with_report && !review_->setInspection(QString::fromStdString(snapshot_.dir.string())))
+        say(tr("The report can be read but not edited: %1").arg(review_->lastError()));
     review_ms = clock.elapsed() - lists_ms;
     retranslate();
     if (clock.elapsed() > 20)

@@ -27,9 +27,7 @@
 #include "app/gui/trace_panel.hpp"
 #include "app/gui/verdict_timeline.hpp"
 #include "app/version.hpp"
-#ifdef SITEWALK_HAVE_REVIEW_PANEL
 #include "app/gui/review/review_panel.hpp"
-#endif
 
 namespace sitewalk::gui {
 
@@ -192,12 +190,8 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
         if (last.pose) map_->setRobotPose(core::toPose2(*last.pose));
     }
     map_->resetView();
-#ifdef SITEWALK_HAVE_REVIEW_PANEL
-    if (auto* review = qobject_cast<ReviewPanel*>(review_)) {
-        if (!review->setInspection(QString::fromStdString(snapshot_.dir.string())))
-            say(tr("The report can be read but not edited: %1").arg(review->lastError()));
-    }
-#endif
+    if (!review_->setInspection(QString::fromStdString(snapshot_.dir.string())))
+        say(tr("The report can be read but not edited: %1").arg(review_->lastError()));
     trace_->clear();
     camera_->clearFrame();
     retranslate();

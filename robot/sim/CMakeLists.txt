@@ -8,10 +8,8 @@ add_library(sitewalk_robot_sim STATIC
   sim_world.cpp route_follower.cpp sim_sequence.cpp sim_link.cpp sim_mission.cpp virtual_display.cpp
   scene_occupancy.cpp
 )
-# RobotLink's shared helpers (clampToLimits, toString) live in sitewalk_robot; CMake
-# resolves the static-library cycle.
 target_link_libraries(sitewalk_robot_sim
-  PUBLIC sitewalk_core_types sitewalk_robot Eigen3::Eigen Threads::Threads
+  PUBLIC sitewalk_core_types sitewalk_robot_link Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json octomap octomath X11::X11
           VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOPLY VTK::IOImage
           VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2

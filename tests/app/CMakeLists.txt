@@ -1,2 +1,6 @@
 # Tests of app/: one subfolder per part, each adding its own GoogleTest executable.
-sitewalk_add_all_subdirectories()
+add_subdirectory(cli)
+if(SITEWALK_BUILD_GUI)
+  add_subdirectory(gui)
+  add_subdirectory(review)
+endif()

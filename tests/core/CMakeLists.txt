@@ -2,8 +2,6 @@ sitewalk_add_gtest(sitewalk_core_types_tests SOURCES types/pose_test.cpp LIBS si
 sitewalk_add_gtest(sitewalk_core_store_tests
   SOURCES store/inspection_store_test.cpp store/crash_test.cpp store/bad_input_test.cpp
   LIBS sitewalk_core_store SQLite::SQLite3)
-foreach(part slam nav review)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(slam)
+add_subdirectory(nav)
+add_subdirectory(review)

@@ -1,2 +1,4 @@
 # Tests of robot/: one subfolder per part, each adding its own GoogleTest executable.
-sitewalk_add_all_subdirectories()
+add_subdirectory(sim)
+add_subdirectory(go2)
+add_subdirectory(nav_sim)

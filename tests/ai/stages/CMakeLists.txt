@@ -11,12 +11,10 @@ sitewalk_add_gtest(sitewalk_ai_pipeline_tests
 target_include_directories(sitewalk_ai_pipeline_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # sitewalk-cli analyze against the fake-ollama program (both as processes).
-if(TARGET sitewalk-cli)
-  sitewalk_add_gtest(sitewalk_ai_cli_tests
-    SOURCES cli_analyze_test.cpp cli_mission_test.cpp
-    LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
-    LABELS integration
-    TIMEOUT 600)
-  target_include_directories(sitewalk_ai_cli_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
-  add_dependencies(sitewalk_ai_cli_tests sitewalk-cli fake-ollama)
-endif()
+sitewalk_add_gtest(sitewalk_ai_cli_tests
+  SOURCES cli_analyze_test.cpp cli_mission_test.cpp
+  LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
+  LABELS integration
+  TIMEOUT 600)
+target_include_directories(sitewalk_ai_cli_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+add_dependencies(sitewalk_ai_cli_tests sitewalk-cli fake-ollama)

@@ -8,13 +8,11 @@ target_compile_definitions(sitewalk_cli_language_tests PRIVATE SITEWALK_CLI="$<T
 add_dependencies(sitewalk_cli_language_tests sitewalk-cli)
 
 # `sitewalk-cli analyze` against the fake-ollama program: what it stores for the console.
-if(TARGET fake-ollama)
-  sitewalk_add_gtest(sitewalk_cli_store_tests
-    SOURCES cli_skips_test.cpp
-    LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
-    TIMEOUT 180)
-  target_include_directories(sitewalk_cli_store_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
-  target_compile_definitions(sitewalk_cli_store_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
-                             SITEWALK_FAKE_OLLAMA="$<TARGET_FILE:fake-ollama>" SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(sitewalk_cli_store_tests sitewalk-cli fake-ollama)
-endif()
+sitewalk_add_gtest(sitewalk_cli_store_tests
+  SOURCES cli_skips_test.cpp
+  LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
+  TIMEOUT 180)
+target_include_directories(sitewalk_cli_store_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(sitewalk_cli_store_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
+                           SITEWALK_FAKE_OLLAMA="$<TARGET_FILE:fake-ollama>" SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sitewalk_cli_store_tests sitewalk-cli fake-ollama)

@@ -8,6 +8,6 @@ sitewalk_add_gtest(sitewalk_core_slam_tests
 # LiDAR-alone odometry on the simulator's scene C (in-place turns)
 sitewalk_add_gtest(sitewalk_core_slam_sim_tests
   SOURCES lidar_only_turn_test.cpp
-  LIBS sitewalk_core_slam sitewalk_robot_sim sitewalk_robot
+  LIBS sitewalk_core_slam sitewalk_robot_sim
   LABELS integration
   TIMEOUT 180)

@@ -1,9 +1,7 @@
 # Navigation in the simulator: core/nav driving robot/sim's SimWorld, faster than real time.
-if(TARGET sitewalk_robot_sim AND TARGET sitewalk_core_nav)
-  sitewalk_add_gtest(sitewalk_robot_nav_sim_tests
-    SOURCES nav_sim_harness.cpp nav_sim_test.cpp
-            ${PROJECT_SOURCE_DIR}/app/cli/nav_motion_driver.cpp nav_driver_test.cpp nav_cli_test.cpp
-    LIBS sitewalk_core_nav sitewalk_core_slam sitewalk_robot_sim nlohmann_json::nlohmann_json
-    LABELS integration
-    TIMEOUT 600)
-endif()
+sitewalk_add_gtest(sitewalk_robot_nav_sim_tests
+  SOURCES nav_sim_harness.cpp nav_sim_test.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/nav_motion_driver.cpp nav_driver_test.cpp nav_cli_test.cpp
+  LIBS sitewalk_core_nav sitewalk_core_slam sitewalk_robot_sim nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 600)
