@@ -1,6 +1,6 @@
 # Every third-party dependency is found here, once, from Debian's packages.
 # PCL and VTK are asked for the parts we use only: Debian's VTK Qt module is built
-# against Qt 5, and a process must never load Qt 5 and Qt 6 (see STACK.md).
+# against Qt 5, and a process must never load Qt 5 and Qt 6 (tests/check_no_qt5.sh checks every program).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network Sql Concurrent Test)
 if(SITEWALK_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets LinguistTools)
