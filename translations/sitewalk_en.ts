@@ -67,9 +67,9 @@
     </message>
     <message numerus="yes">
         <source>%1 (%n sweep(s) dropped)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 (%n sweep dropped)</numerusform>
+            <numerusform>%1 (%n sweeps dropped)</numerusform>
         </translation>
     </message>
 </context>

@@ -74,6 +74,8 @@ public:
     LanguageManager* languages() const { return languages_; }
     // The live mission: SLAM, navigation, recording and analysis.
     MissionControl* missionControl() const { return mission_control_; }
+    // The SLAM worker (lives on its own thread; its counters may be read from any thread).
+    AutonomyWorker* autonomyWorker() const { return autonomy_; }
     // Video import and the laptop-camera walk-through; their progress and the export's.
     MediaSources* mediaSources() const { return media_; }
     JobProgress* jobProgress() const { return jobs_; }

@@ -29,6 +29,7 @@ public:
 
     QString linkText() const;
     QString ollamaText() const;
+    QString localizationText() const { return localization_text_; }
     QProgressBar* queueBar() const { return queue_; }
     QProgressBar* jobBar() const { return job_; }
     void retranslate();

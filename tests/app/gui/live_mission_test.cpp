@@ -19,10 +19,13 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTreeWidget>
+#include <atomic>
 #include <filesystem>
+#include <thread>
 #include <unordered_map>
 
 #include "app/common/load_average.hpp"
+#include "app/gui/autonomy_worker.hpp"
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/latency_probe.hpp"
@@ -343,4 +346,96 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
     EXPECT_LT(cli.rms, 0.05);
     EXPECT_TRUE(r.map_error.empty()) << r.map_error;
     EXPECT_TRUE(std::filesystem::is_regular_file(cli_run.store().dir() / "maps" / "map.pcd"));
+}
+
+// The console's runtime with a CPU-bound job beside it on the same two cores: the route still
+// completes, SLAM's pose (stored with every frame) stays within 5 cm RMS of the simulator's
+// truth (read from the truth table, the side channel), and every sweep SLAM had to drop is
+// counted on the status bar. (That the robot stands while localization is lost is
+// MissionWorker's and NavDriver's tests.)
+TEST(LiveMission, with_a_cpu_bound_job_beside_it_slam_keeps_the_pose_and_the_status_bar_counts_dropped_sweeps) {
+    SITEWALK_REQUIRE_DISPLAY();
+    test::app();
+    QTemporaryDir inspections;
+    MainWindowServices services;
+    services.ask_on_start = false;
+    services.make_link = [](const StartChoice& choice) -> std::unique_ptr<robot::RobotLink> {
+        auto scene = std::make_shared<const robot::sim::Scene>(robot::sim::loadSceneByName(choice.scene.toStdString()));
+        robot::sim::SimConfig cfg;
+        cfg.seed = 2;
+        cfg.camera = true;
+        cfg.camera_config.width = 640;
+        cfg.camera_config.height = 360;
+        cfg.camera_config.rate_hz = 2;
+        return std::make_unique<robot::sim::SimLink>(scene, cfg, robot::sim::SimLink::Clock::RealTime, 1.0);
+    };
+    MainWindow w(services);
+    AppSettings settings = w.settings();
+    settings.ollama_endpoint = QStringLiteral("http://127.0.0.1:9");  // nobody: frames are stored and wait
+    settings.frame_rate = 2.0;
+    settings.language = "en";
+    w.applySettings(settings);
+    w.missionControl()->setInspectionsDir(inspections.path());
+    w.resize(1366, 768);
+    w.show();
+
+    // The job: one thread that never sleeps, started before the robot.
+    std::atomic<bool> stop{false};
+    std::atomic<std::uint64_t> spins{0};
+    std::thread job([&] {
+        while (!stop) spins.fetch_add(1, std::memory_order_relaxed);
+    });
+    struct Joiner {
+        std::atomic<bool>& stop;
+        std::thread& t;
+        ~Joiner() {
+            stop = true;
+            if (t.joinable()) t.join();
+        }
+    } joiner{stop, job};
+
+    QSignalSpy connected(&w, &MainWindow::robotConnected);
+    StartChoice a;
+    a.kind = StartChoice::Kind::Simulator;
+    a.scene = "A";
+    w.start(a);
+    ASSERT_TRUE(test::waitFor([&] { return connected.count() > 0; }, 30000)) << "the simulator did not connect";
+    ASSERT_TRUE(test::waitFor([&] { return w.mapView()->waypoints().size() == 12; }, 15000));
+    while (w.mapView()->waypoints().size() > 2) w.mapView()->waypoints().remove(w.mapView()->waypoints().size() - 1);
+    w.mapView()->refreshWaypoints();
+    w.robotPanel()->setSpeedLimit(0.5);
+    ASSERT_TRUE(test::waitFor([&] { return w.mapView()->scene().points && w.mapView()->scene().points->size() > 500; }, 20000))
+        << "no SLAM map";
+    QSignalSpy finished(w.missionControl(), &MissionControl::missionFinished);
+    QTest::mouseClick(w.missionPanel()->runButton(), Qt::LeftButton);
+    ASSERT_TRUE(test::waitFor([&] { return finished.count() > 0; }, 90000))
+        << "the route did not finish: " << w.missionPanel()->statusText().toStdString();
+    EXPECT_TRUE(finished.at(0).at(0).toBool()) << w.missionPanel()->statusText().toStdString();
+    ASSERT_GT(spins.load(), 1000000u) << "the job ran";
+
+    // The status bar tells every dropped sweep (it refreshes twice a second).
+    AutonomyWorker* slam = w.autonomyWorker();
+    const int dropped = slam->droppedSweeps();
+    test::waitFor([] { return false; }, 700);
+    const QString state = w.indicators()->localizationText();
+    std::printf("[ runtime ] under load: %d sweeps processed, %d dropped; status bar: %s\n", slam->processedSweeps(),
+                dropped, qPrintable(state));
+    EXPECT_GT(slam->processedSweeps(), 100);
+    if (dropped > 0) {
+        const QRegularExpression counted("\\((\\d+) sweep(s|\\(s\\))? dropped\\)");
+        const auto m = counted.match(state);
+        ASSERT_TRUE(m.hasMatch()) << state.toStdString();
+        EXPECT_GE(m.captured(1).toInt(), dropped) << "the bar counts at least the drops seen at the end";
+    } else {
+        EXPECT_FALSE(state.contains("dropped")) << state.toStdString();
+    }
+
+    const std::filesystem::path dir = w.missionControl()->analysisDir().toStdString();
+    ASSERT_FALSE(dir.empty());
+    auto store = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
+    const runtime::test::PoseAgreement agreement = runtime::test::storedPosesAgainstTruth(store->frames(), store->frameTruths());
+    std::printf("[ runtime ] under load: %d frames, stored pose vs truth RMS %.3f m, max %.3f m\n", agreement.frames,
+                agreement.rms, agreement.max);
+    EXPECT_GE(agreement.frames, 20);
+    EXPECT_LT(agreement.rms, 0.05);
 }
