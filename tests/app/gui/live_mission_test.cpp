@@ -58,6 +58,23 @@ double simSpeed() {
     return v > 0 ? v : 1.0;
 }
 
+// The console on the simulator: real time times `speed`, a 640 x 360 camera at 2 frames/s.
+MainWindowServices simulatorServices(std::uint64_t seed, double speed) {
+    MainWindowServices services;
+    services.ask_on_start = false;
+    services.make_link = [seed, speed](const StartChoice& choice) -> std::unique_ptr<robot::RobotLink> {
+        auto scene = std::make_shared<const robot::sim::Scene>(robot::sim::loadSceneByName(choice.scene.toStdString()));
+        robot::sim::SimConfig cfg;
+        cfg.seed = seed;
+        cfg.camera = true;
+        cfg.camera_config.width = 640;
+        cfg.camera_config.height = 360;
+        cfg.camera_config.rate_hz = 2;
+        return std::make_unique<robot::sim::SimLink>(scene, cfg, robot::sim::SimLink::Clock::RealTime, speed);
+    };
+    return services;
+}
+
 struct FakeOllamaProcess {
     QProcess process;
     QString url;
@@ -96,19 +113,7 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
     QTemporaryDir inspections;
     inspections.setAutoRemove(!qEnvironmentVariableIsSet("SITEWALK_E2E_KEEP"));  // to look at the frames
 
-    MainWindowServices services;
-    services.ask_on_start = false;
-    services.make_link = [](const StartChoice& choice) -> std::unique_ptr<robot::RobotLink> {
-        auto scene = std::make_shared<const robot::sim::Scene>(robot::sim::loadSceneByName(choice.scene.toStdString()));
-        robot::sim::SimConfig cfg;
-        cfg.seed = 1;
-        cfg.camera = true;
-        cfg.camera_config.width = 640;
-        cfg.camera_config.height = 360;
-        cfg.camera_config.rate_hz = 2;
-        return std::make_unique<robot::sim::SimLink>(scene, cfg, robot::sim::SimLink::Clock::RealTime, simSpeed());
-    };
-    MainWindow w(services);
+    MainWindow w(simulatorServices(1, simSpeed()));
     AppSettings settings = w.settings();
     settings.ollama_endpoint = ollama.url;
     settings.frame_rate = 2.0;
@@ -357,19 +362,7 @@ TEST(LiveMission, with_a_cpu_bound_job_beside_it_slam_keeps_the_pose_and_the_sta
     SITEWALK_REQUIRE_DISPLAY();
     test::app();
     QTemporaryDir inspections;
-    MainWindowServices services;
-    services.ask_on_start = false;
-    services.make_link = [](const StartChoice& choice) -> std::unique_ptr<robot::RobotLink> {
-        auto scene = std::make_shared<const robot::sim::Scene>(robot::sim::loadSceneByName(choice.scene.toStdString()));
-        robot::sim::SimConfig cfg;
-        cfg.seed = 2;
-        cfg.camera = true;
-        cfg.camera_config.width = 640;
-        cfg.camera_config.height = 360;
-        cfg.camera_config.rate_hz = 2;
-        return std::make_unique<robot::sim::SimLink>(scene, cfg, robot::sim::SimLink::Clock::RealTime, 1.0);
-    };
-    MainWindow w(services);
+    MainWindow w(simulatorServices(2, 1.0));
     AppSettings settings = w.settings();
     settings.ollama_endpoint = QStringLiteral("http://127.0.0.1:9");  // nobody: frames are stored and wait
     settings.frame_rate = 2.0;
@@ -413,22 +406,24 @@ TEST(LiveMission, with_a_cpu_bound_job_beside_it_slam_keeps_the_pose_and_the_sta
     EXPECT_TRUE(finished.at(0).at(0).toBool()) << w.missionPanel()->statusText().toStdString();
     ASSERT_GT(spins.load(), 1000000u) << "the job ran";
 
-    // The status bar tells every dropped sweep (it refreshes twice a second).
+    // The status bar tells every dropped sweep. It refreshes twice a second and the robot keeps
+    // sending sweeps while it stands, so its count lies between the worker's count before and
+    // after it was read.
     AutonomyWorker* slam = w.autonomyWorker();
-    const int dropped = slam->droppedSweeps();
-    test::waitFor([] { return false; }, 700);
+    const int before = slam->droppedSweeps();
+    test::waitFor([] { return false; }, 1500);
     const QString state = w.indicators()->localizationText();
-    std::printf("[ runtime ] under load: %d sweeps processed, %d dropped; status bar: %s\n", slam->processedSweeps(),
-                dropped, qPrintable(state));
+    const int after = slam->droppedSweeps();
+    const QRegularExpression counted("\\((\\d+) sweep(s|\\(s\\))? dropped\\)");
+    const auto m = counted.match(state);
+    const int shown = m.hasMatch() ? m.captured(1).toInt() : 0;
+    std::printf("[ runtime ] under load: %d sweeps processed, %d-%d dropped; status bar: %s\n", slam->processedSweeps(),
+                before, after, qPrintable(state));
     EXPECT_GT(slam->processedSweeps(), 100);
-    if (dropped > 0) {
-        const QRegularExpression counted("\\((\\d+) sweep(s|\\(s\\))? dropped\\)");
-        const auto m = counted.match(state);
-        ASSERT_TRUE(m.hasMatch()) << state.toStdString();
-        EXPECT_GE(m.captured(1).toInt(), dropped) << "the bar counts at least the drops seen at the end";
-    } else {
-        EXPECT_FALSE(state.contains("dropped")) << state.toStdString();
-    }
+    EXPECT_EQ(m.hasMatch(), shown > 0) << state.toStdString();
+    EXPECT_GE(shown, before) << state.toStdString();
+    EXPECT_LE(shown, after) << state.toStdString();
+    EXPECT_FALSE(state.startsWith("lost")) << state.toStdString();
 
     const std::filesystem::path dir = w.missionControl()->analysisDir().toStdString();
     ASSERT_FALSE(dir.empty());
