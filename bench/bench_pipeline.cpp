@@ -88,7 +88,7 @@ int benchPipeline(const QStringList& args) {
         const std::filesystem::path dir = tmp.filePath(QStringLiteral("run-%1").arg(n)).toStdString();
         core::InspectionInfo info;
         info.site = "bench";
-        info.source_kind = "import";
+        info.source_kind = core::SourceKind::Import;
         auto store = core::InspectionStore::create(dir, info);
         for (int i = 0; i < frames; ++i) {
             core::FrameRecord fr;

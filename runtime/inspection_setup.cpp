@@ -6,17 +6,6 @@
 
 namespace sitewalk::runtime {
 
-const char* toString(SourceKind kind) {
-    switch (kind) {
-        case SourceKind::Simulator: return "simulator";
-        case SourceKind::Go2: return "go2";
-        case SourceKind::Video: return "video";
-        case SourceKind::Camera: return "camera";
-        case SourceKind::Import: return "import";
-    }
-    return "?";
-}
-
 namespace {
 std::string usualRobot(SourceKind kind) {
     switch (kind) {
@@ -33,7 +22,7 @@ std::string usualRobot(SourceKind kind) {
 std::unique_ptr<core::InspectionStore> createInspection(const std::filesystem::path& dir, const InspectionSetup& setup) {
     core::InspectionInfo info;
     info.site = setup.site;
-    info.source_kind = toString(setup.kind);
+    info.source_kind = setup.kind;
     info.source = setup.source;
     info.robot = setup.robot.empty() ? usualRobot(setup.kind) : setup.robot;
     info.inspector = setup.inspector;

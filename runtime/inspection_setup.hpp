@@ -11,10 +11,8 @@
 
 namespace sitewalk::runtime {
 
-// Where an inspection's frames come from.
-enum class SourceKind { Simulator, Go2, Video, Camera, Import };
-// The store's spelling ("simulator", "go2", "video", "camera", "import").
-const char* toString(SourceKind kind);
+using core::SourceKind;
+using core::toString;
 
 struct InspectionSetup {
     SourceKind kind = SourceKind::Simulator;

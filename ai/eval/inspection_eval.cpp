@@ -6,7 +6,7 @@ namespace sitewalk::ai::eval {
 
 std::string scenarioName(const core::InspectionStore& store) {
     const auto info = store.info();
-    if (info.source_kind == "simulator" && !info.source.empty()) return info.source;
+    if (info.source_kind == core::SourceKind::Simulator && !info.source.empty()) return info.source;
     auto name = store.dir().filename().string();
     if (name.empty()) name = store.dir().parent_path().filename().string();  // "dir/" given
     return name;

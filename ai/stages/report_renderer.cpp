@@ -36,7 +36,7 @@ std::string renderReport(const ReportContent& c) {
                               : c.format == "log"     ? "Inspection log"
                                                       : "Safety inspection report";
     out << "# " << title << "\n\n";
-    out << "Site: " << c.info.site << "\nSource: " << c.info.source_kind << " " << c.info.source << "\n";
+    out << "Site: " << c.info.site << "\nSource: " << core::toString(c.info.source_kind) << " " << c.info.source << "\n";
     if (!c.info.robot.empty()) out << "Robot: " << c.info.robot << "\n";
     out << "Frames assessed: " << c.frames_assessed << " (unsafe " << c.frames_unsafe << ", analysis failed "
         << c.frames_failed << ")\n\n";

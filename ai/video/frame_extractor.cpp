@@ -69,7 +69,7 @@ std::unique_ptr<core::InspectionStore> createVideoInspection(const fs::path& dir
                                                              const std::string& site) {
     core::InspectionInfo info;
     info.site = site.empty() ? video.stem().string() : site;
-    info.source_kind = "video";
+    info.source_kind = core::SourceKind::Video;
     info.source = fs::absolute(video).string();
     info.started_at = core::wallNow();
     return core::InspectionStore::create(dir, info);

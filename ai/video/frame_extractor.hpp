@@ -46,7 +46,7 @@ VideoInfo probeVideo(const std::filesystem::path& video);
 // "frame_000012_t0012.000s.jpg"
 std::string frameFileName(int index, double t_seconds, const std::string& extension = "jpg");
 
-// A new inspection in `dir` for a video (source_kind "video", source = the video's path).
+// A new inspection in `dir` for a video (source kind Video, source = the video's path).
 std::unique_ptr<core::InspectionStore> createVideoInspection(const std::filesystem::path& dir,
                                                              const std::filesystem::path& video,
                                                              const std::string& site = "");

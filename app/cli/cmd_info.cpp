@@ -34,7 +34,7 @@ int runInfo(const QStringList& args) {
         }
         nlohmann::json j{{"uuid", info.uuid},
                          {"site", info.site},
-                         {"source_kind", info.source_kind},
+                         {"source_kind", core::toString(info.source_kind)},
                          {"source", info.source},
                          {"robot", info.robot},
                          {"schema_version", store->schemaVersion()},
@@ -51,7 +51,7 @@ int runInfo(const QStringList& args) {
             const auto q = [](const std::string& v) { return QString::fromStdString(v); };
             std::printf("%s\n", qPrintable(tr("Inspection %1\n  site: %2\n  source: %3 (%4)\n  frames: %5, assessed %6, "
                                               "unsafe %7, failed %8\n  findings: %9")
-                                               .arg(q(info.uuid), q(info.site), q(info.source), q(info.source_kind))
+                                               .arg(q(info.uuid), q(info.site), q(info.source), q(core::toString(info.source_kind)))
                                                .arg(store->frameCount())
                                                .arg(assessments.size())
                                                .arg(unsafe)

@@ -137,7 +137,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
     h += row({"Date", htmlEscape(isoTime(s.info.started_at))});
     h += row({"Robot", htmlEscape(s.info.robot)});
     h += row({"Inspector", htmlEscape(s.info.inspector)});
-    h += row({"Source", htmlEscape(s.info.source_kind + ": " + s.info.source)});
+    h += row({"Source", htmlEscape(std::string(toString(s.info.source_kind)) + ": " + s.info.source)});
     h += row({"Inspection id", htmlEscape(s.info.uuid)});
     h += row({"Frames", std::to_string(s.frames.size())});
     h += row({"Findings", std::to_string(s.findings.size()) + " (" + std::to_string(summary.false_alarms) +

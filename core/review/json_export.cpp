@@ -41,7 +41,7 @@ std::string exportJson(const InspectionSnapshot& s, const JsonExportOptions& opt
     root["schema_version"] = kJsonSchemaVersion;
     root["inspection"] = {{"uuid", s.info.uuid},
                           {"site", s.info.site},
-                          {"source_kind", s.info.source_kind},
+                          {"source_kind", toString(s.info.source_kind)},
                           {"source", s.info.source},
                           {"robot", s.info.robot},
                           {"inspector", s.info.inspector},

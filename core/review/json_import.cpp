@@ -256,7 +256,9 @@ std::unique_ptr<InspectionStore> importJson(const std::string& json_text, const 
     InspectionInfo info;
     info.uuid = str(ji, "uuid");
     info.site = str(ji, "site");
-    info.source_kind = str(ji, "source_kind");
+    const std::string kind = str(ji, "source_kind");
+    if (const auto k = sourceKindFromString(kind)) info.source_kind = *k;
+    else fail("the inspection's source kind '" + kind + "' is not one SiteWalk writes");
     info.source = str(ji, "source");
     info.robot = str(ji, "robot");
     info.inspector = str(ji, "inspector");

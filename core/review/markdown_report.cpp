@@ -14,7 +14,7 @@ std::string exportMarkdown(const InspectionSnapshot& s) {
     m += "| Date | " + esc(isoTime(s.info.started_at)) + " |\n";
     m += "| Robot | " + esc(s.info.robot) + " |\n";
     m += "| Inspector | " + esc(s.info.inspector) + " |\n";
-    m += "| Source | " + esc(s.info.source_kind + ": " + s.info.source) + " |\n";
+    m += "| Source | " + esc(std::string(toString(s.info.source_kind)) + ": " + s.info.source) + " |\n";
     m += "| Inspection id | " + esc(s.info.uuid) + " |\n";
     m += "| Frames | " + std::to_string(s.frames.size()) + " |\n\n";
 

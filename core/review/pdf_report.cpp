@@ -106,7 +106,7 @@ void cover(PdfLayout& L, const InspectionSnapshot& s) {
     L.field("Date", isoTime(s.info.started_at), 11);
     L.field("Robot", s.info.robot, 11);
     L.field("Inspector", s.info.inspector, 11);
-    L.field("Source", s.info.source_kind + ": " + s.info.source, 11);
+    L.field("Source", std::string(toString(s.info.source_kind)) + ": " + s.info.source, 11);
     L.field("Inspection id", s.info.uuid, 11);
     L.field("Frames", std::to_string(s.frames.size()), 11);
     L.field("Findings", std::to_string(s.findings.size()) + " (" + std::to_string(sum.false_alarms) +

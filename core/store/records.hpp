@@ -25,10 +25,31 @@ inline std::optional<SafetyLabel> safetyLabelFromString(std::string_view text) {
     return std::nullopt;
 }
 
+// Where an inspection's frames came from. Spelled "simulator", "go2", "video", "camera",
+// "import" in SQL and JSON.
+enum class SourceKind { Simulator, Go2, Video, Camera, Import };
+
+inline const char* toString(SourceKind kind) {
+    switch (kind) {
+        case SourceKind::Simulator: return "simulator";
+        case SourceKind::Go2: return "go2";
+        case SourceKind::Video: return "video";
+        case SourceKind::Camera: return "camera";
+        case SourceKind::Import: return "import";
+    }
+    return "?";
+}
+
+inline std::optional<SourceKind> sourceKindFromString(std::string_view text) {
+    for (SourceKind k : {SourceKind::Simulator, SourceKind::Go2, SourceKind::Video, SourceKind::Camera, SourceKind::Import})
+        if (text == toString(k)) return k;
+    return std::nullopt;
+}
+
 struct InspectionInfo {
     std::string uuid;           // set by the store on create
     std::string site;           // e.g. "Scene A (simulated)"
-    std::string source_kind;    // "simulator" | "go2" | "video" | "camera" | "import"
+    SourceKind source_kind = SourceKind::Simulator;
     std::string source;         // scene id, video path, robot address ...
     std::string robot;          // "Unitree Go2 EDU (simulated)"
     std::string inspector;

@@ -35,7 +35,7 @@ TEST(FrameRecorder, stores_the_believed_pose_keeps_the_truth_apart_and_hands_eac
     setup.site = "Scene A (simulated)";
     setup.source = "A";
     auto store = runtime::createInspection(dir, setup);
-    EXPECT_EQ(store->info().source_kind, "simulator");
+    EXPECT_EQ(store->info().source_kind, core::SourceKind::Simulator);
     EXPECT_EQ(store->info().robot, "Unitree Go2 EDU (simulated)");
 
     runtime::FrameRecorder recorder(*store, runtime::frameSource(setup.kind, setup.source));

@@ -85,6 +85,6 @@ TEST(HeadlessMission, scene_a_stores_frames_with_the_slam_pose_the_truth_apart_a
     int points = 0;
     for (const auto& f : store.mapFiles()) points += f.kind == "points_pcd";
     EXPECT_EQ(points, 1);
-    EXPECT_EQ(store.info().source_kind, "simulator");
+    EXPECT_EQ(store.info().source_kind, core::SourceKind::Simulator);
     EXPECT_EQ(frames.front().source, "sim:A");
 }

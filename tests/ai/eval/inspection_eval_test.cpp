@@ -34,7 +34,7 @@ std::unique_ptr<core::InspectionStore> makeInspection(const fs::path& dir, const
                                                       const std::vector<FrameSpec>& frames) {
     core::InspectionInfo info;
     info.site = "Scene " + scene + " (simulated)";
-    info.source_kind = "simulator";
+    info.source_kind = core::SourceKind::Simulator;
     info.source = scene;
     auto store = core::InspectionStore::create(dir, info);
     const std::vector<std::uint8_t> jpeg{0xFF, 0xD8, 0xFF, 0xD9};
@@ -198,7 +198,7 @@ TEST(InspectionEval, report_sums_runs_of_a_scenario_and_all_scenarios_overall) {
 TEST(InspectionEval, scenario_of_a_video_inspection_is_its_folder_name) {
     const fs::path dir = freshDir("walk_tuesday");
     core::InspectionInfo info;
-    info.source_kind = "video";
+    info.source_kind = core::SourceKind::Video;
     info.source = "/videos/site.mp4";
     auto store = core::InspectionStore::create(dir, info);
     EXPECT_EQ(scenarioName(*store), dir.filename().string());

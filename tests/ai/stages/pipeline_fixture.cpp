@@ -30,7 +30,7 @@ void PipelineTest::SetUp() {
     client_ = std::make_unique<ai::ollama::OllamaClient>(config);
     core::InspectionInfo info;
     info.site = "Test site";
-    info.source_kind = "simulator";
+    info.source_kind = core::SourceKind::Simulator;
     info.source = "unit";
     store_ = core::InspectionStore::create(dir_, info);
     prompts_ = std::make_unique<ai::stages::PromptLibrary>(

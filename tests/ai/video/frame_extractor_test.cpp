@@ -66,7 +66,7 @@ TEST(FrameExtractor, probe_reports_rate_size_and_duration) {
 TEST(FrameExtractor, samples_one_frame_per_second_into_the_store) {
     const fs::path v = writeVideo("walk.avi", 5.0);
     auto store = createVideoInspection(freshInspectionDir("walk"), v);
-    EXPECT_EQ(store->info().source_kind, "video");
+    EXPECT_EQ(store->info().source_kind, core::SourceKind::Video);
     const ExtractResult r = importVideo(v, *store);
     EXPECT_FALSE(r.cancelled);
     EXPECT_FALSE(r.truncated);

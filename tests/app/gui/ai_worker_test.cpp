@@ -147,7 +147,7 @@ TEST(AiWorker, records_at_the_frame_rate_while_recording_analyses_live_and_repor
     EXPECT_EQ(store->frameTruth(frames[1].id)->label, core::SafetyLabel::Unsafe);
     EXPECT_EQ(store->frameTruth(frames[1].id)->hazards, std::vector<std::string>{"cord"});
     EXPECT_EQ(store->frameTruth(frames[0].id)->label, core::SafetyLabel::Safe);
-    EXPECT_EQ(store->info().source_kind, "simulator");
+    EXPECT_EQ(store->info().source_kind, core::SourceKind::Simulator);
     EXPECT_EQ(frames[1].source, "sim:T");
     EXPECT_FALSE(store->findings().empty());
 }

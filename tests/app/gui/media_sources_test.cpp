@@ -109,7 +109,7 @@ TEST(VideoImport, a_real_video_becomes_the_frames_of_a_new_inspection) {
     EXPECT_FALSE(r.truncated);
     EXPECT_TRUE(r.message.isEmpty()) << r.message.toStdString();
     auto store = core::InspectionStore::open(dir.toStdString(), core::InspectionStore::Mode::ReadOnly);
-    EXPECT_EQ(store->info().source_kind, "video");
+    EXPECT_EQ(store->info().source_kind, core::SourceKind::Video);
     const auto frames = store->frames();
     ASSERT_EQ(frames.size(), 6u);
     EXPECT_NEAR(frames[1].stamp.seconds() - frames[0].stamp.seconds(), 0.5, 0.06);
@@ -281,7 +281,7 @@ TEST(WalkThrough, frames_from_a_video_sink_are_stored_at_the_frame_rate_and_show
     ASSERT_TRUE(test::waitFor([&] { return opened.count() > 0; }));
     EXPECT_FALSE(w.jobProgress()->isVisible());
     auto store = core::InspectionStore::open(dir.toStdString(), core::InspectionStore::Mode::ReadOnly);
-    EXPECT_EQ(store->info().source_kind, "camera");
+    EXPECT_EQ(store->info().source_kind, core::SourceKind::Camera);
     const auto frames = store->frames();
     ASSERT_EQ(frames.size(), 10u);
     EXPECT_EQ(frames[0].source, "camera:Test camera");

@@ -47,7 +47,7 @@ inline TestInspection makeInspection(int frames = 24, bool with_report = true) {
     t.dir = std::filesystem::path(t.tmp->path().toStdString()) / "inspection";
     core::InspectionInfo info;
     info.site = "Scene A (test)";
-    info.source_kind = "simulator";
+    info.source_kind = core::SourceKind::Simulator;
     info.source = "A";
     info.robot = "Unitree Go2 EDU (simulated)";
     info.inspector = "test";

@@ -35,7 +35,7 @@ Sample makeSample(const std::filesystem::path& dir, const std::string& caption_e
     Sample s;
     InspectionInfo info;
     info.site = "Scene A (simulated)";
-    info.source_kind = "simulator";
+    info.source_kind = core::SourceKind::Simulator;
     info.source = "scene_a";
     info.robot = "Unitree Go2 EDU (simulated)";
     info.inspector = "Ana Ruiz";

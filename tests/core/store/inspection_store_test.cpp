@@ -109,6 +109,32 @@ TEST(InspectionStore, InspectionInfoRoundTripsWithSettingsSnapshot) {
     EXPECT_EQ(back.ended_at->ns, 123456789);
 }
 
+// The source kind is an enum in the program and its spelling only in SQL: each one comes
+// back as it went in, and a spelling SiteWalk never writes is refused in plain words.
+TEST(InspectionStore, source_kind_round_trips_and_an_unknown_one_is_refused_as_corrupt) {
+    TempDir tmp;
+    int n = 0;
+    for (SourceKind kind : {SourceKind::Simulator, SourceKind::Go2, SourceKind::Video, SourceKind::Camera,
+                            SourceKind::Import}) {
+        auto info = test::sampleInfo();
+        info.source_kind = kind;
+        const auto dir = tmp.path() / ("k" + std::to_string(n++));
+        InspectionStore::create(dir, info);
+        EXPECT_EQ(InspectionStore::open(dir, InspectionStore::Mode::ReadOnly)->info().source_kind, kind);
+        EXPECT_EQ(sourceKindFromString(toString(kind)), kind);
+    }
+    EXPECT_FALSE(sourceKindFromString("Simulator")) << "the spelling is exact";
+    auto s = InspectionStore::open(tmp.path() / "k0");
+    ASSERT_EQ(sqlite3_exec(s->handle(), "UPDATE inspection SET source_kind = 'drone'", nullptr, nullptr, nullptr), SQLITE_OK);
+    try {
+        s->info();
+        FAIL() << "an unknown source kind was read";
+    } catch (const StoreError& e) {
+        EXPECT_EQ(e.kind(), StoreError::Kind::Corrupt);
+        EXPECT_NE(std::string(e.what()).find("drone"), std::string::npos) << e.what();
+    }
+}
+
 TEST(InspectionStore, FramesKeepPoseAndImageFile) {
     TempDir tmp;
     auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());

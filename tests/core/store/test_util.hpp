@@ -31,7 +31,7 @@ private:
 inline InspectionInfo sampleInfo() {
     InspectionInfo i;
     i.site = "Test site";
-    i.source_kind = "simulator";
+    i.source_kind = core::SourceKind::Simulator;
     i.source = "A";
     i.robot = "Unitree Go2 EDU (simulated)";
     i.inspector = "tester";
