@@ -5,19 +5,20 @@ namespace sitewalk::runtime {
 FrameRecorder::FrameRecorder(core::InspectionStore& store, std::string source)
     : store_(store), source_(std::move(source)) {}
 
-core::FrameRecord FrameRecorder::record(const FrameCapture& frame) {
+core::FrameRecord FrameRecorder::record(const core::EncodedImage& image, const std::optional<core::Pose3>& pose,
+                                        const std::optional<core::FrameTruth>& truth) {
     core::FrameRecord rec;
     rec.index = store_.nextFrameIndex();
-    rec.stamp = frame.image.stamp;
-    rec.width = frame.image.width;
-    rec.height = frame.image.height;
-    rec.pose = frame.pose;
+    rec.stamp = image.stamp;
+    rec.width = image.width;
+    rec.height = image.height;
+    rec.pose = pose;
     rec.source = source_;
-    rec.id = store_.addFrame(rec, frame.image.bytes, "jpg");
-    if (frame.truth) {
-        core::FrameTruth truth = *frame.truth;
-        truth.frame_id = rec.id;
-        store_.setFrameTruth(truth);
+    rec.id = store_.addFrame(rec, image.bytes, "jpg");
+    if (truth) {
+        core::FrameTruth t = *truth;
+        t.frame_id = rec.id;
+        store_.setFrameTruth(t);
     }
     ++stored_;
     for (const Sink& sink : sinks_) sink(rec);

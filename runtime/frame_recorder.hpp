@@ -15,21 +15,18 @@
 
 namespace sitewalk::runtime {
 
-struct FrameCapture {
-    core::EncodedImage image;                 // JPEG, with its stamp and size
-    std::optional<core::Pose3> pose;          // base in the map frame, as localization had it
-    std::optional<core::FrameTruth> truth;    // simulator only; its frame_id is set here
-};
-
 class FrameRecorder {
 public:
     using Sink = std::function<void(const core::FrameRecord&)>;
 
     FrameRecorder(core::InspectionStore& store, std::string source);
 
-    // Stores the frame (the next index) and hands the record to the sinks. Throws
-    // core::StoreError (a full disk, a broken folder); nothing is handed on then.
-    core::FrameRecord record(const FrameCapture& frame);
+    // Stores the frame (the next index): `image` a JPEG with its stamp and size, `pose` the
+    // base in the map frame as localization had it, `truth` the simulator's (its frame_id is
+    // set here). Then hands the record to the sinks. Throws core::StoreError (a full disk, a
+    // broken folder); nothing is handed on then.
+    core::FrameRecord record(const core::EncodedImage& image, const std::optional<core::Pose3>& pose,
+                             const std::optional<core::FrameTruth>& truth = std::nullopt);
     void addSink(Sink sink) { sinks_.push_back(std::move(sink)); }
 
     int stored() const { return stored_; }

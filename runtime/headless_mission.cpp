@@ -1,7 +1,6 @@
 #include "runtime/headless_mission.hpp"
 
 #include <QCoreApplication>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -90,17 +89,10 @@ HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::
             analysis->pipeline().enqueueFrame(rec.id);
             QCoreApplication::processEvents();  // let the analysis run while the robot walks
         });
-    double squared = 0;
     mission_->addFrameSink([&](const robot::sim::SimCameraFrame& f) {
-        FrameCapture capture{f.frame.image, slam.mapPose(f.odom_base), simFrameTruth(f, scene_from_map_)};
-        if (!capture.pose) ++result.frames_without_pose;
-        const core::FrameRecord rec = recorder.record(capture);
-        if (capture.pose && capture.truth->pose) {
-            const double e = (capture.pose->translation() - capture.truth->pose->translation()).norm();
-            squared += e * e;
-            result.pose_error.max = std::max(result.pose_error.max, e);
-            ++result.pose_error.frames;
-        }
+        const std::optional<core::Pose3> pose = slam.mapPose(f.odom_base);
+        if (!pose) ++result.frames_without_pose;
+        const core::FrameRecord rec = recorder.record(f.frame.image, pose, simFrameTruth(f, scene_from_map_));
         if (!options_.snapshots.empty()) {
             char name[64];
             std::snprintf(name, sizeof name, "%s_%05d.jpg", scene_->id.c_str(), rec.index);
@@ -113,7 +105,7 @@ HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::
         mission_->setProgress([&](double p, const std::string& status) { progress(p, status, recorder.stored()); });
     result.walk = mission_->run();
     store_->setEnded(core::wallNow());
-    if (result.pose_error.frames > 0) result.pose_error.rms = std::sqrt(squared / result.pose_error.frames);
+    result.pose_error = ai::eval::storedPosesAgainstTruth(store_->frames(), store_->frameTruths());
     std::string error;
     if (!saveInspectionMap(slam, *store_, &error)) result.map_error = error;
     if (nav_) result.navigation = nav_->stats();

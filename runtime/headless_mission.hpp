@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "ai/eval/pose_agreement.hpp"
 #include "ai/stages/analysis_session.hpp"
 #include "core/nav/mission.hpp"
 #include "core/store/inspection_store.hpp"
@@ -35,17 +36,11 @@ struct HeadlessMissionOptions {
     std::filesystem::path snapshots;             // also write every JPEG here (empty: no)
 };
 
-// How well the stored poses match the truth (m, in the map frame).
-struct FramePoseError {
-    int frames = 0;                              // frames with both a pose and the truth
-    double rms = 0, max = 0;
-};
-
 struct HeadlessMissionResult {
     robot::sim::MissionSummary walk;
     std::optional<NavDriverStats> navigation;
     std::optional<ai::stages::SessionOutcome> analysis;
-    FramePoseError pose_error;
+    ai::eval::PoseAgreement pose_error;          // stored poses against the truth
     int frames_without_pose = 0;                 // taken while SLAM had no pose yet
     std::string map_error;                       // empty: the SLAM map is in maps/
 };

@@ -9,7 +9,7 @@ bool saveInspectionMap(const Localization& localization, core::InspectionStore& 
         if (error) *error = "There is no map to save: SLAM had no LiDAR sweep.";
         return false;
     }
-    if (!localization.saveMap(mapsFolder(store), error)) return false;
+    if (!localization.saveMap(mapsFolder(store.dir()), error)) return false;
     recordMapFiles(store);
     return true;
 }
@@ -20,8 +20,9 @@ void recordMapFiles(core::InspectionStore& store) {
     const core::Timestamp now = core::wallNow();
     for (const auto& [kind, name] : {std::pair{"points_pcd", "map.pcd"}, std::pair{"octomap_bt", "map.bt"},
                                      std::pair{"pose_graph_json", "graph.json"}}) {
-        const std::string path = std::string("maps/") + name;
-        if (!known.count(path) && std::filesystem::is_regular_file(store.dir() / path))
+        const std::filesystem::path file = mapsFolder(store.dir()) / name;
+        const std::string path = file.lexically_relative(store.dir()).generic_string();
+        if (!known.count(path) && std::filesystem::is_regular_file(file))
             store.addMapFile({0, kind, path, now});
     }
 }

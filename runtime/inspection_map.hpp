@@ -9,8 +9,8 @@
 
 namespace sitewalk::runtime {
 
-// The folder an inspection keeps its map files in.
-inline std::filesystem::path mapsFolder(const core::InspectionStore& store) { return store.dir() / "maps"; }
+// The folder an inspection (its folder `inspection_dir`) keeps its map files in.
+inline std::filesystem::path mapsFolder(const std::filesystem::path& inspection_dir) { return inspection_dir / "maps"; }
 
 // True when written and recorded; false with a sentence in `error` (nothing mapped yet, the disk).
 bool saveInspectionMap(const Localization& localization, core::InspectionStore& store, std::string* error);

@@ -1,3 +1,3 @@
-add_library(sitewalk_ai_eval STATIC confusion_matrix.cpp labels_csv.cpp inspection_eval.cpp)
+add_library(sitewalk_ai_eval STATIC confusion_matrix.cpp labels_csv.cpp inspection_eval.cpp pose_agreement.cpp)
 target_link_libraries(sitewalk_ai_eval PUBLIC sitewalk_core_store sitewalk_core_types)
 sitewalk_target_options(sitewalk_ai_eval)

@@ -78,7 +78,7 @@ void AiWorker::store(std::shared_ptr<const robot::CameraFrame> frame, std::optio
     if (!ensureStore(*frame)) return;
     core::FrameRecord rec;
     try {
-        rec = recorder_->record({frame->image, pose, truth ? std::optional<core::FrameTruth>(*truth) : std::nullopt});
+        rec = recorder_->record(frame->image, pose, truth ? std::optional<core::FrameTruth>(*truth) : std::nullopt);
     } catch (const std::exception& e) {
         emit problem(tr("A frame could not be saved: %1").arg(QString::fromUtf8(e.what())));
         return;

@@ -2,8 +2,6 @@
 
 #include <QElapsedTimer>
 #include <QLoggingCategory>
-#include <algorithm>
-
 
 Q_LOGGING_CATEGORY(lcAutonomy, "sitewalk.gui.autonomy", QtInfoMsg)
 
@@ -88,8 +86,6 @@ void AutonomyWorker::processLatest() {
     const runtime::LocalizationUpdate u = slam_->onSweep(*sweep, motion, odom);
     if (u.with_odometry) with_odometry_.fetch_add(1);
     processed_.fetch_add(1);
-    state_ = u.slam.state;
-    relocalized_ = slam_->relocalized();
     qCDebug(lcAutonomy) << "sweep" << processed_.load() << core::slam::toString(u.slam.state) << "fitness"
                         << u.slam.fitness << clock.elapsed() << "ms" << QString::fromStdString(u.slam.note);
     {
@@ -122,7 +118,7 @@ bool AutonomyWorker::saveMap(const std::filesystem::path& dir, std::string* erro
 }
 
 void AutonomyWorker::publish() {
-    QString text = stateText(state_, relocalized_);
+    QString text = slam_ ? stateText(slam_->state(), slam_->relocalized()) : stateText(TrackingState::Initializing, false);
     if (const int dropped = dropped_.load(); dropped > 0)
         text = tr("%1 (%n sweep(s) dropped)", nullptr, dropped).arg(text);
     if (text != published_state_) {
@@ -144,8 +140,6 @@ void AutonomyWorker::reset() {
     points_.clear();
     map_version_ = 0;
     published_version_ = ~0ULL;
-    state_ = TrackingState::Initializing;
-    relocalized_ = false;
     dropped_ = 0;
     processed_ = 0;
     with_odometry_ = 0;

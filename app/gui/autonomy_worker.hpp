@@ -42,7 +42,9 @@ public:
     // Any thread: the latest map <- odom correction (identity before the first sweep).
     core::Pose3 mapFromOdom() const;
     // Worker thread (tests): the SLAM state now.
-    core::slam::TrackingState trackingState() const { return state_; }
+    core::slam::TrackingState trackingState() const {
+        return slam_ ? slam_->state() : core::slam::TrackingState::Initializing;
+    }
 
     // Plain words for a tracking state ("tracking", "degraded", "lost", "relocalized", ...).
     static QString stateText(core::slam::TrackingState state, bool relocalized);
@@ -78,8 +80,6 @@ private:
     // Worker thread only
     std::unique_ptr<runtime::Localization> slam_;
     core::Pose3 extrinsic_ = core::Pose3::Identity();
-    core::slam::TrackingState state_ = core::slam::TrackingState::Initializing;
-    bool relocalized_ = false;
     std::vector<Eigen::Vector3f> points_;
     std::uint64_t map_version_ = 0, published_version_ = ~0ULL;
     QString published_state_;

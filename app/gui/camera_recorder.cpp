@@ -81,14 +81,14 @@ void CameraRecorder::offerFrame(const QVideoFrame& frame) {
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
     if (!image.save(&buffer, "JPG", config_.jpeg_quality)) return;
-    runtime::FrameCapture capture;  // on foot: no robot, no pose
-    capture.image.stamp = core::Timestamp{start_wall_.ns + (t - *first_us_) * 1000};
-    capture.image.width = image.width();
-    capture.image.height = image.height();
-    capture.image.bytes.assign(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
-                               reinterpret_cast<const std::uint8_t*>(bytes.constData()) + bytes.size());
+    core::EncodedImage jpeg;
+    jpeg.stamp = core::Timestamp{start_wall_.ns + (t - *first_us_) * 1000};
+    jpeg.width = image.width();
+    jpeg.height = image.height();
+    jpeg.bytes.assign(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                      reinterpret_cast<const std::uint8_t*>(bytes.constData()) + bytes.size());
     try {
-        recorder_->record(capture);
+        recorder_->record(jpeg, std::nullopt);  // on foot: no robot, no pose
     } catch (const std::exception& e) {
         write_failed_ = true;  // e.g. the disk is full: stop, keep what is stored
         emit failed(tr("The walk-through stopped storing frames: %1 The %2 frame(s) stored so far are kept.")

@@ -5,9 +5,9 @@
 #include <QTimer>
 #include <QFutureWatcher>
 #include <QMessageBox>
-#include <filesystem>
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
+#include <filesystem>
 
 #include "app/common/user_paths.hpp"
 #include "app/gui/autonomy_worker.hpp"
@@ -18,6 +18,7 @@
 #include "app/gui/sim_route.hpp"
 #include "app/gui/status_indicators.hpp"
 #include "app/gui/verdict_timeline.hpp"
+#include "runtime/inspection_map.hpp"
 
 namespace sitewalk::gui {
 
@@ -363,7 +364,7 @@ void MissionControl::onProgress(const MissionProgress& p) {
 void MissionControl::saveMapToInspection() {
     if (inspection_dir_.isEmpty()) return;
     // SLAM's thread writes the files, the analysis thread (which owns the store) records them.
-    const std::filesystem::path maps = std::filesystem::path(inspection_dir_.toStdString()) / "maps";
+    const std::filesystem::path maps = runtime::mapsFolder(inspection_dir_.toStdString());
     AutonomyWorker* autonomy = panels_.autonomy;
     QPointer<AiWorker> ai = ai_;
     QPointer<MissionControl> self = this;

@@ -3,33 +3,19 @@
 // benchmarks print the JSON figures their names promise.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/program_run.hpp"
+
 namespace {
 
-struct BenchRun {
-    int rc = -1;
-    std::string out;  // stdout, or stdout and stderr together
-};
+using BenchRun = sitewalk::test::ProgramRun;
+using sitewalk::test::has;
 
-// Runs sitewalk-bench with a clean language environment plus `env` (e.g. "SITEWALK_LANG=es").
 BenchRun bench(const std::string& env, const std::string& args, bool with_stderr = true) {
-    const std::string cmd = "env -u SITEWALK_LANG -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C.UTF-8 " + env + " '" +
-                            SITEWALK_BENCH + "' " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
-    BenchRun r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-    const int status = pclose(pipe);
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return sitewalk::test::runProgram(SITEWALK_BENCH, env, args, with_stderr);
 }
-
-bool has(const BenchRun& r, const std::string& text) { return r.out.find(text) != std::string::npos; }
 
 const char* const kBenches[] = {"retrieval", "selection", "plan", "slam", "pipeline", "sim", "export", "go2"};
 

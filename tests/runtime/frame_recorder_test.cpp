@@ -17,14 +17,13 @@ fs::path tempDir(const char* name) {
     return p;
 }
 
-runtime::FrameCapture capture(double t, std::optional<core::Pose3> pose) {
-    runtime::FrameCapture c;
-    c.image.stamp = core::Timestamp::fromSeconds(t);
-    c.image.width = 4;
-    c.image.height = 2;
-    c.image.bytes = {0xFF, 0xD8, 0xFF, 0xD9};
-    c.pose = pose;
-    return c;
+core::EncodedImage jpeg(double t) {
+    core::EncodedImage image;
+    image.stamp = core::Timestamp::fromSeconds(t);
+    image.width = 4;
+    image.height = 2;
+    image.bytes = {0xFF, 0xD8, 0xFF, 0xD9};
+    return image;
 }
 }  // namespace
 
@@ -43,14 +42,12 @@ TEST(FrameRecorder, stores_the_believed_pose_keeps_the_truth_apart_and_hands_eac
     recorder.addSink([&](const core::FrameRecord& r) { handed.push_back(r.id); });
 
     const core::Pose3 believed = core::toPose3(core::Pose2{1.0, 2.0, 0.5});
-    runtime::FrameCapture first = capture(1.0, believed);
     core::FrameTruth truth;
     truth.pose = core::toPose3(core::Pose2{1.02, 1.99, 0.5});
     truth.label = core::SafetyLabel::Unsafe;
     truth.hazards = {"A4"};
-    first.truth = truth;
-    const core::FrameRecord a = recorder.record(first);
-    const core::FrameRecord b = recorder.record(capture(2.0, std::nullopt));  // SLAM not tracking yet
+    const core::FrameRecord a = recorder.record(jpeg(1.0), believed, truth);
+    const core::FrameRecord b = recorder.record(jpeg(2.0), std::nullopt);  // SLAM not tracking yet
 
     EXPECT_EQ(handed, (std::vector<core::Id>{a.id, b.id}));
     EXPECT_EQ(recorder.stored(), 2);

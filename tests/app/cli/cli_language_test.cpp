@@ -7,33 +7,17 @@
 #include <QSet>
 #include <QXmlStreamReader>
 #include <algorithm>
-#include <cstdio>
 #include <string>
 #include <utility>
 
+#include "tests/program_run.hpp"
+
 namespace {
 
-struct CliRun {
-    int rc = -1;
-    std::string out;  // stdout and stderr together
-};
+using CliRun = sitewalk::test::ProgramRun;
+using sitewalk::test::has;
 
-// Runs sitewalk-cli with a clean language environment plus `env` (e.g. "SITEWALK_LANG=es").
-CliRun cli(const std::string& env, const std::string& args) {
-    const std::string cmd = "env -u SITEWALK_LANG -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C.UTF-8 " + env + " '" +
-                            SITEWALK_CLI + "' " + args + " 2>&1";
-    CliRun r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-    const int status = pclose(pipe);
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-bool has(const CliRun& r, const std::string& text) { return r.out.find(text) != std::string::npos; }
+CliRun cli(const std::string& env, const std::string& args) { return sitewalk::test::runProgram(SITEWALK_CLI, env, args); }
 
 }  // namespace
 

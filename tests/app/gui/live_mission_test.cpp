@@ -24,6 +24,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "ai/eval/pose_agreement.hpp"
 #include "app/common/load_average.hpp"
 #include "app/gui/autonomy_worker.hpp"
 #include "app/gui/camera_panel.hpp"
@@ -43,7 +44,6 @@
 #include "robot/sim/scene_loader.hpp"
 #include "robot/sim/sim_link.hpp"
 #include "runtime/headless_mission.hpp"
-#include "tests/runtime/pose_agreement.hpp"
 
 using namespace sitewalk;
 using namespace sitewalk::gui;
@@ -315,7 +315,7 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
     // The runtime kept what the robot believed and what was true apart: every frame has the
     // pose SLAM estimated, close to the simulator's truth (its own table) but not equal to it,
     // and the SLAM map is in the inspection's maps/.
-    const runtime::test::PoseAgreement console = runtime::test::storedPosesAgainstTruth(snap.frames, truths);
+    const ai::eval::PoseAgreement console = ai::eval::storedPosesAgainstTruth(snap.frames, truths);
     std::printf("[ runtime ] console: %d frames, stored pose vs truth RMS %.3f m, max %.3f m\n", console.frames,
                 console.rms, console.max);
     EXPECT_EQ(console.frames, static_cast<int>(snap.frames.size())) << "a frame without a pose or truth";
@@ -346,8 +346,8 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
                 r.walk.waypoints_reached, r.walk.waypoints.size(), r.pose_error.frames, r.pose_error.rms);
     EXPECT_EQ(r.walk.waypoints_reached, keep) << r.walk.failure;
     EXPECT_EQ(w.missionControl()->progress().state, core::nav::MissionState::Succeeded) << "the console reached them all";
-    const runtime::test::PoseAgreement cli =
-        runtime::test::storedPosesAgainstTruth(cli_run.store().frames(), cli_run.store().frameTruths());
+    const ai::eval::PoseAgreement cli =
+        ai::eval::storedPosesAgainstTruth(cli_run.store().frames(), cli_run.store().frameTruths());
     EXPECT_LT(cli.rms, 0.05);
     EXPECT_TRUE(r.map_error.empty()) << r.map_error;
     EXPECT_TRUE(std::filesystem::is_regular_file(cli_run.store().dir() / "maps" / "map.pcd"));
@@ -428,7 +428,7 @@ TEST(LiveMission, with_a_cpu_bound_job_beside_it_slam_keeps_the_pose_and_the_sta
     const std::filesystem::path dir = w.missionControl()->analysisDir().toStdString();
     ASSERT_FALSE(dir.empty());
     auto store = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
-    const runtime::test::PoseAgreement agreement = runtime::test::storedPosesAgainstTruth(store->frames(), store->frameTruths());
+    const ai::eval::PoseAgreement agreement = ai::eval::storedPosesAgainstTruth(store->frames(), store->frameTruths());
     std::printf("[ runtime ] under load: %d frames, stored pose vs truth RMS %.3f m, max %.3f m\n", agreement.frames,
                 agreement.rms, agreement.max);
     EXPECT_GE(agreement.frames, 20);

@@ -1,22 +1,13 @@
-#pragma once
-// How far an inspection's stored poses (what the robot believed) lie from the simulator's
-// truth for the same frames, in the inspection's map frame.
+#include "ai/eval/pose_agreement.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
-#include <vector>
 
-#include "core/store/records.hpp"
+namespace sitewalk::ai::eval {
 
-namespace sitewalk::runtime::test {
-
-struct PoseAgreement {
-    int frames = 0;  // frames with both a stored pose and a true one
-    double rms = 0, max = 0;
-};
-
-inline PoseAgreement storedPosesAgainstTruth(const std::vector<core::FrameRecord>& frames,
-                                             const std::vector<core::FrameTruth>& truths) {
+PoseAgreement storedPosesAgainstTruth(const std::vector<core::FrameRecord>& frames,
+                                      const std::vector<core::FrameTruth>& truths) {
     std::unordered_map<core::Id, const core::FrameTruth*> truth_of;
     for (const auto& t : truths) truth_of[t.frame_id] = &t;
     PoseAgreement a;
@@ -33,4 +24,4 @@ inline PoseAgreement storedPosesAgainstTruth(const std::vector<core::FrameRecord
     return a;
 }
 
-}  // namespace sitewalk::runtime::test
+}  // namespace sitewalk::ai::eval
