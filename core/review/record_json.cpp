@@ -57,6 +57,57 @@ std::string jsonText(const Json& j) { return j.is_string() ? j.get<std::string>(
 
 Json optionalNs(const std::optional<Timestamp>& t) { return t ? Json(t->ns) : Json(nullptr); }
 
+// Numbers in a list of `n` ("box", "position"): an error when it is not such a list.
+std::vector<double> numbers(const Json& a, std::size_t n, const std::string& wrong) {
+    if (!a.is_array() || a.size() != n) fail(wrong);
+    std::vector<double> v;
+    for (const auto& x : a) {
+        if (!x.is_number()) fail(wrong);
+        v.push_back(x.get<double>());
+        if (!std::isfinite(v.back())) fail(wrong);
+    }
+    return v;
+}
+
+Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json boxJson(const std::optional<ImageBox>& b) {
+    return b ? Json::array({b->x0, b->y0, b->x1, b->y1}) : Json(nullptr);
+}
+
+// A box that is not a box inside the image is an error: the file was changed by hand.
+std::optional<ImageBox> boxFromJson(const Json& j, const char* key, const std::string& where) {
+    if (!j.contains(key) || j[key].is_null()) return std::nullopt;
+    const auto v = numbers(j[key], 4, where + " has a box that is not four numbers [x0, y0, x1, y1]");
+    std::string why;
+    auto box = ImageBox::checked(v[0], v[1], v[2], v[3], &why);
+    if (!box) fail(where + " has a box that is not inside the image (" + why + ")");
+    return box;
+}
+
+Json placeJson(const std::optional<HazardPlace>& p) {
+    if (!p) return nullptr;
+    return {{"kind", toString(p->kind)}, {"position", vec3(p->position)}, {"bearing", vec3(p->bearing)},
+            {"uncertainty_m", p->uncertainty_m}};
+}
+
+std::optional<HazardPlace> placeFromJson(const Json& j, const std::string& where) {
+    if (!j.contains("place") || j["place"].is_null()) return std::nullopt;
+    const Json& p = j["place"];
+    if (!p.is_object()) fail(where + " has a place that is not an object");
+    HazardPlace out;
+    out.kind = word<PlacementKind>(p, "kind", where);
+    const auto pos = numbers(p.value("position", Json()), 3, where + " has a place whose position is not three numbers");
+    const auto dir = numbers(p.value("bearing", Json()), 3, where + " has a place whose bearing is not three numbers");
+    out.position = {pos[0], pos[1], pos[2]};
+    out.bearing = Eigen::Vector3d(dir[0], dir[1], dir[2]);
+    if (out.bearing.norm() < 1e-9) fail(where + " has a place with no bearing");
+    out.bearing.normalize();
+    out.uncertainty_m = num<double>(p, "uncertainty_m");
+    if (!std::isfinite(out.uncertainty_m) || out.uncertainty_m < 0) fail(where + " has a place with a wrong uncertainty");
+    return out;
+}
+
 std::string frameWhere(FrameRow frame, const char* what) { return "the " + std::string(what) + " of frame " + std::to_string(frame.index); }
 
 template <class Map>
@@ -283,7 +334,9 @@ Json toJson(const AssessmentRecord& a, const JsonRefs& refs, const Json& cited_r
             {"category", toString(a.category)},
             {"cited_rule", cited_rule},
             {"uses_rules", uses_rules},
-            {"model_call", refs.call(a.model_call_id)}};
+            {"model_call", refs.call(a.model_call_id)},
+            {"box", boxJson(a.box)},
+            {"place", placeJson(a.place)}};
 }
 
 AssessmentRecord assessmentFromJson(const Json& j, FrameRow frame, std::optional<Id> rule_set_id,
@@ -303,6 +356,8 @@ AssessmentRecord assessmentFromJson(const Json& j, FrameRow frame, std::optional
         if (k >= rule_ids.size()) fail("an assessment cites a rule its frame does not have");
         a.cited_rule_id = rule_ids[k];
     }
+    a.box = boxFromJson(j, "box", where);
+    a.place = placeFromJson(j, where);
     return a;
 }
 
@@ -325,7 +380,14 @@ Json toJson(const FrameTruth& truth, int frame_index) {
     return {{"frame", frame_index},
             {"label", truth.label ? Json(toString(*truth.label)) : Json(nullptr)},
             {"hazards", truth.hazards},
-            {"pose", truth.pose ? poseToJson(*truth.pose) : Json(nullptr)}};
+            {"pose", truth.pose ? poseToJson(*truth.pose) : Json(nullptr)},
+            {"views", [&] {
+                 Json views = Json::array();
+                 for (const auto& v : truth.views)
+                     views.push_back({{"hazard", v.hazard_id}, {"box", boxJson(v.box)},
+                                      {"position", v.position ? vec3(*v.position) : Json(nullptr)}});
+                 return views;
+             }()}};
 }
 
 FrameTruth truthFromJson(const Json& entry, const JsonIds& ids, int& frame_index) {
@@ -350,6 +412,17 @@ FrameTruth truthFromJson(const Json& entry, const JsonIds& ids, int& frame_index
     if (entry.contains("pose") && !entry["pose"].is_null()) {
         out.pose = poseFromJson(entry["pose"]);
         if (!out.pose) fail(where + " has a malformed pose");
+    }
+    for (const auto& v : arr(entry, "views")) {
+        if (!v.is_object()) fail(where + " lists a hazard view that is not an object");
+        TrueHazardView view;
+        view.hazard_id = str(v, "hazard");
+        view.box = boxFromJson(v, "box", where);
+        if (v.contains("position") && !v["position"].is_null()) {
+            const auto p = numbers(v["position"], 3, where + " has a hazard position that is not three numbers");
+            view.position = Eigen::Vector3d(p[0], p[1], p[2]);
+        }
+        out.views.push_back(std::move(view));
     }
     return out;
 }
@@ -396,7 +469,8 @@ Json toJson(const FindingRecord& f, const JsonRefs& refs) {
             {"in_report", refs.report_id && f.report_id == refs.report_id},
             {"frames", std::move(frames)},
             {"clause_ids", f.clause_ids},
-            {"flags", f.flags}};
+            {"flags", f.flags},
+            {"place", placeJson(f.place)}};
 }
 
 FindingRecord findingFromJson(const Json& j, const JsonIds& ids, int& number) {
@@ -418,6 +492,7 @@ FindingRecord findingFromJson(const Json& j, const JsonIds& ids, int& number) {
         if (auto id = ids.frame(r)) f.frame_ids.push_back(*id);
     f.clause_ids = strings(j, "clause_ids");
     f.flags = str(j, "flags");
+    f.place = placeFromJson(j, where);
     return f;
 }
 

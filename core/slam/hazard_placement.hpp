@@ -6,6 +6,7 @@
 // its bearing, and says so. Plain function; the OctoMap is only read.
 #include <Eigen/Core>
 
+#include "core/store/records.hpp"
 #include "core/types/camera_model.hpp"
 #include "core/types/pose.hpp"
 
@@ -15,16 +16,16 @@ class OcTree;
 
 namespace sitewalk::core::slam {
 
+// The place (its uncertainty: the box's half extent at that range plus a voxel) and how far
+// it is from the camera (0 when only the bearing is known).
 struct MapPlacement {
-    enum class How { Map, Floor, BearingOnly };
-    How how = How::BearingOnly;
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();  // map frame; the camera's position when BearingOnly
-    Eigen::Vector3d bearing = Eigen::Vector3d::UnitX();  // unit, map frame, from the camera
-    double range_m = 0;        // camera to position (0 when BearingOnly)
-    double uncertainty_m = 0;  // radius the hazard is within: the box's half extent at that range plus a voxel
+    HazardPlace place;
+    double range_m = 0;
 };
 
-const char* toString(MapPlacement::How how);
+// Whether a hazard of this category is placed by its box's bottom edge (it stands or lies on
+// the floor: material, cords, ladders, people, openings) or by its centre (a raised load).
+bool placedByBottomEdge(HazardCategory category);
 
 // `map` may be null (no LiDAR map yet): only the floor plane then, or the bearing.
 MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, const ImageBox& box, bool on_floor,

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -306,6 +307,46 @@ Pose3 rows::pose(const sql::Stmt& q, int first) {
                      .toRotationMatrix();
     p.translation() = Eigen::Vector3d(q.f64(first), q.f64(first + 1), q.f64(first + 2));
     return p;
+}
+
+void rows::bindPlace(sql::Stmt& q, int first, const std::optional<HazardPlace>& place) {
+    if (!place) {
+        q.bind(first, "");
+        for (int i = first + 1; i < first + 8; ++i) q.bindNull(i);
+        return;
+    }
+    q.bind(first, toString(place->kind));
+    for (int i = 0; i < 3; ++i) q.bind(first + 1 + i, place->position[i]).bind(first + 4 + i, place->bearing[i]);
+    q.bind(first + 7, place->uncertainty_m);
+}
+
+std::optional<HazardPlace> rows::place(const sql::Stmt& q, int first) {
+    const auto kind = q.optWord<PlacementKind>(first);
+    if (!kind) return std::nullopt;
+    for (int i = first + 1; i < first + 8; ++i)
+        if (q.isNull(i) || !std::isfinite(q.f64(i))) return std::nullopt;
+    HazardPlace p;
+    p.kind = *kind;
+    p.position = {q.f64(first + 1), q.f64(first + 2), q.f64(first + 3)};
+    p.bearing = Eigen::Vector3d(q.f64(first + 4), q.f64(first + 5), q.f64(first + 6));
+    if (p.bearing.norm() < 1e-9) return std::nullopt;
+    p.bearing.normalize();
+    p.uncertainty_m = q.f64(first + 7);
+    return p;
+}
+
+void rows::bindBox(sql::Stmt& q, int first, const std::optional<ImageBox>& box) {
+    if (!box) {
+        for (int i = first; i < first + 4; ++i) q.bindNull(i);
+        return;
+    }
+    q.bind(first, box->x0).bind(first + 1, box->y0).bind(first + 2, box->x1).bind(first + 3, box->y1);
+}
+
+std::optional<ImageBox> rows::box(const sql::Stmt& q, int first) {
+    for (int i = first; i < first + 4; ++i)
+        if (q.isNull(i)) return std::nullopt;
+    return ImageBox::checked(q.f64(first), q.f64(first + 1), q.f64(first + 2), q.f64(first + 3));
 }
 
 FrameRecord rows::frame(const sql::Stmt& q) {

@@ -21,7 +21,7 @@ namespace sitewalk::core {
 class InspectionStore {
 public:
     enum class Mode { ReadWrite, ReadOnly };
-    static constexpr int kSchemaVersion = 5;
+    static constexpr int kSchemaVersion = 6;
     static constexpr const char* kDatabaseName = "inspection.sqlite";
 
     // Creates a new inspection in `dir` (made if missing; must be empty or absent).
@@ -72,6 +72,9 @@ public:
     Id addRetrieval(const RetrievalRecord& retrieval);   // clauses must be upserted first
     Id addRuleSet(const RuleSetRecord& rules);           // fills rule ids in the store only
     Id addAssessment(const AssessmentRecord& assessment);
+    // The assessed hazard's place on the map (none: forget it). The report stage sets it once
+    // the map is known; it is derived from the assessment's box, so it stays with that row.
+    void setAssessmentPlace(Id assessment_id, const std::optional<HazardPlace>& place);
     // The newest artifact of each kind for a frame (re-runs add, never overwrite).
     std::optional<CaptionRecord> latestCaption(Id frame_id) const;
     std::optional<RetrievalRecord> latestRetrieval(Id frame_id) const;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/store/vocabulary.hpp"
+#include "core/types/camera_model.hpp"
 #include "core/types/pose.hpp"
 #include "core/types/time.hpp"
 
@@ -37,6 +38,22 @@ struct FrameRecord {
     std::string source;         // "sim:A", "video:site.mp4", "go2:front"
 };
 
+// Where a hazard is on the map (the inspection's map frame), found by casting its box in a
+// frame through the camera model onto the LiDAR map (core/slam/hazard_placement.hpp).
+struct HazardPlace {
+    PlacementKind kind = PlacementKind::Bearing;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  // the camera's own position when kind is Bearing
+    Eigen::Vector3d bearing = Eigen::Vector3d::UnitX();  // unit, from the camera towards the hazard
+    double uncertainty_m = 0;                            // radius the hazard is within (0 for Bearing)
+};
+
+// One hazard the simulator saw in a frame: where in the image, and where in the map frame.
+struct TrueHazardView {
+    std::string hazard_id;
+    std::optional<ImageBox> box;
+    std::optional<Eigen::Vector3d> position;
+};
+
 // What the simulator knew when a frame was taken. Only evaluation reads it (and the JSON
 // export and import, which carry it through); it is stored apart from the frame, in its own
 // table, so nothing that analyses or shows a frame can use it by mistake.
@@ -45,6 +62,7 @@ struct FrameTruth {
     std::optional<Pose3> pose;          // true robot (base) pose, in the map frame of the stored poses
     std::optional<SafetyLabel> label;   // any hazard in view
     std::vector<std::string> hazards;   // ids of the hazards in view
+    std::vector<TrueHazardView> views{};  // box and place of each of them (none before schema 6)
 };
 
 struct ClauseRecord {
@@ -123,6 +141,8 @@ struct AssessmentRecord {
     std::optional<Id> cited_rule_id;
     std::optional<Id> model_call_id;
     std::optional<HazardCategory> category;  // of the verdict (none in inspections before schema 3)
+    std::optional<ImageBox> box{};           // where B3 saw the hazard in the frame, when it said
+    std::optional<HazardPlace> place{};      // that box on the map (set by the report stage)
 };
 
 struct FrameOverride {
@@ -157,6 +177,7 @@ struct FindingRecord {
     std::vector<std::string> clause_ids;
     std::string flags;            // e.g. "dropped invented frame 999"
     bool locked = false;          // set by an inspector: kept when the report is regenerated
+    std::optional<HazardPlace> place{};  // where the hazard is on the map, when its frames placed it
 };
 
 struct ReportRecord {

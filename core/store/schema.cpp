@@ -171,7 +171,32 @@ ALTER TABLE frames DROP COLUMN gt_label;
 ALTER TABLE frames DROP COLUMN gt_hazards;
 )SQL";
 
-constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4, kV5};
+// Version 6: hazards have a place. B3's box of the hazard in the frame (all four corners or
+// none); the place of an assessed hazard on the map, which the report stage finds from that
+// box, the frame's pose and the LiDAR map; a finding's place (its hazard's); and the
+// simulator's box and place of each hazard in view. Only columns and a table are added.
+constexpr const char* kV6 = R"SQL(
+ALTER TABLE assessments ADD COLUMN box_x0 REAL;
+ALTER TABLE assessments ADD COLUMN box_y0 REAL;
+ALTER TABLE assessments ADD COLUMN box_x1 REAL;
+ALTER TABLE assessments ADD COLUMN box_y1 REAL;
+CREATE TABLE assessment_places (
+  assessment_id INTEGER PRIMARY KEY REFERENCES assessments(id) ON DELETE CASCADE,
+  kind TEXT NOT NULL CHECK (kind IN ('map', 'floor', 'bearing')),
+  px REAL NOT NULL, py REAL NOT NULL, pz REAL NOT NULL,
+  bx REAL NOT NULL, by REAL NOT NULL, bz REAL NOT NULL, uncertainty_m REAL NOT NULL);
+ALTER TABLE findings ADD COLUMN place_kind TEXT NOT NULL DEFAULT '' CHECK (place_kind IN ('', 'map', 'floor', 'bearing'));
+ALTER TABLE findings ADD COLUMN place_px REAL;
+ALTER TABLE findings ADD COLUMN place_py REAL;
+ALTER TABLE findings ADD COLUMN place_pz REAL;
+ALTER TABLE findings ADD COLUMN place_bx REAL;
+ALTER TABLE findings ADD COLUMN place_by REAL;
+ALTER TABLE findings ADD COLUMN place_bz REAL;
+ALTER TABLE findings ADD COLUMN place_uncertainty_m REAL;
+ALTER TABLE frame_truth ADD COLUMN views TEXT NOT NULL DEFAULT '[]';
+)SQL";
+
+constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4, kV5, kV6};
 
 int userVersion(sqlite3* db) {
     sql::Stmt q(db, "PRAGMA user_version");

@@ -4,6 +4,7 @@
 
 #include "core/store/inspection_store.hpp"
 #include "core/store/sqlite_util.hpp"
+#include "core/store/store_rows.hpp"
 
 namespace sitewalk::core {
 
@@ -167,32 +168,74 @@ std::optional<RuleSetRecord> InspectionStore::latestRuleSet(Id frame_id) const {
 
 // ---- assessments ----------------------------------------------------------------------
 
-Id InspectionStore::addAssessment(const AssessmentRecord& a) {
-    sql::Stmt(db_, "INSERT INTO assessments (frame_id, rule_set_id, status, severity, label, reason, cited_rule_id, "
-                   "model_call_id, category) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")
-        .bind(1, a.frame_id).bind(2, a.rule_set_id).bind(3, a.status).bind(4, a.severity).bindOrEmpty(5, a.label)
-        .bind(6, a.reason).bind(7, a.cited_rule_id).bind(8, a.model_call_id).bindOrEmpty(9, a.category).run();
-    return sqlite3_last_insert_rowid(db_);
+namespace {
+constexpr int kPlacesSince = 6;  // schema version that added boxes and places
 }
 
-static constexpr const char* kAssessmentColumns =
-    "SELECT a.id, a.frame_id, a.rule_set_id, a.status, a.severity, a.label, a.reason, a.cited_rule_id, "
-    "a.model_call_id, a.category FROM assessments a ";
+Id InspectionStore::addAssessment(const AssessmentRecord& a) {
+    Id id = 0;
+    transaction([&] {
+        sql::Stmt ins(db_, "INSERT INTO assessments (frame_id, rule_set_id, status, severity, label, reason, cited_rule_id, "
+                           "model_call_id, category, box_x0, box_y0, box_x1, box_y1) "
+                           "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        ins.bind(1, a.frame_id).bind(2, a.rule_set_id).bind(3, a.status).bind(4, a.severity).bindOrEmpty(5, a.label)
+            .bind(6, a.reason).bind(7, a.cited_rule_id).bind(8, a.model_call_id).bindOrEmpty(9, a.category);
+        rows::bindBox(ins, 10, a.box);
+        ins.run();
+        id = sqlite3_last_insert_rowid(db_);
+        if (a.place) setAssessmentPlace(id, *a.place);
+    });
+    return id;
+}
+
+void InspectionStore::setAssessmentPlace(Id assessment_id, const std::optional<HazardPlace>& place) {
+    if (!place) {
+        sql::Stmt(db_, "DELETE FROM assessment_places WHERE assessment_id = ?").bind(1, assessment_id).run();
+        return;
+    }
+    sql::Stmt ins(db_, "INSERT OR REPLACE INTO assessment_places (assessment_id, kind, px, py, pz, bx, by, bz, "
+                       "uncertainty_m) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    ins.bind(1, assessment_id);
+    rows::bindPlace(ins, 2, place);
+    ins.run();
+}
+
+// Inspections before schema 6 have no boxes or places: the same columns read as NULL.
+static std::string assessmentColumns(int schema_version) {
+    return std::string("SELECT a.id, a.frame_id, a.rule_set_id, a.status, a.severity, a.label, a.reason, a.cited_rule_id, "
+                       "a.model_call_id, a.category, ") +
+           (schema_version >= kPlacesSince
+                ? "a.box_x0, a.box_y0, a.box_x1, a.box_y1, p.kind, p.px, p.py, p.pz, p.bx, p.by, p.bz, p.uncertainty_m "
+                  "FROM assessments a LEFT JOIN assessment_places p ON p.assessment_id = a.id "
+                : "NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL FROM assessments a ");
+}
 
 static AssessmentRecord readAssessment(const sql::Stmt& q) {
-    return {q.i64(0), q.i64(1), q.optI64(2), q.word<AssessmentStatus>(3), static_cast<int>(q.i64(4)),
-            q.optWord<SafetyLabel>(5), q.text(6), q.optI64(7), q.optI64(8), q.optWord<HazardCategory>(9)};
+    AssessmentRecord a;
+    a.id = q.i64(0);
+    a.frame_id = q.i64(1);
+    a.rule_set_id = q.optI64(2);
+    a.status = q.word<AssessmentStatus>(3);
+    a.severity = static_cast<int>(q.i64(4));
+    a.label = q.optWord<SafetyLabel>(5);
+    a.reason = q.text(6);
+    a.cited_rule_id = q.optI64(7);
+    a.model_call_id = q.optI64(8);
+    a.category = q.optWord<HazardCategory>(9);
+    a.box = rows::box(q, 10);
+    a.place = rows::place(q, 14);
+    return a;
 }
 
 std::optional<AssessmentRecord> InspectionStore::latestAssessment(Id frame_id) const {
-    sql::Stmt q(db_, std::string(kAssessmentColumns) + "WHERE a.frame_id = ? ORDER BY a.id DESC LIMIT 1");
+    sql::Stmt q(db_, assessmentColumns(schemaVersion()) + "WHERE a.frame_id = ? ORDER BY a.id DESC LIMIT 1");
     q.bind(1, frame_id);
     if (!q.step()) return std::nullopt;
     return readAssessment(q);
 }
 
 std::vector<AssessmentRecord> InspectionStore::latestAssessments() const {
-    sql::Stmt q(db_, std::string(kAssessmentColumns) +
+    sql::Stmt q(db_, assessmentColumns(schemaVersion()) +
                          "JOIN frames f ON f.id = a.frame_id "
                          "WHERE a.id = (SELECT MAX(id) FROM assessments b WHERE b.frame_id = a.frame_id) "
                          "ORDER BY f.idx");

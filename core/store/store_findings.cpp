@@ -2,11 +2,13 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/store/inspection_store.hpp"
 #include "core/store/sqlite_util.hpp"
+#include "core/store/store_rows.hpp"
 
 namespace sitewalk::core {
 
@@ -24,6 +26,15 @@ std::optional<ReportRecord> InspectionStore::latestReport() const {
 }
 
 // ---- findings -------------------------------------------------------------------------
+
+// A place as the audit log shows it: "floor 1.20 -3.40 0.00 ±0.45" (map frame, metres).
+static std::string placeText(const std::optional<HazardPlace>& p) {
+    if (!p) return "";
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%s %.2f %.2f %.2f \u00b1%.2f", toString(p->kind), p->position.x(), p->position.y(),
+                  p->position.z(), p->uncertainty_m);
+    return buf;
+}
 
 static void writeFindingLinks(sqlite3* db, const FindingRecord& f) {
     sql::Stmt(db, "DELETE FROM finding_frames WHERE finding_id = ?").bind(1, f.id).run();
@@ -44,19 +55,31 @@ Id InspectionStore::addFinding(const FindingRecord& in) {
     FindingRecord f = in;
     transaction([&] {
         sql::Stmt ins(db_, "INSERT INTO findings (report_id, status, title, text, severity, category, corrective_action, "
-                           "responsible, due_date, origin, flags, locked) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
+                           "responsible, due_date, origin, flags, locked, place_kind, place_px, place_py, place_pz, "
+                           "place_bx, place_by, place_bz, place_uncertainty_m) "
+                           "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
         ins.bind(1, f.report_id).bind(2, f.status).bind(3, f.title).bind(4, f.text).bind(5, f.severity);
         ins.bind(6, f.category).bind(7, f.corrective_action).bind(8, f.responsible).bind(9, f.due_date);
-        ins.bind(10, f.origin).bind(11, f.flags).bind(12, f.locked ? 1 : 0).run();
+        ins.bind(10, f.origin).bind(11, f.flags).bind(12, f.locked ? 1 : 0);
+        rows::bindPlace(ins, 13, f.place);
+        ins.run();
         f.id = sqlite3_last_insert_rowid(db_);
         writeFindingLinks(db_, f);
     });
     return f.id;
 }
 
-static constexpr const char* kFindingColumns =
-    "SELECT id, report_id, status, title, text, severity, category, corrective_action, responsible, due_date, "
-    "origin, flags, locked FROM findings ";
+constexpr int kFindingPlaceSince = 6;  // schema version that gave findings a place
+
+// Inspections before schema 6 have no place: the same columns read as NULL.
+static std::string findingColumns(int schema_version) {
+    return std::string("SELECT id, report_id, status, title, text, severity, category, corrective_action, responsible, "
+                       "due_date, origin, flags, locked, ") +
+           (schema_version >= kFindingPlaceSince
+                ? "place_kind, place_px, place_py, place_pz, place_bx, place_by, place_bz, place_uncertainty_m "
+                : "NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL ") +
+           "FROM findings ";
+}
 
 static FindingRecord readFinding(sqlite3* db, const sql::Stmt& q) {
     FindingRecord f;
@@ -64,6 +87,7 @@ static FindingRecord readFinding(sqlite3* db, const sql::Stmt& q) {
     f.severity = static_cast<int>(q.i64(5)); f.category = q.text(6); f.corrective_action = q.text(7);
     f.responsible = q.text(8); f.due_date = q.text(9); f.origin = q.word<FindingOrigin>(10); f.flags = q.text(11);
     f.locked = q.i64(12) != 0;
+    f.place = rows::place(q, 13);
     sql::Stmt fr(db, "SELECT ff.frame_id FROM finding_frames ff JOIN frames fr ON fr.id = ff.frame_id "
                      "WHERE ff.finding_id = ? ORDER BY fr.idx");
     fr.bind(1, f.id);
@@ -75,14 +99,14 @@ static FindingRecord readFinding(sqlite3* db, const sql::Stmt& q) {
 }
 
 std::optional<FindingRecord> InspectionStore::finding(Id id) const {
-    sql::Stmt q(db_, std::string(kFindingColumns) + "WHERE id = ?");
+    sql::Stmt q(db_, findingColumns(schemaVersion()) + "WHERE id = ?");
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
     return readFinding(db_, q);
 }
 
 std::vector<FindingRecord> InspectionStore::findings(std::optional<Id> report_id) const {
-    sql::Stmt q(db_, std::string(kFindingColumns) + (report_id ? "WHERE report_id = ? ORDER BY id" : "ORDER BY id"));
+    sql::Stmt q(db_, findingColumns(schemaVersion()) + (report_id ? "WHERE report_id = ? ORDER BY id" : "ORDER BY id"));
     if (report_id) q.bind(1, *report_id);
     std::vector<FindingRecord> out;
     while (q.step()) out.push_back(readFinding(db_, q));
@@ -111,11 +135,16 @@ void InspectionStore::updateFinding(const FindingRecord& f, const std::string& w
         auto sortedClauses = [](std::vector<std::string> v) { std::sort(v.begin(), v.end()); return nlohmann::json(v).dump(); };
         log("frames", sortedFrames(old->frame_ids), sortedFrames(f.frame_ids));
         log("clauses", sortedClauses(old->clause_ids), sortedClauses(f.clause_ids));
+        log("place", placeText(old->place), placeText(f.place));
         sql::Stmt up(db_, "UPDATE findings SET report_id = ?, status = ?, title = ?, text = ?, severity = ?, category = ?, "
-                          "corrective_action = ?, responsible = ?, due_date = ?, origin = ?, flags = ?, locked = ? WHERE id = ?");
+                          "corrective_action = ?, responsible = ?, due_date = ?, origin = ?, flags = ?, locked = ?, "
+                          "place_kind = ?, place_px = ?, place_py = ?, place_pz = ?, place_bx = ?, place_by = ?, "
+                          "place_bz = ?, place_uncertainty_m = ? WHERE id = ?");
         up.bind(1, f.report_id).bind(2, f.status).bind(3, f.title).bind(4, f.text).bind(5, f.severity);
         up.bind(6, f.category).bind(7, f.corrective_action).bind(8, f.responsible).bind(9, f.due_date);
-        up.bind(10, f.origin).bind(11, f.flags).bind(12, f.locked ? 1 : 0).bind(13, f.id).run();
+        up.bind(10, f.origin).bind(11, f.flags).bind(12, f.locked ? 1 : 0);
+        rows::bindPlace(up, 13, f.place);
+        up.bind(21, f.id).run();
         writeFindingLinks(db_, f);
     });
 }

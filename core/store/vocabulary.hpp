@@ -35,6 +35,9 @@ enum class AuditEntity { Finding, Frame, Report };
 enum class MapFileKind { PointsPcd, OctomapBt, PoseGraphJson, GridPng };
 // The stage a model call served: B1 caption, B2 rules, B3 assessment, B4 report, or embedding.
 enum class ModelStage { Caption, Rules, Assessment, Report, Embed };
+// How a hazard's place on the map was found: its ray met the LiDAR map, or the floor, or
+// neither (then only the direction from the camera is known).
+enum class PlacementKind { Map, Floor, Bearing };
 
 // One table of words per enum: `what` names the vocabulary in messages, `words` lists
 // every value with its spelling.
@@ -112,6 +115,13 @@ struct Vocabulary<ModelStage> {
     static constexpr std::pair<ModelStage, const char*> words[]{
         {ModelStage::Caption, "B1"}, {ModelStage::Rules, "B2"}, {ModelStage::Assessment, "B3"},
         {ModelStage::Report, "B4"}, {ModelStage::Embed, "embed"}};
+};
+
+template <>
+struct Vocabulary<PlacementKind> {
+    static constexpr const char* what = "placement";
+    static constexpr std::pair<PlacementKind, const char*> words[]{
+        {PlacementKind::Map, "map"}, {PlacementKind::Floor, "floor"}, {PlacementKind::Bearing, "bearing"}};
 };
 
 template <class E>

@@ -35,16 +35,16 @@ TEST(HazardPlacement, a_box_in_the_middle_lands_on_the_wall_it_shows) {
     base.translation() = Eigen::Vector3d(1.0, 0.5, 0.0);
     const ImageBox box{0.45, 0.4, 0.55, 0.6};
     const MapPlacement p = slam::placeOnMap(level(), base, box, false, &tree, 0.0);
-    EXPECT_EQ(p.how, MapPlacement::How::Map);
-    EXPECT_NEAR(p.position.x(), 5.0, 0.1);
-    EXPECT_NEAR(p.position.y(), 0.5, 0.05);
-    EXPECT_NEAR(p.position.z(), 0.4, 0.05);
+    EXPECT_EQ(p.place.kind, PlacementKind::Map);
+    EXPECT_NEAR(p.place.position.x(), 5.0, 0.1);
+    EXPECT_NEAR(p.place.position.y(), 0.5, 0.05);
+    EXPECT_NEAR(p.place.position.z(), 0.4, 0.05);
     EXPECT_NEAR(p.range_m, 3.7, 0.1);
     // The box is a fifth of the image tall (its larger extent): at 3.7 m the hazard is within
     // half of that angle, plus a voxel.
     const double half = 0.5 * 0.2 * level().vfovDeg() * M_PI / 180;
-    EXPECT_NEAR(p.uncertainty_m, p.range_m * std::tan(half) + 0.1, 1e-9);
-    EXPECT_NEAR(p.uncertainty_m, 0.54, 0.03);
+    EXPECT_NEAR(p.place.uncertainty_m, p.range_m * std::tan(half) + 0.1, 1e-9);
+    EXPECT_NEAR(p.place.uncertainty_m, 0.54, 0.03);
 }
 
 TEST(HazardPlacement, the_robot_turned_places_the_hazard_where_it_looked) {
@@ -52,9 +52,9 @@ TEST(HazardPlacement, the_robot_turned_places_the_hazard_where_it_looked) {
     Pose3 base = Pose3::Identity();
     base.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // facing a little left
     const MapPlacement p = slam::placeOnMap(level(), base, {0.45, 0.45, 0.55, 0.55}, false, &tree, 0.0);
-    ASSERT_EQ(p.how, MapPlacement::How::Map);
-    EXPECT_NEAR(p.position.x(), 5.0, 0.1);
-    EXPECT_NEAR(std::atan2(p.position.y() - 0.3 * std::sin(0.3), p.position.x() - 0.3 * std::cos(0.3)), 0.3, 0.02);
+    ASSERT_EQ(p.place.kind, PlacementKind::Map);
+    EXPECT_NEAR(p.place.position.x(), 5.0, 0.1);
+    EXPECT_NEAR(std::atan2(p.place.position.y() - 0.3 * std::sin(0.3), p.place.position.x() - 0.3 * std::cos(0.3)), 0.3, 0.02);
 }
 
 TEST(HazardPlacement, a_floor_hazard_uses_the_bottom_edge_and_ends_on_the_floor) {
@@ -63,14 +63,14 @@ TEST(HazardPlacement, a_floor_hazard_uses_the_bottom_edge_and_ends_on_the_floor)
     const ImageBox puddle{0.4, 0.6, 0.6, 0.8};
     const CameraModel cam = level();
     const MapPlacement p = slam::placeOnMap(cam, Pose3::Identity(), puddle, true, &tree, 0.0);
-    ASSERT_EQ(p.how, MapPlacement::How::Floor);
-    EXPECT_NEAR(p.position.z(), 0.0, 1e-9);
+    ASSERT_EQ(p.place.kind, PlacementKind::Floor);
+    EXPECT_NEAR(p.place.position.z(), 0.0, 1e-9);
     const double down = std::atan((0.8 - 0.5) * cam.height / cam.focal());
-    EXPECT_NEAR(p.position.x(), 0.3 + 0.4 / std::tan(down), 1e-6);
+    EXPECT_NEAR(p.place.position.x(), 0.3 + 0.4 / std::tan(down), 1e-6);
     // Without a map the floor still places it.
     const MapPlacement q = slam::placeOnMap(cam, Pose3::Identity(), puddle, true, nullptr, 0.0);
-    EXPECT_EQ(q.how, MapPlacement::How::Floor);
-    EXPECT_NEAR(q.position.x(), p.position.x(), 1e-9);
+    EXPECT_EQ(q.place.kind, PlacementKind::Floor);
+    EXPECT_NEAR(q.place.position.x(), p.place.position.x(), 1e-9);
 }
 
 TEST(HazardPlacement, a_ray_into_nothing_keeps_only_its_bearing) {
@@ -78,9 +78,9 @@ TEST(HazardPlacement, a_ray_into_nothing_keeps_only_its_bearing) {
     Pose3 base = Pose3::Identity();
     base.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // facing away from the wall
     const MapPlacement p = slam::placeOnMap(level(), base, {0.4, 0.1, 0.6, 0.3}, false, &tree, 0.0);  // above the horizon
-    EXPECT_EQ(p.how, MapPlacement::How::BearingOnly);
+    EXPECT_EQ(p.place.kind, PlacementKind::Bearing);
     EXPECT_EQ(p.range_m, 0.0);
-    EXPECT_NEAR(p.bearing.x(), -std::cos(std::atan(0.3 * 720 / level().focal())), 0.01);
-    EXPECT_GT(p.bearing.z(), 0);
-    EXPECT_STREQ(slam::toString(p.how), "bearing_only");
+    EXPECT_NEAR(p.place.bearing.x(), -std::cos(std::atan(0.3 * 720 / level().focal())), 0.01);
+    EXPECT_GT(p.place.bearing.z(), 0);
+    EXPECT_STREQ(toString(p.place.kind), "bearing");
 }

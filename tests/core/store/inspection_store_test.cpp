@@ -583,3 +583,114 @@ TEST(InspectionStore, SchemaFourInspectionKeepsItsTruthReadOnlyAndThroughTheUpgr
     EXPECT_TRUE(again->frameTruth(3)->pose.has_value());
     EXPECT_EQ(again->frameTruth(1)->hazards, (std::vector<std::string>{"ladder_1", "cord_2"}));
 }
+
+// Where a hazard is: B3's box in the frame, the place the report stage finds on the map, a
+// finding's place (edited like any field, in the audit log), and the simulator's views.
+TEST(InspectionStore, BoxesAndPlacesStayWithTheirRecords) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "insp", test::sampleInfo());
+    const Pipeline p = writeFullChain(*s, 1.0);
+
+    AssessmentRecord a = *s->latestAssessment(p.frame);
+    EXPECT_FALSE(a.box.has_value());
+    EXPECT_FALSE(a.place.has_value());
+    a.box = ImageBox::checked(0.25, 0.5, 0.5, 0.875);
+    ASSERT_TRUE(a.box.has_value());
+    HazardPlace place;
+    place.kind = PlacementKind::Floor;
+    place.position = {3.5, -1.25, -0.32};
+    place.bearing = Eigen::Vector3d(1, -0.5, -0.2).normalized();
+    place.uncertainty_m = 0.4;
+    a.place = place;
+    const Id with_box = s->addAssessment(a);
+    auto back = s->latestAssessment(p.frame);
+    ASSERT_TRUE(back && back->box && back->place);
+    EXPECT_EQ(back->id, with_box);
+    EXPECT_DOUBLE_EQ(back->box->x0, 0.25);
+    EXPECT_DOUBLE_EQ(back->box->y1, 0.875);
+    EXPECT_EQ(back->place->kind, PlacementKind::Floor);
+    EXPECT_DOUBLE_EQ(back->place->position.y(), -1.25);
+    EXPECT_NEAR(back->place->bearing.norm(), 1.0, 1e-12);
+    EXPECT_DOUBLE_EQ(back->place->uncertainty_m, 0.4);
+
+    // The report stage places it again (a better map), or forgets the place.
+    place.kind = PlacementKind::Map;
+    place.position.x() = 3.0;
+    s->setAssessmentPlace(with_box, place);
+    EXPECT_EQ(s->latestAssessments().front().place->kind, PlacementKind::Map);
+    EXPECT_DOUBLE_EQ(s->latestAssessments().front().place->position.x(), 3.0);
+    s->setAssessmentPlace(with_box, std::nullopt);
+    EXPECT_FALSE(s->latestAssessment(p.frame)->place.has_value());
+    EXPECT_TRUE(s->latestAssessment(p.frame)->box.has_value());
+
+    // A finding's place, and an edit of it in the audit log.
+    FindingRecord f = *s->finding(p.finding);
+    EXPECT_FALSE(f.place.has_value());
+    f.place = place;
+    s->updateFinding(f, "inspector");
+    ASSERT_TRUE(s->finding(p.finding)->place.has_value());
+    EXPECT_DOUBLE_EQ(s->finding(p.finding)->place->position.x(), 3.0);
+    const auto log = s->auditLog();
+    const auto edit = std::find_if(log.begin(), log.end(), [](const AuditEntry& e) { return e.field == "place"; });
+    ASSERT_NE(edit, log.end());
+    EXPECT_EQ(edit->old_value, "");
+    EXPECT_EQ(edit->new_value.rfind("map 3.00 -1.25 -0.32", 0), 0u) << edit->new_value;
+
+    // The simulator's views: a box and a place per hazard in view.
+    FrameTruth truth = *s->frameTruth(p.frame);
+    truth.views = {{"A1", ImageBox::checked(0.1, 0.2, 0.3, 0.4), Eigen::Vector3d(1, 2, 0)},
+                   {"A4", std::nullopt, Eigen::Vector3d(-4, 0.5, 0.1)}};
+    s->setFrameTruth(truth);
+    const auto views = s->frameTruth(p.frame)->views;
+    ASSERT_EQ(views.size(), 2u);
+    EXPECT_EQ(views[0].hazard_id, "A1");
+    ASSERT_TRUE(views[0].box.has_value());
+    EXPECT_DOUBLE_EQ(views[0].box->x1, 0.3);
+    EXPECT_FALSE(views[1].box.has_value());
+    ASSERT_TRUE(views[1].position.has_value());
+    EXPECT_DOUBLE_EQ(views[1].position->x(), -4.0);
+}
+
+// An inspection of version 5 reads read-only with no boxes or places, and opened for writing
+// it is upgraded and can hold them.
+TEST(InspectionStore, SchemaFiveInspectionReadsWithoutPlacesAndUpgradesToHoldThem) {
+    TempDir tmp;
+    const auto dir = tmp.path() / "v5";
+    std::filesystem::create_directories(dir / "frames");
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open((dir / "inspection.sqlite").c_str(), &db), SQLITE_OK);
+        for (int v = 0; v < 5; ++v)
+            ASSERT_EQ(sqlite3_exec(db, schema::migrations()[v], nullptr, nullptr, nullptr), SQLITE_OK) << v;
+        ASSERT_FALSE(hasColumn(db, "assessments", "box_x0"));  // the layout of version 5
+        const std::string setup =
+            "PRAGMA user_version = 5; PRAGMA application_id = " + std::to_string(schema::kApplicationId) + ";"
+            "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, started_at_ns) "
+            "VALUES (1, 'u', 'v5 site', 'simulator', 'A', 'go2', 5);"
+            "INSERT INTO frames (idx, stamp_ns, image_path) VALUES (0, 1, 'frames/0.jpg');"
+            "INSERT INTO frame_truth (frame_id, label, hazards) VALUES (1, 'unsafe', '[\"A4\"]');"
+            "INSERT INTO assessments (frame_id, status, severity, label, reason) VALUES (1, 'ok', 4, 'unsafe', 'cord');"
+            "INSERT INTO findings (status, title) VALUES ('open', 'Cord in water');";
+        ASSERT_EQ(sqlite3_exec(db, setup.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(db);
+    }
+    {
+        auto ro = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+        EXPECT_EQ(ro->schemaVersion(), 5);
+        ASSERT_EQ(ro->latestAssessments().size(), 1u);
+        EXPECT_FALSE(ro->latestAssessments()[0].box.has_value());
+        EXPECT_FALSE(ro->latestAssessments()[0].place.has_value());
+        ASSERT_EQ(ro->findings().size(), 1u);
+        EXPECT_FALSE(ro->findings()[0].place.has_value());
+        EXPECT_TRUE(ro->frameTruth(1)->views.empty());
+        EXPECT_EQ(ro->frameTruth(1)->hazards, std::vector<std::string>{"A4"});
+    }
+    auto rw = InspectionStore::open(dir);
+    EXPECT_EQ(rw->schemaVersion(), InspectionStore::kSchemaVersion);
+    EXPECT_EQ(rw->integrityCheck(), "ok");
+    HazardPlace place;
+    place.kind = PlacementKind::Bearing;
+    rw->setAssessmentPlace(rw->latestAssessments()[0].id, place);
+    EXPECT_EQ(rw->latestAssessments()[0].place->kind, PlacementKind::Bearing);
+    EXPECT_FALSE(rw->latestAssessments()[0].box.has_value());
+}
