@@ -50,6 +50,7 @@ bool AiWorker::ensureStore(const SourceFrame& first) {
     if (store_) return true;
     const std::filesystem::path dir = newInspectionFolder(options_.inspections, options_.label.toStdString());
     InspectionSetup setup = options_.setup;
+    if (!setup.camera) setup.camera = first.camera;
     if (setup.settings.empty()) {
         setup.settings = {{"analysis", options_.session.settings.toJson()},
                           {"frame_rate", options_.frame_rate},

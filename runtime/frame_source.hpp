@@ -17,6 +17,7 @@ struct SourceFrame {
     core::EncodedImage image;                       // a JPEG, its size, its stamp on the source's clock
     std::optional<core::Pose3> odom_base;           // the robot's odometry (odom <- base) when it came; none without a robot
     std::shared_ptr<const core::FrameTruth> truth;  // what was truly in view: from the simulator only
+    std::optional<core::CameraModel> camera{};      // the camera with its mount on the robot; none off a robot
 };
 
 class FrameSource {

@@ -62,10 +62,9 @@ HeadlessMission::HeadlessMission(const std::filesystem::path& out, HeadlessMissi
                       {"navigation", !options_.navigation ? "route_follower"
                                      : options_.navigation->slam_map ? "slam_map"
                                      : options_.navigation->localization == NavLocalization::Slam ? "slam"
-                                                                                                   : "ground_truth"},
-                      {"camera", {{"width", cfg.sim.camera_config.width},
-                                  {"height", cfg.sim.camera_config.height},
-                                  {"hfov_deg", cfg.sim.camera_config.hfov_deg}}}};
+                                                                                                   : "ground_truth"}};
+    setup.camera = cfg.sim.camera_config.model();
+    setup.camera->base_T_camera = mission_->world().cameraExtrinsic();
     store_ = createInspection(out, setup);
 }
 

@@ -4,6 +4,8 @@
 #include <QRegularExpression>
 #include <QString>
 
+#include "core/review/record_json.hpp"
+
 namespace sitewalk::runtime {
 
 namespace {
@@ -27,7 +29,9 @@ std::unique_ptr<core::InspectionStore> createInspection(const std::filesystem::p
     info.robot = setup.robot.empty() ? usualRobot(setup.kind) : setup.robot;
     info.inspector = setup.inspector;
     info.started_at = core::wallNow();
-    info.settings_json = setup.settings.is_object() ? setup.settings.dump() : std::string("{}");
+    nlohmann::json settings = setup.settings.is_object() ? setup.settings : nlohmann::json::object();
+    if (setup.camera) settings["camera"] = nlohmann::json::parse(core::review::toJson(*setup.camera).dump());
+    info.settings_json = settings.dump();
     return core::InspectionStore::create(dir, info);
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/store/inspection_store.hpp"
@@ -21,6 +22,9 @@ struct InspectionSetup {
     std::string robot;                // empty: the usual one for the kind
     std::string inspector;
     nlohmann::json settings = nlohmann::json::object();  // a snapshot of what was used
+    // The camera the frames come from, stored in the settings as "camera": the report stage
+    // casts the hazards' boxes through it onto the map. None: a camera with no known mount.
+    std::optional<core::CameraModel> camera;
 };
 
 // Creates the inspection in `dir` (absent or empty). Throws core::StoreError with a

@@ -136,9 +136,9 @@ void LiveRuntime::onProgress(const MissionProgress& p) {
     route_active_ = active(p.state);
     analysis_->setRecording(p.state == MissionState::Running);
     if (was_active && !route_active_) {
-        // The input of this mission is complete: the report stage runs over its frames.
-        QMetaObject::invokeMethod(analysis_, &AiWorker::finishInput, Qt::QueuedConnection);
-        saveMapToInspection();
+        // The input of this mission is complete: the map is saved with the inspection, then the
+        // report stage runs over its frames (it places the hazards on that map).
+        saveMapToInspection(/*then_finish=*/true);
     }
 }
 
@@ -146,21 +146,29 @@ void LiveRuntime::onNote(const MissionNote& note) {
     if (note.type == MissionEvent::Type::CaptureFrame) analysis_->captureBurst(1);
 }
 
-void LiveRuntime::saveMapToInspection() {
-    if (inspection_dir_.isEmpty()) return;
+void LiveRuntime::saveMapToInspection(bool then_finish) {
+    QPointer<AiWorker> analysis = analysis_;
+    auto finish = [analysis, then_finish] {
+        if (then_finish && analysis) QMetaObject::invokeMethod(analysis, &AiWorker::finishInput, Qt::QueuedConnection);
+    };
+    if (inspection_dir_.isEmpty()) {
+        finish();
+        return;
+    }
     // SLAM's thread writes the files, the analysis thread (which owns the store) records them.
     const std::filesystem::path maps = mapsFolder(inspection_dir_.toStdString());
     AutonomyWorker* autonomy = autonomy_;
-    QPointer<AiWorker> analysis = analysis_;
     QPointer<LiveRuntime> self = this;
     QMetaObject::invokeMethod(
         autonomy,
-        [autonomy, analysis, self, maps] {
+        [autonomy, analysis, self, maps, finish] {
             std::string error;
             if (autonomy->saveMap(maps, &error)) {
                 if (analysis) QMetaObject::invokeMethod(analysis, &AiWorker::recordMap, Qt::QueuedConnection);
+                finish();  // queued after recordMap on the analysis thread
                 return;
             }
+            finish();
             const QString why = QString::fromStdString(error);
             if (self) QMetaObject::invokeMethod(self.data(), [self, why] {
                 if (self) emit self->problem(tr("The SLAM map was not saved with the inspection: %1").arg(why));

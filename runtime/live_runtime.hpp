@@ -62,7 +62,8 @@ signals:
 private:
     void onProgress(const MissionProgress& p);
     void onNote(const MissionNote& note);
-    void saveMapToInspection();
+    // Saves the SLAM map into the inspection; `then_finish`: then ends the analysis input.
+    void saveMapToInspection(bool then_finish = false);
 
     QThread* autonomy_thread_;
     AutonomyWorker* autonomy_;

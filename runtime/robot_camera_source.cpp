@@ -34,6 +34,12 @@ void RobotCameraSource::stop() {
 }
 
 void RobotCameraSource::deliver(SourceFrame frame) {
+    // The Go2's front camera at the link's own mount, at the size this frame has.
+    frame.camera = core::goTwoFrontCamera(link_.cameraExtrinsic());
+    if (frame.image.width > 0 && frame.image.height > 0) {
+        frame.camera->width = frame.image.width;
+        frame.camera->height = frame.image.height;
+    }
     const std::lock_guard lock(mutex_);
     if (sink_) sink_(frame);
 }

@@ -302,9 +302,11 @@ void AnalysisPipeline::runAssess(std::shared_ptr<FrameJob> job) {
         a.label = p.label;
         a.reason = p.reason;
         a.category = p.category;
+        a.box = p.box;
         a.model_call_id = call_id;
         for (const auto& r : job->rules->rules)
             if (ruleLabel(r) == p.rule_label) a.cited_rule_id = r.id;
+        if (!p.flags.empty()) qCInfo(lcStages) << "frame" << job->frame.id << p.flags.c_str();
         a.id = store_.addAssessment(a);
         finishOk(a);
     };

@@ -20,6 +20,7 @@
 
 #include "ai/ollama/ollama_client.hpp"
 #include "ai/stages/clause_retriever.hpp"
+#include "ai/stages/hazard_instances.hpp"
 #include "ai/stages/prompt_template.hpp"
 #include "ai/stages/stage_settings.hpp"
 #include "core/store/inspection_store.hpp"
@@ -73,7 +74,7 @@ private:
     void failFrame(std::shared_ptr<FrameJob> job, const std::string& why, std::optional<core::Id> call_id);
     void endJob(std::shared_ptr<FrameJob> job);
     void runReport();
-    void completeReport(core::Id call_id, const std::string& reply, const std::vector<HazardEpisode>& episodes,
+    void completeReport(core::Id call_id, const std::string& reply, const std::vector<HazardInstance>& hazards,
                         const std::vector<core::Id>& held);
     void call(std::shared_ptr<Call> c);
     core::Id record(const Call& c, const ollama::ChatResult& r);

@@ -136,6 +136,23 @@ core::SafetyLabel SeverityPolicy::label(int severity, core::HazardCategory categ
     return severity >= threshold(category) ? core::SafetyLabel::Unsafe : core::SafetyLabel::Safe;
 }
 
+std::optional<core::ImageBox> parseBox(const json& box, std::string* why) {
+    if (box.is_null()) return std::nullopt;
+    double v[4];
+    static const char* const keys[] = {"x_min", "y_min", "x_max", "y_max"};
+    for (int i = 0; i < 4; ++i) {
+        const json* x = nullptr;
+        if (box.is_object() && box.contains(keys[i])) x = &box[keys[i]];
+        else if (box.is_array() && box.size() == 4) x = &box[static_cast<std::size_t>(i)];
+        if (!x || !x->is_number()) {
+            if (why) *why = "the box is not four numbers x_min, y_min, x_max, y_max";
+            return std::nullopt;
+        }
+        v[i] = x->get<double>();
+    }
+    return core::ImageBox::checked(v[0], v[1], v[2], v[3], why);
+}
+
 AssessmentParse parseAssessment(const std::string& reply, const std::set<std::string>& rule_labels,
                                 const SeverityPolicy& policy) {
     AssessmentParse out;
@@ -168,6 +185,12 @@ AssessmentParse parseAssessment(const std::string& reply, const std::set<std::st
         a.category = core::HazardCategory::Other;
     }
     a.label = policy.label(a.severity, a.category);
+    if (const auto box = j.find("box"); box != j.end()) {
+        std::string why;
+        a.box = parseBox(*box, &why);
+        if (!a.box && !box->is_null())
+            a.flags += std::string(a.flags.empty() ? "" : "; ") + "dropped the box (" + why + ")";
+    }
     out.assessment = a;
     return out;
 }
@@ -186,11 +209,18 @@ ReportParse parseReport(const std::string& reply) {
     for (const auto& f : *arr) {
         if (!f.is_object()) continue;
         ParsedFinding pf;
+        pf.hazard_id = stringField(f, "hazard_id");
+        std::transform(pf.hazard_id.begin(), pf.hazard_id.end(), pf.hazard_id.begin(), ::toupper);
         pf.title = stringField(f, "title");
         pf.description = stringField(f, "description");
         pf.category = stringField(f, "category");
         pf.recommendation = stringField(f, "recommendation");
-        pf.severity = f.value("severity", 0);
+        const auto sev = f.find("severity");
+        if (sev != f.end() && !sev->is_null() && !sev->is_number()) {
+            out.problem = "each finding's \"severity\" must be a whole number from 1 to 5";
+            return out;
+        }
+        pf.severity = sev != f.end() && sev->is_number() ? static_cast<int>(std::clamp(sev->get<double>(), -1e6, 1e6)) : 0;
         if (pf.severity < 1 || pf.severity > 5) {
             pf.flags = "severity " + std::to_string(pf.severity) + " out of range, clamped";
             pf.severity = std::clamp(pf.severity, 1, 5);

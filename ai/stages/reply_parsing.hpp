@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/store/vocabulary.hpp"
+#include "core/types/camera_model.hpp"
 
 namespace sitewalk::ai::stages {
 
@@ -69,16 +70,23 @@ struct ParsedAssessment {
     std::string rule_label;   // "S1".."U2"
     std::string reason;
     core::SafetyLabel label = core::SafetyLabel::Safe;  // from the policy, never from the model
+    std::optional<core::ImageBox> box;  // where the hazard is in the frame; a bad box is dropped (flags say why)
     std::string flags;
 };
 struct AssessmentParse {
     std::optional<ParsedAssessment> assessment;
     std::string problem;
 };
+// B3's "box": {"x_min", "y_min", "x_max", "y_max"} fractions of the image (or a list of the
+// four in that order). Null or absent: none. Anything else is not a box inside the image:
+// none, and `why` says what was wrong (the verdict stands without it).
+std::optional<core::ImageBox> parseBox(const nlohmann::json& box, std::string* why);
+
 AssessmentParse parseAssessment(const std::string& reply, const std::set<std::string>& rule_labels,
                                 const SeverityPolicy& policy);
 
 struct ParsedFinding {
+    std::string hazard_id;  // "H1": the hazard instance it reports (b4 v2 on)
     std::string title, description, recommendation;
     std::string category;   // as the model wrote it (the report checks it against HazardCategory)
     int severity = 0;

@@ -79,17 +79,24 @@ ollama::ChatRequest assessRequest(const PromptTemplate& tpl, const core::FrameRe
     r.messages.back().images.push_back(std::move(image));
     json categories = json::array();
     for (const auto c : core::allValues<core::HazardCategory>()) categories.push_back(core::toString(c));
+    const json fraction{{"type", "number"}, {"minimum", 0}, {"maximum", 1}};
+    const json box{{"anyOf", {json{{"type", "object"},
+                                   {"properties", {{"x_min", fraction}, {"y_min", fraction},
+                                                   {"x_max", fraction}, {"y_max", fraction}}},
+                                   {"required", {"x_min", "y_min", "x_max", "y_max"}}},
+                              json{{"type", "null"}}}}};
     r.format = json{{"type", "object"},
                     {"properties", {{"severity", {{"type", "integer"}, {"minimum", 1}, {"maximum", 5}}},
                                     {"category", {{"type", "string"}, {"enum", categories}}},
                                     {"rule_id", {{"type", "string"}, {"enum", {"S1", "S2", "U1", "U2"}}}},
-                                    {"reason", stringProp()}}},
-                    {"required", {"severity", "category", "rule_id", "reason"}}};
+                                    {"reason", stringProp()},
+                                    {"box", box}}},
+                    {"required", {"severity", "category", "rule_id", "reason", "box"}}};
     return r;
 }
 
 ollama::ChatRequest reportRequest(const PromptTemplate& tpl, const core::InspectionInfo& info,
-                                  const std::vector<ReportRow>& rows, const std::vector<HazardEpisode>& episodes,
+                                  const std::vector<ReportRow>& rows, const std::vector<HazardInstance>& hazards,
                                   const StageSettings& s) {
     json a = json::array();
     int assessed = 0;
@@ -102,24 +109,30 @@ ollama::ChatRequest reportRequest(const PromptTemplate& tpl, const core::Inspect
                      {"severity", row.severity}, {"category", core::toString(row.category)}, {"reason", row.reason},
                      {"clause_ids", row.clause_ids}});
     }
-    json e = json::array();
-    for (const auto& ep : episodes)
-        e.push_back({{"category", core::toString(ep.category)}, {"frame_ids", ep.frame_ids},
-                     {"t_begin_s", std::stod(seconds(ep.t_begin))}, {"t_end_s", std::stod(seconds(ep.t_end))},
-                     {"max_severity", ep.max_severity}});
+    json h = json::array();
+    json ids = json::array();
+    for (const auto& hz : hazards) {
+        ids.push_back(hz.id());
+        h.push_back({{"hazard_id", hz.id()}, {"category", core::toString(hz.category)}, {"frame_ids", hz.frame_ids},
+                     {"t_begin_s", std::stod(seconds(hz.t_begin))}, {"t_end_s", std::stod(seconds(hz.t_end))},
+                     {"max_severity", hz.max_severity}, {"clause_ids", hz.clause_ids},
+                     {"place", hz.place ? describePlace(*hz.place) : "not placed on the map"},
+                     {"reasons", hz.reasons}});
+    }
     const auto p = tpl.render({{"site", asData(info.site)},
                                {"started", std::to_string(info.started_at.seconds())},
                                {"frame_count", std::to_string(assessed)},
-                               {"episodes", asData(e.dump(1))},
+                               {"hazards", asData(h.dump(1))},
                                {"assessments", asData(a.dump(1))}});
     auto r = base(s.models.report, p, s, s.report_num_ctx, s.report_num_predict);
     const json finding{{"type", "object"},
-                       {"properties", {{"title", stringProp()}, {"description", stringProp()},
+                       {"properties", {{"hazard_id", ids.empty() ? stringProp() : json{{"type", "string"}, {"enum", ids}}},
+                                       {"title", stringProp()}, {"description", stringProp()},
                                        {"severity", {{"type", "integer"}}}, {"category", stringProp()},
-                                       {"frame_ids", {{"type", "array"}, {"items", {{"type", "integer"}}}}},
                                        {"clause_ids", {{"type", "array"}, {"items", stringProp()}}},
                                        {"recommendation", stringProp()}}},
-                       {"required", {"title", "description", "severity", "category", "frame_ids", "clause_ids", "recommendation"}}};
+                       {"required", {"hazard_id", "title", "description", "severity", "category", "clause_ids",
+                                     "recommendation"}}};
     // No schema for reasoning models' replies: Ollama's grammar would also forbid their
     // <think> preamble on older servers. The prompt states the format; the parser checks it.
     if (s.models.report.find("deepseek-r1") == std::string::npos)

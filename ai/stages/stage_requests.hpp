@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ai/ollama/ollama_types.hpp"
+#include "ai/stages/hazard_instances.hpp"
 #include "ai/stages/prompt_template.hpp"
 #include "ai/stages/reply_parsing.hpp"
 #include "ai/stages/stage_settings.hpp"
@@ -41,7 +42,7 @@ struct ReportRow {
     std::vector<std::string> clause_ids;
 };
 ollama::ChatRequest reportRequest(const PromptTemplate& tpl, const core::InspectionInfo& info,
-                                  const std::vector<ReportRow>& rows, const std::vector<HazardEpisode>& episodes,
+                                  const std::vector<ReportRow>& rows, const std::vector<HazardInstance>& hazards,
                                   const StageSettings& s);
 
 // The original conversation, the bad reply, and the repair template's request.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ai/stages/reply_parsing.hpp"
+#include "ai/stages/hazard_instances.hpp"
 #include "ai/stages/temporal_fusion.hpp"
 
 namespace sitewalk::ai::stages {
@@ -28,6 +29,7 @@ struct StageSettings {
     int retrieval_k = 5;
     SeverityPolicy severity;
     FusionConfig fusion;
+    InstanceConfig instances;               // how unsafe frames are gathered into hazards
     core::ReportFormat report_format = core::ReportFormat::Formal;
     bool frame_selection = true;            // skip near-duplicate frames
     int max_frames_in_flight = 2;           // frames between B1 and B3 at once

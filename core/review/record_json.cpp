@@ -154,6 +154,31 @@ std::optional<Id> JsonIds::call(const Json& j, const char* key) const {
 
 // ---- the inspection and its clauses ----
 
+Json toJson(const CameraModel& camera) {
+    return {{"width", camera.width}, {"height", camera.height}, {"hfov_deg", camera.hfov_deg},
+            {"mount", poseToJson(camera.base_T_camera)}};
+}
+
+std::optional<CameraModel> cameraFromSettings(const std::string& settings_json) {
+    const Json settings = Json::parse(settings_json, nullptr, false);
+    if (!settings.is_object() || !settings.contains("camera") || !settings["camera"].is_object()) return std::nullopt;
+    const Json& c = settings["camera"];
+    if (!c.contains("mount")) return std::nullopt;
+    const auto mount = poseFromJson(c["mount"]);
+    if (!mount) return std::nullopt;
+    CameraModel camera;
+    camera.base_T_camera = *mount;
+    const Json w = c.value("width", Json()), h = c.value("height", Json()), f = c.value("hfov_deg", Json());
+    if (!w.is_number_integer() || !h.is_number_integer() || !f.is_number()) return std::nullopt;
+    camera.width = w.get<int>();
+    camera.height = h.get<int>();
+    camera.hfov_deg = f.get<double>();
+    if (camera.width <= 0 || camera.height <= 0 || camera.width > 100000 || camera.height > 100000 ||
+        !(camera.hfov_deg > 1 && camera.hfov_deg < 179))
+        return std::nullopt;
+    return camera;
+}
+
 Json toJson(const InspectionInfo& info) {
     return {{"uuid", info.uuid},
             {"site", info.site},

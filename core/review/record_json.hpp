@@ -57,6 +57,14 @@ struct JsonIds {
     std::optional<Id> call(const Json& j, const char* key) const;
 };
 
+// ---- the camera the frames were taken with (in the inspection's settings, key "camera") ----
+// {"width", "height", "hfov_deg", "mount": pose as frames[].pose} (base <- camera).
+Json toJson(const CameraModel& camera);
+// The camera of a settings snapshot (InspectionInfo::settings_json); nullopt when it has none
+// or it is not a camera (older inspections kept only width, height and field of view: the
+// mount is then unknown and nullopt too).
+std::optional<CameraModel> cameraFromSettings(const std::string& settings_json);
+
 // ---- the inspection and its clauses ----
 Json toJson(const InspectionInfo& info);
 InspectionInfo inspectionFromJson(const Json& j);

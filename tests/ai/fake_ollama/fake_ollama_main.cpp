@@ -29,8 +29,12 @@ int main(int argc, char** argv) {
                 status = 2;
                 continue;
             }
-            const auto hazard = sitewalk::test::hazardInImage(f.readAll().toBase64().toStdString());
-            std::printf("%s %s\n", qPrintable(path), hazard ? hazard->category.c_str() : "none");
+            const auto seen = sitewalk::test::hazardInImage(f.readAll().toBase64().toStdString());
+            if (seen)
+                std::printf("%s %s %.3f %.3f %.3f %.3f\n", qPrintable(path), seen->hazard.category.c_str(), seen->box[0],
+                            seen->box[1], seen->box[2], seen->box[3]);
+            else
+                std::printf("%s none\n", qPrintable(path));
         }
         return status;
     }

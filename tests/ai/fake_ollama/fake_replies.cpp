@@ -22,31 +22,52 @@ const FakeHazard kDebris{"housekeeping", "Loose bricks and debris are scattered 
 const FakeHazard kCordInWater{"electrical", "An extension cord runs through a puddle of water on the floor; no "
                                             "GFCI is visible.", "1926.405(a)(2)"};
 const FakeHazard kNoHardHat{"ppe", "A worker stands near an open edge without a hard hat.", "1926.100(a)"};
+const FakeHazard kRaisedLoad{"struck_by", "Bricks are stacked high or raised where they can fall or be struck, "
+                                          "in the path of people walking.", "1926.602(c)(1)"};
+
+// The box around the largest blob of `mask` (8-bit, non-zero = cue), normalised to the
+// image; the blob's pixel count in `area`.
+std::array<double, 4> largestBlob(const cv::Mat& mask, int* area) {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8);
+    int best = 0;
+    for (int i = 1; i < n; ++i)
+        if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+    if (best == 0) {
+        *area = 0;
+        return {0, 0, 1, 1};
+    }
+    *area = stats.at<int>(best, cv::CC_STAT_AREA);
+    const double w = mask.cols, h = mask.rows;
+    const int x = stats.at<int>(best, cv::CC_STAT_LEFT), y = stats.at<int>(best, cv::CC_STAT_TOP);
+    return {x / w, y / h, (x + stats.at<int>(best, cv::CC_STAT_WIDTH)) / w, (y + stats.at<int>(best, cv::CC_STAT_HEIGHT)) / h};
+}
 
 // A large, strongly coloured region (the synthetic frames of the unit tests): its hue
 // decides the hazard.
-std::optional<FakeHazard> strongColour(const cv::Mat& img) {
+std::optional<FakeSighting> strongColour(const cv::Mat& img) {
     cv::Mat small, hsv;
     cv::resize(img, small, cv::Size(64, 48), 0, 0, cv::INTER_AREA);
     cv::cvtColor(small, hsv, cv::COLOR_BGR2HSV);
-    int warm = 0, yellow = 0, blue = 0, green = 0;
+    cv::Mat cls(hsv.rows, hsv.cols, CV_8UC1, cv::Scalar(0));  // 1 warm, 2 yellow, 3 green, 4 blue
+    int count[5] = {0, 0, 0, 0, 0};
     for (int y = 0; y < hsv.rows; ++y)
         for (int x = 0; x < hsv.cols; ++x) {
             const auto p = hsv.at<cv::Vec3b>(y, x);
             if (p[1] < 140 || p[2] < 90) continue;  // grey or dark: walls, floor, shadow
             const int h = p[0];                     // OpenCV hue is 0..179
-            if (h < 12 || h >= 165) ++warm;
-            else if (h < 35) ++yellow;
-            else if (h < 85) ++green;
-            else if (h < 130) ++blue;
+            const int c = (h < 12 || h >= 165) ? 1 : h < 35 ? 2 : h < 85 ? 3 : h < 130 ? 4 : 0;
+            cls.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(c);
+            ++count[c];
         }
     const int total = hsv.rows * hsv.cols;
-    const int best = std::max({warm, yellow, blue, green});
+    const int best = std::max({count[1], count[2], count[3], count[4]});
     if (best < total / 40) return std::nullopt;
-    if (best == yellow) return kLadder;
-    if (best == warm) return kDebris;
-    if (best == blue) return kCordInWater;
-    return kNoHardHat;
+    const int c = best == count[2] ? 2 : best == count[1] ? 1 : best == count[4] ? 4 : 3;
+    int area = 0;
+    const auto box = largestBlob(cls == c, &area);
+    const FakeHazard& hazard = c == 2 ? kLadder : c == 1 ? kDebris : c == 4 ? kCordInWater : kNoHardHat;
+    return FakeSighting{hazard, box};
 }
 
 // The small cues of the simulator's scenes, which cover well under 1 % of a frame a few
@@ -56,27 +77,38 @@ std::optional<FakeHazard> strongColour(const cv::Mat& img) {
 // scene A's route against the simulator's ground truth: water counts 35-390 px of the
 // 128x72 thumbnail where a cord in water is visible (A4, A5) and 0-5 px elsewhere (once
 // ~40 px just after A5 leaves the view).
-std::optional<FakeHazard> sceneCue(const cv::Mat& img) {
+std::optional<FakeSighting> sceneCue(const cv::Mat& img) {
     cv::Mat small, hsv;
     cv::resize(img, small, cv::Size(128, 72), 0, 0, cv::INTER_AREA);
     cv::cvtColor(small, hsv, cv::COLOR_BGR2HSV);
-    int water = 0, brick = 0;
-    for (int y = hsv.rows * 2 / 5; y < hsv.rows; ++y)  // the floor: below the horizon
+    cv::Mat water(hsv.rows, hsv.cols, CV_8UC1, cv::Scalar(0)), brick = water.clone();
+    const int horizon = hsv.rows * 2 / 5;
+    for (int y = 0; y < hsv.rows; ++y)
         for (int x = 0; x < hsv.cols; ++x) {
             const auto p = hsv.at<cv::Vec3b>(y, x);
             const int h = p[0], s = p[1], v = p[2];
-            if (h >= 98 && h <= 112 && s >= 95 && s <= 140 && v >= 75 && v <= 110) ++water;
-            if (h <= 8 && s >= 160 && v >= 70 && v <= 130) ++brick;
+            if (y >= horizon && h >= 98 && h <= 112 && s >= 95 && s <= 140 && v >= 75 && v <= 110) water.at<std::uint8_t>(y, x) = 255;
+            if (h <= 8 && s >= 160 && v >= 70 && v <= 130) brick.at<std::uint8_t>(y, x) = 255;
         }
     const int total = hsv.rows * hsv.cols;
-    if (water * 250 >= total) return kCordInWater;  // 0.4 % (37 px)
-    if (brick * 400 >= total) return kDebris;       // 0.25 % (23 px)
-    return std::nullopt;
+    int water_area = 0, brick_area = 0;
+    const auto water_box = largestBlob(water, &water_area);
+    if (cv::countNonZero(water) * 250 >= total) return FakeSighting{kCordInWater, water_box};  // 0.4 % (37 px)
+    const auto brick_box = largestBlob(brick, &brick_area);
+    if (cv::countNonZero(brick(cv::Rect(0, horizon, brick.cols, brick.rows - horizon))) * 400 < total &&
+        brick_area * 400 < total)
+        return std::nullopt;  // 0.25 % (23 px)
+    // Bricks whose blob ends above the horizon are off the floor (a raised load); a blob
+    // taller than it is wide is a stack in the walkway; flat and wide, scattered debris.
+    const double w = brick_box[2] - brick_box[0], hgt = (brick_box[3] - brick_box[1]) * 72.0 / 128.0;
+    const bool raised = brick_box[3] * hsv.rows < horizon;
+    const bool stacked = hgt > 0.8 * w;
+    return FakeSighting{raised || stacked ? kRaisedLoad : kDebris, brick_box};
 }
 
 }  // namespace
 
-std::optional<FakeHazard> hazardInImage(const std::string& base64_image) {
+std::optional<FakeSighting> hazardInImage(const std::string& base64_image) {
     const QByteArray raw = QByteArray::fromBase64(QByteArray::fromStdString(base64_image));
     const cv::Mat bytes(1, static_cast<int>(raw.size()), CV_8UC1, const_cast<char*>(raw.constData()));
     const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
@@ -115,7 +147,8 @@ static std::vector<std::string> clauseIds(const std::string& block) {
 }
 
 static FakeReply captionReply(const std::string& image) {
-    const auto hazard = hazardInImage(image);
+    const auto seen = hazardInImage(image);
+    const std::optional<FakeHazard> hazard = seen ? std::optional<FakeHazard>(seen->hazard) : std::nullopt;
     json j{{"description", hazard ? "Indoor construction area seen from knee height. " + hazard->caption
                                   : "Indoor construction area seen from knee height. The floor is clear, "
                                     "materials are stacked along the wall and no person is visible."},
@@ -144,17 +177,41 @@ static FakeReply rulesReply(const std::string& text) {
     return {j.dump(), ""};
 }
 
-static FakeReply assessReply(const std::string& image) {
-    const auto hazard = hazardInImage(image);
-    json j = hazard ? json{{"severity", 4}, {"category", hazard->category}, {"rule_id", "U1"},
-                           {"reason", hazard->caption}}
-                    : json{{"severity", 1}, {"category", "other"}, {"rule_id", "S1"},
-                           {"reason", "The walkway is clear and no hazard is visible."}};
+static FakeReply assessReply(const std::string& image, bool with_box) {
+    const auto seen = hazardInImage(image);
+    json j = seen ? json{{"severity", 4}, {"category", seen->hazard.category}, {"rule_id", "U1"},
+                         {"reason", seen->hazard.caption}}
+                  : json{{"severity", 1}, {"category", "other"}, {"rule_id", "S1"},
+                         {"reason", "The walkway is clear and no hazard is visible."}};
+    // Boxes only for prompts that ask for them (b3_assess v2 on), as a model would answer.
+    if (with_box)
+        j["box"] = seen ? json{{"x_min", seen->box[0]}, {"y_min", seen->box[1]}, {"x_max", seen->box[2]},
+                               {"y_max", seen->box[3]}}
+                        : json(nullptr);
     return {j.dump(), ""};
 }
 
-static FakeReply reportReply(const std::string& model, const std::string& text) {
-    const json rows = json::parse(dataBlock(text, "assessments"), nullptr, false);
+// b4 v2 on: one finding per hazard of the "hazards" block, as the prompt asks.
+static json findingsPerHazard(const json& hazards) {
+    json findings = json::array();
+    if (!hazards.is_array()) return findings;
+    for (const auto& h : hazards) {
+        if (!h.is_object()) continue;
+        const std::string cat = h.value("category", "other");
+        const json reasons = h.value("reasons", json::array());
+        findings.push_back({{"hazard_id", h.value("hazard_id", "")},
+                            {"title", "The " + cat + " hazard " + h.value("place", std::string("on the route"))},
+                            {"description", reasons.empty() ? json("A hazard was seen.") : reasons[0]},
+                            {"severity", h.value("max_severity", 4)},
+                            {"category", cat},
+                            {"clause_ids", h.value("clause_ids", json::array())},
+                            {"recommendation", "Remove the hazard and brief the crew before work resumes."}});
+    }
+    return findings;
+}
+
+// b4 v1: the unsafe frames grouped by category.
+static json findingsPerCategory(const json& rows) {
     std::map<std::string, json> groups;
     if (rows.is_array()) {
         for (const auto& r : rows) {
@@ -180,19 +237,27 @@ static FakeReply reportReply(const std::string& model, const std::string& text) 
                             {"clause_ids", std::vector<std::string>(clauses.begin(), clauses.end())},
                             {"recommendation", "Remove the hazard and brief the crew before work resumes."}});
     }
+    return findings;
+}
+
+static FakeReply reportReply(const std::string& model, const std::string& text) {
+    const std::string hazards_block = dataBlock(text, "hazards");
+    const json findings = !hazards_block.empty() ? findingsPerHazard(json::parse(hazards_block, nullptr, false))
+                                                 : findingsPerCategory(json::parse(dataBlock(text, "assessments"), nullptr, false));
     json j{{"summary", findings.empty() ? "No unsafe condition was observed during the walk."
                                         : "The walk found " + std::to_string(findings.size()) +
-                                              " recurring hazard(s) that need correction."},
+                                              " hazard(s) that need correction."},
            {"findings", findings}};
     const bool reasoning = model.find("deepseek-r1") != std::string::npos;
-    return {(reasoning ? "<think>I group the unsafe frames by category.</think>\n" : "") + j.dump(), ""};
+    return {(reasoning ? "<think>I write one finding per hazard.</think>\n" : "") + j.dump(), ""};
 }
 
 FakeReply defaultChatReply(const std::string& model, const json& messages) {
     const std::string text = allText(messages);
     if (text.find("[template b1_") != std::string::npos) return captionReply(firstImage(messages));
     if (text.find("[template b2_") != std::string::npos) return rulesReply(text);
-    if (text.find("[template b3_") != std::string::npos) return assessReply(firstImage(messages));
+    if (text.find("[template b3_") != std::string::npos)
+        return assessReply(firstImage(messages), text.find("[template b3_assess v1]") == std::string::npos);
     if (text.find("[template b4_") != std::string::npos) return reportReply(model, text);
     return {"Hello from the fake Ollama server.", ""};
 }

@@ -2,9 +2,12 @@
 // The fake server's default answers: plausible for SiteWalk's prompts, decided by the
 // template marker in the prompt ("[template b1_caption v1]") and, for images, by a crude
 // colour test: a large strongly coloured region (warm/yellow/blue/green) reads as a hazard,
-// and so do the simulator's small cues (standing water on the floor, brick red). Only tests
-// know this; the product talks to the fake exactly as to Ollama.
+// and so do the simulator's small cues (standing water on the floor, brick red: scattered on
+// the floor it is debris, stacked high or raised it is a load that can strike). B3's reply
+// carries the box around those pixels. Only tests know this; the product talks to the fake
+// exactly as to Ollama.
 #include <nlohmann/json.hpp>
+#include <array>
 #include <optional>
 #include <string>
 
@@ -16,8 +19,13 @@ struct FakeHazard {
     std::string clause;     // the clause a careful model would cite
 };
 
-// The hazard a frame "shows", if any (from the first image of the messages).
-std::optional<FakeHazard> hazardInImage(const std::string& base64_image);
+// The hazard a frame "shows", if any (from the first image of the messages), and where: the
+// box around the pixels that gave it away, normalised as core::ImageBox (x0, y0, x1, y1).
+struct FakeSighting {
+    FakeHazard hazard;
+    std::array<double, 4> box{};
+};
+std::optional<FakeSighting> hazardInImage(const std::string& base64_image);
 
 // Content (and optional thinking) for a chat request with no matching script rule.
 struct FakeReply {

@@ -31,7 +31,7 @@ std::string base64(const cv::Mat& img) {
 
 std::string category(const cv::Mat& img) {
     const auto h = hazardInImage(base64(img));
-    return h ? h->category : "none";
+    return h ? h->hazard.category : "none";
 }
 
 // An ellipse covering about `fraction` of the frame, centred at (x, y).
@@ -74,6 +74,34 @@ TEST(FakeHazardDetector, brick_red_on_the_floor_reads_as_debris) {
     cv::Mat img = site();
     blob(img, 200, 250, 0.006, kBrick);
     EXPECT_EQ(category(img), "housekeeping");
+}
+
+TEST(FakeHazardDetector, bricks_stacked_high_or_raised_read_as_a_load_that_can_strike) {
+    cv::Mat stack = site(), raised = site();
+    cv::rectangle(stack, cv::Rect(300, 180, 24, 60), kBrick, cv::FILLED);   // a tall pile on the floor
+    cv::rectangle(raised, cv::Rect(300, 40, 60, 20), kBrick, cv::FILLED);   // up on the forks
+    EXPECT_EQ(category(stack), "struck_by");
+    EXPECT_EQ(category(raised), "struck_by");
+}
+
+TEST(FakeHazardDetector, the_box_surrounds_the_pixels_that_gave_the_hazard_away) {
+    cv::Mat img = site();
+    cv::rectangle(img, cv::Rect(160, 120, 320, 120), cv::Scalar(20, 210, 230), cv::FILLED);  // yellow
+    const auto h = hazardInImage(base64(img));
+    ASSERT_TRUE(h.has_value());
+    EXPECT_NEAR(h->box[0], 160.0 / img.cols, 0.03);
+    EXPECT_NEAR(h->box[1], 120.0 / img.rows, 0.03);
+    EXPECT_NEAR(h->box[2], 480.0 / img.cols, 0.03);
+    EXPECT_NEAR(h->box[3], 240.0 / img.rows, 0.03);
+    cv::Mat puddle = site();
+    blob(puddle, 330, 270, 0.01, kPuddle);
+    const auto w = hazardInImage(base64(puddle));
+    ASSERT_TRUE(w.has_value());
+    EXPECT_LT(w->box[0], 330.0 / img.cols);
+    EXPECT_GT(w->box[2], 330.0 / img.cols);
+    EXPECT_LT(w->box[1], 270.0 / img.rows);
+    EXPECT_GT(w->box[3], 270.0 / img.rows);
+    EXPECT_LT(w->box[2] - w->box[0], 0.3);
 }
 
 TEST(FakeHazardDetector, a_large_saturated_region_decides_by_its_hue) {

@@ -1,5 +1,6 @@
 sitewalk_add_gtest(sitewalk_ai_stages_tests
   SOURCES reply_parsing_test.cpp prompt_template_test.cpp temporal_fusion_test.cpp report_renderer_test.cpp
+          hazard_instances_test.cpp
   LIBS sitewalk_ai_stages
   TIMEOUT 60)
 
