@@ -161,7 +161,8 @@ static std::vector<ParsedFinding> findingsPerHazard(std::vector<ParsedFinding> p
             if (ours && clause_known(cid)) {
                 if (std::find(clauses.begin(), clauses.end(), cid) == clauses.end()) clauses.push_back(cid);
             } else {
-                flag("dropped citation " + cid + " (not cited by this hazard's frames)");
+                flag(clause_known(cid) ? "dropped citation " + cid + " (not cited by this hazard's frames)"
+                                       : "dropped invented clause " + cid);
             }
         }
         if (clauses.empty())
@@ -213,9 +214,17 @@ void AnalysisPipeline::completeReport(core::Id call_id, const std::string& reply
     };
     auto clauseKnown = [&](const std::string& cid) { return store_.clause(cid).has_value(); };
     std::vector<std::string> notes;
-    validateFindings(parsed.findings, unsafe, clauseKnown, &notes);
+    // Invented frames and clauses are flagged first; then each finding takes its hazard's frames.
+    for (auto& f : parsed.findings) {
+        std::vector<long long> real;
+        for (long long id : f.frame_ids)
+            if (unsafe(id)) real.push_back(id);
+            else f.flags += std::string(f.flags.empty() ? "" : "; ") + "dropped invented frame " + std::to_string(id);
+        f.frame_ids = std::move(real);
+    }
     parsed.findings = findingsPerHazard(std::move(parsed.findings), hazards, clauseKnown,
                                         [&](core::Id id) { return by_frame[id].reason; }, notes);
+    validateFindings(parsed.findings, unsafe, clauseKnown, &notes);
     std::map<std::string, const HazardInstance*> hazard_of;
     for (const auto& hz : hazards) hazard_of[hz.id()] = &hz;
 

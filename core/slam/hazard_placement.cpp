@@ -6,7 +6,9 @@
 
 namespace sitewalk::core::slam {
 
-bool placedByBottomEdge(HazardCategory category) { return category != HazardCategory::StruckBy; }
+bool placedByBottomEdge(HazardCategory category) {
+    return category == HazardCategory::Falls || category == HazardCategory::Ppe;
+}
 
 MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, const ImageBox& box, bool on_floor,
                         const octomap::OcTree* map, double floor_z, double max_range_m) {

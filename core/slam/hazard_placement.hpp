@@ -23,8 +23,9 @@ struct MapPlacement {
     double range_m = 0;
 };
 
-// Whether a hazard of this category is placed by its box's bottom edge (it stands or lies on
-// the floor: material, cords, ladders, people, openings) or by its centre (a raised load).
+// Whether a hazard of this category is placed by its box's bottom edge (a thin thing standing
+// on the floor, where a ray through the box's centre would pass it: a ladder, a person) or by
+// its centre (material, a cord in a puddle, a raised load: the centre ray meets it).
 bool placedByBottomEdge(HazardCategory category);
 
 // `map` may be null (no LiDAR map yet): only the floor plane then, or the bearing.

@@ -92,7 +92,12 @@ TEST_F(PipelineTest, invented_frames_and_clauses_in_the_report_are_dropped_and_f
     const auto findings = store_->findings();
     ASSERT_EQ(findings.size(), 1u);
     EXPECT_EQ(findings[0].frame_ids, (std::vector<core::Id>{f}));
-    EXPECT_TRUE(findings[0].clause_ids.empty());
+    // The invented clause is gone; the finding cites what its hazard's frames cite instead.
+    EXPECT_FALSE(findings[0].clause_ids.empty());
+    for (const auto& c : findings[0].clause_ids) {
+        EXPECT_NE(c, "1926.999(q)");
+        EXPECT_TRUE(store_->clause(c).has_value()) << c;
+    }
     EXPECT_NE(findings[0].flags.find("dropped invented frame 4242"), std::string::npos);
     EXPECT_NE(findings[0].flags.find("dropped invented clause 1926.999(q)"), std::string::npos);
     const std::string text = store_->latestReport()->rendered_text;

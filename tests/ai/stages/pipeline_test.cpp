@@ -68,12 +68,12 @@ TEST_F(PipelineTest, the_report_hides_the_reasoning_model_thinking_but_the_call_
     const auto report = store_->latestReport();
     ASSERT_TRUE(report);
     EXPECT_EQ(report->rendered_text.find("<think>"), std::string::npos);
-    EXPECT_EQ(report->rendered_text.find("I group the unsafe frames"), std::string::npos);
+    EXPECT_EQ(report->rendered_text.find("I write one finding per hazard"), std::string::npos);
     ASSERT_TRUE(report->model_call_id);
     const auto call = store_->modelCall(*report->model_call_id);
     ASSERT_TRUE(call);
     EXPECT_EQ(call->stage, core::ModelStage::Report);
-    EXPECT_NE(call->thinking.find("I group the unsafe frames"), std::string::npos);
+    EXPECT_NE(call->thinking.find("I write one finding per hazard"), std::string::npos);
     EXPECT_NE(call->raw_reply.find("<think>"), std::string::npos);
 }
 
