@@ -1,6 +1,6 @@
 // sitewalk-bench retrieval [--json] [--queries FILE] [--k 5]: recall@k of BM25 retrieval on
 // the labelled hazard query set (regulations/queries/) and the latency per query; without
-// --queries also on the Table 1 set and the two held-out sets.
+// --queries also on the Table 1 set and the three held-out sets.
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <chrono>
@@ -86,6 +86,7 @@ int benchRetrieval(const QStringList& args) {
         // Queries never used for tuning: the estimate for new captions.
         extraSet("hazard_queries_heldout.json", "heldout_" + key, "heldout_queries");
         extraSet("hazard_queries_heldout_v2.json", "heldout_v2_" + key, "heldout_v2_queries");
+        extraSet("hazard_queries_heldout_v3.json", "heldout_v3_" + key, "heldout_v3_queries");
         if (p.isSet("json")) {
             std::printf("%s\n", j.dump(2).c_str());
         } else {
@@ -103,6 +104,7 @@ int benchRetrieval(const QStringList& args) {
             line("the Table 1 set", key + "_table1", "table1_queries");
             line("held-out queries", "heldout_" + key, "heldout_queries");
             line("held-out queries v2", "heldout_v2_" + key, "heldout_v2_queries");
+            line("held-out queries v3", "heldout_v3_" + key, "heldout_v3_queries");
         }
         return 0;
     } catch (const ai::retrieval::CorpusError& e) {

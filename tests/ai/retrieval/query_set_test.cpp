@@ -36,6 +36,9 @@ TEST(QuerySet, every_reference_names_clauses_that_exist_in_the_corpus) {
     const auto heldout_v2 = loadQuerySet(kRegulations / "queries" / "hazard_queries_heldout_v2.json");
     EXPECT_GE(heldout_v2.size(), 40u);
     all.insert(all.end(), heldout_v2.begin(), heldout_v2.end());
+    const auto heldout_v3 = loadQuerySet(kRegulations / "queries" / "hazard_queries_heldout_v3.json");
+    EXPECT_GE(heldout_v3.size(), 50u);
+    all.insert(all.end(), heldout_v3.begin(), heldout_v3.end());
     const auto table1 = loadQuerySet(kRegulations / "queries" / "hazard_queries_table1.json");
     all.insert(all.end(), table1.begin(), table1.end());
     for (const auto& q : all) {
