@@ -71,6 +71,55 @@ TEST(Bm25Index, a_rare_word_outweighs_a_common_one) {
     EXPECT_EQ(hits[0].clause->citation, "1926.1(b)");
 }
 
+TEST(Bm25Index, a_clause_gains_from_the_words_of_its_paragraph) {
+    // Two one-line items say the same about "cords"; only (a)(1)'s paragraph is about water.
+    Corpus c;
+    c.addMarkdown("##### § 1926.9 Wiring. #####\n\n"
+                  "(a) *Temporary.* (1) Temporary wiring in wet places is protected.\n\n"
+                  "(i) Cords are kept off the floor.\n\n(ii) Water is kept out of boxes.\n\n"
+                  "(b) *Fixed.* (1) Fixed wiring is in conduit.\n\n(i) Cords are not fixed wiring.\n",
+                  "osha-1926", "wiring.md");
+    Bm25Config plain;
+    plain.tokenizer.synonyms = false;
+    plain.paragraph_weight = 0;
+    const Bm25Index alone(c, plain);
+    const auto without = alone.search("cords in standing water", 5);
+    plain.paragraph_weight = 0.3;
+    const Bm25Index joined(c, plain);
+    const auto with = joined.search("cords in standing water", 5);
+    auto scoreOf = [](const std::vector<ScoredClause>& hits, const std::string& citation) {
+        for (const auto& h : hits)
+            if (h.clause->citation == citation) return h.score;
+        return 0.0;
+    };
+    ASSERT_GT(scoreOf(without, "1926.9(a)(1)(i)"), 0.0);
+    EXPECT_GT(scoreOf(with, "1926.9(a)(1)(i)"), scoreOf(with, "1926.9(b)(1)(i)"));
+    EXPECT_GT(scoreOf(with, "1926.9(a)(1)(i)") - scoreOf(without, "1926.9(a)(1)(i)"),
+              scoreOf(with, "1926.9(b)(1)(i)") - scoreOf(without, "1926.9(b)(1)(i)"));
+    // A clause that shares no word with the query stays out, whatever its paragraph says.
+    EXPECT_EQ(scoreOf(with, "1926.9(b)(1)"), 0.0);
+}
+
+TEST(Bm25Index, a_compound_word_finds_the_corpus_spelling_of_it) {
+    Corpus c;
+    c.addMarkdown("##### § 1926.8 Edges. #####\n\n(a) A guardrail is installed at the edge.\n\n"
+                  "(b) Employees using jack-hammers wear insulated gloves.\n\n(c) Floors are swept.\n",
+                  "osha-1926", "edges.md");
+    Bm25Config plain;
+    plain.tokenizer.synonyms = false;
+    const Bm25Index idx(c, plain);
+    auto first = [&](const char* q) {
+        const auto hits = idx.search(q, 1);
+        return hits.empty() ? std::string() : hits[0].clause->citation;
+    };
+    EXPECT_EQ(first("guard rail missing"), "1926.8(a)");
+    EXPECT_EQ(first("jackhammer"), "1926.8(b)");
+    plain.compounds = false;
+    const Bm25Index off(c, plain);
+    EXPECT_TRUE(off.search("jackhammer", 1).empty());
+    EXPECT_TRUE(off.search("guard rail", 1).empty());
+}
+
 TEST(RankFusion, scores_are_the_sum_of_reciprocal_ranks) {
     const auto fused = reciprocalRankFusion({{"a", "b", "c"}, {"c", "a"}}, 60.0);
     ASSERT_EQ(fused.size(), 3u);

@@ -42,15 +42,15 @@ TEST(Table1, has_one_query_per_hazard_of_the_paper_with_its_references) {
     for (const auto& x : q) EXPECT_EQ(x.source, "table1") << x.id;
 }
 
-TEST(Table1, every_hazards_clause_is_in_the_top_ten) {
+TEST(Table1, every_hazards_clause_is_in_the_top_five) {
     for (const auto& q : loadQuerySet(kRegulations / "queries" / "hazard_queries_table1.json"))
-        for (const auto& ref : q.relevant) EXPECT_GT(rankOf(q.text, ref, 10), 0) << q.id << ": " << ref;
+        for (const auto& ref : q.relevant) EXPECT_GT(rankOf(q.text, ref, 5), 0) << q.id << ": " << ref;
 }
 
-TEST(Table1, recall_at_five_does_not_fall_below_its_measured_figure) {
+TEST(Table1, recall_at_five_is_one) {
     const auto q = loadQuerySet(kRegulations / "queries" / "hazard_queries_table1.json");
     const auto score = scoreQuerySet(fixture().retriever, q, 5);
-    EXPECT_GE(score.recall_at_k, 0.825);  // docs/BENCHMARKS.md
+    EXPECT_DOUBLE_EQ(score.recall_at_k, 1.0);  // docs/BENCHMARKS.md
 }
 
 TEST(Table1, clauses_that_were_missed_are_now_in_the_top_five) {
@@ -68,6 +68,14 @@ TEST(Table1, clauses_that_were_missed_are_now_in_the_top_five) {
     const std::string b4 = "Bricks on the forklift's forks with the load raised and the truck unattended";
     EXPECT_GT(rankOf(b4, "1926.600(a)(3)", 5), 0);
     EXPECT_GT(rankOf(b4, "1926.602(c)(1)", 5), 0);
+    // B5/C6: the paper's clause for bricks in the aisle, 1926.602(c)(1), beside 250(a)(3).
+    const std::string b5 = "Bricks stacked in the middle of the walkway: the aisle is not kept clear";
+    EXPECT_GT(rankOf(b5, "1926.602(c)(1)", 5), 0);
+    EXPECT_GT(rankOf(b5, "1926.250(a)(3)", 5), 0);
+    // A5/B7/C8: a cord through water has both its temporary-wiring and its wet-location clause.
+    const std::string b7 = "Flexible cord routed through standing water, open to damage";
+    EXPECT_GT(rankOf(b7, "1926.405(a)(2)", 5), 0);
+    EXPECT_GT(rankOf(b7, "1926.405(j)(1)|1926.405(j)(2)", 5), 0);
 }
 
 TEST(Table1, representative_captions_keep_their_clauses) {
