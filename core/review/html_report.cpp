@@ -58,21 +58,22 @@ std::string mapSvg(const InspectionSnapshot& s, const std::vector<FindingView>& 
     std::vector<FrameRecord> frames;
     for (const auto& t : s.frames) frames.push_back(t.frame);
     const MapPlan plan(frames);
-    if (plan.empty()) return "<p class=\"muted\">No frame poses were recorded, so there is no map.</p>";
+    const std::string note =
+        plan.leftOff() ? "<p class=\"muted\">" + htmlEscape(plan.leftOffNote()) + "</p>" : std::string();
+    if (plan.empty())
+        return note.empty() ? "<p class=\"muted\">No frame poses were recorded, so there is no map.</p>" : note;
     const PlanBox box{10, 10, 620, 380, true};
     std::string svg = "<svg class=\"map\" viewBox=\"0 0 640 400\" xmlns=\"http://www.w3.org/2000/svg\" role=\"img\" "
                       "aria-label=\"Plan of the walk\"><rect x=\"0\" y=\"0\" width=\"640\" height=\"400\" fill=\"#fafafa\" stroke=\"#999\"/>";
     const double step = plan.gridStep();
-    for (double x = std::ceil(plan.minCorner().x / step) * step; x <= plan.maxCorner().x; x += step) {
-        const auto a = plan.toBox({x, plan.minCorner().y}, box), b = plan.toBox({x, plan.maxCorner().y}, box);
+    const auto line = [&](PlanPoint a, PlanPoint b) {
         svg += "<line x1=\"" + fmt("%.1f", a.x) + "\" y1=\"" + fmt("%.1f", a.y) + "\" x2=\"" + fmt("%.1f", b.x) +
                "\" y2=\"" + fmt("%.1f", b.y) + "\" stroke=\"#e2e2e2\"/>";
-    }
-    for (double y = std::ceil(plan.minCorner().y / step) * step; y <= plan.maxCorner().y; y += step) {
-        const auto a = plan.toBox({plan.minCorner().x, y}, box), b = plan.toBox({plan.maxCorner().x, y}, box);
-        svg += "<line x1=\"" + fmt("%.1f", a.x) + "\" y1=\"" + fmt("%.1f", a.y) + "\" x2=\"" + fmt("%.1f", b.x) +
-               "\" y2=\"" + fmt("%.1f", b.y) + "\" stroke=\"#e2e2e2\"/>";
-    }
+    };
+    for (double x : plan.gridLines(true))
+        line(plan.toBox({x, plan.minCorner().y}, box), plan.toBox({x, plan.maxCorner().y}, box));
+    for (double y : plan.gridLines(false))
+        line(plan.toBox({plan.minCorner().x, y}, box), plan.toBox({plan.maxCorner().x, y}, box));
     svg += "<polyline fill=\"none\" stroke=\"#1565c0\" stroke-width=\"2\" points=\"";
     for (const auto& p : plan.trajectory()) {
         const auto q = plan.toBox(p, box);
@@ -96,7 +97,7 @@ std::string mapSvg(const InspectionSnapshot& s, const std::vector<FindingView>& 
         }
     }
     svg += "<text x=\"14\" y=\"392\" font-size=\"10\" fill=\"#555\">grid " + fmt("%g", step) + " m</text></svg>";
-    return svg;
+    return svg + note;
 }
 
 std::string row(std::initializer_list<std::string> cells, const char* tag = "td") {

@@ -12,6 +12,12 @@ MapPlan::MapPlan(const std::vector<FrameRecord>& frames, double margin_m) {
     for (const auto& f : frames) {
         if (!f.pose) continue;
         const PlanPoint p{f.pose->translation().x(), f.pose->translation().y()};
+        // A pose from someone else's file can hold anything; past 2^53 m the grid step would
+        // not even move a coordinate.
+        if (!(std::abs(p.x) <= kMaxCoordinateM && std::abs(p.y) <= kMaxCoordinateM)) {
+            ++left_off_;
+            continue;
+        }
         trajectory_.push_back(p);
         positions_[f.id] = p;
         lo_x = std::min(lo_x, p.x);
@@ -46,16 +52,38 @@ PlanPoint MapPlan::toBox(PlanPoint world, const PlanBox& box) const {
 
 double MapPlan::metresToBox(double metres, const PlanBox& box) const { return metres * scale(box); }
 
+std::string MapPlan::leftOffNote() const {
+    if (left_off_ == 0) return {};
+    return (left_off_ == 1 ? std::string("1 frame has a position")
+                           : std::to_string(left_off_) + " frames have a position") +
+           " more than 10000 km from the map origin, or not a number, and " +
+           (left_off_ == 1 ? "is" : "are") + " left off the map.";
+}
+
 double MapPlan::gridStep() const {
     const double extent = std::max(max_.x - min_.x, max_.y - min_.y);
     double step = 1;
-    for (double decade = 1; decade < 1e6; decade *= 10) {
+    // Every coordinate is within kMaxCoordinateM, so the extent is below 1e8 m.
+    for (double decade = 1; decade < 1e9; decade *= 10) {
         for (double m : {1.0, 2.0, 5.0}) {
             step = m * decade;
             if (extent / step <= 10) return step;
         }
     }
     return step;
+}
+
+std::vector<double> MapPlan::gridLines(bool x_axis) const {
+    std::vector<double> lines;
+    if (empty()) return lines;
+    const double step = gridStep();
+    const double lo = x_axis ? min_.x : min_.y, hi = x_axis ? max_.x : max_.y;
+    // Counted in whole steps, so that the count is known before the first line is drawn.
+    const auto first = static_cast<long long>(std::ceil(lo / step));
+    const auto last = static_cast<long long>(std::floor(hi / step));
+    for (long long k = first; k <= last && lines.size() < static_cast<std::size_t>(kMaxGridLines); ++k)
+        lines.push_back(static_cast<double>(k) * step);
+    return lines;
 }
 
 }  // namespace sitewalk::core::review

@@ -47,11 +47,11 @@ void drawMap(PdfWriter& w, const MapPlan& plan, const PlanBox& box, const std::v
     const double step = plan.gridStep();
     w.setStrokeColor(0.88, 0.88, 0.88);
     w.setLineWidth(0.3);
-    for (double x = std::ceil(plan.minCorner().x / step) * step; x <= plan.maxCorner().x; x += step) {
+    for (double x : plan.gridLines(true)) {
         const auto a = plan.toBox({x, plan.minCorner().y}, inner), b = plan.toBox({x, plan.maxCorner().y}, inner);
         w.line(a.x, a.y, b.x, b.y);
     }
-    for (double y = std::ceil(plan.minCorner().y / step) * step; y <= plan.maxCorner().y; y += step) {
+    for (double y : plan.gridLines(false)) {
         const auto a = plan.toBox({plan.minCorner().x, y}, inner), b = plan.toBox({plan.maxCorner().x, y}, inner);
         w.line(a.x, a.y, b.x, b.y);
     }
@@ -157,7 +157,8 @@ void summary(PdfLayout& L, const InspectionSnapshot& s, const std::vector<Findin
     drawMap(L.writer(), plan, {PdfLayout::kLeft, L.y() - h, PdfLayout::kWidth, h, false}, views, 0);
     L.setY(L.y() - h - 4);
     L.paragraph("Blue: the robot's path from the green start. Red: where each finding was first seen, "
-                "numbered as in section 3. Positions are the robot's pose in the map frame when the frame was taken.",
+                "numbered as in section 3. Positions are the robot's pose in the map frame when the frame was taken." +
+                    (plan.leftOff() ? " " + plan.leftOffNote() : std::string()),
                 PdfFont::Helvetica, 8);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <system_error>
 
 namespace sitewalk::core::review {
 
@@ -218,6 +219,8 @@ std::string isoDate(Timestamp t) { return isoTime(t).substr(0, 10); }
 std::string fixed(double value, int decimals) {
     char buf[64];
     auto res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
+    // Past about 1e60 the digits do not fit (a pose from a hostile file): say it in powers of ten.
+    if (res.ec != std::errc()) res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::scientific, 3);
     std::string out(buf, res.ptr);
     if (out.size() > 1 && out[0] == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);
     return out;

@@ -1,0 +1,102 @@
+// Exports of an inspection that came from someone else (issue 21): whatever its poses, text
+// and images hold, an export ends quickly, stays bounded and shows the text as text.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <regex>
+
+#include "core/review/map_plan.hpp"
+#include "core/review/report_exporters.hpp"
+#include "review_fixture.hpp"
+
+using namespace sitewalk::core;
+using namespace sitewalk::core::review;
+using namespace sitewalk::core::review::test;
+
+namespace {
+
+std::size_t count(const std::string& haystack, const std::string& needle) {
+    std::size_t n = 0;
+    for (auto at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + 1)) ++n;
+    return n;
+}
+
+// The PDF's text strings in drawing order, joined by spaces (the writer does not compress).
+std::string pdfStrings(const std::string& pdf) {
+    static const std::regex tj(R"(\(((?:[^()\\]|\\.)*)\) Tj)");
+    std::string out;
+    for (std::sregex_iterator it(pdf.begin(), pdf.end(), tj), end; it != end; ++it) out += (*it)[1].str() + " ";
+    return out;
+}
+
+void setX(InspectionSnapshot& snap, std::size_t frame, double x) {
+    Pose3 p = Pose3::Identity();
+    p.translation() = Eigen::Vector3d(x, 0.5, 0.3);
+    snap.frames.at(frame).frame.pose = p;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+// A pose 1e12 m away drew one grid line every 5000 km: 200 000 lines per axis in each map.
+TEST(HostileExport, a_far_pose_leaves_the_map_with_a_note_and_few_grid_lines) {
+    TempDir dir("far-pose");
+    auto s = makeSample(dir.path());
+    auto snap = loadSnapshot(*s.store);
+    setX(snap, 2, 1e12);
+    const auto html = exportHtml(snap);
+    EXPECT_LE(count(html, "<line "), 2u * MapPlan::kMaxGridLines);
+    EXPECT_NE(html.find("1 frame has a position more than 10000 km from the map origin, or not a number, and is "
+                        "left off the map."),
+              std::string::npos);
+    EXPECT_NE(html.find("<svg class=\"map\""), std::string::npos) << "the other frames are still drawn";
+    const auto pdf = exportPdf(snap);
+    EXPECT_LT(count(pdf, " l S\n"), 1000u);
+    EXPECT_NE(pdfStrings(pdf).find("10000 km from the map origin"), std::string::npos);
+}
+
+// At |x| >= 2^53 the grid step no longer moved x: the export looped for ever.
+TEST(HostileExport, huge_and_non_finite_poses_do_not_hang_the_export) {
+    TempDir dir("huge-pose");
+    auto s = makeSample(dir.path());
+    auto snap = loadSnapshot(*s.store);
+    setX(snap, 1, 1e16);
+    setX(snap, 2, -1e300);
+    setX(snap, 3, std::numeric_limits<double>::infinity());
+    setX(snap, 4, std::numeric_limits<double>::quiet_NaN());
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto html = exportHtml(snap);
+    const auto pdf = exportPdf(snap);
+    EXPECT_LT(secondsSince(t0), 10.0);
+    EXPECT_LE(count(html, "<line "), 2u * MapPlan::kMaxGridLines);
+    EXPECT_NE(html.find("4 frames have a position more than 10000 km"), std::string::npos);
+    EXPECT_NE(pdfStrings(pdf).find("4 frames have a position"), std::string::npos);
+    // The frame tables still give the position as it was stored, in powers of ten when it is long.
+    EXPECT_NE(html.find("-1.000e+300"), std::string::npos);
+}
+
+TEST(HostileExport, a_walk_of_any_extent_gets_a_bounded_grid) {
+    for (double far : {0.0, 3.0, 1234.5, 9.9e6}) {
+        std::vector<FrameRecord> frames(2);
+        frames[0].id = 1;
+        frames[1].id = 2;
+        for (auto& f : frames) f.pose = Pose3::Identity();
+        frames[1].pose->translation() = Eigen::Vector3d(far, -far, 0);
+        const MapPlan plan(frames);
+        EXPECT_EQ(plan.leftOff(), 0u);
+        for (bool x_axis : {true, false}) {
+            const auto lines = plan.gridLines(x_axis);
+            EXPECT_GE(lines.size(), 1u) << far;
+            EXPECT_LE(lines.size(), 12u) << far;
+            for (double v : lines) {
+                EXPECT_GE(v, x_axis ? plan.minCorner().x : plan.minCorner().y);
+                EXPECT_LE(v, x_axis ? plan.maxCorner().x : plan.maxCorner().y);
+            }
+        }
+    }
+}
