@@ -84,19 +84,22 @@ std::vector<std::string> wrapText(std::string_view text, PdfFont font, double si
             line.clear();
             line_w = 0;
         }
-        // A word wider than the whole line is broken by characters.
-        while (word_w > max_width && word.size() > 1) {
-            std::size_t k = 0;
+        // A word wider than the whole line is broken by characters, each measured once (measuring
+        // the rest again after each piece made a 3 MB word take a minute).
+        if (word_w > max_width) {
+            std::size_t start = 0;
             double w = 0;
-            while (k < word.size()) {
+            for (std::size_t k = 0; k < word.size(); ++k) {
                 const double cw = charWidth(static_cast<unsigned char>(word[k]), font) * size / 1000.0;
-                if (w + cw > max_width && k > 0) break;
+                if (w + cw > max_width && k > start) {
+                    lines.emplace_back(word.substr(start, k - start));
+                    start = k;
+                    w = 0;
+                }
                 w += cw;
-                ++k;
             }
-            lines.emplace_back(word.substr(0, k));
-            word = word.substr(k);
-            word_w = textWidth(word, font, size);
+            word = word.substr(start);
+            word_w = w;
         }
         line = std::string(word);
         line_w = word_w;

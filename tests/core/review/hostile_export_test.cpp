@@ -7,6 +7,7 @@
 #include <limits>
 #include <regex>
 
+#include "core/review/helvetica_metrics.hpp"
 #include "core/review/map_plan.hpp"
 #include "core/review/report_exporters.hpp"
 #include "review_fixture.hpp"
@@ -99,4 +100,31 @@ TEST(HostileExport, a_walk_of_any_extent_gets_a_bounded_grid) {
             }
         }
     }
+}
+
+// Each piece of a word too long for its line measured the rest again: a 3.2 MB word took 53 s.
+TEST(HostileExport, a_long_unbroken_word_wraps_in_linear_time) {
+    std::string word;
+    for (std::size_t i = 0; word.size() < 3'200'000; ++i) word += static_cast<char>('a' + i % 26);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto lines = wrapText(word, PdfFont::Helvetica, 9.5, 495);
+    EXPECT_LT(secondsSince(t0), 5.0);
+    ASSERT_GT(lines.size(), 1000u);
+    std::string joined;
+    for (const auto& l : lines) {
+        ASSERT_LE(textWidth(l, PdfFont::Helvetica, 9.5), 495.0 + 1e-9) << l;
+        joined += l;
+    }
+    EXPECT_EQ(joined, word);
+}
+
+TEST(HostileExport, a_pdf_of_a_finding_with_a_3_mb_word_is_written_in_seconds) {
+    TempDir dir("long-word");
+    auto s = makeSample(dir.path());
+    auto snap = loadSnapshot(*s.store);
+    snap.findings.at(0).text = std::string(3'200'000, 'W');
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto pdf = exportPdf(snap);
+    EXPECT_LT(secondsSince(t0), 10.0);
+    EXPECT_NE(pdfStrings(pdf).find(std::string(50, 'W')), std::string::npos);
 }
