@@ -190,6 +190,22 @@ Ajustes: %3</translation>
         <translation>sitewalk-cli import: no se puede leer %1.</translation>
     </message>
     <message>
+        <source>Give the JSON file that sitewalk-cli export --format json wrote.</source>
+        <translation>Indique el archivo JSON que escribió sitewalk-cli export --format json.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli import: %1 is a folder, not an export.</source>
+        <translation>sitewalk-cli import: %1 es una carpeta, no una exportación.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli import: %1 is not a file but a device, pipe or socket.</source>
+        <translation>sitewalk-cli import: %1 no es un archivo sino un dispositivo, una tubería o un socket.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli import: %1 is larger than 4 GB, more than an export holds.</source>
+        <translation>sitewalk-cli import: %1 ocupa más de 4 GB, más de lo que cabe en una exportación.</translation>
+    </message>
+    <message>
         <source>Importing</source>
         <translation>Importando</translation>
     </message>

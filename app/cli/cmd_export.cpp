@@ -2,8 +2,8 @@
 // sitewalk-cli import FILE.json --out DIR
 #include <QCommandLineParser>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include "app/cli/cli_text.hpp"
 #include "app/cli/command.hpp"
@@ -25,6 +25,34 @@ core::review::ProgressFn progressPrinter(const QString& verb, bool quiet) {
         }
         return true;
     };
+}
+
+// The most `import` reads: far more than an export of a long walk with its images holds.
+constexpr std::uintmax_t kMaxImportBytes = std::uintmax_t{4} << 30;
+
+// Reads the export to import into `text`; the message for the user when it cannot ("" when it did).
+// Only a regular file is read, and only up to its size: a folder made the stream throw, and
+// /dev/zero was read until memory ran out.
+QString readImportFile(const std::string& file, std::string& text) {
+    namespace fs = std::filesystem;
+    const QString name = QString::fromStdString(file);
+    const QString what_to_give = tr("Give the JSON file that sitewalk-cli export --format json wrote.");
+    std::error_code ec;
+    const auto status = fs::status(file, ec);
+    if (fs::is_directory(status))
+        return tr("sitewalk-cli import: %1 is a folder, not an export.").arg(name) + " " + what_to_give;
+    if (fs::exists(status) && !fs::is_regular_file(status))
+        return tr("sitewalk-cli import: %1 is not a file but a device, pipe or socket.").arg(name) + " " + what_to_give;
+    const auto size = fs::file_size(file, ec);
+    std::ifstream in(file, std::ios::binary);
+    if (ec || !in) return tr("sitewalk-cli import: cannot read %1.").arg(name);
+    if (size > kMaxImportBytes)
+        return tr("sitewalk-cli import: %1 is larger than 4 GB, more than an export holds.").arg(name) + " " + what_to_give;
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.bad()) return tr("sitewalk-cli import: cannot read %1.").arg(name);
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    return {};
 }
 
 }  // namespace
@@ -84,12 +112,11 @@ int runImport(const QStringList& args) {
         return 2;
     }
     const std::string file = p.positionalArguments()[0].toStdString();
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        std::fprintf(stderr, "%s\n", qPrintable(tr("sitewalk-cli import: cannot read %1.").arg(QString::fromStdString(file))));
+    std::string text;
+    if (const QString problem = readImportFile(file, text); !problem.isEmpty()) {
+        std::fprintf(stderr, "%s\n", qPrintable(problem));
         return 1;
     }
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     try {
         auto store = core::review::importJson(text, p.value("out").toStdString(),
                                               progressPrinter(tr("Importing"), p.isSet("quiet")));

@@ -112,6 +112,11 @@ auto readable(F&& read) {
 
 std::unique_ptr<InspectionStore> importJson(const std::string& json_text, const std::filesystem::path& dir,
                                             const ProgressFn& progress) {
+    // Refused before parsing: the parser itself copes, but copying or dumping such a document
+    // (the settings are kept as text) would overflow the stack.
+    if (nestsDeeperThan(json_text, kMaxJsonDepth))
+        fail("it nests lists or objects more than " + std::to_string(kMaxJsonDepth) +
+             " levels deep, and a SiteWalk export nests fewer than 10");
     const Json root = Json::parse(json_text, nullptr, false);
     if (root.is_discarded() || !root.is_object()) fail("it is not valid JSON");
     const InspectionInfo info = readable([&] { return header(root); });

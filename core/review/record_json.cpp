@@ -48,8 +48,10 @@ std::optional<E> optWord(const Json& j, const char* key, const std::string& wher
     return word<E>(j, key, where);
 }
 
-// JSON embedded as text in a record (settings, call options): parsed when it parses.
+// JSON embedded as text in a record (settings, call options): parsed when it parses (and
+// nests no deeper than an import accepts, so that the export can be imported again).
 Json parsedOrText(const std::string& text) {
+    if (nestsDeeperThan(text, kMaxJsonDepth - 8)) return Json(text);
     Json j = Json::parse(text, nullptr, false);
     return j.is_discarded() ? Json(text) : j;
 }
@@ -67,6 +69,25 @@ Json lookup(const Map& m, std::optional<Id> id) {
 }
 
 }  // namespace
+
+bool nestsDeeperThan(std::string_view text, int limit) {
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > limit) return true;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return false;
+}
 
 std::string textField(const Json& j, const char* key) {
     if (!j.contains(key) || j[key].is_null()) return {};

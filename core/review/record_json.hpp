@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/store/records.hpp"
@@ -25,6 +26,14 @@ class JsonRecordError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// How deep lists and objects may nest in a document SiteWalk reads. Its exports nest fewer
+// than 10 levels; nlohmann copies, compares and dumps recursively, so 100 000 levels (a few
+// hundred kB of "[") overflow the stack.
+inline constexpr int kMaxJsonDepth = 64;
+// True when `text` nests [ and { deeper than `limit` (ignoring those inside strings). A scan
+// of the text before it is parsed; it does not check that the text is valid JSON.
+bool nestsDeeperThan(std::string_view text, int limit);
 
 // The reading rules every mapping follows: a missing or null field reads as empty ("", 0,
 // no items); a field of the wrong type is a JsonRecordError.

@@ -23,3 +23,12 @@ target_include_directories(sitewalk_cli_store_tests PRIVATE ${OpenCV_INCLUDE_DIR
 target_compile_definitions(sitewalk_cli_store_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
                            SITEWALK_FAKE_OLLAMA="$<TARGET_FILE:fake-ollama>" SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sitewalk_cli_store_tests sitewalk-cli fake-ollama)
+
+# Hostile input files (a folder or a device to import, a store with invalid UTF-8) as a user
+# would give them.
+sitewalk_add_gtest(sitewalk_cli_input_tests
+  SOURCES cli_input_test.cpp
+  LIBS sitewalk_core_store SQLite::SQLite3
+  TIMEOUT 120)
+target_compile_definitions(sitewalk_cli_input_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>")
+add_dependencies(sitewalk_cli_input_tests sitewalk-cli)
