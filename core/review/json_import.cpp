@@ -52,7 +52,7 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
     }
 
     for (const auto& jf : frames) {
-        const int index = intField(jf, "index");
+        const int index = intField(jf, "index", "a frame");
         const FrameRow frame{ids.frame_id.at(index), index};
         std::optional<Id> caption_id, retrieval_id, rule_set_id;
         if (has(jf, "caption")) caption_id = store.addCaption(captionFromJson(jf["caption"], frame, ids));
@@ -89,7 +89,7 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
 // The document's identification and its inspection record.
 InspectionInfo header(const Json& root) {
     if (textField(root, "schema") != kJsonSchemaName) fail("\"schema\" is not \"sitewalk.inspection\"");
-    const int version = intField(root, "schema_version");
+    const int version = intField(root, "schema_version", "the file");
     if (version > kJsonSchemaVersion)
         throw ImportError("This export was written by a newer SiteWalk (schema version " + std::to_string(version) +
                           "). Update SiteWalk to import it.");

@@ -1,6 +1,8 @@
 #include "core/review/record_json.hpp"
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 #include "core/review/inspection_snapshot.hpp"
 #include "core/review/json_pose.hpp"
@@ -13,11 +15,42 @@ namespace {
 
 std::string str(const Json& j, const char* key) { return textField(j, key); }
 
+// `v` as a T when it is a whole number a T holds (get<int>() turns 2^32 into 0).
 template <class T>
-T num(const Json& j, const char* key, T fallback = 0) {
+std::optional<T> whole(const Json& v) {
+    using L = std::numeric_limits<T>;
+    if (v.is_number_unsigned()) {
+        const auto u = v.get<std::uint64_t>();
+        if (u <= static_cast<std::uint64_t>(L::max())) return static_cast<T>(u);
+    } else if (v.is_number_integer()) {
+        const auto i = v.get<std::int64_t>();
+        if (i >= static_cast<std::int64_t>(L::min()) && i <= static_cast<std::int64_t>(L::max()))
+            return static_cast<T>(i);
+    } else if (v.is_number_float()) {
+        const double d = v.get<double>(), limit = std::ldexp(1.0, L::digits);  // 2^31 for int
+        if (std::isfinite(d) && d == std::floor(d) && d >= -limit && d < limit) return static_cast<T>(d);
+    }
+    return std::nullopt;
+}
+
+// A number field; `where` names the record for the message ("frame 3").
+template <class T>
+T num(const Json& j, const char* key, const std::string& where, T fallback = 0) {
     if (!j.contains(key) || j[key].is_null()) return fallback;
-    if (!j[key].is_number() && !j[key].is_boolean()) fail(std::string("\"") + key + "\" should be a number");
-    return j[key].get<T>();
+    const Json& v = j[key];
+    const std::string field = where + "'s \"" + std::string(key) + "\"";
+    if constexpr (std::is_same_v<T, bool>) {
+        if (!v.is_boolean()) fail(field + " should be true or false");
+        return v.get<bool>();
+    } else if constexpr (std::is_integral_v<T>) {
+        if (!v.is_number()) fail(field + " should be a number");
+        if (const auto w = whole<T>(v)) return *w;
+        fail(field + " is " + v.dump() + ", which is not a whole number from " + std::to_string(std::numeric_limits<T>::min()) +
+             " to " + std::to_string(std::numeric_limits<T>::max()));
+    } else {
+        if (!v.is_number()) fail(field + " should be a number");
+        return v.get<T>();
+    }
 }
 
 const Json& arr(const Json& j, const char* key) { return listField(j, key); }
@@ -31,7 +64,7 @@ std::vector<std::string> strings(const Json& j, const char* key) {
     return out;
 }
 
-Timestamp at(const Json& j, const char* key) { return {num<std::int64_t>(j, key)}; }
+Timestamp at(const Json& j, const char* key, const std::string& where) { return {num<std::int64_t>(j, key, where)}; }
 
 // A vocabulary word (vocabulary.hpp); `where` names the record for the message.
 template <VocabularyEnum E>
@@ -95,7 +128,9 @@ std::string textField(const Json& j, const char* key) {
     return j[key].get<std::string>();
 }
 
-int intField(const Json& j, const char* key, int fallback) { return num<int>(j, key, fallback); }
+int intField(const Json& j, const char* key, const std::string& where, int fallback) {
+    return num<int>(j, key, where, fallback);
+}
 
 const Json& listField(const Json& j, const char* key) {
     static const Json empty = Json::array();
@@ -108,17 +143,19 @@ Json JsonRefs::frame(std::optional<Id> id) const { return lookup(frame_index, id
 Json JsonRefs::call(std::optional<Id> id) const { return lookup(call_ref, id); }
 Json JsonRefs::finding(Id id) const { return lookup(finding_number, id); }
 
-std::optional<Id> JsonIds::frame(const Json& ref) const {
+std::optional<Id> JsonIds::frame(const Json& ref, const std::string& where) const {
     if (!ref.is_number_integer()) return std::nullopt;
-    auto it = frame_id.find(ref.get<int>());
-    if (it == frame_id.end()) fail("a reference to frame " + ref.dump() + ", which the file does not hold");
+    const auto index = whole<int>(ref);
+    const auto it = index ? frame_id.find(*index) : frame_id.end();
+    if (it == frame_id.end()) fail(where + " refers to frame " + ref.dump() + ", which the file does not hold");
     return it->second;
 }
 
-std::optional<Id> JsonIds::call(const Json& j, const char* key) const {
+std::optional<Id> JsonIds::call(const Json& j, const char* key, const std::string& where) const {
     if (!j.contains(key) || !j[key].is_number_integer()) return std::nullopt;
-    auto it = call_id.find(j[key].get<int>());
-    if (it == call_id.end()) fail("a reference to model call " + j[key].dump() + ", which the file does not hold");
+    const auto ref = whole<int>(j[key]);
+    const auto it = ref ? call_id.find(*ref) : call_id.end();
+    if (it == call_id.end()) fail(where + " refers to model call " + j[key].dump() + ", which the file does not hold");
     return it->second;
 }
 
@@ -145,9 +182,9 @@ InspectionInfo inspectionFromJson(const Json& j) {
     info.source = str(j, "source");
     info.robot = str(j, "robot");
     info.inspector = str(j, "inspector");
-    info.started_at = at(j, "started_at_ns");
+    info.started_at = at(j, "started_at_ns", "the inspection");
     if (j.contains("ended_at_ns") && j["ended_at_ns"].is_number_integer())
-        info.ended_at = Timestamp{j["ended_at_ns"].get<std::int64_t>()};
+        info.ended_at = Timestamp{num<std::int64_t>(j, "ended_at_ns", "the inspection")};
     info.settings_json = j.contains("settings") ? jsonText(j["settings"]) : "{}";
     return info;
 }
@@ -183,21 +220,22 @@ Json toJson(const ModelCallRecord& c, const JsonRefs& refs) {
 }
 
 ModelCallRecord callFromJson(const Json& j, const JsonIds& ids, int& ref) {
-    ref = num<int>(j, "ref");
+    ref = num<int>(j, "ref", "a model call");
+    const std::string where = "model call " + std::to_string(ref);
     ModelCallRecord m;
-    m.frame_id = j.contains("frame") ? ids.frame(j["frame"]) : std::nullopt;
-    m.stage = word<ModelStage>(j, "stage", "model call " + std::to_string(ref));
+    m.frame_id = j.contains("frame") ? ids.frame(j["frame"], where) : std::nullopt;
+    m.stage = word<ModelStage>(j, "stage", where);
     m.model = str(j, "model");
     m.model_digest = str(j, "model_digest");
     m.template_id = str(j, "template_id");
-    m.template_version = num<int>(j, "template_version");
+    m.template_version = num<int>(j, "template_version", where);
     m.prompt_hash = str(j, "prompt_hash");
     m.options_json = j.contains("options") ? jsonText(j["options"]) : "{}";
-    m.started_at = at(j, "started_at_ns");
-    m.duration_ms = num<double>(j, "duration_ms");
-    m.load_ms = num<double>(j, "load_ms");
-    m.prompt_tokens = num<int>(j, "prompt_tokens");
-    m.eval_tokens = num<int>(j, "eval_tokens");
+    m.started_at = at(j, "started_at_ns", where);
+    m.duration_ms = num<double>(j, "duration_ms", where);
+    m.load_ms = num<double>(j, "load_ms", where);
+    m.prompt_tokens = num<int>(j, "prompt_tokens", where);
+    m.eval_tokens = num<int>(j, "eval_tokens", where);
     m.raw_reply = str(j, "raw_reply");
     m.thinking = str(j, "thinking");
     m.error = str(j, "error");
@@ -218,11 +256,12 @@ Json toJson(const FrameRecord& f, double offset_s) {
 
 FrameRecord frameFromJson(const Json& j) {
     FrameRecord f;
-    f.index = num<int>(j, "index", -1);
+    f.index = num<int>(j, "index", "a frame", -1);
     if (f.index < 0) fail("a frame has no index");
-    f.stamp = at(j, "stamp_ns");
-    f.width = num<int>(j, "width");
-    f.height = num<int>(j, "height");
+    const std::string where = "frame " + std::to_string(f.index);
+    f.stamp = at(j, "stamp_ns", where);
+    f.width = num<int>(j, "width", where);
+    f.height = num<int>(j, "height", where);
     f.source = str(j, "source");
     if (j.contains("pose") && !j["pose"].is_null()) {
         f.pose = poseFromJson(j["pose"]);
@@ -234,7 +273,7 @@ FrameRecord frameFromJson(const Json& j) {
 std::vector<std::uint8_t> frameImageFromJson(const Json& j) {
     std::vector<std::uint8_t> image;
     if (j.contains("image") && j["image"].is_object() && !base64Decode(str(j["image"], "base64"), image))
-        fail("the image of frame " + std::to_string(num<int>(j, "index", -1)) + " is not valid base64");
+        fail("the image of frame " + std::to_string(num<int>(j, "index", "a frame", -1)) + " is not valid base64");
     return image;
 }
 
@@ -245,7 +284,7 @@ Json toJson(const CaptionRecord& c, const JsonRefs& refs) {
 }
 
 CaptionRecord captionFromJson(const Json& j, FrameRow frame, const JsonIds& ids) {
-    return {0, frame.id, str(j, "text"), ids.call(j, "model_call")};
+    return {0, frame.id, str(j, "text"), ids.call(j, "model_call", frameWhere(frame, "caption"))};
 }
 
 Json toJson(const RetrievalRecord& r, bool uses_caption) {
@@ -257,10 +296,12 @@ Json toJson(const RetrievalRecord& r, bool uses_caption) {
 RetrievalRecord retrievalFromJson(const Json& j, FrameRow frame, std::optional<Id> caption_id) {
     RetrievalRecord r;
     r.frame_id = frame.id;
-    if (num<bool>(j, "uses_caption", false)) r.caption_id = caption_id;
+    const std::string where = frameWhere(frame, "retrieval");
+    if (num<bool>(j, "uses_caption", where, false)) r.caption_id = caption_id;
     r.query = str(j, "query");
-    r.mode = word<RetrievalMode>(j, "mode", frameWhere(frame, "retrieval"));
-    for (const auto& c : arr(j, "clauses")) r.clauses.push_back({str(c, "clause_id"), num<double>(c, "score")});
+    r.mode = word<RetrievalMode>(j, "mode", where);
+    for (const auto& c : arr(j, "clauses"))
+        r.clauses.push_back({str(c, "clause_id"), num<double>(c, "score", "a clause of " + where)});
     return r;
 }
 
@@ -286,12 +327,13 @@ RuleSetRecord ruleSetFromJson(const Json& j, FrameRow frame, std::optional<Id> c
                               std::optional<Id> retrieval_id, const JsonIds& ids) {
     RuleSetRecord rs;
     rs.frame_id = frame.id;
-    if (num<bool>(j, "uses_caption", false)) rs.caption_id = caption_id;
-    if (num<bool>(j, "uses_retrieval", false)) rs.retrieval_id = retrieval_id;
-    rs.model_call_id = ids.call(j, "model_call");
+    const std::string where = frameWhere(frame, "rules");
+    if (num<bool>(j, "uses_caption", where, false)) rs.caption_id = caption_id;
+    if (num<bool>(j, "uses_retrieval", where, false)) rs.retrieval_id = retrieval_id;
+    rs.model_call_id = ids.call(j, "model_call", frameWhere(frame, "rule set"));
     for (const auto& r : arr(j, "rules"))
-        rs.rules.push_back({0, word<SafetyLabel>(r, "kind", "a rule of " + frameWhere(frame, "rules")),
-                            num<int>(r, "position"), str(r, "principle"), str(r, "criterion"),
+        rs.rules.push_back({0, word<SafetyLabel>(r, "kind", "a rule of " + where),
+                            num<int>(r, "position", "a rule of " + where), str(r, "principle"), str(r, "criterion"),
                             strings(r, "clause_ids"), str(r, "flags")});
     return rs;
 }
@@ -312,13 +354,13 @@ AssessmentRecord assessmentFromJson(const Json& j, FrameRow frame, std::optional
     const std::string where = frameWhere(frame, "assessment");
     AssessmentRecord a;
     a.frame_id = frame.id;
-    if (num<bool>(j, "uses_rules", false)) a.rule_set_id = rule_set_id;
+    if (num<bool>(j, "uses_rules", where, false)) a.rule_set_id = rule_set_id;
     a.status = word<AssessmentStatus>(j, "status", where);
-    a.severity = num<int>(j, "severity");
+    a.severity = num<int>(j, "severity", where);
     a.label = optWord<SafetyLabel>(j, "label", where);
     a.reason = str(j, "reason");
     a.category = optWord<HazardCategory>(j, "category", where);
-    a.model_call_id = ids.call(j, "model_call");
+    a.model_call_id = ids.call(j, "model_call", where);
     if (j.contains("cited_rule") && j["cited_rule"].is_number_integer()) {
         const auto k = j["cited_rule"].get<std::size_t>();
         if (k >= rule_ids.size()) fail("an assessment cites a rule its frame does not have");
@@ -332,13 +374,15 @@ Json toJson(const FrameOverride& o) {
 }
 
 FrameOverride overrideFromJson(const Json& j, FrameRow frame) {
-    return {frame.id, word<SafetyLabel>(j, "label", frameWhere(frame, "override")), str(j, "reason"), str(j, "who"),
-            at(j, "at_ns")};
+    const std::string where = frameWhere(frame, "override");
+    return {frame.id, word<SafetyLabel>(j, "label", where), str(j, "reason"), str(j, "who"), at(j, "at_ns", where)};
 }
 
 Json toJson(const FrameSkip& s) { return {{"reason", s.reason}, {"at_ns", s.at.ns}}; }
 
-FrameSkip skipFromJson(const Json& j, FrameRow frame) { return {frame.id, str(j, "reason"), at(j, "at_ns")}; }
+FrameSkip skipFromJson(const Json& j, FrameRow frame) {
+    return {frame.id, str(j, "reason"), at(j, "at_ns", frameWhere(frame, "skip"))};
+}
 
 // ---- the simulator's truth ----
 
@@ -352,9 +396,9 @@ Json toJson(const FrameTruth& truth, int frame_index) {
 FrameTruth truthFromJson(const Json& entry, const JsonIds& ids, int& frame_index) {
     if (!entry.is_object() || !entry.contains("frame") || !entry["frame"].is_number_integer())
         fail("an entry of \"frame_truth\" has no frame index");
-    frame_index = entry["frame"].get<int>();
     FrameTruth out;
-    out.frame_id = ids.frame(entry["frame"]).value_or(0);
+    out.frame_id = ids.frame(entry["frame"], "an entry of \"frame_truth\"").value_or(0);
+    frame_index = *whole<int>(entry["frame"]);  // ids.frame found it, so it is an int
     const std::string where = "the ground truth of frame " + std::to_string(frame_index);
     if (entry.contains("label") && !entry["label"].is_null()) {
         if (entry["label"].is_string()) out.label = fromString<SafetyLabel>(entry["label"].get<std::string>());
@@ -393,8 +437,8 @@ Json toJson(const ReportRecord& r, const JsonRefs& refs) {
 }
 
 ReportRecord reportFromJson(const Json& j, const JsonIds& ids) {
-    return {0, word<ReportFormat>(j, "format", "the report"), str(j, "rendered_text"), ids.call(j, "model_call"),
-            at(j, "created_at_ns")};
+    return {0, word<ReportFormat>(j, "format", "the report"), str(j, "rendered_text"),
+            ids.call(j, "model_call", "the report"), at(j, "created_at_ns", "the report")};
 }
 
 Json toJson(const FindingRecord& f, const JsonRefs& refs) {
@@ -421,22 +465,22 @@ Json toJson(const FindingRecord& f, const JsonRefs& refs) {
 }
 
 FindingRecord findingFromJson(const Json& j, const JsonIds& ids, int& number) {
-    number = num<int>(j, "number");
+    number = num<int>(j, "number", "a finding");
     const std::string where = "finding " + std::to_string(number);
     FindingRecord f;
-    if (num<bool>(j, "in_report", false)) f.report_id = ids.report_id;
+    if (num<bool>(j, "in_report", where, false)) f.report_id = ids.report_id;
     f.status = word<FindingStatus>(j, "status", where);
     f.title = str(j, "title");
     f.text = str(j, "text");
-    f.severity = num<int>(j, "severity");
+    f.severity = num<int>(j, "severity", where);
     f.category = str(j, "category");
     f.corrective_action = str(j, "corrective_action");
     f.responsible = str(j, "responsible");
     f.due_date = str(j, "due_date");
     f.origin = word<FindingOrigin>(j, "origin", where);
-    f.locked = num<bool>(j, "locked", false);
+    f.locked = num<bool>(j, "locked", where, false);
     for (const auto& r : arr(j, "frames"))
-        if (auto id = ids.frame(r)) f.frame_ids.push_back(*id);
+        if (auto id = ids.frame(r, where)) f.frame_ids.push_back(*id);
     f.clause_ids = strings(j, "clause_ids");
     f.flags = str(j, "flags");
     return f;
@@ -458,22 +502,24 @@ Json toJson(const AuditEntry& e, const JsonRefs& refs) {
 
 AuditEntry auditFromJson(const Json& j, const JsonIds& ids) {
     AuditEntry a;
-    a.entity = word<AuditEntity>(j, "entity", "an entry of the audit log");
+    const std::string where = "an entry of the audit log";
+    a.entity = word<AuditEntity>(j, "entity", where);
     a.field = str(j, "field");
     a.old_value = str(j, "old");
     a.new_value = str(j, "new");
     a.who = str(j, "who");
-    a.at = at(j, "at_ns");
+    a.at = at(j, "at_ns", where);
     const Json ref = j.contains("ref") ? j["ref"] : Json(nullptr);
     if (ref.is_number_integer()) {
         // A finding or frame the file does not hold (deleted since) keeps no reference.
         auto find = [&](const std::map<int, Id>& m) {
-            auto it = m.find(ref.get<int>());
+            const auto number = whole<int>(ref);
+            const auto it = number ? m.find(*number) : m.end();
             return it == m.end() ? Id{0} : it->second;
         };
         if (a.entity == AuditEntity::Finding) a.entity_id = find(ids.finding_id);
         else if (a.entity == AuditEntity::Frame) a.entity_id = find(ids.frame_id);
-        else a.entity_id = ref.get<Id>();
+        else a.entity_id = num<Id>(j, "ref", where);
     }
     return a;
 }

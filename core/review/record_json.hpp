@@ -38,7 +38,9 @@ bool nestsDeeperThan(std::string_view text, int limit);
 // The reading rules every mapping follows: a missing or null field reads as empty ("", 0,
 // no items); a field of the wrong type is a JsonRecordError.
 std::string textField(const Json& j, const char* key);
-int intField(const Json& j, const char* key, int fallback = 0);
+// A whole number that fits an int (a larger one is an error, not cut down to one); `where`
+// names the record for the message.
+int intField(const Json& j, const char* key, const std::string& where, int fallback = 0);
 const Json& listField(const Json& j, const char* key);
 
 // Row id -> the file's number for it; null when the record is not in the file.
@@ -60,10 +62,11 @@ struct JsonIds {
     std::map<int, Id> finding_id; // by number
     std::optional<Id> report_id;
 
-    // A frame index (null: none); an index the file does not hold is an error.
-    std::optional<Id> frame(const Json& ref) const;
+    // A frame index (null: none); an index the file does not hold is an error naming `where`,
+    // the record that refers to it.
+    std::optional<Id> frame(const Json& ref, const std::string& where) const;
     // j[key] as a model call ref (absent or null: none); a ref the file does not hold is an error.
-    std::optional<Id> call(const Json& j, const char* key) const;
+    std::optional<Id> call(const Json& j, const char* key, const std::string& where) const;
 };
 
 // ---- the inspection and its clauses ----

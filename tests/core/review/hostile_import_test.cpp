@@ -2,7 +2,9 @@
 // and nothing left behind in the folder it was to go to.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "core/review/json_export.hpp"
 #include "core/review/json_import.hpp"
@@ -68,4 +70,41 @@ TEST(HostileImport, deeply_nested_settings_in_a_store_are_exported_as_text) {
     auto imported = importJson(text, b.path());
     EXPECT_EQ(imported->info().settings_json, nested(100'000));
     EXPECT_TRUE(exportOf(*imported) == text);
+}
+
+// get<int>() kept the low 32 bits: a finding's frame 2^32 became frame 0, and was imported so.
+TEST(HostileImport, a_number_past_what_its_field_holds_is_refused_naming_the_record) {
+    TempDir a("big-src"), b("big-dst");
+    auto s = makeSample(a.path());
+    const auto good = nlohmann::ordered_json::parse(exportOf(*s.store));
+    ASSERT_EQ(good["frames"][0]["index"], 0);
+    using Ptr = nlohmann::ordered_json::json_pointer;
+    const std::uint64_t two32 = std::uint64_t{1} << 32;
+    const std::vector<std::tuple<Ptr, nlohmann::ordered_json, std::string>> cases{
+        {Ptr("/findings/0/frames/0"), two32, "finding 1 refers to frame 4294967296, which the file does not hold"},
+        {Ptr("/findings/0/frames/0"), UINT64_MAX, "finding 1 refers to frame 18446744073709551615, which"},
+        {Ptr("/findings/0/frames/0"), -1, "finding 1 refers to frame -1, which the file does not hold"},
+        {Ptr("/model_calls/0/frame"), two32, "model call 1 refers to frame 4294967296, which the file does not hold"},
+        {Ptr("/frame_truth/0/frame"), two32 + 1, "an entry of \"frame_truth\" refers to frame 4294967297"},
+        {Ptr("/frames/0/rules/model_call"), two32 + 1, "the rule set of frame 0 refers to model call 4294967297"},
+        {Ptr("/frames/1/index"), two32 + 1,
+         "a frame's \"index\" is 4294967297, which is not a whole number from -2147483648 to 2147483647"},
+        {Ptr("/frames/1/width"), 1e300, "frame 1's \"width\" is 1e+300, which is not a whole number"},
+        {Ptr("/findings/0/severity"), two32 + 4, "finding 1's \"severity\" is 4294967300, which is not a whole number"},
+        {Ptr("/findings/1/number"), two32 + 2, "a finding's \"number\" is 4294967298"},
+        {Ptr("/findings/0/locked"), 1, "finding 1's \"locked\" should be true or false"},
+    };
+    for (const auto& [at, value, message] : cases) {
+        ASSERT_TRUE(good.contains(at)) << at.to_string();
+        auto j = good;
+        j[at] = value;
+        const std::string m = importError(j.dump(), b.path());
+        EXPECT_NE(m.find("not a SiteWalk inspection export we can read"), std::string::npos) << at.to_string() << ": " << m;
+        EXPECT_NE(m.find(message), std::string::npos) << at.to_string() << ": " << m;
+        EXPECT_FALSE(std::filesystem::exists(b.path())) << at.to_string();
+    }
+    // A whole number written as 3.0 still reads.
+    auto j = good;
+    j["findings"][0]["severity"] = 3.0;
+    EXPECT_EQ(importError(j.dump(), b.path()), "");
 }
