@@ -4,6 +4,8 @@
 // user asked for applies everywhere.
 #include <QCoreApplication>
 #include <QString>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
 
 namespace sitewalk::cli {
 
@@ -14,5 +16,10 @@ inline QString tr(const char* text) { return QCoreApplication::translate("sitewa
 // (LANGUAGE / LC_ALL / LC_MESSAGES / LANG), else English. Returns the code in use; a code we
 // have no translation for falls back to English with a note on stderr.
 QString installTranslator(QCoreApplication& app);
+
+// `j` as the indented text a --json option prints. Text that is not valid UTF-8 (a name in
+// someone else's inspection, a file name) is printed with U+FFFD for the bad bytes, where
+// dump() would throw.
+std::string jsonOutput(const nlohmann::json& j);
 
 }  // namespace sitewalk::cli

@@ -82,7 +82,7 @@ int runEval(const QStringList& args) {
                          {"scenarios", nlohmann::json::array()},
                          {"overall", scoreJson(report.overall)}};
         for (const auto& s : report.scenarios) j["scenarios"].push_back(scoreJson(s));
-        std::printf("%s\n", j.dump(2).c_str());
+        std::printf("%s\n", jsonOutput(j).c_str());
     } else {
         std::printf("%-12s %6s %6s | %4s %4s %4s %4s | %6s %6s %6s %6s | %6s %6s %6s\n", "scenario", "frames", "scored",
                     "TP", "FP", "TN", "FN", "acc", "prec", "recall", "F1", "failed", "unasd", "nolab");

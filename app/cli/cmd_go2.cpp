@@ -88,7 +88,7 @@ int runGo2(const QStringList& args) {
                     {"camera_fps", frames / w}, {"clouds_rejected", stats.clouds_rejected},
                     {"last_cloud_error", stats.last_cloud_error}};
     if (p.isSet("json")) {
-        std::printf("%s\n", out.dump(2).c_str());
+        std::printf("%s\n", jsonOutput(out).c_str());
     } else {
         const auto num = [](double v, int decimals) { return QString::number(v, 'f', decimals); };
         std::printf("%s\n", link.name().c_str());

@@ -46,7 +46,7 @@ int runInfo(const QStringList& args) {
                          {"model_calls", store->modelCalls().size()},
                          {"integrity", integrity}};
         if (p.isSet("json")) {
-            std::printf("%s\n", j.dump(2).c_str());
+            std::printf("%s\n", jsonOutput(j).c_str());
         } else {
             const auto q = [](const std::string& v) { return QString::fromStdString(v); };
             std::printf("%s\n", qPrintable(tr("Inspection %1\n  site: %2\n  source: %3 (%4)\n  frames: %5, assessed %6, "

@@ -227,7 +227,7 @@ int runMission(const QStringList& args) {
                                  {"model_calls", outcome->stats.model_calls},
                                  {"findings", outcome->report_id ? store->findings(*outcome->report_id).size() : 0}};
         if (json) {
-            std::printf("%s\n", j_out.dump(2).c_str());
+            std::printf("%s\n", jsonOutput(j_out).c_str());
         } else {
             std::printf("\n%s %s\n", qPrintable(tr("Inspection stored in")), store->dir().c_str());
             std::printf("  %s: %d (%d unsafe, %d safe by ground truth)\n", qPrintable(tr("frames")), sum.frames,

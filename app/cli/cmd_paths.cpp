@@ -20,7 +20,7 @@ int runPaths(const QStringList& args) {
                            {"inspections_dir", app::defaultInspectionsDir().toStdString()},
                            {"settings_file", app::settingsFile().toStdString()}};
     if (p.isSet("json")) {
-        std::printf("%s\n", j.dump(2).c_str());
+        std::printf("%s\n", jsonOutput(j).c_str());
     } else {
         const auto q = [&j](const char* key) { return QString::fromStdString(j[key].get<std::string>()); };
         std::printf("%s\n", qPrintable(tr("Program data (scenes, prompts, regulations): %1\nInspections: %2\nSettings: %3")

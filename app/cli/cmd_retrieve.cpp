@@ -60,7 +60,7 @@ int runRetrieve(const QStringList& args) {
             if (p.isSet("json")) {
                 nlohmann::json j{{"citation", cite}, {"clauses", nlohmann::json::array()}};
                 for (const Clause* c : found) j["clauses"].push_back(clauseJson(*c));
-                std::printf("%s\n", j.dump(2).c_str());
+                std::printf("%s\n", jsonOutput(j).c_str());
             } else {
                 for (const Clause* c : found) std::printf("%s\n\n", c->displayText().c_str());
             }
@@ -77,7 +77,7 @@ int runRetrieve(const QStringList& args) {
                 c["score"] = h.score;
                 j["results"].push_back(std::move(c));
             }
-            std::printf("%s\n", j.dump(2).c_str());
+            std::printf("%s\n", jsonOutput(j).c_str());
         } else {
             if (hits.empty()) std::printf("%s\n", qPrintable(tr("No clause shares a word with this description.")));
             int rank = 0;

@@ -108,7 +108,10 @@ void InspectionStore::updateFinding(const FindingRecord& f, const std::string& w
         log("locked", old->locked ? "1" : "0", f.locked ? "1" : "0");
         log("flags", old->flags, f.flags);
         auto sortedFrames = [](std::vector<Id> v) { std::sort(v.begin(), v.end()); return nlohmann::json(v).dump(); };
-        auto sortedClauses = [](std::vector<std::string> v) { std::sort(v.begin(), v.end()); return nlohmann::json(v).dump(); };
+        auto sortedClauses = [](std::vector<std::string> v) {
+            std::sort(v.begin(), v.end());
+            return nlohmann::json(v).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        };
         log("frames", sortedFrames(old->frame_ids), sortedFrames(f.frame_ids));
         log("clauses", sortedClauses(old->clause_ids), sortedClauses(f.clause_ids));
         sql::Stmt up(db_, "UPDATE findings SET report_id = ?, status = ?, title = ?, text = ?, severity = ?, category = ?, "
@@ -127,7 +130,9 @@ void InspectionStore::deleteFinding(Id finding_id, const std::string& who) {
         // What the audit log (and the reports' edit history) shows of a deleted finding.
         nlohmann::json snapshot{{"title", old->title}, {"status", toString(old->status)}, {"text", old->text},
                                 {"frames", old->frame_ids}, {"clauses", old->clause_ids}};
-        logEdit({0, AuditEntity::Finding, finding_id, "deleted", snapshot.dump(), "", who, wallNow()});
+        // Someone else's store may hold text that is not UTF-8: dump() would throw on it.
+        logEdit({0, AuditEntity::Finding, finding_id, "deleted",
+                 snapshot.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "", who, wallNow()});
         sql::Stmt(db_, "DELETE FROM findings WHERE id = ?").bind(1, finding_id).run();
     });
 }

@@ -40,3 +40,23 @@ TEST(CliImport, a_folder_or_a_device_is_refused_with_what_to_give) {
     EXPECT_EQ(missing.rc, 1) << missing.out;
     EXPECT_TRUE(has(missing, "cannot read")) << missing.out;
 }
+
+// Text in someone else's store need not be UTF-8: `info --json` stopped with nlohmann's
+// type_error 316 (abort, rc 134). The bad bytes are now printed as U+FFFD.
+TEST(CliInfo, json_of_a_store_with_invalid_utf8_prints_replacement_characters) {
+    TempDir tmp;
+    const auto dir = tmp.path() / "insp";
+    {
+        auto info = sitewalk::core::test::sampleInfo();
+        info.site = "Obra \xFF\xFE caf\xC3";
+        info.robot = "Go2 \xC0\xAF";
+        sitewalk::core::InspectionStore::create(dir, info);
+    }
+    const ProgramRun json = cli("info '" + dir.string() + "' --json");
+    EXPECT_EQ(json.rc, 0) << json.out;
+    EXPECT_TRUE(has(json, "\"site\": \"Obra \xEF\xBF\xBD\xEF\xBF\xBD caf\xEF\xBF\xBD\"")) << json.out;
+    EXPECT_TRUE(has(json, "\"integrity\": \"ok\"")) << json.out;
+    const ProgramRun text = cli("info '" + dir.string() + "'");
+    EXPECT_EQ(text.rc, 0) << text.out;
+    EXPECT_TRUE(has(text, "site: Obra ")) << text.out;
+}

@@ -145,3 +145,25 @@ TEST(StoreBadInput, ReadOnlyFolderGivesClearErrorForWritingAndStillOpensForReadi
     EXPECT_EQ(WEXITSTATUS(status), 0) << "exit code names the failed check (see the child's code)";
     EXPECT_EQ(slurp(dir / "inspection.sqlite"), before);
 }
+
+// Someone else's store may hold text that is not UTF-8; deleting such a finding (its audit entry
+// is a JSON snapshot) threw nlohmann's type_error 316 and left the finding in place.
+TEST(StoreBadInput, AFindingWhoseTextIsNotUtf8CanBeEditedAndDeleted) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "i", test::sampleInfo());
+    s->upsertClause({"1926.501\xC3", "1926.501", "Duty to have fall protection", ""});
+    s->upsertClause({"1926.502", "1926.502", "Fall protection systems", ""});
+    FindingRecord f;
+    f.title = "Borde \xFF abierto";
+    f.clause_ids = {"1926.501\xC3"};
+    const Id id = s->addFinding(f);
+    auto edited = *s->finding(id);
+    edited.clause_ids = {"1926.502"};
+    ASSERT_NO_THROW(s->updateFinding(edited, "ana"));
+    ASSERT_NO_THROW(s->deleteFinding(id, "ana"));
+    EXPECT_FALSE(s->finding(id).has_value());
+    bool logged = false;
+    for (const auto& e : s->auditLog())
+        if (e.field == "deleted") logged = e.old_value.find("Borde \xEF\xBF\xBD abierto") != std::string::npos;
+    EXPECT_TRUE(logged);
+}
