@@ -9,7 +9,40 @@
 
 namespace sitewalk::core::review {
 
-std::string htmlEscape(std::string_view text) {
+namespace {
+constexpr std::string_view kReplacement = "\xEF\xBF\xBD";  // U+FFFD
+
+// The length of the control character at text[i] that no export passes on, 0 when there is
+// none: C0 controls other than tab, LF and CR, DEL, C1 controls (U+0080-U+009F; a terminal
+// takes U+009B for an escape), and the bidi embeddings, overrides and isolates (U+202A-U+202E,
+// U+2066-U+2069), which show the text after them in another order than it is written.
+std::size_t controlAt(std::string_view text, std::size_t i) {
+    const auto b = [&](std::size_t k) { return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0; };
+    const unsigned char c = b(0);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return 1;
+    if (c == 0xC2 && b(1) >= 0x80 && b(1) <= 0x9F) return 2;
+    if (c == 0xE2 && b(1) == 0x80 && b(2) >= 0xAA && b(2) <= 0xAE) return 3;
+    if (c == 0xE2 && b(1) == 0x81 && b(2) >= 0xA6 && b(2) <= 0xA9) return 3;
+    return 0;
+}
+}  // namespace
+
+std::string withoutControls(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size();) {
+        if (const std::size_t n = controlAt(text, i)) {
+            out += kReplacement;
+            i += n;
+        } else {
+            out += text[i++];
+        }
+    }
+    return out;
+}
+
+std::string htmlEscape(std::string_view raw) {
+    const std::string text = withoutControls(raw);
     std::string out;
     out.reserve(text.size() + text.size() / 8);
     for (char c : text) {
@@ -25,7 +58,9 @@ std::string htmlEscape(std::string_view text) {
     return out;
 }
 
-std::string csvField(std::string_view text) {
+std::string csvField(std::string_view raw) {
+    const std::string cleaned = withoutControls(raw);
+    const std::string_view text = cleaned;
     // A spreadsheet runs a cell that starts with = + - @, a tab or a CR as a formula (a finding's
     // text is the model's or someone else's): such a cell starts with ' and is kept as text.
     const bool formula = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos;
@@ -39,7 +74,8 @@ std::string csvField(std::string_view text) {
     return out;
 }
 
-std::string markdownEscape(std::string_view text) {
+std::string markdownEscape(std::string_view raw) {
+    const std::string text = withoutControls(raw);
     std::string out;
     out.reserve(text.size());
     for (char c : text) {

@@ -11,6 +11,11 @@
 
 namespace sitewalk::core::review {
 
+// `text` with U+FFFD for each control character that could hide or reorder what a reader
+// sees: C0 controls but tab, LF and CR, DEL, C1 controls, and the bidi embeddings, overrides
+// and isolates (U+202A-U+202E, U+2066-U+2069; "invoice\u202Efdp.exe" shows as "invoiceexe.pdf").
+// The three escapes below apply it first.
+std::string withoutControls(std::string_view text);
 // Escapes & < > " ' so model or user text always shows as text.
 std::string htmlEscape(std::string_view text);
 // One CSV field per RFC 4180: quoted when it holds a comma, quote, CR or LF; a field a

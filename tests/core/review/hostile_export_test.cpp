@@ -128,3 +128,20 @@ TEST(HostileExport, a_pdf_of_a_finding_with_a_3_mb_word_is_written_in_seconds) {
     EXPECT_LT(secondsSince(t0), 10.0);
     EXPECT_NE(pdfStrings(pdf).find(std::string(50, 'W')), std::string::npos);
 }
+
+TEST(HostileExport, bidi_overrides_and_control_characters_never_reach_a_report) {
+    TempDir dir("controls");
+    auto s = makeSample(dir.path());
+    auto snap = loadSnapshot(*s.store);
+    const std::string rlo = "\xE2\x80\xAE";
+    snap.findings.at(0).title = "Ladder " + rlo + "txt.exe\x1b]0;owned\x07";
+    snap.findings.at(0).corrective_action = "Call \xE2\x81\xA6+1 555\xE2\x81\xA9 \xC2\x9B" "2J";
+    snap.info.site = "Site\x08\x08\x08\x08Other site";
+    for (const auto& [name, text] : {std::pair{"html", exportHtml(snap)}, std::pair{"md", exportMarkdown(snap)},
+                                     std::pair{"csv", exportCsv(snap)}}) {
+        for (const std::string& bad : {rlo, std::string("\x1b"), std::string("\x07"), std::string("\x08"),
+                                       std::string("\xE2\x81\xA6"), std::string("\xC2\x9B")})
+            EXPECT_EQ(text.find(bad), std::string::npos) << name;
+        EXPECT_NE(text.find("Ladder \xEF\xBF\xBDtxt.exe"), std::string::npos) << name;
+    }
+}

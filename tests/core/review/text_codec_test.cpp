@@ -72,3 +72,23 @@ TEST(FixedNumber, ignores_locale_and_never_prints_minus_zero) {
     EXPECT_EQ(offsetText(12.04), "12.0 s");
     EXPECT_EQ(offsetText(62.5), "1:02.5");
 }
+
+// U+202E and control characters passed raw into the HTML, Markdown and CSV exports (issue 21).
+TEST(ControlCharacters, bidi_overrides_and_controls_become_replacement_characters) {
+    const std::string rlo = "\xE2\x80\xAE", fffd = "\xEF\xBF\xBD";
+    EXPECT_EQ(withoutControls("invoice" + rlo + "fdp.exe"), "invoice" + fffd + "fdp.exe");
+    EXPECT_EQ(withoutControls("a\x1b[2Jb\x07" "c\x7F"), "a" + fffd + "[2Jb" + fffd + "c" + fffd);
+    EXPECT_EQ(withoutControls(std::string("x\0y", 3)), "x" + fffd + "y");
+    EXPECT_EQ(withoutControls("\xC2\x9B" "31m"), fffd + "31m");                                 // C1 CSI
+    EXPECT_EQ(withoutControls("\xE2\x81\xA6" "ab\xE2\x81\xA9"), fffd + "ab" + fffd);            // isolates
+    EXPECT_EQ(withoutControls("\xE2\x80\xAA\xE2\x80\xAB\xE2\x80\xAC\xE2\x80\xAD"), fffd + fffd + fffd + fffd);
+    // What readers need stays: tab and line ends, accents, right-to-left letters, marks, dashes.
+    const std::string kept = "caf\xC3\xA9\t\xD7\xA9\xD7\x9C\xD7\x95\xD7\x9D \xE2\x80\x8F \xE2\x80\x94 \xC2\xA0x\r\n";
+    EXPECT_EQ(withoutControls(kept), kept);
+
+    EXPECT_EQ(htmlEscape("a" + rlo + "<b>"), "a" + fffd + "&lt;b&gt;");
+    EXPECT_EQ(markdownEscape("a" + rlo + "*b\x1b"), "a" + fffd + "\\*b" + fffd);
+    EXPECT_EQ(csvField("a" + rlo + "b"), "a" + fffd + "b");
+    EXPECT_EQ(csvField(rlo + "=1+1"), fffd + "=1+1");
+    EXPECT_EQ(csvField("two\nlines\x1b"), "\"two\nlines" + fffd + "\"");
+}
