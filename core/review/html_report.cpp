@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <set>
 
+#include "core/review/jpeg_info.hpp"
 #include "core/review/map_plan.hpp"
 #include "core/review/report_exporters.hpp"
 #include "core/review/text_codec.hpp"
@@ -181,7 +182,10 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
             for (const auto* t : v.frames) {
                 h += "<figure>";
                 const auto bytes = s.readImage(t->frame);
-                if (!bytes.empty())
+                const auto info = readJpegInfo(bytes);
+                if (info && tooLargeToEmbed(*info))  // a browser would decode what the header claims
+                    h += "<p class=\"muted\">Image too large to show: " + pixelSize(*info) + ".</p>";
+                else if (!bytes.empty())
                     h += "<img alt=\"Frame " + std::to_string(t->frame.index) + "\" src=\"data:image/jpeg;base64," +
                          base64Encode(bytes) + "\">";
                 h += "<figcaption>Frame " + std::to_string(t->frame.index) + ", t = " +

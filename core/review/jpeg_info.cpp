@@ -32,6 +32,7 @@ std::optional<JpegInfo> readJpegInfo(std::span<const std::uint8_t> b) {
             info.width = (seg[3] << 8) | seg[4];
             info.components = seg[5];
             if (info.width <= 0 || info.height <= 0) return std::nullopt;
+            if (info.bits != 8) return std::nullopt;  // /DCTDecode in a PDF is 8 bits per component
             if (info.components != 1 && info.components != 3 && info.components != 4)
                 return std::nullopt;
             return info;
@@ -44,6 +45,15 @@ std::optional<JpegInfo> readJpegInfo(std::span<const std::uint8_t> b) {
         i += 2 + len;
     }
     return std::nullopt;
+}
+
+bool tooLargeToEmbed(const JpegInfo& info) {
+    return info.width > kMaxEmbeddedSide || info.height > kMaxEmbeddedSide ||
+           static_cast<long long>(info.width) * info.height > kMaxEmbeddedPixels;
+}
+
+std::string pixelSize(const JpegInfo& info) {
+    return std::to_string(info.width) + " x " + std::to_string(info.height) + " pixels";
 }
 
 }  // namespace sitewalk::core::review

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 
 namespace sitewalk::core::review {
 
@@ -17,5 +18,13 @@ struct JpegInfo {
 // Scans the markers up to the first start-of-frame. nullopt when `bytes` is not a JPEG
 // a PDF reader can decode (e.g. arithmetic coding, truncated file, not a JPEG).
 std::optional<JpegInfo> readJpegInfo(std::span<const std::uint8_t> bytes);
+
+// The largest image the exports embed. An 8K video frame (7680 x 4320) fits; a header that
+// claims 65535 x 65535 (4.3 gigapixels, some 13 GB for a reader to decode) does not.
+inline constexpr int kMaxEmbeddedSide = 8192;
+inline constexpr long long kMaxEmbeddedPixels = 40'000'000;
+bool tooLargeToEmbed(const JpegInfo& info);
+// "65535 x 65535 pixels", for the note that says why an image is not shown.
+std::string pixelSize(const JpegInfo& info);
 
 }  // namespace sitewalk::core::review

@@ -21,13 +21,19 @@ struct Images {
         auto it = handles.find(f.id);
         if (it != handles.end()) return it->second;
         const auto bytes = snapshot.readImage(f);
-        const auto info = readJpegInfo(bytes);
+        auto info = readJpegInfo(bytes);
+        // A reader would decode what the header claims, whatever the file holds.
+        if (info && tooLargeToEmbed(*info)) {
+            too_large[f.id] = pixelSize(*info);
+            info.reset();
+        }
         const int h = info ? writer.addJpeg(bytes, *info) : -1;
         if (info) sizes[h] = {info->width, info->height};
         handles.emplace(f.id, h);
         return h;
     }
     std::map<int, std::pair<int, int>> sizes;
+    std::map<Id, std::string> too_large;  // frame id -> its claimed size, for the note
 };
 
 // The plan of the walk in `box`: grid, trajectory, start, and the findings' markers.
@@ -194,7 +200,12 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
                 w.setFillColor(0.9, 0.9, 0.9);
                 w.rect(x, top - th, tw, th, true, false);
                 w.setFillColor(0.4, 0.4, 0.4);
-                w.text(x + 8, top - th / 2, PdfFont::Helvetica, 7.5, "image unavailable");
+                if (const auto big = images.too_large.find(t->frame.id); big != images.too_large.end()) {
+                    w.text(x + 8, top - th / 2 + 5, PdfFont::Helvetica, 7.5, "image too large to show:");
+                    w.text(x + 8, top - th / 2 - 5, PdfFont::Helvetica, 7.5, big->second);
+                } else {
+                    w.text(x + 8, top - th / 2, PdfFont::Helvetica, 7.5, "image unavailable");
+                }
             }
             w.setFillColor(0, 0, 0);
             w.text(x, top - th - 9, PdfFont::Helvetica, 7,
@@ -251,7 +262,7 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
 std::string exportPdf(const InspectionSnapshot& s, const ProgressFn& progress) {
     PdfWriter w;
     PdfLayout L(w, "Safety inspection - " + s.info.site + " - " + isoDate(s.info.started_at));
-    Images images{w, s, {}, {}};
+    Images images{w, s, {}, {}, {}};
     const auto views = findingViews(s);
     std::vector<FrameRecord> frames;
     for (const auto& t : s.frames) frames.push_back(t.frame);

@@ -3,13 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <regex>
 
 #include "core/review/helvetica_metrics.hpp"
+#include "core/review/jpeg_info.hpp"
 #include "core/review/map_plan.hpp"
 #include "core/review/report_exporters.hpp"
+#include "core/review/text_codec.hpp"
 #include "review_fixture.hpp"
 
 using namespace sitewalk::core;
@@ -144,4 +147,56 @@ TEST(HostileExport, bidi_overrides_and_control_characters_never_reach_a_report) 
             EXPECT_EQ(text.find(bad), std::string::npos) << name;
         EXPECT_NE(text.find("Ladder \xEF\xBF\xBDtxt.exe"), std::string::npos) << name;
     }
+}
+
+// A JPEG whose header claims 65535 x 65535 was embedded as it was: 4.3 gigapixels for the
+// PDF reader (or the browser) to decode.
+TEST(HostileExport, a_jpeg_claiming_a_huge_size_is_not_embedded_and_the_report_says_so) {
+    TempDir dir("huge-jpeg");
+    auto s = makeSample(dir.path());
+    auto snap = loadSnapshot(*s.store);
+    auto bytes = makeJpeg(32, 24, 1);
+    bool patched = false;
+    for (std::size_t i = 2; i + 9 < bytes.size() && !patched; ++i) {
+        if (bytes[i] == 0xFF && bytes[i + 1] == 0xC0) {  // SOF0: length, bits, height, width
+            bytes[i + 5] = bytes[i + 6] = bytes[i + 7] = bytes[i + 8] = 0xFF;
+            patched = true;
+        }
+    }
+    ASSERT_TRUE(patched);
+    const auto info = readJpegInfo(bytes);
+    ASSERT_TRUE(info);
+    ASSERT_EQ(info->width, 65535);
+    const auto& frame = snap.frames.at(1).frame;  // the first finding's first frame
+    {
+        std::FILE* f = std::fopen((snap.dir / frame.image_path).c_str(), "wb");
+        ASSERT_TRUE(f);
+        std::fwrite(bytes.data(), 1, bytes.size(), f);
+        std::fclose(f);
+    }
+    const auto pdf = exportPdf(snap);
+    EXPECT_EQ(pdf.find("/Width 65535"), std::string::npos);
+    EXPECT_NE(pdf.find("/Width 160 /Height 120"), std::string::npos) << "the other frames are embedded";
+    EXPECT_NE(pdfStrings(pdf).find("image too large to show: 65535 x 65535 pixels"), std::string::npos);
+    const auto html = exportHtml(snap);
+    EXPECT_NE(html.find("Image too large to show: 65535 x 65535 pixels."), std::string::npos);
+    EXPECT_EQ(html.find(base64Encode(bytes)), std::string::npos);
+    EXPECT_NE(html.find("src=\"data:image/jpeg;base64,/9j/"), std::string::npos);
+}
+
+TEST(HostileExport, frames_up_to_8k_video_are_embedded) {
+    EXPECT_FALSE(tooLargeToEmbed({7680, 4320, 3, 8, false}));
+    EXPECT_FALSE(tooLargeToEmbed({1920, 1080, 3, 8, false}));
+    EXPECT_TRUE(tooLargeToEmbed({8193, 10, 3, 8, false}));
+    EXPECT_TRUE(tooLargeToEmbed({7000, 7000, 3, 8, false}));
+    EXPECT_TRUE(tooLargeToEmbed({65535, 65535, 3, 8, false}));
+    // A 12-bit JPEG is no /DCTDecode image either (PDF readers decode 8 bits per component).
+    auto bytes = makeJpeg(32, 24, 1);
+    ASSERT_TRUE(readJpegInfo(bytes));
+    for (std::size_t i = 2; i + 4 < bytes.size(); ++i)
+        if (bytes[i] == 0xFF && bytes[i + 1] == 0xC0) {
+            bytes[i + 4] = 12;
+            break;
+        }
+    EXPECT_FALSE(readJpegInfo(bytes));
 }
