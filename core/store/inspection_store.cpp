@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <random>
 
 #include "core/store/inside_folder.hpp"
@@ -46,6 +48,8 @@ sqlite3* openDatabase(const fs::path& file, int flags, const std::string& what) 
     return db;
 }
 
+bool writableDir(const fs::path& dir) { return ::access(dir.c_str(), W_OK) == 0; }
+
 void configureWritable(sqlite3* db) {
     sql::Stmt wal(db, "PRAGMA journal_mode=WAL");
     wal.step();
@@ -54,19 +58,92 @@ void configureWritable(sqlite3* db) {
     sql::exec(db, "PRAGMA foreign_keys=ON");
 }
 
+// The inspection's uuid as `uri` shows it; nullopt when it holds no inspection record.
+std::optional<std::string> uuidIn(const std::string& uri) {
+    sqlite3* db = nullptr;
+    std::optional<std::string> uuid;
+    if (sqlite3_open_v2(uri.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) == SQLITE_OK) {
+        sqlite3_stmt* q = nullptr;
+        if (sqlite3_prepare_v2(db, "SELECT uuid FROM inspection WHERE id = 1", -1, &q, nullptr) == SQLITE_OK &&
+            sqlite3_step(q) == SQLITE_ROW)
+            uuid = reinterpret_cast<const char*>(sqlite3_column_text(q, 0));
+        sqlite3_finalize(q);
+    }
+    sqlite3_close(db);
+    return uuid;
+}
+
+// SQLite applies whatever inspection.sqlite-wal holds to inspection.sqlite, and nothing ties the
+// two together: another inspection's WAL put beside this database would replace it, and be
+// written into it for good at the next checkpoint. Every commit is checkpointed, so a WAL that
+// belongs here changes no inspection record; one that makes the folder read as another
+// inspection is refused before any connection that could checkpoint it is opened.
+void refuseForeignWal(const fs::path& dir, const fs::path& file) {
+    std::error_code ec;
+    const fs::path wal = file.string() + "-wal";
+    const auto wal_size = fs::file_size(wal, ec);
+    if (ec || wal_size == 0 || !writableDir(dir)) return;  // a read-only folder's WAL is not read (immutable)
+    const auto own = uuidIn("file:" + file.string() + "?immutable=1");  // the database file alone
+    if (!own) return;  // nothing to compare with (e.g. an inspection killed before its first checkpoint)
+    const auto seen = uuidIn("file:" + file.string() + "?mode=ro");     // with the WAL applied
+    if (seen && *seen != *own)
+        throw StoreError(K::Corrupt, wal.string() + " belongs to another inspection (" + *seen + "), not to the one in " +
+                                         file.string() + " (" + *own + "). Move " + wal.filename().string() + " and " +
+                                         InspectionStore::kDatabaseName + "-shm out of the folder, then open it again. Nothing was changed.");
+}
+
+// What to say of a database without SiteWalk's application id.
+std::string notOursMessage(sqlite3* db, const fs::path& file) {
+    bool empty = false;
+    try {
+        sql::Stmt q(db, "SELECT COUNT(*) FROM sqlite_master");
+        empty = q.step() && q.i64(0) == 0;
+    } catch (const StoreError&) {
+    }
+    if (empty)
+        return file.string() + " holds no inspection yet: what was saved is in " + file.filename().string() +
+               "-wal, which is missing. If the folder was copied while SiteWalk was writing to it, copy it again "
+               "with every " + file.filename().string() + "* file. Nothing was changed.";
+    return file.string() + " is a database of another program, not a SiteWalk inspection. Nothing was changed.";
+}
+
 int pragmaInt(sqlite3* db, const char* pragma) {
     sql::Stmt q(db, std::string("PRAGMA ") + pragma);
     return q.step() ? static_cast<int>(q.i64(0)) : 0;
 }
-
-bool writableDir(const fs::path& dir) { return ::access(dir.c_str(), W_OK) == 0; }
 
 }  // namespace
 
 InspectionStore::InspectionStore(fs::path dir, sqlite3* db, Mode mode)
     : dir_(std::move(dir)), db_(db), mode_(mode) {}
 
-InspectionStore::~InspectionStore() { sqlite3_close_v2(db_); }
+// The WAL is copied into inspection.sqlite (a passive checkpoint, which never waits for a
+// reader) after a commit once a second has passed since the last copy, and when the store is
+// closed: inspection.sqlite alone then holds all but the last second of what was committed, so
+// a copy of the folder without inspection.sqlite-wal loses at most that. SQLite's own default
+// waits for 1000 pages (4 MB), which a whole walk often stays below. Not after every commit: each
+// checkpoint syncs the disk twice, which made the store's tests three times slower.
+int InspectionStore::checkpointAfterCommit(void* self, sqlite3* db, const char* name, int pages) {
+    auto& last = static_cast<InspectionStore*>(self)->last_checkpoint_;
+    const auto now = std::chrono::steady_clock::now();
+    if (pages > 0 && now - last >= std::chrono::seconds(1)) {
+        sqlite3_wal_checkpoint_v2(db, name, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+        last = now;
+    }
+    return SQLITE_OK;
+}
+
+void InspectionStore::checkpoint() {
+    sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+    last_checkpoint_ = std::chrono::steady_clock::now();
+}
+
+InspectionStore::~InspectionStore() {
+    // Closing the last connection also checkpoints and removes the WAL; with other connections
+    // still open the WAL stays, so what it holds is copied into the database file now.
+    if (mode_ == Mode::ReadWrite) checkpoint();
+    sqlite3_close_v2(db_);
+}
 
 bool InspectionStore::isInspection(const fs::path& dir) {
     std::error_code ec;
@@ -95,6 +172,7 @@ std::unique_ptr<InspectionStore> InspectionStore::create(const fs::path& dir, In
                                "creating the inspection");
     std::unique_ptr<InspectionStore> store(new InspectionStore(dir, db, Mode::ReadWrite));
     configureWritable(db);
+    sqlite3_wal_hook(db, checkpointAfterCommit, store.get());
     schema::migrate(db, schema::latestVersion());
     if (info.uuid.empty()) info.uuid = newUuid();
     if (info.started_at.ns == 0) info.started_at = wallNow();
@@ -104,6 +182,8 @@ std::unique_ptr<InspectionStore> InspectionStore::create(const fs::path& dir, In
     ins.bind(6, info.inspector).bind(7, info.started_at.ns);
     if (info.ended_at) ins.bind(8, info.ended_at->ns); else ins.bindNull(8);
     ins.bind(9, info.settings_json).run();
+    // From its first moment the database file says what it is (application id, schema, uuid).
+    store->checkpoint();
     return store;
 }
 
@@ -120,6 +200,7 @@ std::unique_ptr<InspectionStore> InspectionStore::open(const fs::path& dir, Mode
         throw StoreError(K::ReadOnly, "The inspection in " + dir.string() + " is read-only. Open it read-only "
                                       "to look at it, or copy the folder somewhere writable to continue it.");
 
+    refuseForeignWal(dir, file);
     sqlite3* db = nullptr;
     if (mode == Mode::ReadWrite) {
         db = openDatabase(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX, "opening the inspection");
@@ -138,9 +219,7 @@ std::unique_ptr<InspectionStore> InspectionStore::open(const fs::path& dir, Mode
         throw StoreError(K::NotAnInspection, file.string() + " is not a SiteWalk inspection database (it is not "
                                                              "SQLite or is damaged). Nothing was changed.");
     }
-    if (app_id != schema::kApplicationId)
-        throw StoreError(K::NotAnInspection, file.string() + " is a database of another program, not a SiteWalk "
-                                                             "inspection. Nothing was changed.");
+    if (app_id != schema::kApplicationId) throw StoreError(K::NotAnInspection, notOursMessage(db, file));
     if (version > schema::latestVersion())
         throw StoreError(K::NewerSchema, "This inspection was written by a newer SiteWalk (schema " +
                                              std::to_string(version) + "; this version reads up to " +
@@ -154,6 +233,7 @@ std::unique_ptr<InspectionStore> InspectionStore::open(const fs::path& dir, Mode
         return store;
     }
     configureWritable(db);
+    sqlite3_wal_hook(db, checkpointAfterCommit, store.get());
     if (version < schema::latestVersion()) {
         // Keep a copy of the old database beside the new one before upgrading it.
         const fs::path backup = dir / (std::string(kDatabaseName) + ".v" + std::to_string(version) + ".bak");

@@ -4,6 +4,7 @@
 //
 // Threads: an InspectionStore is used by one thread at a time. Other threads open their
 // own InspectionStore on the same folder (WAL lets readers run beside the writer).
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -145,11 +146,15 @@ private:
     void begin();
     void commit();
     void rollback();
+    // Copies the WAL into inspection.sqlite (see checkpointAfterCommit in the .cpp).
+    void checkpoint();
+    static int checkpointAfterCommit(void* self, sqlite3* db, const char* name, int pages);
 
     std::filesystem::path dir_;
     sqlite3* db_ = nullptr;
     Mode mode_;
     int tx_depth_ = 0;
+    std::chrono::steady_clock::time_point last_checkpoint_;
 };
 
 }  // namespace sitewalk::core
