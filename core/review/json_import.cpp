@@ -1,5 +1,8 @@
 #include "core/review/json_import.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -121,24 +124,53 @@ std::unique_ptr<InspectionStore> importJson(const std::string& json_text, const 
     if (root.is_discarded() || !root.is_object()) fail("it is not valid JSON");
     const InspectionInfo info = readable([&] { return header(root); });
 
+    // All or nothing: the inspection is built in a folder beside `dir` and renamed to it when
+    // complete. Built in place, a killed import left a valid-looking inspection with part of
+    // the file (or none of it) that a new import would not replace.
     namespace fs = std::filesystem;
-    const bool existed = fs::exists(dir);
-    auto store = InspectionStore::create(dir, info);
+    using K = StoreError::Kind;
+    std::error_code ec;
+    fs::path target = fs::absolute(dir, ec).lexically_normal();
+    if (target.filename().empty()) target = target.parent_path();  // "out/" is "out"
+    const fs::path parent = target.parent_path();
+    const fs::path staging = parent / ("." + target.filename().string() + ".importing");
+    const bool existed = fs::exists(target, ec);
+    if (existed && !fs::is_directory(target, ec))
+        throw StoreError(K::Invalid, dir.string() + " is a file, not a folder. Choose a new folder for the inspection.");
+    if (existed && !fs::is_empty(target, ec))
+        throw StoreError(K::Invalid, dir.string() + " is not empty. Choose a new or empty folder: "
+                                                    "SiteWalk never writes into a folder that holds other files.");
+    fs::create_directories(parent, ec);
+    if (::access(parent.c_str(), W_OK) != 0)
+        throw StoreError(K::ReadOnly, "Cannot import into " + dir.string() + ": the inspection is built beside it, in " +
+                                          parent.string() + ", and renamed when complete, but that folder cannot be "
+                                          "written to. Choose a folder inside one you can write to.");
+    if (existed) {
+        struct stat in{}, beside{};
+        if (::stat(target.c_str(), &in) == 0 && ::stat(parent.c_str(), &beside) == 0 && in.st_dev != beside.st_dev)
+            throw StoreError(K::Invalid, dir.string() + " is the top of a drive. Import into a new folder on it "
+                                                        "(for example " + (target / "inspection").string() + ").");
+    }
+    // What a killed import left: the name is SiteWalk's own, so it is removed.
+    fs::remove_all(staging, ec);
+
+    std::unique_ptr<InspectionStore> store;
     try {
+        store = InspectionStore::create(staging, info);
         store->transaction([&] {
             readable([&] { restore(*store, root, progress); });
         });
+        store.reset();  // closed: everything is in inspection.sqlite, no WAL to carry along
+        fs::rename(staging, target, ec);  // over an empty folder too
+        if (ec)
+            throw StoreError(K::Io, "Could not rename the imported inspection " + staging.string() + " to " +
+                                        target.string() + ": " + ec.message());
     } catch (...) {
         store.reset();
-        std::error_code ec;
-        if (existed) {
-            for (const auto& entry : fs::directory_iterator(dir, ec)) fs::remove_all(entry.path(), ec);
-        } else {
-            fs::remove_all(dir, ec);
-        }
+        fs::remove_all(staging, ec);
         throw;
     }
-    return store;
+    return InspectionStore::open(target);
 }
 
 }  // namespace sitewalk::core::review

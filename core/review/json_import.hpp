@@ -17,7 +17,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// `dir` must be absent or empty. On any error nothing is left behind in it.
+// `dir` must be absent or empty. The inspection is built in a hidden folder beside it
+// (".<name>.importing") and renamed to `dir` when complete: on any error, or if the process is
+// killed, `dir` is left as it was (a leftover hidden folder is removed by the next import).
 std::unique_ptr<InspectionStore> importJson(const std::string& json_text,
                                             const std::filesystem::path& dir,
                                             const ProgressFn& progress = {});

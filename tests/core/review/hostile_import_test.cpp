@@ -1,6 +1,9 @@
 // Imports of a file that came from someone else (issue 21): refused in words, never a crash,
 // and nothing left behind in the folder it was to go to.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -107,4 +110,40 @@ TEST(HostileImport, a_number_past_what_its_field_holds_is_refused_naming_the_rec
     auto j = good;
     j["findings"][0]["severity"] = 3.0;
     EXPECT_EQ(importError(j.dump(), b.path()), "");
+}
+
+// An import killed half-way left a valid-looking inspection with part of the file (or none of
+// it) in the folder, and the next import refused the folder as not empty.
+TEST(HostileImport, a_killed_import_leaves_the_folder_as_it_was_and_the_next_one_completes) {
+    TempDir a("kill-src"), parent("kill-dst");
+    auto s = makeSample(a.path());
+    const std::string text = exportOf(*s.store);
+    for (const bool existed : {false, true}) {
+        const auto target = parent.path() / (existed ? "empty-folder" : "new-folder");
+        if (existed) std::filesystem::create_directories(target);
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            try {
+                importJson(text, target, [](int done, int) {
+                    if (done == 3) ::raise(SIGKILL);  // half-way through the frames
+                    return true;
+                });
+            } catch (...) {
+            }
+            ::_exit(0);
+        }
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ASSERT_TRUE(WIFSIGNALED(status));
+        if (existed) EXPECT_TRUE(std::filesystem::is_empty(target));
+        else EXPECT_FALSE(std::filesystem::exists(target));
+        EXPECT_FALSE(InspectionStore::isInspection(target));
+
+        auto imported = importJson(text, target);
+        EXPECT_EQ(imported->frameCount(), 6);
+        EXPECT_EQ(imported->integrityCheck(), "ok");
+        EXPECT_TRUE(exportOf(*imported) == text);
+        EXPECT_FALSE(std::filesystem::exists(parent.path() / ("." + target.filename().string() + ".importing")));
+    }
 }
