@@ -1,5 +1,8 @@
 #include "core/review/json_import.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -52,7 +55,7 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
     }
 
     for (const auto& jf : frames) {
-        const int index = intField(jf, "index");
+        const int index = intField(jf, "index", "a frame");
         const FrameRow frame{ids.frame_id.at(index), index};
         std::optional<Id> caption_id, retrieval_id, rule_set_id;
         if (has(jf, "caption")) caption_id = store.addCaption(captionFromJson(jf["caption"], frame, ids));
@@ -89,7 +92,7 @@ void restore(InspectionStore& store, const Json& root, const ProgressFn& progres
 // The document's identification and its inspection record.
 InspectionInfo header(const Json& root) {
     if (textField(root, "schema") != kJsonSchemaName) fail("\"schema\" is not \"sitewalk.inspection\"");
-    const int version = intField(root, "schema_version");
+    const int version = intField(root, "schema_version", "the file");
     if (version > kJsonSchemaVersion)
         throw ImportError("This export was written by a newer SiteWalk (schema version " + std::to_string(version) +
                           "). Update SiteWalk to import it.");
@@ -112,28 +115,62 @@ auto readable(F&& read) {
 
 std::unique_ptr<InspectionStore> importJson(const std::string& json_text, const std::filesystem::path& dir,
                                             const ProgressFn& progress) {
+    // Refused before parsing: the parser itself copes, but copying or dumping such a document
+    // (the settings are kept as text) would overflow the stack.
+    if (nestsDeeperThan(json_text, kMaxJsonDepth))
+        fail("it nests lists or objects more than " + std::to_string(kMaxJsonDepth) +
+             " levels deep, and a SiteWalk export nests fewer than 10");
     const Json root = Json::parse(json_text, nullptr, false);
     if (root.is_discarded() || !root.is_object()) fail("it is not valid JSON");
     const InspectionInfo info = readable([&] { return header(root); });
 
+    // All or nothing: the inspection is built in a folder beside `dir` and renamed to it when
+    // complete. Built in place, a killed import left a valid-looking inspection with part of
+    // the file (or none of it) that a new import would not replace.
     namespace fs = std::filesystem;
-    const bool existed = fs::exists(dir);
-    auto store = InspectionStore::create(dir, info);
+    using K = StoreError::Kind;
+    std::error_code ec;
+    fs::path target = fs::absolute(dir, ec).lexically_normal();
+    if (target.filename().empty()) target = target.parent_path();  // "out/" is "out"
+    const fs::path parent = target.parent_path();
+    const fs::path staging = parent / ("." + target.filename().string() + ".importing");
+    const bool existed = fs::exists(target, ec);
+    if (existed && !fs::is_directory(target, ec))
+        throw StoreError(K::Invalid, dir.string() + " is a file, not a folder. Choose a new folder for the inspection.");
+    if (existed && !fs::is_empty(target, ec))
+        throw StoreError(K::Invalid, dir.string() + " is not empty. Choose a new or empty folder: "
+                                                    "SiteWalk never writes into a folder that holds other files.");
+    fs::create_directories(parent, ec);
+    if (::access(parent.c_str(), W_OK) != 0)
+        throw StoreError(K::ReadOnly, "Cannot import into " + dir.string() + ": the inspection is built beside it, in " +
+                                          parent.string() + ", and renamed when complete, but that folder cannot be "
+                                          "written to. Choose a folder inside one you can write to.");
+    if (existed) {
+        struct stat in{}, beside{};
+        if (::stat(target.c_str(), &in) == 0 && ::stat(parent.c_str(), &beside) == 0 && in.st_dev != beside.st_dev)
+            throw StoreError(K::Invalid, dir.string() + " is the top of a drive. Import into a new folder on it "
+                                                        "(for example " + (target / "inspection").string() + ").");
+    }
+    // What a killed import left: the name is SiteWalk's own, so it is removed.
+    fs::remove_all(staging, ec);
+
+    std::unique_ptr<InspectionStore> store;
     try {
+        store = InspectionStore::create(staging, info);
         store->transaction([&] {
             readable([&] { restore(*store, root, progress); });
         });
+        store.reset();  // closed: everything is in inspection.sqlite, no WAL to carry along
+        fs::rename(staging, target, ec);  // over an empty folder too
+        if (ec)
+            throw StoreError(K::Io, "Could not rename the imported inspection " + staging.string() + " to " +
+                                        target.string() + ": " + ec.message());
     } catch (...) {
         store.reset();
-        std::error_code ec;
-        if (existed) {
-            for (const auto& entry : fs::directory_iterator(dir, ec)) fs::remove_all(entry.path(), ec);
-        } else {
-            fs::remove_all(dir, ec);
-        }
+        fs::remove_all(staging, ec);
         throw;
     }
-    return store;
+    return InspectionStore::open(target);
 }
 
 }  // namespace sitewalk::core::review

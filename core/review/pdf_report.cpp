@@ -21,13 +21,19 @@ struct Images {
         auto it = handles.find(f.id);
         if (it != handles.end()) return it->second;
         const auto bytes = snapshot.readImage(f);
-        const auto info = readJpegInfo(bytes);
+        auto info = readJpegInfo(bytes);
+        // A reader would decode what the header claims, whatever the file holds.
+        if (info && tooLargeToEmbed(*info)) {
+            too_large[f.id] = pixelSize(*info);
+            info.reset();
+        }
         const int h = info ? writer.addJpeg(bytes, *info) : -1;
         if (info) sizes[h] = {info->width, info->height};
         handles.emplace(f.id, h);
         return h;
     }
     std::map<int, std::pair<int, int>> sizes;
+    std::map<Id, std::string> too_large;  // frame id -> its claimed size, for the note
 };
 
 // The plan of the walk in `box`: grid, trajectory, start, and the findings' markers.
@@ -47,11 +53,11 @@ void drawMap(PdfWriter& w, const MapPlan& plan, const PlanBox& box, const std::v
     const double step = plan.gridStep();
     w.setStrokeColor(0.88, 0.88, 0.88);
     w.setLineWidth(0.3);
-    for (double x = std::ceil(plan.minCorner().x / step) * step; x <= plan.maxCorner().x; x += step) {
+    for (double x : plan.gridLines(true)) {
         const auto a = plan.toBox({x, plan.minCorner().y}, inner), b = plan.toBox({x, plan.maxCorner().y}, inner);
         w.line(a.x, a.y, b.x, b.y);
     }
-    for (double y = std::ceil(plan.minCorner().y / step) * step; y <= plan.maxCorner().y; y += step) {
+    for (double y : plan.gridLines(false)) {
         const auto a = plan.toBox({plan.minCorner().x, y}, inner), b = plan.toBox({plan.maxCorner().x, y}, inner);
         w.line(a.x, a.y, b.x, b.y);
     }
@@ -157,7 +163,8 @@ void summary(PdfLayout& L, const InspectionSnapshot& s, const std::vector<Findin
     drawMap(L.writer(), plan, {PdfLayout::kLeft, L.y() - h, PdfLayout::kWidth, h, false}, views, 0);
     L.setY(L.y() - h - 4);
     L.paragraph("Blue: the robot's path from the green start. Red: where each finding was first seen, "
-                "numbered as in section 3. Positions are the robot's pose in the map frame when the frame was taken.",
+                "numbered as in section 3. Positions are the robot's pose in the map frame when the frame was taken." +
+                    (plan.leftOff() ? " " + plan.leftOffNote() : std::string()),
                 PdfFont::Helvetica, 8);
 }
 
@@ -193,7 +200,12 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
                 w.setFillColor(0.9, 0.9, 0.9);
                 w.rect(x, top - th, tw, th, true, false);
                 w.setFillColor(0.4, 0.4, 0.4);
-                w.text(x + 8, top - th / 2, PdfFont::Helvetica, 7.5, "image unavailable");
+                if (const auto big = images.too_large.find(t->frame.id); big != images.too_large.end()) {
+                    w.text(x + 8, top - th / 2 + 5, PdfFont::Helvetica, 7.5, "image too large to show:");
+                    w.text(x + 8, top - th / 2 - 5, PdfFont::Helvetica, 7.5, big->second);
+                } else {
+                    w.text(x + 8, top - th / 2, PdfFont::Helvetica, 7.5, "image unavailable");
+                }
             }
             w.setFillColor(0, 0, 0);
             w.text(x, top - th - 9, PdfFont::Helvetica, 7,
@@ -250,7 +262,7 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
 std::string exportPdf(const InspectionSnapshot& s, const ProgressFn& progress) {
     PdfWriter w;
     PdfLayout L(w, "Safety inspection - " + s.info.site + " - " + isoDate(s.info.started_at));
-    Images images{w, s, {}, {}};
+    Images images{w, s, {}, {}, {}};
     const auto views = findingViews(s);
     std::vector<FrameRecord> frames;
     for (const auto& t : s.frames) frames.push_back(t.frame);

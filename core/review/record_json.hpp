@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/store/records.hpp"
@@ -26,10 +27,20 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// How deep lists and objects may nest in a document SiteWalk reads. Its exports nest fewer
+// than 10 levels; nlohmann copies, compares and dumps recursively, so 100 000 levels (a few
+// hundred kB of "[") overflow the stack.
+inline constexpr int kMaxJsonDepth = 64;
+// True when `text` nests [ and { deeper than `limit` (ignoring those inside strings). A scan
+// of the text before it is parsed; it does not check that the text is valid JSON.
+bool nestsDeeperThan(std::string_view text, int limit);
+
 // The reading rules every mapping follows: a missing or null field reads as empty ("", 0,
 // no items); a field of the wrong type is a JsonRecordError.
 std::string textField(const Json& j, const char* key);
-int intField(const Json& j, const char* key, int fallback = 0);
+// A whole number that fits an int (a larger one is an error, not cut down to one); `where`
+// names the record for the message.
+int intField(const Json& j, const char* key, const std::string& where, int fallback = 0);
 const Json& listField(const Json& j, const char* key);
 
 // Row id -> the file's number for it; null when the record is not in the file.
@@ -51,10 +62,11 @@ struct JsonIds {
     std::map<int, Id> finding_id; // by number
     std::optional<Id> report_id;
 
-    // A frame index (null: none); an index the file does not hold is an error.
-    std::optional<Id> frame(const Json& ref) const;
+    // A frame index (null: none); an index the file does not hold is an error naming `where`,
+    // the record that refers to it.
+    std::optional<Id> frame(const Json& ref, const std::string& where) const;
     // j[key] as a model call ref (absent or null: none); a ref the file does not hold is an error.
-    std::optional<Id> call(const Json& j, const char* key) const;
+    std::optional<Id> call(const Json& j, const char* key, const std::string& where) const;
 };
 
 // ---- the camera the frames were taken with (in the inspection's settings, key "camera") ----
