@@ -1,3 +1,3 @@
-add_library(sitewalk_ai_eval STATIC confusion_matrix.cpp labels_csv.cpp inspection_eval.cpp pose_agreement.cpp)
-target_link_libraries(sitewalk_ai_eval PUBLIC sitewalk_core_store sitewalk_core_types)
+add_library(sitewalk_ai_eval STATIC confusion_matrix.cpp labels_csv.cpp inspection_eval.cpp finding_matching.cpp pose_agreement.cpp)
+target_link_libraries(sitewalk_ai_eval PUBLIC sitewalk_core_store sitewalk_core_types PRIVATE nlohmann_json::nlohmann_json)
 sitewalk_target_options(sitewalk_ai_eval)
