@@ -70,8 +70,8 @@ sin ventana. Todo se ejecuta en este equipo.</translation>
         <translation>Mostrar las cláusulas de la normativa que recupera una descripción de peligro</translation>
     </message>
     <message>
-        <source>Score frame verdicts: confusion matrix, recall, precision, F1</source>
-        <translation>Puntuar los veredictos de los fotogramas: matriz de confusión, exhaustividad, precisión, F1</translation>
+        <source>Score verdicts, hazards and findings against the truth, beside the paper&apos;s figures</source>
+        <translation>Puntuar veredictos, peligros y hallazgos frente a la verdad, junto a las cifras del artículo</translation>
     </message>
     <message>
         <source>Analyse a video with the four AI stages on local Ollama</source>
@@ -238,8 +238,8 @@ Ajustes: %3</translation>
         <translation>Ninguna cláusula comparte una palabra con esta descripción.</translation>
     </message>
     <message>
-        <source>Score inspections&apos; frame verdicts against ground truth: confusion matrix, accuracy, precision, recall and F1, per scenario and overall.</source>
-        <translation>Puntuar los veredictos de los fotogramas frente a la verdad de referencia: matriz de confusión, exactitud, precisión, exhaustividad y F1, por escenario y en total.</translation>
+        <source>Score inspections against the truth: frame verdicts (confusion matrix, accuracy, precision, recall and F1), hazard categories, hazards, and findings against hazards, per scenario and overall, beside the paper&apos;s figures.</source>
+        <translation>Puntuar inspecciones frente a la verdad: veredictos de los fotogramas (matriz de confusión, exactitud, precisión, exhaustividad y F1), categorías de peligro, peligros y hallazgos frente a peligros, por escenario y en total, junto a las cifras del artículo.</translation>
     </message>
     <message>
         <source>One or more inspection folders.</source>
@@ -260,6 +260,62 @@ Ajustes: %3</translation>
     <message>
         <source>sitewalk-cli eval: cannot open %1: %2</source>
         <translation>sitewalk-cli eval: no se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>no scene file of scene %1 was found</source>
+        <translation>no se encontró el archivo de la escena %1</translation>
+    </message>
+    <message>
+        <source>Warning: %1: %2 of %3 frames with ground truth were not scored (%4 skipped by the frame selection as near-duplicates, %5 never assessed, %6 failed); the paper&apos;s protocol scores every frame. To score every frame at 1 frame per second, run %7 and evaluate that folder.</source>
+        <translation>Aviso: %1: %2 de %3 fotogramas con verdad de referencia no se puntuaron (%4 omitidos por la selección de fotogramas por casi duplicados, %5 nunca evaluados, %6 fallidos); el protocolo del artículo puntúa todos los fotogramas. Para puntuarlos todos a 1 fotograma por segundo, ejecute %7 y evalúe esa carpeta.</translation>
+    </message>
+    <message>
+        <source>Note: %1 was recorded at %2 frames per second; the paper&apos;s protocol is 1 (sitewalk-cli mission --fps 1).</source>
+        <translation>Nota: %1 se grabó a %2 fotogramas por segundo; el protocolo del artículo es 1 (sitewalk-cli mission --fps 1).</translation>
+    </message>
+    <message>
+        <source>Note: %1: the category of hazard(s) %2 is not known (%3); they count as found by a verdict or finding of any category and are left out of the per-category figures.</source>
+        <translation>Nota: %1: no se conoce la categoría de los peligros %2 (%3); cuentan como encontrados por un veredicto o hallazgo de cualquier categoría y quedan fuera de las cifras por categoría.</translation>
+    </message>
+    <message>
+        <source>the scene does not list them</source>
+        <translation>la escena no los incluye</translation>
+    </message>
+    <message>
+        <source>Frames: each frame&apos;s verdict against the truth, unsafe the positive class (the paper&apos;s equations 1-4)</source>
+        <translation>Fotogramas: el veredicto de cada fotograma frente a la verdad, «inseguro» la clase positiva (ecuaciones 1-4 del artículo)</translation>
+    </message>
+    <message>
+        <source>Hazards and findings: hazards in view that a frame detects and that a finding reports; findings that are a real hazard; median distance from a finding&apos;s place to its hazard (m); mean overlap of B3&apos;s boxes with the true ones</source>
+        <translation>Peligros y hallazgos: peligros a la vista que un fotograma detecta y que un hallazgo recoge; hallazgos que son un peligro real; distancia mediana del lugar de un hallazgo a su peligro (m); solapamiento medio de los recuadros de B3 con los reales</translation>
+    </message>
+    <message>
+        <source>Per hazard category (frames: the category in view against verdicts unsafe in that category)</source>
+        <translation>Por categoría de peligro (fotogramas: la categoría a la vista frente a los veredictos inseguros en esa categoría)</translation>
+    </message>
+    <message>
+        <source>Per hazard (frame_recall: frames showing it, scored, that detect it)</source>
+        <translation>Por peligro (frame_recall: fotogramas que lo muestran, puntuados, que lo detectan)</translation>
+    </message>
+    <message>
+        <source>Frame recall beside the paper&apos;s (the paper&apos;s figures are quoted from it, not measured here)</source>
+        <translation>Exhaustividad por fotograma junto a la del artículo (las cifras del artículo se citan de él, no se miden aquí)</translation>
+    </message>
+    <message>
+        <source>ours</source>
+        <translation>nuestra</translation>
+    </message>
+    <message>
+        <source>paper</source>
+        <translation>artículo</translation>
+    </message>
+    <message>
+        <source>paper, GPT-4o</source>
+        <translation>artículo, GPT-4o</translation>
+    </message>
+    <message>
+        <source>%1: never in view, so not scored: %2</source>
+        <translation>%1: nunca a la vista, sin puntuar: %2</translation>
     </message>
     <message>
         <source>No frame could be scored: no frame has a verdict yet. Run the AI analysis first (sitewalk-cli analyze, or mission without --no-ai).</source>

@@ -11,7 +11,7 @@ std::span<const Command> commands() {
         {"export", QT_TRANSLATE_NOOP("sitewalk::cli", "Export an inspection: pdf, html, md, csv or json"), runExport},
         {"import", QT_TRANSLATE_NOOP("sitewalk::cli", "Restore an inspection from its JSON export"), runImport},
         {"retrieve", QT_TRANSLATE_NOOP("sitewalk::cli", "Show the regulation clauses a hazard description retrieves"), runRetrieve},
-        {"eval", QT_TRANSLATE_NOOP("sitewalk::cli", "Score frame verdicts: confusion matrix, recall, precision, F1"), runEval},
+        {"eval", QT_TRANSLATE_NOOP("sitewalk::cli", "Score verdicts, hazards and findings against the truth, beside the paper's figures"), runEval},
         {"analyze", QT_TRANSLATE_NOOP("sitewalk::cli", "Analyse a video with the four AI stages on local Ollama"), runAnalyze},
         {"mission", QT_TRANSLATE_NOOP("sitewalk::cli", "Run an inspection walk on the simulator and store its frames"), runMission},
         {"go2", QT_TRANSLATE_NOOP("sitewalk::cli", "Connect to a Unitree Go2 over DDS: state, LiDAR, camera, one command"), runGo2},

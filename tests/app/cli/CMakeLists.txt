@@ -23,3 +23,12 @@ target_include_directories(sitewalk_cli_store_tests PRIVATE ${OpenCV_INCLUDE_DIR
 target_compile_definitions(sitewalk_cli_store_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
                            SITEWALK_FAKE_OLLAMA="$<TARGET_FILE:fake-ollama>" SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sitewalk_cli_store_tests sitewalk-cli fake-ollama)
+
+# `sitewalk-cli eval` on inspections built by hand: every figure by its JSON name, warnings.
+sitewalk_add_gtest(sitewalk_cli_eval_tests
+  SOURCES cli_eval_test.cpp
+  LIBS sitewalk_core_store Qt6::Core nlohmann_json::nlohmann_json
+  TIMEOUT 120)
+target_compile_definitions(sitewalk_cli_eval_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
+                           SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sitewalk_cli_eval_tests sitewalk-cli)
