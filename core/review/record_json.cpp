@@ -138,7 +138,7 @@ std::optional<HazardPlace> placeFromJson(const Json& j, const std::string& where
     out.bearing = Eigen::Vector3d(dir[0], dir[1], dir[2]);
     if (out.bearing.norm() < 1e-9) fail(where + " has a place with no bearing");
     out.bearing.normalize();
-    out.uncertainty_m = num<double>(p, "uncertainty_m");
+    out.uncertainty_m = num<double>(p, "uncertainty_m", where);
     if (!std::isfinite(out.uncertainty_m) || out.uncertainty_m < 0) fail(where + " has a place with a wrong uncertainty");
     return out;
 }

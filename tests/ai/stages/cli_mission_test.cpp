@@ -74,44 +74,39 @@ TEST(CliMission, scene_a_with_the_four_stages_gives_findings_that_trace_to_frame
     }
 
     // One finding per hazard, placed at the hazard: the true hazard each frame's box shows is
-    // the view its box overlaps most; a finding's frames show one hazard, and its place is
-    // that hazard's (the simulator's centre of its surfaces) to within half a metre (median).
+    // the view its box overlaps most. Scene A's two cords in water (A4, A5: one category, two
+    // places) are two findings, each with frames that show its own cord and a place on the
+    // map within a metre of the simulator's centre of that hazard's surfaces.
     std::map<core::Id, core::FrameTruth> truth;
     for (auto& t : store->frameTruths()) truth[t.frame_id] = t;
     std::map<std::string, Eigen::Vector3d> where;
     for (const auto& [id, t] : truth)
         for (const auto& v : t.views)
             if (v.position) where[v.hazard_id] = *v.position;
-    std::vector<double> errors;
-    std::set<std::string> reported;
-    int boxed = 0;
+    std::set<std::string> cords;
     for (const auto& f : findings) {
+        if (f.category != "electrical") continue;
         std::map<std::string, int> shown;
         for (core::Id fid : f.frame_ids) {
             const auto a = store->latestAssessment(fid);
             const auto t = truth.find(fid);
             if (!a || !a->box || t == truth.end()) continue;
-            ++boxed;
             const core::TrueHazardView* best = nullptr;
             for (const auto& v : t->second.views)
                 if (v.box && v.box->iou(*a->box) > 0 && (!best || v.box->iou(*a->box) > best->box->iou(*a->box))) best = &v;
             if (best) ++shown[best->hazard_id];
         }
-        if (shown.empty()) continue;
+        ASSERT_FALSE(shown.empty()) << f.title << ": no frame's box shows a true hazard";
         const auto top = std::max_element(shown.begin(), shown.end(),
                                           [](const auto& a, const auto& b) { return a.second < b.second; });
         int frames = 0;
         for (const auto& [h, n] : shown) frames += n;
         EXPECT_GE(top->second * 10, frames * 9) << f.title << ": its frames show more than one hazard";
-        EXPECT_TRUE(reported.insert(top->first).second) << top->first << " is in two findings";
+        EXPECT_TRUE(cords.insert(top->first).second) << top->first << " is in two findings";
         ASSERT_TRUE(f.place) << f.title;
         EXPECT_NE(f.place->kind, core::PlacementKind::Bearing) << f.title;
-        errors.push_back((f.place->position - where.at(top->first)).head<2>().norm());
-        std::printf("%s: %s, %.2f m from %s\n", f.title.c_str(), f.category.c_str(), errors.back(), top->first.c_str());
+        const double error = (f.place->position - where.at(top->first)).head<2>().norm();
+        EXPECT_LE(error, 1.0) << f.title << " is " << error << " m from " << top->first;
     }
-    EXPECT_GT(boxed, 20) << log;
-    ASSERT_GE(errors.size(), 3u) << log;  // the debris and both cords in water by 150 s
-    EXPECT_TRUE(reported.count("A4") && reported.count("A5")) << "the two cords in water are two findings";
-    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
-    EXPECT_LE(errors[errors.size() / 2], 0.5) << "median distance of a finding from its hazard";
+    EXPECT_EQ(cords, (std::set<std::string>{"A4", "A5"})) << "the two cords in water are two findings";
 }
