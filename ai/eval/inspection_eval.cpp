@@ -281,7 +281,10 @@ ScenarioScore scoreRun(const std::string& scenario, const std::vector<FrameOutco
         s.hazards_detected.add(detected[i]);
         if (hazards[i].category) s.categories[*hazards[i].category].hazards_detected.add(detected[i]);
     }
-    if (!findings) return s;
+    // Without the simulator's truth (a video scored from a labels file) no finding can be
+    // checked: no finding figure rather than a precision of 0.
+    const bool hazard_truth = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return o.has_hazard_truth; });
+    if (!findings || !hazard_truth) return s;
 
     // Findings against hazards, one to one.
     const auto matches = matchFindings(*findings, hazards);

@@ -43,7 +43,7 @@ SceneCatalogue loadCatalogue(const core::InspectionInfo& info) {
         if (settings.is_object() && settings.contains("scene_file") && settings["scene_file"].is_string()) {
             const std::filesystem::path file = settings["scene_file"].get<std::string>();
             std::error_code ec;
-            if (!file.empty() && std::filesystem::is_regular_file(file, ec)) {
+            if (file.extension() == ".json" && std::filesystem::is_regular_file(file, ec)) {
                 scene = robot::sim::loadScene(file);
                 if (scene->id != info.source) scene.reset();  // the file was changed since
             }
@@ -116,7 +116,7 @@ nlohmann::json scoreJson(const ScenarioScore& s) {
 
 nlohmann::json categoryJson(const CategoryScore& c) {
     const auto& m = c.matrix;
-    return {{"frames_in_view", m.tp + m.fn},
+    return {{"frames_scored_in_view", m.tp + m.fn},
             {"confusion", confusionJson(m)},
             {"frame_recall", orNull(frameRecall(m))},
             {"frame_precision", orNull(framePrecision(m))},
@@ -203,7 +203,7 @@ void printCategories(const ScenarioScore& s) {
     for (const auto& [c, score] : s.categories) {
         if (score.empty()) continue;
         const auto& m = score.matrix;
-        std::printf("%-12s %-12s %7d %4d %4d %4d %12s %15s %13s %14s %17s %16s %7s\n", s.scenario.c_str(),
+        std::printf("%-12s %-12s %14d %4d %4d %4d %12s %15s %13s %14s %17s %16s %7s\n", s.scenario.c_str(),
                     core::toString(c), m.tp + m.fn, m.tp, m.fp, m.fn, cell(frameRecall(m), 12).c_str(),
                     cell(framePrecision(m), 15).c_str(), cell(score.hazards_detected.value(), 13).c_str(),
                     cell(score.hazards_found.value(), 14).c_str(), cell(score.findings_real.value(), 17).c_str(),
@@ -281,7 +281,7 @@ void printText(const ai::eval::EvalReport& report, const SceneHazards& scene_haz
 
     std::printf("\n%s\n", qPrintable(tr("Per hazard category (frames: the category in view against verdicts "
                                         "unsafe in that category)")));
-    std::printf("%-12s %-12s %7s %4s %4s %4s %12s %15s %13s %14s %17s %16s %7s\n", "scenario", "category", "in_view",
+    std::printf("%-12s %-12s %14s %4s %4s %4s %12s %15s %13s %14s %17s %16s %7s\n", "scenario", "category", "scored_in_view",
                 "TP", "FP", "FN", "frame_recall", "frame_precision", "hazard_recall", "finding_recall",
                 "finding_precision", "position_error_m", "box_iou");
     for (const auto& s : report.scenarios) printCategories(s);

@@ -256,6 +256,18 @@ TEST(HazardEval, a_finding_that_merges_two_hazards_finds_one_of_them) {
     EXPECT_EQ(apart.findings_real.value(), 1.0);
 }
 
+TEST(HazardEval, a_second_finding_of_the_same_hazard_is_not_a_real_hazard_again) {
+    const Eigen::Vector3d a4{4.0, 1.0, 0.0};
+    const std::vector<Shot> shots{{{{"A4", std::nullopt, a4}}, "unsafe", kElectrical},
+                                  {{{"A4", std::nullopt, a4}}, "unsafe", kElectrical}};
+    const auto s = scoreWalk(freshDir("twice"), shots,
+                             {{"electrical", {0}, placedAt(4.0, 1.5, 0.0)}, {"electrical", {1}, placedAt(4.0, 1.1, 0.0)}});
+    EXPECT_EQ(s.hazards_found.value(), 1.0);
+    EXPECT_EQ(s.findings_real.value(), 0.5);
+    ASSERT_EQ(s.position_error_m.values.size(), 1u);
+    EXPECT_NEAR(s.position_error_m.values.front(), 0.1, 1e-9);  // the nearer one is the match
+}
+
 TEST(HazardEval, findings_of_the_wrong_category_or_frames_are_not_real_hazards) {
     const std::vector<Shot> shots{{{{"A4"}}, "unsafe", kElectrical}, {{}, "unsafe", kPpe}};
     const auto s = scoreWalk(freshDir("wrong"), shots,
@@ -265,6 +277,36 @@ TEST(HazardEval, findings_of_the_wrong_category_or_frames_are_not_real_hazards) 
     EXPECT_EQ(s.findings_real.of, 4);
     EXPECT_EQ(s.categories.at(kPpe).findings_real.value(), 0.0);
     EXPECT_EQ(s.categories.at(kElectrical).findings_real.value(), 1.0);
+}
+
+TEST(HazardEval, findings_of_an_inspection_without_the_simulators_truth_are_not_scored) {
+    const fs::path dir = freshDir("video");
+    core::InspectionInfo info;
+    info.source_kind = core::SourceKind::Video;
+    info.source = "/videos/site.mp4";
+    auto store = core::InspectionStore::create(dir, info);
+    core::FrameRecord f;
+    f.index = 0;
+    const std::vector<std::uint8_t> jpeg{0xFF, 0xD8, 0xFF, 0xD9};
+    const core::Id id = store->addFrame(f, jpeg, "jpg");
+    core::FindingRecord finding;
+    finding.title = "Cord in water";
+    finding.category = "electrical";
+    finding.frame_ids = {id};
+    store->addFinding(finding);
+    EvalOptions opt;
+    opt.labels = parseLabelsCsv("frame,label\n0,unsafe\n");
+    const auto inspection = collectInspection(*store, opt);
+    EXPECT_FALSE(inspection.simulated);
+    ASSERT_EQ(inspection.findings.size(), 1u);
+    const auto s = scoreInspection(inspection, {});
+    EXPECT_EQ(s.findings_real.of, 0);
+    EXPECT_FALSE(s.findings_real.value().has_value());
+    EXPECT_FALSE(s.hazards_found.value().has_value());
+    EXPECT_EQ(s.fps, std::vector<double>{});
+    EXPECT_EQ(s.runs_without_fps, 1);
+    store.reset();
+    fs::remove_all(dir);
 }
 
 TEST(HazardEval, a_placed_finding_30_cm_off_has_a_position_error_of_0_3_m) {

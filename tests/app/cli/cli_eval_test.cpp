@@ -129,7 +129,7 @@ TEST(CliEval, json_names_every_figure_per_scene_category_and_hazard) {
 
     // A4 and A5 are electrical in resources/scenes/A.json.
     const auto& el = a["categories"]["electrical"];
-    EXPECT_EQ(el["frames_in_view"], 2);
+    EXPECT_EQ(el["frames_scored_in_view"], 2);
     EXPECT_EQ(el["frame_recall"], 1.0);
     EXPECT_EQ(el["hazard_recall"], 0.5);
     EXPECT_EQ(el["finding_recall"], 0.5);
