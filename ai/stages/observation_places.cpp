@@ -72,8 +72,8 @@ PlacementSummary placeObservations(core::InspectionStore& store) {
                 out.used_map = map != nullptr;
             }
             const core::Pose3& pose = *f->second.pose;
-            const bool bottom = core::slam::placedByBottomEdge(a.category.value_or(core::HazardCategory::Other));
-            const auto placement = core::slam::placeOnMap(*camera, pose, *a.box, bottom, map.get(),
+            const auto by = core::slam::placeByFor(a.category.value_or(core::HazardCategory::Other));
+            const auto placement = core::slam::placeOnMap(*camera, pose, *a.box, by, map.get(),
                                                           pose.translation().z() + floor_below_base);
             if (placement.place.kind == core::PlacementKind::Bearing) ++out.bearing_only;
             else ++out.placed;

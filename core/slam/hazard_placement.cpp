@@ -6,25 +6,36 @@
 
 namespace sitewalk::core::slam {
 
-bool placedByBottomEdge(HazardCategory category) {
-    return category == HazardCategory::Falls || category == HazardCategory::Ppe;
+PlaceBy placeByFor(HazardCategory category) {
+    switch (category) {
+        case HazardCategory::Falls:
+        case HazardCategory::Ppe: return PlaceBy::BottomEdge;
+        case HazardCategory::StruckBy: return PlaceBy::Centre;
+        case HazardCategory::Housekeeping:
+        case HazardCategory::Electrical:
+        case HazardCategory::Other: return PlaceBy::Footprint;
+    }
+    return PlaceBy::Centre;
 }
 
-MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, const ImageBox& box, bool on_floor,
-                        const octomap::OcTree* map, double floor_z, double max_range_m) {
-    const Pose3 map_T_camera = map_T_base * camera.base_T_camera;
-    const Eigen::Vector2d at = on_floor ? box.bottomCentre() : box.centre();
-    MapPlacement out;
-    HazardPlace& place = out.place;
-    place.position = map_T_camera.translation();
-    place.bearing = (map_T_camera.linear() * camera.ray(at)).normalized();
-    const Eigen::Vector3d o = place.position;
-    const Eigen::Vector3d d = place.bearing;
+namespace {
 
+// Where one ray from the camera through a normalised image point ends: range < 0 when it
+// meets neither the map nor the floor within range.
+struct RayEnd {
+    PlacementKind kind = PlacementKind::Bearing;
+    Eigen::Vector3d bearing;
     double range = -1;
-    double voxel = 0.05;
+};
+
+RayEnd cast(const CameraModel& camera, const Pose3& map_T_camera, const Eigen::Vector2d& at,
+            const octomap::OcTree* map, double floor_z, double max_range_m) {
+    RayEnd out;
+    const Eigen::Vector3d o = map_T_camera.translation();
+    out.bearing = (map_T_camera.linear() * camera.ray(at)).normalized();
+    const Eigen::Vector3d& d = out.bearing;
     if (map) {
-        voxel = map->getResolution();
+        const double voxel = map->getResolution();
         octomap::point3d end;
         const bool hit = map->castRay(octomap::point3d(float(o.x()), float(o.y()), float(o.z())),
                                       octomap::point3d(float(d.x()), float(d.y()), float(d.z())), end,
@@ -32,27 +43,63 @@ MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, cons
         if (hit) {
             // The voxel's centre, brought back onto the ray: where the ray enters the obstacle.
             const Eigen::Vector3d c(end.x(), end.y(), end.z());
-            range = std::max(0.0, (c - o).dot(d) - voxel / 2);
-            place.kind = PlacementKind::Map;
+            out.range = std::max(0.0, (c - o).dot(d) - voxel / 2);
+            out.kind = PlacementKind::Map;
         }
     }
     if (d.z() < -1e-6) {
         const double t_floor = (floor_z - o.z()) / d.z();
-        if (t_floor > 0 && t_floor <= max_range_m && (range < 0 || t_floor < range)) {
-            range = t_floor;
-            place.kind = PlacementKind::Floor;
+        if (t_floor > 0 && t_floor <= max_range_m && (out.range < 0 || t_floor < out.range)) {
+            out.range = t_floor;
+            out.kind = PlacementKind::Floor;
         }
     }
-    if (range < 0) {
+    if (out.range < 0) out.kind = PlacementKind::Bearing;
+    return out;
+}
+
+}  // namespace
+
+MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, const ImageBox& box, PlaceBy by,
+                        const octomap::OcTree* map, double floor_z, double max_range_m) {
+    const Pose3 map_T_camera = map_T_base * camera.base_T_camera;
+    const Eigen::Vector3d o = map_T_camera.translation();
+    const double voxel = map ? map->getResolution() : 0.05;
+    const Eigen::Vector2d middle = by == PlaceBy::BottomEdge ? box.bottomCentre() : box.centre();
+    RayEnd main = cast(camera, map_T_camera, middle, map, floor_z, max_range_m);
+    MapPlacement out;
+    HazardPlace& place = out.place;
+    place.position = o;
+    place.bearing = main.bearing;
+
+    if (by == PlaceBy::Footprint) {
+        const RayEnd near = cast(camera, map_T_camera, box.bottomCentre(), map, floor_z, max_range_m);
+        const RayEnd far = cast(camera, map_T_camera, {box.centre().x(), box.y0}, map, floor_z, max_range_m);
+        if (near.range >= 0 && far.range >= 0) {
+            const Eigen::Vector3d a = o + near.range * near.bearing, b = o + far.range * far.bearing;
+            place.position = (a + b) / 2;
+            place.kind = near.kind == PlacementKind::Map || far.kind == PlacementKind::Map ? PlacementKind::Map
+                                                                                            : PlacementKind::Floor;
+            out.range_m = (place.position - o).norm();
+            place.bearing = (place.position - o).normalized();
+            // Half its depth on the floor or half its width at that range, whichever is larger.
+            const double half_width = out.range_m * std::tan(0.5 * box.width() * camera.hfov_deg * M_PI / 180.0);
+            place.uncertainty_m = std::max(0.5 * (b - a).norm(), half_width) + voxel;
+            return out;
+        }
+        // The top edge meets nothing (the thing reaches above the horizon): its centre ray.
+    }
+    if (main.range < 0) {
         place.kind = PlacementKind::Bearing;
         return out;
     }
-    out.range_m = range;
-    place.position = o + range * d;
+    place.kind = main.kind;
+    out.range_m = main.range;
+    place.position = o + main.range * main.bearing;
     // Half the box's larger angular extent at that range: the hazard is somewhere in the box.
     const double half_angle_h = 0.5 * box.width() * camera.hfov_deg * M_PI / 180.0;
     const double half_angle_v = 0.5 * box.height() * camera.vfovDeg() * M_PI / 180.0;
-    place.uncertainty_m = range * std::tan(std::min(std::max(half_angle_h, half_angle_v), 1.2)) + voxel;
+    place.uncertainty_m = main.range * std::tan(std::min(std::max(half_angle_h, half_angle_v), 1.2)) + voxel;
     return out;
 }
 

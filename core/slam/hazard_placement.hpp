@@ -23,13 +23,19 @@ struct MapPlacement {
     double range_m = 0;
 };
 
-// Whether a hazard of this category is placed by its box's bottom edge (a thin thing standing
-// on the floor, where a ray through the box's centre would pass it: a ladder, a person) or by
-// its centre (material, a cord in a puddle, a raised load: the centre ray meets it).
-bool placedByBottomEdge(HazardCategory category);
+// Which ray of the box finds the hazard:
+// - BottomEdge: the middle of its bottom edge, for a thin thing standing on the floor that a
+//   ray through the centre would pass (a ladder, a person);
+// - Footprint: the middle of what it covers on the floor, between where its bottom and top
+//   edges meet the floor, for a flat thing lying there (a puddle, scattered debris, a pile);
+//   a ray through the box's centre would land short of it, as the far half of a flat thing
+//   looks smaller; when the top edge meets nothing, the centre ray;
+// - Centre: the ray through its centre, for a raised thing (a load on forks).
+enum class PlaceBy { Centre, BottomEdge, Footprint };
+PlaceBy placeByFor(HazardCategory category);
 
 // `map` may be null (no LiDAR map yet): only the floor plane then, or the bearing.
-MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, const ImageBox& box, bool on_floor,
+MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, const ImageBox& box, PlaceBy by,
                         const octomap::OcTree* map, double floor_z, double max_range_m = 15.0);
 
 }  // namespace sitewalk::core::slam

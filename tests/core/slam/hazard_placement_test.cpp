@@ -34,7 +34,7 @@ TEST(HazardPlacement, a_box_in_the_middle_lands_on_the_wall_it_shows) {
     Pose3 base = Pose3::Identity();
     base.translation() = Eigen::Vector3d(1.0, 0.5, 0.0);
     const ImageBox box{0.45, 0.4, 0.55, 0.6};
-    const MapPlacement p = slam::placeOnMap(level(), base, box, false, &tree, 0.0);
+    const MapPlacement p = slam::placeOnMap(level(), base, box, slam::PlaceBy::Centre, &tree, 0.0);
     EXPECT_EQ(p.place.kind, PlacementKind::Map);
     EXPECT_NEAR(p.place.position.x(), 5.0, 0.1);
     EXPECT_NEAR(p.place.position.y(), 0.5, 0.05);
@@ -51,7 +51,7 @@ TEST(HazardPlacement, the_robot_turned_places_the_hazard_where_it_looked) {
     const octomap::OcTree tree = wallAtFive();
     Pose3 base = Pose3::Identity();
     base.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // facing a little left
-    const MapPlacement p = slam::placeOnMap(level(), base, {0.45, 0.45, 0.55, 0.55}, false, &tree, 0.0);
+    const MapPlacement p = slam::placeOnMap(level(), base, {0.45, 0.45, 0.55, 0.55}, slam::PlaceBy::Centre, &tree, 0.0);
     ASSERT_EQ(p.place.kind, PlacementKind::Map);
     EXPECT_NEAR(p.place.position.x(), 5.0, 0.1);
     EXPECT_NEAR(std::atan2(p.place.position.y() - 0.3 * std::sin(0.3), p.place.position.x() - 0.3 * std::cos(0.3)), 0.3, 0.02);
@@ -62,13 +62,13 @@ TEST(HazardPlacement, a_floor_hazard_uses_the_bottom_edge_and_ends_on_the_floor)
     // Bottom edge at 0.8 of the image: below the horizon, so the ray meets the floor first.
     const ImageBox puddle{0.4, 0.6, 0.6, 0.8};
     const CameraModel cam = level();
-    const MapPlacement p = slam::placeOnMap(cam, Pose3::Identity(), puddle, true, &tree, 0.0);
+    const MapPlacement p = slam::placeOnMap(cam, Pose3::Identity(), puddle, slam::PlaceBy::BottomEdge, &tree, 0.0);
     ASSERT_EQ(p.place.kind, PlacementKind::Floor);
     EXPECT_NEAR(p.place.position.z(), 0.0, 1e-9);
     const double down = std::atan((0.8 - 0.5) * cam.height / cam.focal());
     EXPECT_NEAR(p.place.position.x(), 0.3 + 0.4 / std::tan(down), 1e-6);
     // Without a map the floor still places it.
-    const MapPlacement q = slam::placeOnMap(cam, Pose3::Identity(), puddle, true, nullptr, 0.0);
+    const MapPlacement q = slam::placeOnMap(cam, Pose3::Identity(), puddle, slam::PlaceBy::BottomEdge, nullptr, 0.0);
     EXPECT_EQ(q.place.kind, PlacementKind::Floor);
     EXPECT_NEAR(q.place.position.x(), p.place.position.x(), 1e-9);
 }
@@ -77,10 +77,39 @@ TEST(HazardPlacement, a_ray_into_nothing_keeps_only_its_bearing) {
     const octomap::OcTree tree = wallAtFive();
     Pose3 base = Pose3::Identity();
     base.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // facing away from the wall
-    const MapPlacement p = slam::placeOnMap(level(), base, {0.4, 0.1, 0.6, 0.3}, false, &tree, 0.0);  // above the horizon
+    const MapPlacement p = slam::placeOnMap(level(), base, {0.4, 0.1, 0.6, 0.3}, slam::PlaceBy::Centre, &tree, 0.0);  // above the horizon
     EXPECT_EQ(p.place.kind, PlacementKind::Bearing);
     EXPECT_EQ(p.range_m, 0.0);
     EXPECT_NEAR(p.place.bearing.x(), -std::cos(std::atan(0.3 * 720 / level().focal())), 0.01);
     EXPECT_GT(p.place.bearing.z(), 0);
     EXPECT_STREQ(toString(p.place.kind), "bearing");
+}
+
+// A flat thing on the floor (a puddle 2 to 4 m ahead): its box's centre ray lands short, at
+// the harmonic mean of the two distances; its footprint's middle is at 3 m, where it is.
+TEST(HazardPlacement, a_flat_hazard_is_placed_at_the_middle_of_its_footprint) {
+    const CameraModel cam = level();
+    auto rowOf = [&](double x) { return 0.5 + 0.4 / (x - 0.3) * cam.focal() / cam.height; };  // floor point x ahead
+    const ImageBox puddle{0.45, rowOf(4.0), 0.55, rowOf(2.0)};
+    const MapPlacement by_foot = slam::placeOnMap(cam, Pose3::Identity(), puddle, slam::PlaceBy::Footprint, nullptr, 0.0);
+    ASSERT_EQ(by_foot.place.kind, PlacementKind::Floor);
+    EXPECT_NEAR(by_foot.place.position.x(), 3.0, 1e-6);
+    EXPECT_NEAR(by_foot.place.position.z(), 0.0, 1e-9);
+    EXPECT_NEAR(by_foot.place.uncertainty_m, 1.0 + 0.05, 1e-6);  // half its 2 m depth, plus a voxel
+    const MapPlacement by_centre = slam::placeOnMap(cam, Pose3::Identity(), puddle, slam::PlaceBy::Centre, nullptr, 0.0);
+    EXPECT_LT(by_centre.place.position.x(), 2.9);
+    // A thing reaching above the horizon has no far edge on the floor: its centre ray.
+    const ImageBox tall{0.45, 0.3, 0.55, rowOf(2.0)};
+    const MapPlacement t = slam::placeOnMap(cam, Pose3::Identity(), tall, slam::PlaceBy::Footprint, nullptr, 0.0);
+    const MapPlacement c = slam::placeOnMap(cam, Pose3::Identity(), tall, slam::PlaceBy::Centre, nullptr, 0.0);
+    EXPECT_EQ(t.place.kind, c.place.kind);
+    EXPECT_NEAR(t.place.position.x(), c.place.position.x(), 1e-9);
+}
+
+TEST(HazardPlacement, each_category_says_which_ray_finds_it) {
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Falls), slam::PlaceBy::BottomEdge);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Ppe), slam::PlaceBy::BottomEdge);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::StruckBy), slam::PlaceBy::Centre);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Electrical), slam::PlaceBy::Footprint);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Housekeeping), slam::PlaceBy::Footprint);
 }
