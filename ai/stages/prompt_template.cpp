@@ -1,5 +1,6 @@
 #include "ai/stages/prompt_template.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -65,11 +66,18 @@ PromptTemplate PromptTemplate::parse(std::string_view text, const std::string& o
 
 std::string asData(std::string_view text) {
     std::string out(text);
-    // Break any tag that could end or start a data block inside the inserted text.
-    for (const std::string tag : {"</data", "<data"}) {
-        for (auto p = out.find(tag); p != std::string::npos; p = out.find(tag, p + 2)) out.insert(p + 1, " ");
+    // Break any tag that could end or start a data block inside the inserted text, in any
+    // case ("</DATA>", "<Data"): a space after the '<'.
+    std::string lower(out);
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::string fenced;
+    fenced.reserve(out.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        fenced += out[i];
+        if (out[i] == '<' && (lower.compare(i + 1, 4, "data") == 0 || lower.compare(i + 1, 5, "/data") == 0)) fenced += ' ';
     }
-    return out;
+    return fenced;
 }
 
 PromptLibrary PromptLibrary::load(const std::filesystem::path& dir) {

@@ -1,8 +1,9 @@
 #include "ai/stages/report_renderer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
-#include <regex>
+#include <optional>
 #include <sstream>
 
 namespace sitewalk::ai::stages {
@@ -75,30 +76,82 @@ std::string renderReport(const ReportContent& c) {
     return out.str();
 }
 
+namespace {
+
+// One reference in a summary: "frame 12", "Frames #3", or "1926.501(b)(1)". A scanner, not a
+// std::regex: a reply of 300,000 digits would overflow the regex engine's recursion.
+struct Reference {
+    std::size_t begin = 0, end = 0;
+    std::optional<std::string> frame_digits;  // set for a frame reference
+};
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isAlnum(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; }
+
+std::optional<Reference> referenceAt(const std::string& s, std::size_t i) {
+    if (i > 0 && isAlnum(s[i - 1])) return std::nullopt;  // starts a word
+    auto lower = [&](std::size_t k) { return static_cast<char>(std::tolower(static_cast<unsigned char>(s[k]))); };
+    if (s.compare(i, 5, "1926.") == 0 && i + 5 < s.size() && isDigit(s[i + 5])) {
+        std::size_t k = i + 5;
+        while (k < s.size() && isDigit(s[k])) ++k;
+        for (;;) {  // (a)(1)(ii) ...
+            std::size_t j = k;
+            if (j >= s.size() || s[j] != '(') break;
+            ++j;
+            const std::size_t start = j;
+            while (j < s.size() && (isDigit(s[j]) || (lower(j) >= 'a' && lower(j) <= 'z'))) ++j;
+            if (j == start || j >= s.size() || s[j] != ')') break;
+            k = j + 1;
+        }
+        return Reference{i, k, std::nullopt};
+    }
+    static const char word[] = "frame";
+    for (std::size_t k = 0; k < 5; ++k)
+        if (i + k >= s.size() || lower(i + k) != word[k]) return std::nullopt;
+    std::size_t k = i + 5;
+    if (k < s.size() && lower(k) == 's') ++k;
+    const std::size_t space = k;
+    while (k < s.size() && std::isspace(static_cast<unsigned char>(s[k]))) ++k;
+    if (k == space) return std::nullopt;
+    if (k < s.size() && s[k] == '#') ++k;
+    const std::size_t digits = k;
+    while (k < s.size() && isDigit(s[k])) ++k;
+    if (k == digits) return std::nullopt;
+    return Reference{i, k, s.substr(digits, k - digits)};
+}
+
+}  // namespace
+
 std::string checkSummaryReferences(const std::string& summary, const std::vector<core::Id>& known,
                                    const std::vector<std::string>& clauses, std::vector<std::string>* notes) {
     std::string out;
-    static const std::regex ref(R"((frames?\s+#?(\d+))|(\b1926\.\d+(?:\([a-z0-9]+\))*))", std::regex::icase);
     std::size_t last = 0;
-    for (auto it = std::sregex_iterator(summary.begin(), summary.end(), ref); it != std::sregex_iterator(); ++it) {
-        const auto& m = *it;
-        out.append(summary, last, static_cast<std::size_t>(m.position()) - last);
-        last = static_cast<std::size_t>(m.position() + m.length());
+    for (std::size_t i = 0; i < summary.size();) {
+        const auto ref = referenceAt(summary, i);
+        if (!ref) {
+            ++i;
+            continue;
+        }
+        out.append(summary, last, ref->begin - last);
+        const std::string text = summary.substr(ref->begin, ref->end - ref->begin);
         bool ok = true;
-        if (m[2].matched) {
-            const core::Id id = std::stoll(m[2].str());
-            ok = std::find(known.begin(), known.end(), id) != known.end();
+        if (ref->frame_digits) {
+            // More digits than a row id has is no frame of this inspection.
+            const std::string& d = *ref->frame_digits;
+            ok = d.size() <= 18 && std::find(known.begin(), known.end(), std::stoll(d)) != known.end();
         } else {
-            const std::string c = m[3].str();
             ok = std::any_of(clauses.begin(), clauses.end(), [&](const std::string& k) {
-                return k == c || k.rfind(c + "(", 0) == 0 || c.rfind(k + "(", 0) == 0;
+                return k == text || k.rfind(text + "(", 0) == 0 || text.rfind(k + "(", 0) == 0;
             });
         }
-        if (ok) out += m.str();
-        else {
-            out += "[unverified: " + m.str() + "]";
-            if (notes) notes->push_back("the summary mentioned " + m.str() + ", which the inspection does not contain");
+        if (ok) {
+            out += text;
+        } else {
+            const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
+            out += "[unverified: " + shown + "]";
+            if (notes) notes->push_back("the summary mentioned " + shown + ", which the inspection does not contain");
         }
+        last = i = ref->end;
     }
     out.append(summary, last, std::string::npos);
     return out;

@@ -41,3 +41,14 @@ TEST(RenderReport, each_format_lists_findings_with_frames_and_clauses) {
     c.format = sitewalk::core::ReportFormat::Log;
     EXPECT_NE(renderReport(c).find("t=3.0-4.0 s"), std::string::npos);
 }
+
+// A reply of 300,000 digits overflowed the stack of the std::regex that found references.
+TEST(ReportRenderer, a_summary_with_a_huge_number_is_checked_without_a_crash) {
+    const std::string digits(300000, '7');
+    std::vector<std::string> notes;
+    const std::string s = checkSummaryReferences("See frame " + digits + " and 1926." + digits + ".", {3}, {}, &notes);
+    EXPECT_NE(s.find("[unverified: frame 777"), std::string::npos);
+    EXPECT_NE(s.find("[unverified: 1926.777"), std::string::npos);
+    EXPECT_EQ(notes.size(), 2u);
+    EXPECT_LT(s.size(), 1000u);  // the unverified references are shortened
+}
