@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <set>
 
+#include "core/review/hazard_box.hpp"
 #include "core/review/map_plan.hpp"
 #include "core/review/report_exporters.hpp"
 #include "core/review/text_codec.hpp"
@@ -99,6 +100,20 @@ std::string mapSvg(const InspectionSnapshot& s, const std::vector<FindingView>& 
     return svg;
 }
 
+// B3's box over a photo: a div placed in percentages of the photo (so it sits right at any
+// size the page is shown or printed at), with its label above it, or inside it when the box
+// touches the photo's top. The photo's holder (.shot) is the div's containing block.
+std::string boxOverlay(const HazardBox& hb) {
+    const auto pct = [](double v) { return fixed(v * 100, 2) + "%"; };
+    std::string cls = hb.tone == BoxTone::Held ? "box held" : "box unsafe";
+    if (hb.box.y0 < 0.08) cls += " top";
+    if (hb.box.x0 > 0.5) cls += " right";
+    const std::string label = htmlEscape(boxLabel(hb));
+    return "<div class=\"" + cls + "\" style=\"left:" + pct(hb.box.x0) + ";top:" + pct(hb.box.y0) +
+           ";width:" + pct(hb.box.width()) + ";height:" + pct(hb.box.height()) + "\" title=\"" + label +
+           "\"><span>" + label + "</span></div>";
+}
+
 std::string row(std::initializer_list<std::string> cells, const char* tag = "td") {
     std::string r = "<tr>";
     for (const auto& c : cells) r += std::string("<") + tag + ">" + c + "</" + tag + ">";
@@ -112,12 +127,31 @@ table{border-collapse:collapse;width:100%;margin:.5em 0}th,td{border:1px solid #
 th{background:#eee}.muted{color:#777}.finding{border:1px solid #ccc;border-radius:4px;padding:.5em 1em;margin:1em 0;page-break-inside:avoid}
 .tag{display:inline-block;padding:0 .4em;border-radius:3px;background:#eee;margin-right:.4em;font-size:.85em}
 .sev4,.sev5{background:#ffcdd2}.status-false_alarm{background:#e0e0e0}.status-confirmed{background:#ffe0b2}.status-resolved{background:#c8e6c9}
-.thumbs{display:flex;flex-wrap:wrap;gap:.5em}.thumbs figure{margin:0;width:200px}.thumbs img{width:200px;border:1px solid #999}
+.thumbs{display:flex;flex-wrap:wrap;gap:.5em}.thumbs figure{margin:0;width:200px}.thumbs img{width:200px;display:block}
+.shot{position:relative;outline:1px solid #999}
+.box{position:absolute;box-sizing:border-box;border:2px solid;-webkit-print-color-adjust:exact;print-color-adjust:exact}
+.box span{position:absolute;left:-2px;bottom:100%;padding:0 3px;font:bold 10px/1.3 Helvetica,Arial,sans-serif;white-space:nowrap}
+.box.top span{bottom:auto;top:0;left:0}.box.right span{left:auto;right:-2px}.box.top.right span{left:auto;right:0}
+.legend{font-size:.8em;color:#555;margin:.3em 0}
 figcaption{font-size:.8em;color:#555}blockquote{margin:.3em 0 .3em 1em;padding-left:.6em;border-left:3px solid #ccc;color:#444;font-size:.9em;white-space:pre-wrap}
 .map{width:100%;max-width:640px;border:1px solid #ccc}.caption{white-space:pre-wrap}.sign{margin-top:3em}
 @media print{body{margin:0;max-width:none}h2{page-break-after:avoid}.appendix{page-break-before:always}a{color:inherit}}
 @page{size:A4;margin:18mm}
 )";
+
+// The boxes' colours, the ones the PDF and the console draw.
+std::string boxStyle() {
+    const auto hex = [](BoxColour c) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
+        return std::string(buf);
+    };
+    std::string css;
+    for (const auto& [cls, tone] : {std::pair{"unsafe", BoxTone::Unsafe}, std::pair{"held", BoxTone::Held}})
+        css += std::string(".box.") + cls + "{border-color:" + hex(boxColour(tone)) + "}.box." + cls +
+               " span{background:" + hex(boxColour(tone)) + ";color:" + hex(boxTextColour(tone)) + "}\n";
+    return css;
+}
 
 }  // namespace
 
@@ -129,7 +163,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
     h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
     // Nothing in this page may run or load from outside, whatever the text says.
     h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'\">\n";
-    h += "<title>Safety inspection " + htmlEscape(s.info.site) + " " + date + "</title>\n<style>" + kStyle +
+    h += "<title>Safety inspection " + htmlEscape(s.info.site) + " " + date + "</title>\n<style>" + kStyle + boxStyle() +
          "</style></head><body>\n";
 
     h += "<h1>Construction site safety inspection</h1>\n<table class=\"cover\">\n";
@@ -177,18 +211,26 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
         h += "</p>\n<p class=\"caption\">" + htmlEscape(f.text) + "</p>\n";
         if (!v.frames.empty()) {
             h += "<div class=\"thumbs\">";
+            bool unsafe = false, held = false;
             for (const auto* t : v.frames) {
                 h += "<figure>";
                 const auto bytes = s.readImage(t->frame);
-                if (!bytes.empty())
-                    h += "<img alt=\"Frame " + std::to_string(t->frame.index) + "\" src=\"data:image/jpeg;base64," +
-                         base64Encode(bytes) + "\">";
+                if (!bytes.empty()) {
+                    h += "<div class=\"shot\"><img alt=\"Frame " + std::to_string(t->frame.index) +
+                         "\" src=\"data:image/jpeg;base64," + base64Encode(bytes) + "\">";
+                    if (const auto hb = hazardBox(*t)) {
+                        h += boxOverlay(*hb);
+                        (hb->tone == BoxTone::Held ? held : unsafe) = true;
+                    }
+                    h += "</div>";
+                }
                 h += "<figcaption>Frame " + std::to_string(t->frame.index) + ", t = " +
                      htmlEscape(offsetText(frameOffset(s, t->frame))) + " &middot; " +
                      htmlEscape(traceLabel(*t, 1)) + ", " + htmlEscape(traceLabel(*t, 2)) + ", " +
                      htmlEscape(traceLabel(*t, 3)) + "</figcaption></figure>";
             }
             h += "</div>\n";
+            if (unsafe || held) h += "<p class=\"legend\">" + htmlEscape(boxLegend(unsafe, held)) + "</p>\n";
         }
         if (!v.clauses.empty() || !v.missing_clauses.empty()) {
             h += "<h4>OSHA citations</h4>\n";

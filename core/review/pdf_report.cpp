@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/review/hazard_box.hpp"
 #include "core/review/map_plan.hpp"
 #include "core/review/pdf_layout.hpp"
 #include "core/review/report_exporters.hpp"
@@ -29,6 +30,31 @@ struct Images {
     }
     std::map<int, std::pair<int, int>> sizes;
 };
+
+// B3's box over a photo drawn at (x, y) with size (w, h) points: a stroked rectangle in the
+// photo's own place (the JPEG is embedded as it is) and a tag with the category above its
+// top-left corner, or just inside it when the box touches the photo's top.
+void drawHazardBox(PdfWriter& pdf, double x, double y, double w, double h, const HazardBox& hb) {
+    const auto c = boxColour(hb.tone);
+    const double bx = x + hb.box.x0 * w, by = y + (1 - hb.box.y1) * h;  // PDF's y goes up
+    const double bw = hb.box.width() * w, bh = hb.box.height() * h;
+    pdf.setStrokeColor(c.r / 255.0, c.g / 255.0, c.b / 255.0);
+    pdf.setLineWidth(1.2);
+    pdf.rect(bx, by, bw, bh, false, true);
+
+    const double size = 5.5, pad = 1.5, tag_h = size + 2 * pad;
+    const std::string label = elide(toWinAnsi(boxLabel(hb)), PdfFont::HelveticaBold, size, w - 2 * pad);
+    const double tag_w = textWidth(label, PdfFont::HelveticaBold, size) + 2 * pad;
+    const double tag_x = std::max(x, std::min(bx, x + w - tag_w));
+    const double top = by + bh;
+    const double tag_y = top + tag_h <= y + h ? top - 0.6 : top - tag_h;  // on the line, or inside
+    pdf.setFillColor(c.r / 255.0, c.g / 255.0, c.b / 255.0);
+    pdf.rect(tag_x, tag_y, tag_w, tag_h, true, false);
+    const auto t = boxTextColour(hb.tone);
+    pdf.setFillColor(t.r / 255.0, t.g / 255.0, t.b / 255.0);
+    pdf.text(tag_x + pad, tag_y + pad + 0.8, PdfFont::HelveticaBold, size, label);
+    pdf.setFillColor(0, 0, 0);
+}
 
 // The plan of the walk in `box`: grid, trajectory, start, and the findings' markers.
 // `only` > 0 draws that finding's frames large and the others faint.
@@ -181,6 +207,7 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
         double x = PdfLayout::kLeft;
         auto& w = L.writer();
         const std::size_t shown = std::min<std::size_t>(v.frames.size(), 3);
+        bool unsafe = false, held = false;
         for (std::size_t i = 0; i < shown; ++i) {
             const auto* t = v.frames[i];
             const int h = images.get(t->frame);
@@ -188,7 +215,12 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
                 const auto [iw, ih] = images.sizes[h];
                 const double scale = std::min(tw / iw, th / ih);
                 const double dw = iw * scale, dh = ih * scale;
-                w.image(h, x + (tw - dw) / 2, top - th + (th - dh) / 2, dw, dh);
+                const double ix = x + (tw - dw) / 2, iy = top - th + (th - dh) / 2;
+                w.image(h, ix, iy, dw, dh);
+                if (const auto hb = hazardBox(*t)) {
+                    drawHazardBox(w, ix, iy, dw, dh, *hb);
+                    (hb->tone == BoxTone::Held ? held : unsafe) = true;
+                }
             } else {
                 w.setFillColor(0.9, 0.9, 0.9);
                 w.rect(x, top - th, tw, th, true, false);
@@ -208,6 +240,7 @@ void finding(PdfLayout& L, Images& images, const InspectionSnapshot& s, const Ma
         const double mw = PdfLayout::kRight - std::max(x, PdfLayout::kLeft + 3 * (tw + 8)) ;
         if (mw > 60) drawMap(w, plan, {PdfLayout::kRight - mw, top - th, mw, th, false}, views, v.number);
         L.setY(top - th - cap - 4);
+        if (unsafe || held) L.paragraph(boxLegend(unsafe, held), PdfFont::Helvetica, 7);
     }
 
     if (!v.clauses.empty() || !v.missing_clauses.empty()) {
