@@ -293,6 +293,17 @@
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::HazardBox</name>
+    <message>
+        <source>Hazard</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, held for review</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::gui::InspectionReader</name>
     <message>
         <source>This folder is not a SiteWalk inspection (no inspection.sqlite). Choose the folder an inspection was saved in.</source>

@@ -9,6 +9,7 @@ add_library(sitewalk_gui STATIC
   camera_panel.cpp camera_panel.hpp
   camera_recorder.cpp camera_recorder.hpp
   findings_panel.cpp findings_panel.hpp
+  hazard_box_painter.cpp hazard_box_painter.hpp
   inspection_reader.cpp inspection_reader.hpp
   job_progress.cpp job_progress.hpp
   language.cpp language.hpp

@@ -1,8 +1,9 @@
 #include "app/gui/camera_panel.hpp"
 
 #include <QPainter>
-#include <algorithm>
 #include <QPainterPath>
+#include <algorithm>
+#include <vector>
 
 #include "app/gui/verdict_timeline.hpp"
 
@@ -15,16 +16,25 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
     setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
-void CameraPanel::showFrame(const QImage& image, const FrameVerdict& verdict, bool live) {
+void CameraPanel::showFrame(const QImage& image, const FrameVerdict& verdict, bool live,
+                            const std::optional<HazardBox>& box) {
     image_ = image;
     verdict_ = verdict;
     live_ = live;
+    box_ = box;
     update();
+}
+
+QRect CameraPanel::frameRect() const {
+    if (image_.isNull()) return {};
+    const QSize fitted = image_.size().scaled(size(), Qt::KeepAspectRatio);
+    return {QPoint((width() - fitted.width()) / 2, (height() - fitted.height()) / 2), fitted};
 }
 
 void CameraPanel::clearFrame() {
     image_ = QImage();
     verdict_ = {};
+    box_.reset();
     live_verdict_ = {};
     update();
 }
@@ -45,9 +55,9 @@ void CameraPanel::paintEvent(QPaintEvent*) {
         p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("No camera frame yet"));
         return;
     }
-    const QSize fitted = image_.size().scaled(size(), Qt::KeepAspectRatio);
-    const QRect target(QPoint((width() - fitted.width()) / 2, (height() - fitted.height()) / 2), fitted);
+    const QRect target = frameRect();
     p.drawImage(target, image_);
+    std::vector<QRectF> badges;  // what the hazard box must leave readable
 
     const QColor colour = live_ ? QColor(30, 140, 230) : VerdictTimeline::colourFor(verdict_);
     // Live: the border takes the newest verdict's colour, so the state reads at a glance.
@@ -76,6 +86,7 @@ void CameraPanel::paintEvent(QPaintEvent*) {
     p.setPen(Qt::NoPen);
     p.setBrush(colour);
     p.drawRoundedRect(box, 4, 4);
+    badges.push_back(QRectF(box));
     p.setPen(colour.lightness() > 150 ? Qt::black : Qt::white);
     p.drawText(box, Qt::AlignCenter, badge);
 
@@ -97,6 +108,7 @@ void CameraPanel::paintEvent(QPaintEvent*) {
         p.setPen(Qt::NoPen);
         p.setBrush(vc);
         p.drawRoundedRect(vbox, 4, 4);
+        badges.push_back(QRectF(vbox));
         p.setPen(vc.lightness() > 150 ? Qt::black : Qt::white);
         p.drawText(vbox, Qt::AlignCenter, shown);
     }
@@ -113,7 +125,9 @@ void CameraPanel::paintEvent(QPaintEvent*) {
         p.drawRoundedRect(bg, 4, 4);
         p.setPen(Qt::white);
         p.drawText(bg.adjusted(6, 3, -6, -3), Qt::TextWordWrap | Qt::AlignLeft, reason);
+        badges.push_back(QRectF(bg));
     }
+    if (box_) paintHazardBox(p, QRectF(target), *box_, badges);
 }
 
 }  // namespace sitewalk::gui

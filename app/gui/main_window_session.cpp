@@ -210,7 +210,7 @@ void MainWindow::selectFrame(core::Id frame_id) {
         FrameVerdict v;
         for (const auto& fv : timeline_->frames())
             if (fv.frame_id == frame_id) v = fv;
-        if (!r.image.isNull()) camera_->showFrame(r.image, v);
+        if (!r.image.isNull()) camera_->showFrame(r.image, v, false, hazardBox(r.trace));
         map_->setSelectedFrame(framePlace(frame_id));
         trace_->showFrame(r);
         trace_dock_->raise();
@@ -243,7 +243,8 @@ void MainWindow::selectFinding(core::Id finding_id, int entry_number) {
             FrameVerdict v;
             for (const auto& fv : timeline_->frames())
                 if (fv.frame_id == first) v = fv;
-            if (!r.images.empty() && !r.images.front().isNull()) camera_->showFrame(r.images.front(), v);
+            if (!r.images.empty() && !r.images.front().isNull())
+                camera_->showFrame(r.images.front(), v, false, hazardBox(r.trace.frames.front()));
         }
         emit traceShown();
     });

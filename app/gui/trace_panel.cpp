@@ -3,10 +3,12 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPainter>
 #include <QSplitter>
 #include <QTextBrowser>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "app/gui/trace_labels.hpp"
 #include "app/gui/verdict.hpp"
@@ -26,6 +28,41 @@ QString clauseHtml(const core::ClauseRecord& c) {
 }
 }  // namespace
 
+// A frame step's image, fitted to the room it has, with its box drawn at that size.
+class TraceImage : public QWidget {
+public:
+    explicit TraceImage(QWidget* parent) : QWidget(parent) {
+        setMinimumSize(160, 120);
+        setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
+    }
+    void setFrame(const QImage& image, const std::optional<HazardBox>& box) {
+        image_ = image;
+        box_ = box;
+        update();
+    }
+    const QImage& image() const { return image_; }
+    QRect frameRect() const {
+        if (image_.isNull()) return {};
+        const QSize fitted = image_.size().scaled(size(), Qt::KeepAspectRatio);
+        return {QPoint((width() - fitted.width()) / 2, (height() - fitted.height()) / 2), fitted};
+    }
+    QSize sizeHint() const override { return {360, 270}; }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        if (image_.isNull()) return;
+        QPainter p(this);
+        p.setRenderHint(QPainter::SmoothPixmapTransform);
+        const QRect target = frameRect();
+        p.drawImage(target, image_);
+        if (box_) paintHazardBox(p, QRectF(target), *box_);
+    }
+
+private:
+    QImage image_;
+    std::optional<HazardBox> box_;
+};
+
 TracePanel::TracePanel(QWidget* parent) : QWidget(parent) {
     tree_ = new QTreeWidget(this);
     tree_->setColumnCount(2);
@@ -35,21 +72,20 @@ TracePanel::TracePanel(QWidget* parent) : QWidget(parent) {
     detail_ = new QTextBrowser(this);
     detail_->setObjectName("traceDetail");
     detail_->setOpenExternalLinks(false);
-    image_ = new QLabel(this);
-    image_->setAlignment(Qt::AlignCenter);
-    image_->setMinimumHeight(120);
-    image_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+    image_ = new TraceImage(this);
+    image_->setObjectName("traceImage");
     image_->hide();
     placeholder_ = new QLabel(this);
     placeholder_->setWordWrap(true);
     placeholder_->setAlignment(Qt::AlignCenter);
 
-    auto* below = new QSplitter(Qt::Horizontal, this);
-    below->addWidget(detail_);
-    below->addWidget(image_);
+    below_ = new QSplitter(Qt::Horizontal, this);
+    below_->addWidget(detail_);
+    below_->addWidget(image_);
+    below_->setCollapsible(1, false);
     auto* split = new QSplitter(Qt::Vertical, this);
     split->addWidget(tree_);
-    split->addWidget(below);
+    split->addWidget(below_);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
     auto* layout = new QVBoxLayout(this);
@@ -93,8 +129,9 @@ void TracePanel::clear() {
     shown_frame_.reset();
     tree_->clear();
     images_.clear();
+    boxes_.clear();
     detail_->clear();
-    image_->clear();
+    image_->setFrame({}, std::nullopt);
     image_->hide();
     retranslate();
 }
@@ -116,6 +153,7 @@ void TracePanel::addFrame(QTreeWidgetItem* parent, const core::FrameTrace& t, co
     const FrameStepLabels L = frameStepLabels(t);
     const int slot = static_cast<int>(images_.size());
     images_.push_back(image);
+    boxes_.push_back(hazardBox(t));
     QString where = tr("no pose recorded");
     if (t.frame.pose) {
         const auto p = t.frame.pose->translation();
@@ -245,11 +283,17 @@ void TracePanel::showDetail(QTreeWidgetItem* item) {
     if (const auto frame = item->data(0, kFrameRole).toLongLong()) emit frameShown(frame);
     const int slot = item->data(0, kImageRole).toInt();
     if (slot >= 0 && slot < static_cast<int>(images_.size()) && !images_[static_cast<std::size_t>(slot)].isNull()) {
-        const QImage& img = images_[static_cast<std::size_t>(slot)];
-        image_->setPixmap(QPixmap::fromImage(img.scaled(360, 270, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+        image_->setFrame(images_[static_cast<std::size_t>(slot)], boxes_[static_cast<std::size_t>(slot)]);
         image_->show();
+        if (!image_placed_ && below_->width() > 0) {
+            // Shown for the first time: the splitter would leave it only its minimum width.
+            const int room = below_->width() - below_->handleWidth();
+            const int wide = std::clamp(room * 2 / 5, image_->minimumWidth(), 480);
+            below_->setSizes({room - wide, wide});
+            image_placed_ = true;
+        }
     } else {
-        image_->clear();
+        image_->setFrame({}, std::nullopt);
         image_->hide();
     }
 }
@@ -265,6 +309,13 @@ QStringList TracePanel::labels() const {
 }
 
 QString TracePanel::detailText() const { return detail_->toPlainText(); }
-bool TracePanel::showsImage() const { return image_->isVisible() && !image_->pixmap().isNull(); }
+bool TracePanel::showsImage() const {
+    return image_->isVisible() && !image_->image().isNull() && image_->frameRect().width() >= image_->minimumWidth() / 2;
+}
+
+QImage TracePanel::shownImage() const {
+    if (!showsImage()) return {};
+    return image_->grab(image_->frameRect()).toImage();
+}
 
 }  // namespace sitewalk::gui

@@ -2,20 +2,25 @@
 // The trace: a report line → its findings → frames → each frame's assessment → rules →
 // the regulation clauses (full text) → the caption → the image. Every step carries a
 // citable label (B16-3AB, see trace_labels.hpp). Selecting a step shows its full text
-// and, for frame steps, the image. GUI thread only; data comes from InspectionReader.
+// and, for frame steps, the image with B3's box of the hazard. GUI thread only; data comes
+// from InspectionReader.
 #include <QImage>
 #include <QWidget>
 #include <optional>
 #include <vector>
 
+#include "app/gui/hazard_box_painter.hpp"
 #include "app/gui/inspection_reader.hpp"
 
 class QLabel;
+class QSplitter;
 class QTextBrowser;
 class QTreeWidget;
 class QTreeWidgetItem;
 
 namespace sitewalk::gui {
+
+class TraceImage;
 
 class TracePanel : public QWidget {
     Q_OBJECT
@@ -31,7 +36,10 @@ public:
     // Every label shown, in tree order (for tests and copy-out).
     QStringList labels() const;
     QString detailText() const;
+    // True when a frame step's image is on screen (the splitter leaves it room).
     bool showsImage() const;
+    // The image as shown, box drawn, cut to where the frame is (null when none is shown).
+    QImage shownImage() const;
 
 signals:
     void frameActivated(core::Id frame_id);
@@ -48,9 +56,12 @@ private:
 
     QTreeWidget* tree_;
     QTextBrowser* detail_;
-    QLabel* image_;
+    TraceImage* image_;
+    QSplitter* below_;
+    bool image_placed_ = false;  // the splitter gave the image its room once
     QLabel* placeholder_;
     std::vector<QImage> images_;  // indexed by the item's image slot
+    std::vector<std::optional<HazardBox>> boxes_;  // the same slots: each frame's box
     // What is shown, so a language switch can rebuild it in the new language.
     std::optional<FindingTraceResult> shown_finding_;
     std::optional<FrameTraceResult> shown_frame_;
