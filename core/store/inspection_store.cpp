@@ -75,16 +75,16 @@ std::optional<std::string> uuidIn(const std::string& uri) {
 
 // SQLite applies whatever inspection.sqlite-wal holds to inspection.sqlite, and nothing ties the
 // two together: another inspection's WAL put beside this database would replace it, and be
-// written into it for good at the next checkpoint. Every commit is checkpointed, so a WAL that
-// belongs here changes no inspection record; one that makes the folder read as another
-// inspection is refused before any connection that could checkpoint it is opened.
+// written into it for good at the next checkpoint. A WAL that belongs here never changes the
+// inspection's uuid (create() checkpoints it into the database file); one that makes the folder
+// read as another inspection is refused before any connection that could checkpoint it opens.
 void refuseForeignWal(const fs::path& dir, const fs::path& file) {
     std::error_code ec;
     const fs::path wal = file.string() + "-wal";
     const auto wal_size = fs::file_size(wal, ec);
     if (ec || wal_size == 0 || !writableDir(dir)) return;  // a read-only folder's WAL is not read (immutable)
     const auto own = uuidIn("file:" + file.string() + "?immutable=1");  // the database file alone
-    if (!own) return;  // nothing to compare with (e.g. an inspection killed before its first checkpoint)
+    if (!own) return;  // nothing to compare with (an earlier SiteWalk's inspection, killed before it closed)
     const auto seen = uuidIn("file:" + file.string() + "?mode=ro");     // with the WAL applied
     if (seen && *seen != *own)
         throw StoreError(K::Corrupt, wal.string() + " belongs to another inspection (" + *seen + "), not to the one in " +
