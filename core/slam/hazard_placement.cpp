@@ -49,7 +49,12 @@ RayEnd cast(const CameraModel& camera, const Pose3& map_T_camera, const Eigen::V
     }
     if (d.z() < -1e-6) {
         const double t_floor = (floor_z - o.z()) / d.z();
-        if (t_floor > 0 && t_floor <= max_range_m && (out.range < 0 || t_floor < out.range)) {
+        // A map hit within a voxel and a half of the floor is the floor's own voxels: at the
+        // camera's grazing angle the ray enters their top a few decimetres short of where it
+        // meets the floor, so the floor plane places it better.
+        const double voxel = map ? map->getResolution() : 0.0;
+        const bool hit_is_floor = out.range >= 0 && (o + out.range * d).z() <= floor_z + 1.5 * voxel;
+        if (t_floor > 0 && t_floor <= max_range_m && (out.range < 0 || t_floor < out.range || hit_is_floor)) {
             out.range = t_floor;
             out.kind = PlacementKind::Floor;
         }

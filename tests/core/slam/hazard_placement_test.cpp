@@ -113,3 +113,17 @@ TEST(HazardPlacement, each_category_says_which_ray_finds_it) {
     EXPECT_EQ(slam::placeByFor(HazardCategory::Electrical), slam::PlaceBy::Footprint);
     EXPECT_EQ(slam::placeByFor(HazardCategory::Housekeeping), slam::PlaceBy::Footprint);
 }
+
+// The LiDAR map holds the floor too: a ray to a puddle enters the floor's voxels short of the
+// puddle; the floor plane places it where it is.
+TEST(HazardPlacement, a_ray_into_the_floors_own_voxels_ends_on_the_floor_plane) {
+    octomap::OcTree tree(0.1);
+    for (double x = 0.5; x <= 8; x += 0.05)
+        for (double y = -2; y <= 2; y += 0.05) tree.updateNode(octomap::point3d(float(x), float(y), -0.02f), true);
+    const CameraModel cam = level();
+    const ImageBox puddle{0.45, 0.6, 0.55, 0.7};
+    const MapPlacement with_map = slam::placeOnMap(cam, Pose3::Identity(), puddle, slam::PlaceBy::Centre, &tree, 0.0);
+    const MapPlacement floor_only = slam::placeOnMap(cam, Pose3::Identity(), puddle, slam::PlaceBy::Centre, nullptr, 0.0);
+    EXPECT_EQ(with_map.place.kind, PlacementKind::Floor);
+    EXPECT_NEAR(with_map.place.position.x(), floor_only.place.position.x(), 1e-9);
+}
