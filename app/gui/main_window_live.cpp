@@ -70,14 +70,7 @@ void MainWindow::onLiveSnapshot(InspectionSnapshot s, bool with_report) {
     snapshot_ = std::move(s);
     findings_->setFindings(snapshot_.findings,
                            snapshot_.report ? QString::fromStdString(snapshot_.report->rendered_text) : QString());
-    std::unordered_map<core::Id, Eigen::Vector3d> where;
-    for (const auto& f : snapshot_.frames)
-        if (f.pose) where[f.id] = f.pose->translation();
-    std::vector<FindingMarker> markers;
-    for (const auto& f : snapshot_.findings)
-        for (core::Id id : f.frame_ids)
-            if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false});
-    map_->setFindingMarkers(markers);
+    map_->setFindingMarkers(findingMarkers(snapshot_.findings, snapshot_.frames));
     lists_ms = clock.elapsed();
     if (with_report && !review_->setInspection(QString::fromStdString(snapshot_.dir.string())))
         say(tr("The report can be read but not edited: %1").arg(review_->lastError()));

@@ -164,24 +164,16 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
     timeline_->setFrames(snapshot_.verdicts);
     findings_->setFindings(snapshot_.findings,
                            snapshot_.report ? QString::fromStdString(snapshot_.report->rendered_text) : QString());
-    // The map: where the frames were taken, and a marker per finding at its frames' poses.
+    // The map: where the frames were taken, and a marker per finding at its hazard.
     std::vector<Eigen::Vector3d> path;
-    std::unordered_map<core::Id, Eigen::Vector3d> where;
     for (const auto& f : snapshot_.frames)
-        if (f.pose) {
-            path.push_back(f.pose->translation());
-            where[f.id] = f.pose->translation();
-        }
+        if (f.pose) path.push_back(f.pose->translation());
     map_->setTrajectory(path);
     // The saved SLAM map (PCD points, OctoMap voxels) when the folder has one.
     map_->setMapPoints(snapshot_.map.points ? snapshot_.map.points
                                             : std::make_shared<const std::vector<Eigen::Vector3f>>());
     map_->setVoxels(snapshot_.map.voxels);
-    std::vector<FindingMarker> markers;
-    for (const auto& f : snapshot_.findings)
-        for (core::Id id : f.frame_ids)
-            if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false});
-    map_->setFindingMarkers(markers);
+    map_->setFindingMarkers(findingMarkers(snapshot_.findings, snapshot_.frames));
     map_->setSelectedFrame(std::nullopt);
     if (!path.empty()) {
         const auto& last = snapshot_.frames.back();
@@ -226,15 +218,7 @@ void MainWindow::selectFinding(core::Id finding_id, int entry_number) {
         trace_dock_->raise();
         // Highlight the finding's markers; show its first frame.
         std::vector<FindingMarker> markers = map_->scene().findings;
-        std::unordered_map<core::Id, Eigen::Vector3d> where;
-        for (const auto& f : snapshot_.frames)
-            if (f.pose) where[f.id] = f.pose->translation();
-        for (auto& m : markers) {
-            m.selected = false;
-            for (core::Id id : r.trace.finding.frame_ids)
-                if (auto it = where.find(id); it != where.end() && (it->second - m.position).norm() < 1e-6)
-                    m.selected = true;
-        }
+        for (auto& m : markers) m.selected = m.finding_id == finding_id;
         map_->setFindingMarkers(markers);
         if (!r.trace.frames.empty()) {
             const core::Id first = r.trace.frames.front().frame.id;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <unordered_map>
 
 namespace sitewalk::gui {
 
@@ -30,6 +31,23 @@ Rgb severityColour(int severity) {
         case 5: return {160, 20, 30};
         default: return {150, 150, 150};
     }
+}
+
+std::vector<FindingMarker> findingMarkers(const std::vector<core::FindingRecord>& findings,
+                                          const std::vector<core::FrameRecord>& frames) {
+    std::unordered_map<core::Id, Eigen::Vector3d> where;
+    for (const auto& f : frames)
+        if (f.pose) where[f.id] = f.pose->translation();
+    std::vector<FindingMarker> markers;
+    for (const auto& f : findings) {
+        if (f.place && f.place->kind != core::PlacementKind::Bearing) {
+            markers.push_back({f.place->position, f.severity, false, f.id});
+            continue;
+        }
+        for (core::Id id : f.frame_ids)
+            if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false, f.id});
+    }
+    return markers;
 }
 
 }  // namespace sitewalk::gui

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/gui/voxel_layer.hpp"
+#include "core/store/records.hpp"
 #include "core/types/pose.hpp"
 
 namespace sitewalk::gui {
@@ -16,7 +17,14 @@ struct FindingMarker {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     int severity = 0;  // 1..5
     bool selected = false;
+    core::Id finding_id = 0;
 };
+
+// The map's markers for these findings: one at the hazard when the finding has a place on the
+// map (or the floor), else one at each of its frames' poses (where the robot stood: a finding
+// from before places, or one whose frames could not be placed).
+std::vector<FindingMarker> findingMarkers(const std::vector<core::FindingRecord>& findings,
+                                          const std::vector<core::FrameRecord>& frames);
 
 struct MapScene {
     // Map points (map frame), shared between snapshots: replace the pointer and bump the

@@ -258,14 +258,20 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
         << "a regulation clause: " << all;
     EXPECT_TRUE(w.cameraPanel()->hasImage()) << "the finding's frame image in the camera panel";
 
-    // The map marks the finding where its frames were taken (the frames' map poses), on the
-    // robot's trajectory.
+    // The map marks the finding at its hazard, where its frames' boxes were cast onto the map;
+    // a finding with no place is marked where its frames were taken, on the robot's path.
     const auto& markers = w.mapView()->scene().findings;
     const auto& trajectory = w.mapView()->scene().trajectory;
+    const bool placed = finding.place && finding.place->kind != core::PlacementKind::Bearing;
     int selected = 0;
     for (const FindingMarker& m : markers) {
         if (!m.selected) continue;
         ++selected;
+        EXPECT_EQ(m.finding_id, finding.id);
+        if (placed) {
+            EXPECT_LT((m.position - finding.place->position).norm(), 1e-9) << "the marker is not at the hazard";
+            continue;
+        }
         const bool at_a_frame = std::any_of(finding.frame_ids.begin(), finding.frame_ids.end(), [&](core::Id id) {
             const auto* f = frame_by_id[id];
             return f->pose && (f->pose->translation() - m.position).norm() < 1e-6;
@@ -276,6 +282,7 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
         for (const auto& p : trajectory) nearest = std::min(nearest, (p - m.position).head<2>().norm());
         EXPECT_LT(nearest, 0.5) << "the marker lies off the robot's trajectory";
     }
+    if (placed) EXPECT_EQ(selected, 1) << "one marker per placed finding";
     EXPECT_GT(selected, 0) << "the finding's place is marked on the map";
 
     // Each step shows its content: the assessment its verdict, a rule its text, a clause its
