@@ -282,7 +282,9 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
         for (const auto& p : trajectory) nearest = std::min(nearest, (p - m.position).head<2>().norm());
         EXPECT_LT(nearest, 0.5) << "the marker lies off the robot's trajectory";
     }
-    if (placed) EXPECT_EQ(selected, 1) << "one marker per placed finding";
+    if (placed) {
+        EXPECT_EQ(selected, 1) << "one marker per placed finding";
+    }
     EXPECT_GT(selected, 0) << "the finding's place is marked on the map";
 
     // Each step shows its content: the assessment its verdict, a rule its text, a clause its
