@@ -20,19 +20,9 @@ constexpr std::uintmax_t kMaxOctomapBytes = 256ull << 20;
 
 // The newest recorded OctoMap inside the inspection folder, or null.
 std::unique_ptr<octomap::OcTree> loadOctomap(const core::InspectionStore& store) {
-    fs::path bt;
+    const fs::path bt = store.latestMapFile(core::MapFileKind::OctomapBt);
     std::error_code ec;
-    for (const auto& f : store.mapFiles()) {
-        if (f.kind != core::MapFileKind::OctomapBt) continue;
-        fs::path p;
-        try {
-            p = store.absolute(f.path);
-        } catch (const std::exception&) {
-            continue;  // outside the folder: not read
-        }
-        if (fs::is_regular_file(p, ec) && fs::file_size(p, ec) <= kMaxOctomapBytes) bt = p;
-    }
-    if (bt.empty()) return nullptr;
+    if (bt.empty() || fs::file_size(bt, ec) > kMaxOctomapBytes) return nullptr;
     auto tree = std::make_unique<octomap::OcTree>(0.1);
     if (!tree->readBinary(bt.string())) return nullptr;
     return tree;

@@ -60,15 +60,9 @@ SavedMap loadSavedMap(const fs::path& dir, std::size_t max_points, std::size_t m
 }
 
 SavedMap loadSavedMap(const core::InspectionStore& store, std::size_t max_points, std::size_t max_voxels) {
-    fs::path pcd, bt;
-    std::error_code ec;
     // The newest recorded file of each kind wins; files found by name are the fallback.
-    for (const auto& f : store.mapFiles()) {
-        const fs::path p = store.absolute(f.path);
-        if (!fs::is_regular_file(p, ec)) continue;
-        if (f.kind == core::MapFileKind::PointsPcd) pcd = p;
-        if (f.kind == core::MapFileKind::OctomapBt) bt = p;
-    }
+    fs::path pcd = store.latestMapFile(core::MapFileKind::PointsPcd);
+    fs::path bt = store.latestMapFile(core::MapFileKind::OctomapBt);
     if (pcd.empty()) pcd = firstExisting(store.dir(), "map.pcd");
     if (bt.empty()) bt = firstExisting(store.dir(), "map.bt");
     return load(pcd, bt, max_points, max_voxels);

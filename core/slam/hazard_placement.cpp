@@ -70,12 +70,9 @@ MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, cons
     const Pose3 map_T_camera = map_T_base * camera.base_T_camera;
     const Eigen::Vector3d o = map_T_camera.translation();
     const double voxel = map ? map->getResolution() : 0.05;
-    const Eigen::Vector2d middle = by == PlaceBy::BottomEdge ? box.bottomCentre() : box.centre();
-    RayEnd main = cast(camera, map_T_camera, middle, map, floor_z, max_range_m);
     MapPlacement out;
     HazardPlace& place = out.place;
     place.position = o;
-    place.bearing = main.bearing;
 
     if (by == PlaceBy::Footprint) {
         const RayEnd near = cast(camera, map_T_camera, box.bottomCentre(), map, floor_z, max_range_m);
@@ -94,6 +91,9 @@ MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, cons
         }
         // The top edge meets nothing (the thing reaches above the horizon): its centre ray.
     }
+    const Eigen::Vector2d middle = by == PlaceBy::BottomEdge ? box.bottomCentre() : box.centre();
+    const RayEnd main = cast(camera, map_T_camera, middle, map, floor_z, max_range_m);
+    place.bearing = main.bearing;
     if (main.range < 0) {
         place.kind = PlacementKind::Bearing;
         return out;

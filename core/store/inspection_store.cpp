@@ -472,4 +472,15 @@ std::vector<MapFileRecord> InspectionStore::mapFiles() const {
     return out;
 }
 
+fs::path InspectionStore::latestMapFile(MapFileKind kind) const {
+    fs::path newest;
+    std::error_code ec;
+    for (const auto& f : mapFiles()) {
+        if (f.kind != kind) continue;
+        const fs::path p = absolute(f.path);
+        if (!p.empty() && fs::is_regular_file(p, ec)) newest = p;
+    }
+    return newest;
+}
+
 }  // namespace sitewalk::core

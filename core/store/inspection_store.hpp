@@ -122,6 +122,8 @@ public:
     // Map files kept in maps/.
     Id addMapFile(const MapFileRecord& map);
     std::vector<MapFileRecord> mapFiles() const;
+    // The newest recorded map file of `kind` that is a file inside the folder; empty when none.
+    std::filesystem::path latestMapFile(MapFileKind kind) const;
 
     // Trace queries.
     FrameTrace traceFrame(Id frame_id) const;

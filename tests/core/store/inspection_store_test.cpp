@@ -694,3 +694,21 @@ TEST(InspectionStore, SchemaFiveInspectionReadsWithoutPlacesAndUpgradesToHoldThe
     EXPECT_EQ(rw->latestAssessments()[0].place->kind, PlacementKind::Bearing);
     EXPECT_FALSE(rw->latestAssessments()[0].box.has_value());
 }
+
+// The map file a reader uses: the newest recorded one of its kind that is a file inside the
+// folder; a recorded path outside it, or a file since deleted, is passed over.
+TEST(InspectionStore, LatestMapFileIsTheNewestRecordedFileInsideTheFolder) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "insp", test::sampleInfo());
+    EXPECT_TRUE(s->latestMapFile(MapFileKind::OctomapBt).empty());
+    std::filesystem::create_directories(s->dir() / "maps" / "a");
+    std::ofstream(s->dir() / "maps" / "a" / "map.bt") << "x";
+    std::ofstream(tmp.path() / "outside.bt") << "x";
+    s->addMapFile({0, MapFileKind::OctomapBt, "maps/a/map.bt", wallNow()});
+    s->addMapFile({0, MapFileKind::OctomapBt, "../outside.bt", wallNow()});
+    s->addMapFile({0, MapFileKind::OctomapBt, "maps/b/map.bt", wallNow()});  // never written
+    s->addMapFile({0, MapFileKind::PointsPcd, "maps/a/map.bt", wallNow()});
+    EXPECT_EQ(std::filesystem::weakly_canonical(s->latestMapFile(MapFileKind::OctomapBt)),
+              std::filesystem::weakly_canonical(s->dir() / "maps" / "a" / "map.bt"));
+    EXPECT_TRUE(s->latestMapFile(MapFileKind::PoseGraphJson).empty());
+}
