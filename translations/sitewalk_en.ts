@@ -124,6 +124,14 @@
 <context>
     <name>sitewalk::gui::FindingEditor</name>
     <message>
+        <source>What you saw on site, who you told, what was agreed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inspector&apos;s notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Open</source>
         <translation type="unfinished"></translation>
     </message>

@@ -124,6 +124,14 @@
 <context>
     <name>sitewalk::gui::FindingEditor</name>
     <message>
+        <source>What you saw on site, who you told, what was agreed</source>
+        <translation>Lo que vio en obra, a quién avisó, qué se acordó</translation>
+    </message>
+    <message>
+        <source>Inspector&apos;s notes</source>
+        <translation>Notas del inspector</translation>
+    </message>
+    <message>
         <source>Open</source>
         <translation>Abierto</translation>
     </message>

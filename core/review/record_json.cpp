@@ -554,6 +554,7 @@ Json toJson(const FindingRecord& f, const JsonRefs& refs) {
             {"corrective_action", f.corrective_action},
             {"responsible", f.responsible},
             {"due_date", f.due_date},
+            {"notes", f.notes},
             {"origin", toString(f.origin)},
             {"locked", f.locked},
             {"in_report", refs.report_id && f.report_id == refs.report_id},
@@ -576,6 +577,7 @@ FindingRecord findingFromJson(const Json& j, const JsonIds& ids, int& number) {
     f.corrective_action = str(j, "corrective_action");
     f.responsible = str(j, "responsible");
     f.due_date = str(j, "due_date");
+    f.notes = str(j, "notes");  // absent before export version 2's notes: ""
     f.origin = word<FindingOrigin>(j, "origin", where);
     f.locked = num<bool>(j, "locked", where, false);
     for (const auto& r : arr(j, "frames"))

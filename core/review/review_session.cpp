@@ -26,9 +26,9 @@ bool sameFields(const FindingRecord& a, const FindingRecord& b) {
         return std::make_pair(frames, clauses);
     };
     return std::tie(a.report_id, a.status, a.title, a.text, a.severity, a.category, a.corrective_action,
-                    a.responsible, a.due_date, a.origin, a.flags) ==
+                    a.responsible, a.due_date, a.notes, a.origin, a.flags) ==
                std::tie(b.report_id, b.status, b.title, b.text, b.severity, b.category, b.corrective_action,
-                        b.responsible, b.due_date, b.origin, b.flags) &&
+                        b.responsible, b.due_date, b.notes, b.origin, b.flags) &&
            links(a) == links(b);
 }
 
@@ -150,6 +150,8 @@ Id ReviewSession::merge(const std::vector<Id>& ids) {
             merged.text += (merged.text.empty() ? "" : "\n\n") + o.text;
         if (merged.corrective_action.empty()) merged.corrective_action = o.corrective_action;
         if (merged.responsible.empty()) merged.responsible = o.responsible;
+        if (!o.notes.empty() && merged.notes.find(o.notes) == std::string::npos)
+            merged.notes += (merged.notes.empty() ? "" : "\n\n") + o.notes;
         if (merged.due_date.empty() || (!o.due_date.empty() && o.due_date < merged.due_date))
             merged.due_date = o.due_date;
     }

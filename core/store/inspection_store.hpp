@@ -22,7 +22,7 @@ namespace sitewalk::core {
 class InspectionStore {
 public:
     enum class Mode { ReadWrite, ReadOnly };
-    static constexpr int kSchemaVersion = 6;
+    static constexpr int kSchemaVersion = 7;
     static constexpr const char* kDatabaseName = "inspection.sqlite";
 
     // Creates a new inspection in `dir` (made if missing; must be empty or absent).

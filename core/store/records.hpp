@@ -172,6 +172,7 @@ struct FindingRecord {
     std::string corrective_action;
     std::string responsible;
     std::string due_date;         // ISO date or ""
+    std::string notes;            // the inspector's own notes, free text
     FindingOrigin origin = FindingOrigin::Model;
     std::vector<Id> frame_ids;
     std::vector<std::string> clause_ids;

@@ -196,7 +196,13 @@ ALTER TABLE findings ADD COLUMN place_uncertainty_m REAL;
 ALTER TABLE frame_truth ADD COLUMN views TEXT NOT NULL DEFAULT '[]';
 )SQL";
 
-constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4, kV5, kV6};
+// Version 7: the inspector's notes on a finding (the report prints them, BCF carries them as
+// comments). Only a column is added.
+constexpr const char* kV7 = R"SQL(
+ALTER TABLE findings ADD COLUMN notes TEXT NOT NULL DEFAULT '';
+)SQL";
+
+constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4, kV5, kV6, kV7};
 
 int userVersion(sqlite3* db) {
     sql::Stmt q(db, "PRAGMA user_version");

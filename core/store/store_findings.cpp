@@ -56,12 +56,13 @@ Id InspectionStore::addFinding(const FindingRecord& in) {
     transaction([&] {
         sql::Stmt ins(db_, "INSERT INTO findings (report_id, status, title, text, severity, category, corrective_action, "
                            "responsible, due_date, origin, flags, locked, place_kind, place_px, place_py, place_pz, "
-                           "place_bx, place_by, place_bz, place_uncertainty_m) "
-                           "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+                           "place_bx, place_by, place_bz, place_uncertainty_m, notes) "
+                           "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
         ins.bind(1, f.report_id).bind(2, f.status).bind(3, f.title).bind(4, f.text).bind(5, f.severity);
         ins.bind(6, f.category).bind(7, f.corrective_action).bind(8, f.responsible).bind(9, f.due_date);
         ins.bind(10, f.origin).bind(11, f.flags).bind(12, f.locked ? 1 : 0);
         rows::bindPlace(ins, 13, f.place);
+        ins.bind(21, f.notes);
         ins.run();
         f.id = sqlite3_last_insert_rowid(db_);
         writeFindingLinks(db_, f);
@@ -70,15 +71,17 @@ Id InspectionStore::addFinding(const FindingRecord& in) {
 }
 
 constexpr int kFindingPlaceSince = 6;  // schema version that gave findings a place
+constexpr int kFindingNotesSince = 7;  // ... and notes
 
-// Inspections before schema 6 have no place: the same columns read as NULL.
+// Inspections before schema 6 have no place and before 7 no notes: the same columns read
+// as NULL (a NULL reads as "").
 static std::string findingColumns(int schema_version) {
     return std::string("SELECT id, report_id, status, title, text, severity, category, corrective_action, responsible, "
                        "due_date, origin, flags, locked, ") +
            (schema_version >= kFindingPlaceSince
-                ? "place_kind, place_px, place_py, place_pz, place_bx, place_by, place_bz, place_uncertainty_m "
-                : "NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL ") +
-           "FROM findings ";
+                ? "place_kind, place_px, place_py, place_pz, place_bx, place_by, place_bz, place_uncertainty_m, "
+                : "NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, ") +
+           (schema_version >= kFindingNotesSince ? "notes " : "NULL ") + "FROM findings ";
 }
 
 static FindingRecord readFinding(sqlite3* db, const sql::Stmt& q) {
@@ -88,6 +91,7 @@ static FindingRecord readFinding(sqlite3* db, const sql::Stmt& q) {
     f.responsible = q.text(8); f.due_date = q.text(9); f.origin = q.word<FindingOrigin>(10); f.flags = q.text(11);
     f.locked = q.i64(12) != 0;
     f.place = rows::place(q, 13);
+    f.notes = q.text(21);
     sql::Stmt fr(db, "SELECT ff.frame_id FROM finding_frames ff JOIN frames fr ON fr.id = ff.frame_id "
                      "WHERE ff.finding_id = ? ORDER BY fr.idx");
     fr.bind(1, f.id);
@@ -129,6 +133,7 @@ void InspectionStore::updateFinding(const FindingRecord& f, const std::string& w
         log("corrective_action", old->corrective_action, f.corrective_action);
         log("responsible", old->responsible, f.responsible);
         log("due_date", old->due_date, f.due_date);
+        log("notes", old->notes, f.notes);
         log("locked", old->locked ? "1" : "0", f.locked ? "1" : "0");
         log("flags", old->flags, f.flags);
         auto sortedFrames = [](std::vector<Id> v) { std::sort(v.begin(), v.end()); return nlohmann::json(v).dump(); };
@@ -142,12 +147,12 @@ void InspectionStore::updateFinding(const FindingRecord& f, const std::string& w
         sql::Stmt up(db_, "UPDATE findings SET report_id = ?, status = ?, title = ?, text = ?, severity = ?, category = ?, "
                           "corrective_action = ?, responsible = ?, due_date = ?, origin = ?, flags = ?, locked = ?, "
                           "place_kind = ?, place_px = ?, place_py = ?, place_pz = ?, place_bx = ?, place_by = ?, "
-                          "place_bz = ?, place_uncertainty_m = ? WHERE id = ?");
+                          "place_bz = ?, place_uncertainty_m = ?, notes = ? WHERE id = ?");
         up.bind(1, f.report_id).bind(2, f.status).bind(3, f.title).bind(4, f.text).bind(5, f.severity);
         up.bind(6, f.category).bind(7, f.corrective_action).bind(8, f.responsible).bind(9, f.due_date);
         up.bind(10, f.origin).bind(11, f.flags).bind(12, f.locked ? 1 : 0);
         rows::bindPlace(up, 13, f.place);
-        up.bind(21, f.id).run();
+        up.bind(21, f.notes).bind(22, f.id).run();
         writeFindingLinks(db_, f);
     });
 }

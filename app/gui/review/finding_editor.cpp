@@ -34,6 +34,8 @@ FindingEditor::FindingEditor(QWidget* parent) : QWidget(parent) {
     action_->setMinimumHeight(40);
     responsible_ = new QLineEdit(this);
     due_ = new QLineEdit(this);
+    notes_ = new QPlainTextEdit(this);
+    notes_->setMinimumHeight(40);
     apply_ = new QPushButton(this);
     revert_ = new QPushButton(this);
 
@@ -53,6 +55,7 @@ FindingEditor::FindingEditor(QWidget* parent) : QWidget(parent) {
     row(action_label_, action_);
     row(responsible_label_, responsible_);
     row(due_label_, due_);
+    row(notes_label_, notes_);
     auto* buttons = new QHBoxLayout;
     buttons->addStretch();
     buttons->addWidget(revert_);
@@ -71,6 +74,7 @@ FindingEditor::FindingEditor(QWidget* parent) : QWidget(parent) {
     connect(action_, &QPlainTextEdit::textChanged, this, touched);
     connect(responsible_, &QLineEdit::textEdited, this, touched);
     connect(due_, &QLineEdit::textEdited, this, touched);
+    connect(notes_, &QPlainTextEdit::textChanged, this, touched);
     connect(apply_, &QPushButton::clicked, this, &FindingEditor::applyRequested);
     connect(revert_, &QPushButton::clicked, this, [this] { setFinding(current_, frame_index_); });
     clear();
@@ -134,6 +138,8 @@ void FindingEditor::retranslate() {
     action_label_->setText(tr("Corrective action"));
     responsible_label_->setText(tr("Responsible"));
     due_label_->setText(tr("Due date"));
+    notes_label_->setText(tr("Inspector's notes"));
+    notes_->setPlaceholderText(tr("What you saw on site, who you told, what was agreed"));
     showOrigin();
 }
 
@@ -163,6 +169,7 @@ void FindingEditor::clear() {
     for (QLineEdit* e : {title_, clauses_, frames_, responsible_, due_}) e->clear();
     text_->clear();
     action_->clear();
+    notes_->clear();
     showOrigin();
     setEnabled(false);
     setModified(false);
@@ -192,6 +199,7 @@ void FindingEditor::setFinding(const core::FindingRecord& f, const std::map<core
     action_->setPlainText(QString::fromStdString(f.corrective_action));
     responsible_->setText(QString::fromStdString(f.responsible));
     due_->setText(QString::fromStdString(f.due_date));
+    notes_->setPlainText(QString::fromStdString(f.notes));
     setModified(false);
 }
 
@@ -233,6 +241,7 @@ core::FindingRecord FindingEditor::edited(bool* ok, QString* error) const {
         return f;
     }
     f.due_date = due.toStdString();
+    f.notes = notes_->toPlainText().toStdString();
     *ok = true;
     return f;
 }

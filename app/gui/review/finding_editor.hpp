@@ -67,10 +67,11 @@ private:
     QPlainTextEdit* action_;
     QLineEdit* responsible_;
     QLineEdit* due_;
+    QPlainTextEdit* notes_;
     QPushButton* apply_;
     QPushButton* revert_;
     QLabel *title_label_, *status_label_, *severity_label_, *category_label_, *text_label_, *clauses_label_,
-        *frames_label_, *action_label_, *responsible_label_, *due_label_;
+        *frames_label_, *action_label_, *responsible_label_, *due_label_, *notes_label_;
 };
 
 }  // namespace sitewalk::gui

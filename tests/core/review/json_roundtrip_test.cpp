@@ -26,6 +26,7 @@ void reviewSample(Sample& s) {
     f.corrective_action = "Use a longer ladder; secure it.";
     f.responsible = "Foreman";
     f.due_date = "2026-12-20";
+    f.notes = "Told the foreman at 10:40;\nhe will re-tie it today.";
     r.editFinding(f);
     r.setStatus(s.findings[2], FindingStatus::FalseAlarm);
     r.overrideVerdict(s.frames[1], SafetyLabel::Safe, "a container");

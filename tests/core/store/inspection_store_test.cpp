@@ -695,6 +695,56 @@ TEST(InspectionStore, SchemaFiveInspectionReadsWithoutPlacesAndUpgradesToHoldThe
     EXPECT_FALSE(rw->latestAssessments()[0].box.has_value());
 }
 
+// A version-6 inspection has no notes on its findings: read-only they read as empty; the
+// upgrade adds them, and an edit of them is kept and logged like any other field.
+TEST(InspectionStore, SchemaSixFindingsReadWithoutNotesAndUpgradeToKeepThem) {
+    TempDir tmp;
+    const auto dir = tmp.path() / "v6";
+    std::filesystem::create_directories(dir / "frames");
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open((dir / "inspection.sqlite").c_str(), &db), SQLITE_OK);
+        for (int v = 0; v < 6; ++v)
+            ASSERT_EQ(sqlite3_exec(db, schema::migrations()[v], nullptr, nullptr, nullptr), SQLITE_OK) << v;
+        ASSERT_FALSE(hasColumn(db, "findings", "notes"));  // the layout of version 6
+        const std::string setup =
+            "PRAGMA user_version = 6; PRAGMA application_id = " + std::to_string(schema::kApplicationId) + ";"
+            "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, started_at_ns) "
+            "VALUES (1, 'u', 'v6 site', 'simulator', 'A', 'go2', 5);"
+            "INSERT INTO findings (status, title, responsible) VALUES ('open', 'Cord in water', 'Foreman');";
+        ASSERT_EQ(sqlite3_exec(db, setup.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(db);
+    }
+    {
+        auto ro = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+        EXPECT_EQ(ro->schemaVersion(), 6);
+        ASSERT_EQ(ro->findings().size(), 1u);
+        EXPECT_EQ(ro->findings()[0].notes, "");
+        EXPECT_EQ(ro->findings()[0].responsible, "Foreman");
+    }
+    {
+        auto rw = InspectionStore::open(dir);
+        EXPECT_EQ(rw->schemaVersion(), InspectionStore::kSchemaVersion);
+        auto f = rw->findings().at(0);
+        EXPECT_EQ(f.notes, "");
+        f.notes = "Told the foreman; pump arrives at 14:00.";
+        rw->updateFinding(f, "ana");
+        const auto log = rw->auditLog();
+        ASSERT_EQ(log.size(), 1u);
+        EXPECT_EQ(log[0].field, "notes");
+        EXPECT_EQ(log[0].new_value, f.notes);
+        f.notes.clear();
+        f.id = 0;
+        f.title = "A second one";
+        f.notes = "Added by hand";
+        const Id second = rw->addFinding(f);
+        EXPECT_EQ(rw->finding(second)->notes, "Added by hand");
+    }
+    auto again = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+    EXPECT_EQ(again->findings().at(0).notes, "Told the foreman; pump arrives at 14:00.");
+    EXPECT_EQ(again->findings().at(0).responsible, "Foreman");
+}
+
 // The map file a reader uses: the newest recorded one of its kind that is a file inside the
 // folder; a recorded path outside it, or a file since deleted, is passed over.
 TEST(InspectionStore, LatestMapFileIsTheNewestRecordedFileInsideTheFolder) {
