@@ -31,6 +31,7 @@ std::vector<FindingMatch> matchFindings(const std::vector<FindingOutcome>& findi
             if (shared == 0) continue;
             std::optional<double> distance;
             if (at && hazard.position) distance = (*at - *hazard.position).norm();
+            if (distance && *distance > kMatchRadiusM) continue;
             candidates.push_back({{f, h, distance}, shared});
         }
     }

@@ -412,3 +412,22 @@ TEST(FindingMatching, one_finding_is_matched_to_one_hazard_and_the_nearest_pair_
     EXPECT_EQ(matches[1].hazard, 0u);
     EXPECT_FALSE(matches[1].distance_m.has_value());
 }
+
+// A finding that shares the hazard's frames but is placed in another aisle points the reader
+// to the wrong place: it does not report the hazard, and the hazard stays missed.
+TEST(FindingMatching, a_finding_placed_beyond_the_radius_does_not_report_the_hazard) {
+    std::vector<FindingOutcome> findings(2);
+    findings[0].category = "electrical";
+    findings[0].frame_ids = {1};
+    findings[0].place = placedAt(kMatchRadiusM + 0.5, 0, 0);
+    findings[1].category = "electrical";
+    findings[1].frame_ids = {1};
+    findings[1].place = placedAt(kMatchRadiusM - 0.5, 0, 0);
+    const std::vector<TrueHazard> hazards{{"A4", kElectrical, {1}, Eigen::Vector3d(0, 0, 0)}};
+    auto matches = matchFindings(findings, hazards);
+    ASSERT_EQ(matches.size(), 1u);
+    EXPECT_EQ(matches[0].finding, 1u);
+    findings.pop_back();
+    matches = matchFindings(findings, hazards);
+    EXPECT_TRUE(matches.empty());
+}
