@@ -8,14 +8,19 @@ namespace sitewalk::core::slam {
 
 PlaceBy placeByFor(HazardCategory category) {
     switch (category) {
+        case HazardCategory::Ppe: return PlaceBy::BottomEdge;  // a person's feet
         case HazardCategory::Falls:
-        case HazardCategory::Ppe: return PlaceBy::BottomEdge;
         case HazardCategory::StruckBy: return PlaceBy::Centre;
         case HazardCategory::Housekeeping:
         case HazardCategory::Electrical:
         case HazardCategory::Other: return PlaceBy::Footprint;
     }
     return PlaceBy::Centre;
+}
+
+bool boxIsCut(const ImageBox& box) {
+    constexpr double kEdge = 0.01;
+    return box.x0 <= kEdge || box.y0 <= kEdge || box.x1 >= 1 - kEdge || box.y1 >= 1 - kEdge;
 }
 
 namespace {
@@ -87,6 +92,7 @@ MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, cons
             // Half its depth on the floor or half its width at that range, whichever is larger.
             const double half_width = out.range_m * std::tan(0.5 * box.width() * camera.hfov_deg * M_PI / 180.0);
             place.uncertainty_m = std::max(0.5 * (b - a).norm(), half_width) + voxel;
+            if (boxIsCut(box)) place.uncertainty_m *= kCutBoxFactor;
             return out;
         }
         // The top edge meets nothing (the thing reaches above the horizon): its centre ray.
@@ -105,6 +111,7 @@ MapPlacement placeOnMap(const CameraModel& camera, const Pose3& map_T_base, cons
     const double half_angle_h = 0.5 * box.width() * camera.hfov_deg * M_PI / 180.0;
     const double half_angle_v = 0.5 * box.height() * camera.vfovDeg() * M_PI / 180.0;
     place.uncertainty_m = main.range * std::tan(std::min(std::max(half_angle_h, half_angle_v), 1.2)) + voxel;
+    if (boxIsCut(box)) place.uncertainty_m *= kCutBoxFactor;
     return out;
 }
 

@@ -106,14 +106,6 @@ TEST(HazardPlacement, a_flat_hazard_is_placed_at_the_middle_of_its_footprint) {
     EXPECT_NEAR(t.place.position.x(), c.place.position.x(), 1e-9);
 }
 
-TEST(HazardPlacement, each_category_says_which_ray_finds_it) {
-    EXPECT_EQ(slam::placeByFor(HazardCategory::Falls), slam::PlaceBy::BottomEdge);
-    EXPECT_EQ(slam::placeByFor(HazardCategory::Ppe), slam::PlaceBy::BottomEdge);
-    EXPECT_EQ(slam::placeByFor(HazardCategory::StruckBy), slam::PlaceBy::Centre);
-    EXPECT_EQ(slam::placeByFor(HazardCategory::Electrical), slam::PlaceBy::Footprint);
-    EXPECT_EQ(slam::placeByFor(HazardCategory::Housekeeping), slam::PlaceBy::Footprint);
-}
-
 // The LiDAR map holds the floor too: a ray to a puddle enters the floor's voxels short of the
 // puddle; the floor plane places it where it is.
 TEST(HazardPlacement, a_ray_into_the_floors_own_voxels_ends_on_the_floor_plane) {
@@ -126,4 +118,34 @@ TEST(HazardPlacement, a_ray_into_the_floors_own_voxels_ends_on_the_floor_plane) 
     const MapPlacement floor_only = slam::placeOnMap(cam, Pose3::Identity(), puddle, slam::PlaceBy::Centre, nullptr, 0.0);
     EXPECT_EQ(with_map.place.kind, PlacementKind::Floor);
     EXPECT_NEAR(with_map.place.position.x(), floor_only.place.position.x(), 1e-9);
+}
+
+// A box that touches the image's border shows part of the hazard: the same view, cut by the
+// left edge, is placed where its centre ray goes but counts as kCutBoxFactor times less
+// certain, so a view that shows the whole hazard outweighs it.
+TEST(HazardPlacement, a_box_cut_by_the_images_border_is_less_certain) {
+    const octomap::OcTree tree = wallAtFive();
+    Pose3 base = Pose3::Identity();
+    base.translation() = Eigen::Vector3d(3.0, 0.0, 0.0);  // near enough that the left edge's ray meets the wall
+    const MapPlacement whole = slam::placeOnMap(level(), base, {0.05, 0.4, 0.15, 0.6}, slam::PlaceBy::Centre, &tree, 0.0);
+    const MapPlacement cut = slam::placeOnMap(level(), base, {0.0, 0.4, 0.10, 0.6}, slam::PlaceBy::Centre, &tree, 0.0);
+    ASSERT_EQ(whole.place.kind, PlacementKind::Map);
+    ASSERT_EQ(cut.place.kind, PlacementKind::Map);
+    EXPECT_FALSE(slam::boxIsCut({0.05, 0.4, 0.15, 0.6}));
+    for (const ImageBox b : {ImageBox{0.0, 0.4, 0.1, 0.6}, ImageBox{0.4, 0.0, 0.5, 0.2}, ImageBox{0.9, 0.4, 1.0, 0.6},
+                             ImageBox{0.4, 0.8, 0.5, 0.995}})
+        EXPECT_TRUE(slam::boxIsCut(b)) << b.x0 << " " << b.y0 << " " << b.x1 << " " << b.y1;
+    // The same angular size at about the same range: only the factor tells them apart.
+    EXPECT_NEAR(cut.place.uncertainty_m / whole.place.uncertainty_m, slam::kCutBoxFactor, 0.15 * slam::kCutBoxFactor);
+    EXPECT_GT(cut.place.uncertainty_m, 2.5 * whole.place.uncertainty_m);
+}
+
+// Who is placed by which ray: a person by their feet, a thing that is itself the hazard or a
+// raised load by its centre, what lies on the floor by its footprint.
+TEST(HazardPlacement, each_category_has_its_ray) {
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Ppe), slam::PlaceBy::BottomEdge);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Falls), slam::PlaceBy::Centre);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::StruckBy), slam::PlaceBy::Centre);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Housekeeping), slam::PlaceBy::Footprint);
+    EXPECT_EQ(slam::placeByFor(HazardCategory::Electrical), slam::PlaceBy::Footprint);
 }
