@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every test (GUI tests under Xvfb).
+# Installs what is missing, builds, runs every test (GUI tests under Xvfb), then builds the
+# fuzz targets and runs each for a bounded time (scripts/fuzz.sh). Arguments go to ctest.
 # SITEWALK_PRESET picks the build (default: ci, warnings are errors).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -8,7 +9,14 @@ preset="${SITEWALK_PRESET:-ci}"
 "$root/scripts/build.sh" "$preset"
 cd "$root"
 jobs="$(nproc)"
+status=0
 if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
-  exec xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset "$preset" -j "$jobs" "$@"
+  xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset "$preset" -j "$jobs" "$@" || status=$?
+else
+  ctest --preset "$preset" -j "$jobs" "$@" || status=$?
 fi
-exec ctest --preset "$preset" -j "$jobs" "$@"
+# A chosen subset of the tests (arguments for ctest) runs without the fuzzers.
+if [[ $# -eq 0 ]]; then
+  "$root/scripts/fuzz.sh" || status=1
+fi
+exit "$status"

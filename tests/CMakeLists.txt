@@ -30,6 +30,7 @@ add_subdirectory(runtime)
 add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(packaging)
+add_subdirectory(fuzz)
 
 # No binary may load Qt 5 (Debian's VTK Qt module and PCL's visualisation pull it in).
 set(_sitewalk_binaries $<TARGET_FILE:sitewalk-cli> $<TARGET_FILE:sitewalk-bench>)

@@ -23,15 +23,3 @@ sitewalk_add_gtest(sitewalk_robot_go2_link_tests
   TIMEOUT 60)
 target_compile_definitions(sitewalk_robot_go2_link_tests PRIVATE GO2_TWIN_PATH="$<TARGET_FILE:go2_twin>")
 add_dependencies(sitewalk_robot_go2_link_tests go2_twin)
-
-# libFuzzer target for the PointCloud2 decoder (SITEWALK_FUZZ=ON with clang):
-#   ./point_cloud2_fuzz -max_total_time=60
-if(SITEWALK_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  # The decoder is compiled in (not linked) so libFuzzer's coverage instruments it.
-  add_executable(point_cloud2_fuzz point_cloud2_fuzz.cpp ${PROJECT_SOURCE_DIR}/robot/go2/point_cloud2_decoder.cpp)
-  target_link_libraries(point_cloud2_fuzz PRIVATE Eigen3::Eigen)
-  target_include_directories(point_cloud2_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_options(point_cloud2_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(point_cloud2_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  sitewalk_target_options(point_cloud2_fuzz)
-endif()
