@@ -1,5 +1,7 @@
 #include "runtime/headless_mission.hpp"
 
+#include <deque>
+
 #include <QCoreApplication>
 #include <cstdio>
 #include <fstream>
@@ -89,8 +91,7 @@ HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::
             analysis->pipeline().enqueueFrame(rec.id);
             QCoreApplication::processEvents();  // let the analysis run while the robot walks
         });
-    mission_->addFrameSink([&](const robot::sim::SimCameraFrame& f) {
-        const std::optional<core::Pose3> pose = slam.mapPose(f.odom_base);
+    auto store = [&](const robot::sim::SimCameraFrame& f, const std::optional<core::Pose3>& pose) {
         if (!pose) ++result.frames_without_pose;
         const core::FrameRecord rec = recorder.record(f.frame.image, pose, simFrameTruth(f, scene_from_map_));
         if (!options_.snapshots.empty()) {
@@ -100,10 +101,30 @@ HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::
                 .write(reinterpret_cast<const char*>(f.frame.image.bytes.data()),
                        static_cast<std::streamsize>(f.frame.image.bytes.size()));
         }
+    };
+    // A frame taken before SLAM's first pose (the camera's first frame comes before the first
+    // LiDAR sweep) waits for it: its odometry pose, put into the map frame once SLAM tracks,
+    // places it, and its hazards with it. A few at most wait; the rest of a walk that never
+    // tracks is stored without poses, in order.
+    constexpr std::size_t kMaxWaiting = 8;
+    std::deque<robot::sim::SimCameraFrame> waiting;
+    auto flush = [&] {
+        for (const auto& w : waiting) store(w, slam.mapPose(w.odom_base));
+        waiting.clear();
+    };
+    mission_->addFrameSink([&](const robot::sim::SimCameraFrame& f) {
+        const std::optional<core::Pose3> pose = slam.mapPose(f.odom_base);
+        if (!pose && waiting.size() < kMaxWaiting && (result.frames_without_pose == 0 || !waiting.empty())) {
+            waiting.push_back(f);
+            return;
+        }
+        flush();
+        store(f, pose);
     });
     if (progress)
         mission_->setProgress([&](double p, const std::string& status) { progress(p, status, recorder.stored()); });
     result.walk = mission_->run();
+    flush();
     store_->setEnded(core::wallNow());
     result.pose_error = ai::eval::storedPosesAgainstTruth(store_->frames(), store_->frameTruths());
     std::string error;

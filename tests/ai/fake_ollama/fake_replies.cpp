@@ -76,34 +76,51 @@ std::optional<FakeSighting> strongColour(const cv::Mat& img) {
 // worker's dark trousers) in the lower part of the view, and brick-red blocks. Measured on
 // scene A's route against the simulator's ground truth: water counts 35-390 px of the
 // 128x72 thumbnail where a cord in water is visible (A4, A5) and 0-5 px elsewhere (once
-// ~40 px just after A5 leaves the view).
+// ~40 px just after A5 leaves the view). Bricks in the shade (under a raised load, value
+// 59-69) are as red as lit ones (70-130).
 std::optional<FakeSighting> sceneCue(const cv::Mat& img) {
     cv::Mat small, hsv;
     cv::resize(img, small, cv::Size(128, 72), 0, 0, cv::INTER_AREA);
     cv::cvtColor(small, hsv, cv::COLOR_BGR2HSV);
     cv::Mat water(hsv.rows, hsv.cols, CV_8UC1, cv::Scalar(0)), brick = water.clone();
-    const int horizon = hsv.rows * 2 / 5;
+    const int lower_part = hsv.rows * 2 / 5;
     for (int y = 0; y < hsv.rows; ++y)
         for (int x = 0; x < hsv.cols; ++x) {
             const auto p = hsv.at<cv::Vec3b>(y, x);
             const int h = p[0], s = p[1], v = p[2];
-            if (y >= horizon && h >= 98 && h <= 112 && s >= 95 && s <= 140 && v >= 75 && v <= 110) water.at<std::uint8_t>(y, x) = 255;
-            if (h <= 8 && s >= 160 && v >= 70 && v <= 130) brick.at<std::uint8_t>(y, x) = 255;
+            if (y >= lower_part && h >= 98 && h <= 112 && s >= 95 && s <= 140 && v >= 75 && v <= 110)
+                water.at<std::uint8_t>(y, x) = 255;
+            if (h <= 8 && s >= 160 && v >= 55 && v <= 130) brick.at<std::uint8_t>(y, x) = 255;
         }
     const int total = hsv.rows * hsv.cols;
-    int water_area = 0, brick_area = 0;
+    int water_area = 0;
     const auto water_box = largestBlob(water, &water_area);
     if (cv::countNonZero(water) * 250 >= total) return FakeSighting{kCordInWater, water_box};  // 0.4 % (37 px)
-    const auto brick_box = largestBlob(brick, &brick_area);
-    if (cv::countNonZero(brick(cv::Rect(0, horizon, brick.cols, brick.rows - horizon))) * 400 < total &&
-        brick_area * 400 < total)
-        return std::nullopt;  // 0.25 % (23 px)
-    // Bricks whose blob ends above the horizon are off the floor (a raised load); a blob
-    // taller than it is wide is a stack in the walkway; flat and wide, scattered debris.
-    const double w = brick_box[2] - brick_box[0], hgt = (brick_box[3] - brick_box[1]) * 72.0 / 128.0;
-    const bool raised = brick_box[3] * hsv.rows < horizon;
-    const bool stacked = hgt > 0.8 * w;
-    return FakeSighting{raised || stacked ? kRaisedLoad : kDebris, brick_box};
+
+    // Brick blobs of at least 0.1 % (9 px). One whose bottom is above eye level is off the
+    // floor: a raised load, the worse hazard, reported before any pile. Eye level is where the
+    // far floor meets the walls, 0.63 of the height down on the Go2's camera (it looks 10°
+    // up). Otherwise the largest blob: taller than wide is a stack in the walkway, flat and
+    // wide is scattered debris; under 0.25 % (23 px) in all, nothing.
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(brick, labels, stats, centroids, 8);
+    const double eye_level = 0.63 * hsv.rows;
+    int raised = 0, largest = 0;
+    for (int i = 1; i < n; ++i) {
+        const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+        if (area * 1000 < total) continue;
+        const int bottom = stats.at<int>(i, cv::CC_STAT_TOP) + stats.at<int>(i, cv::CC_STAT_HEIGHT);
+        if (bottom < eye_level && (raised == 0 || area > stats.at<int>(raised, cv::CC_STAT_AREA))) raised = i;
+        if (largest == 0 || area > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = i;
+    }
+    if (largest == 0 || cv::countNonZero(brick) * 400 < total) return std::nullopt;
+    const int pick = raised != 0 ? raised : largest;
+    const double w = hsv.cols, hh = hsv.rows;
+    const int x = stats.at<int>(pick, cv::CC_STAT_LEFT), y = stats.at<int>(pick, cv::CC_STAT_TOP);
+    const int bw = stats.at<int>(pick, cv::CC_STAT_WIDTH), bh = stats.at<int>(pick, cv::CC_STAT_HEIGHT);
+    const std::array<double, 4> box{x / w, y / hh, (x + bw) / w, (y + bh) / hh};
+    const bool stacked = bh > 0.8 * bw;
+    return FakeSighting{raised != 0 || stacked ? kRaisedLoad : kDebris, box};
 }
 
 }  // namespace

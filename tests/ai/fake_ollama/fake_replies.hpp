@@ -14,7 +14,7 @@
 namespace sitewalk::test {
 
 struct FakeHazard {
-    std::string category;   // falls | housekeeping | electrical | ppe
+    std::string category;   // falls | housekeeping | electrical | ppe | struck_by
     std::string caption;
     std::string clause;     // the clause a careful model would cite
 };

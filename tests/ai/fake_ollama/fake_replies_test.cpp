@@ -84,6 +84,23 @@ TEST(FakeHazardDetector, bricks_stacked_high_or_raised_read_as_a_load_that_can_s
     EXPECT_EQ(category(raised), "struck_by");
 }
 
+// Scene B's forklift holds its bricks up in the shade of the mast (value ~62) while a bigger
+// pile lies on the floor: the raised load is the worse hazard and is the one reported.
+TEST(FakeHazardDetector, a_raised_load_in_the_shade_is_reported_before_a_bigger_pile) {
+    cv::Mat img = site();
+    const cv::Scalar shaded_brick(14, 20, 63);
+    cv::rectangle(img, cv::Rect(420, 90, 50, 25), shaded_brick, cv::FILLED);  // up on the forks
+    cv::rectangle(img, cv::Rect(100, 260, 120, 25), kBrick, cv::FILLED);      // flat pile, larger
+    const auto h = hazardInImage(base64(img));
+    ASSERT_TRUE(h.has_value());
+    EXPECT_EQ(h->hazard.category, "struck_by");
+    EXPECT_NEAR(h->box[0], 420.0 / img.cols, 0.03);
+    EXPECT_NEAR(h->box[3], 115.0 / img.rows, 0.03);
+    cv::Mat pile_only = site();
+    cv::rectangle(pile_only, cv::Rect(100, 260, 120, 25), kBrick, cv::FILLED);
+    EXPECT_EQ(category(pile_only), "housekeeping");
+}
+
 TEST(FakeHazardDetector, the_box_surrounds_the_pixels_that_gave_the_hazard_away) {
     cv::Mat img = site();
     cv::rectangle(img, cv::Rect(160, 120, 320, 120), cv::Scalar(20, 210, 230), cv::FILLED);  // yellow

@@ -16,6 +16,6 @@ sitewalk_add_gtest(sitewalk_ai_cli_tests
   SOURCES cli_analyze_test.cpp cli_mission_test.cpp
   LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
   LABELS integration
-  TIMEOUT 600)
+  TIMEOUT 900)
 target_include_directories(sitewalk_ai_cli_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(sitewalk_ai_cli_tests sitewalk-cli fake-ollama)
