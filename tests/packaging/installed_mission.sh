@@ -22,7 +22,14 @@ echo "installed data dir: $data"
 [[ "$data" == "$tmp/prefix/share/sitewalk" ]] || { echo "data dir is not the prefix's: $data" >&2; exit 1; }
 [[ -d "$data/regulations/osha-1926" && -d "$data/resources/scenes" ]] || { echo "data not installed" >&2; exit 1; }
 cd "$tmp"
-HOME="$tmp/home" "$cli" mission --scene A --no-ai --speedup 50 --out "$tmp/insp"
+# 40 simulated seconds are enough to show that the installed program finds its scenes and
+# writes an inspection; the walk stops at the limit, which the CLI reports with exit code 1.
+rc=0
+HOME="$tmp/home" "$cli" mission --scene A --no-ai --speedup 0 --max-seconds 40 --out "$tmp/insp" >"$tmp/mission.log" 2>&1 || rc=$?
+cat "$tmp/mission.log"
+if [[ $rc -ne 0 ]] && ! { [[ $rc -eq 1 ]] && grep -q "time limit reached" "$tmp/mission.log"; }; then
+  echo "the installed mission failed (exit code $rc)" >&2; exit 1
+fi
 HOME="$tmp/home" "$cli" info "$tmp/insp" --json | tee "$tmp/info.json"
 grep -q '"integrity": "ok"' "$tmp/info.json"
 frames=$(sed -n 's/.*"frames": *\([0-9]*\).*/\1/p' "$tmp/info.json")

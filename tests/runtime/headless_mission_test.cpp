@@ -51,12 +51,12 @@ TEST(HeadlessMission, scene_a_stores_frames_with_the_slam_pose_the_truth_apart_a
     ASSERT_GT(frames.size(), 20u);
     const auto truths = store.frameTruths();
     ASSERT_EQ(truths.size(), frames.size()) << "every simulated frame keeps its truth, apart";
-    // A frame taken before SLAM's first sweep has no pose (the camera's first frame is at
-    // t = 0, the first sweep 0.1 s later); every later one has SLAM's.
+    // The camera's first frame (t = 0) comes before SLAM's first sweep (0.1 s later): it waits
+    // for that sweep's pose, so every frame has SLAM's.
     std::size_t first_posed = 0;
     while (first_posed < frames.size() && !frames[first_posed].pose) ++first_posed;
-    EXPECT_LE(first_posed, 1u);
-    EXPECT_EQ(static_cast<int>(first_posed), r.frames_without_pose);
+    EXPECT_EQ(first_posed, 0u);
+    EXPECT_EQ(r.frames_without_pose, 0);
     double squared = 0;
     int compared = 0;
     for (std::size_t i = 0; i < frames.size(); ++i) {
