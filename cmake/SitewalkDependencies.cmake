@@ -19,6 +19,11 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(octomap REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(ZLIB REQUIRED)
+# minizip (Debian libminizip-dev) reads the BCF archives back in the tests: a ZIP reader that is
+# not our own writer.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 find_package(CycloneDDS REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersSources FiltersGeneral FiltersCore

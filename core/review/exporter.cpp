@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/review/bcf_export.hpp"
 #include "core/review/json_export.hpp"
 #include "core/review/report_exporters.hpp"
 
@@ -15,6 +16,7 @@ std::optional<ExportFormat> parseExportFormat(std::string_view n) {
     if (n == "md" || n == "markdown") return ExportFormat::Markdown;
     if (n == "json") return ExportFormat::Json;
     if (n == "csv") return ExportFormat::Csv;
+    if (n == "bcf" || n == "bcfzip") return ExportFormat::Bcf;
     return std::nullopt;
 }
 
@@ -25,6 +27,7 @@ const char* formatName(ExportFormat f) {
         case ExportFormat::Markdown: return "md";
         case ExportFormat::Json: return "json";
         case ExportFormat::Csv: return "csv";
+        case ExportFormat::Bcf: return "bcf";
     }
     return "";
 }
@@ -36,6 +39,7 @@ const char* formatExtension(ExportFormat f) {
         case ExportFormat::Markdown: return ".md";
         case ExportFormat::Json: return ".json";
         case ExportFormat::Csv: return ".csv";
+        case ExportFormat::Bcf: return ".bcfzip";
     }
     return "";
 }
@@ -63,6 +67,7 @@ std::string renderExport(const InspectionSnapshot& s, ExportFormat format, const
         case ExportFormat::Markdown: out = exportMarkdown(s); break;
         case ExportFormat::Json: out = exportJson(s, {options.embed_images}, p); break;
         case ExportFormat::Csv: out = exportCsv(s); break;
+        case ExportFormat::Bcf: out = exportBcf(s, p); break;
     }
     if (out.empty()) throw ExportCancelled();
     return out;

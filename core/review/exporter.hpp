@@ -2,6 +2,7 @@
 // Exports an inspection to a file in one of the formats. Opens its own read-only store,
 // so it may run on any thread (the GUI runs it through QtConcurrent).
 #include <filesystem>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -11,12 +12,17 @@
 
 namespace sitewalk::core::review {
 
-enum class ExportFormat { Pdf, Html, Markdown, Json, Csv };
+enum class ExportFormat { Pdf, Html, Markdown, Json, Csv, Bcf };
+// Every format, in the order the console offers them (what inspectors use most first).
+inline constexpr ExportFormat kExportFormats[] = {ExportFormat::Pdf, ExportFormat::Html, ExportFormat::Markdown,
+                                                  ExportFormat::Csv, ExportFormat::Json, ExportFormat::Bcf};
+inline constexpr int kExportFormatCount = static_cast<int>(std::size(kExportFormats));
 
-// "pdf" | "html" | "md" (or "markdown") | "json" | "csv"; nullopt for anything else.
+// "pdf" | "html" | "md" (or "markdown") | "json" | "csv" | "bcf" (or "bcfzip", its file's
+// extension); nullopt for anything else.
 std::optional<ExportFormat> parseExportFormat(std::string_view name);
-const char* formatName(ExportFormat f);       // "pdf", "html", "md", "json", "csv"
-const char* formatExtension(ExportFormat f);  // ".pdf" ...
+const char* formatName(ExportFormat f);       // "pdf", "html", "md", "json", "csv", "bcf"
+const char* formatExtension(ExportFormat f);  // ".pdf" ... ".bcfzip"
 
 struct ExportOptions {
     bool embed_images = true;  // JSON only: frame images as base64

@@ -359,7 +359,7 @@ TEST(Exporter, writes_each_format_to_a_file_with_progress) {
     TempDir a("exp");
     auto s = makeSample(a.path());
     s.store.reset();
-    for (auto fmt : {ExportFormat::Pdf, ExportFormat::Html, ExportFormat::Markdown, ExportFormat::Json, ExportFormat::Csv}) {
+    for (auto fmt : kExportFormats) {
         const auto out = a.path() / (std::string("report") + formatExtension(fmt));
         int last = -1;
         bool monotonic = true;
