@@ -134,12 +134,12 @@ Inspecciones: %2
 Ajustes: %3</translation>
     </message>
     <message>
-        <source>Export an inspection as a report (pdf, html, md), a checklist (csv) or its full trace (json).</source>
-        <translation>Exportar una inspección como informe (pdf, html, md), lista de comprobación (csv) o su trazabilidad completa (json).</translation>
+        <source>Export an inspection as a report (pdf, html, md), a checklist (csv), its full trace (json) or issues for BIM tools (bcf, a BCF 2.1 .bcfzip).</source>
+        <translation>Exportar una inspección como informe (pdf, html, md), lista de comprobación (csv), su trazabilidad completa (json) o incidencias para herramientas BIM (bcf, un .bcfzip BCF 2.1).</translation>
     </message>
     <message>
-        <source>pdf, html, md, json or csv (default: from the --out extension).</source>
-        <translation>pdf, html, md, json o csv (por defecto: según la extensión de --out).</translation>
+        <source>pdf, html, md, json, csv or bcf (default: from the --out extension).</source>
+        <translation>pdf, html, md, json, csv o bcf (por defecto: según la extensión de --out).</translation>
     </message>
     <message>
         <source>The file to write.</source>
@@ -158,8 +158,8 @@ Ajustes: %3</translation>
         <translation>sitewalk-cli export: indique una carpeta de inspección y --out ARCHIVO. Vea --help.</translation>
     </message>
     <message>
-        <source>sitewalk-cli export: unknown format &apos;%1&apos;. Use pdf, html, md, json or csv.</source>
-        <translation>sitewalk-cli export: formato desconocido &apos;%1&apos;. Use pdf, html, md, json o csv.</translation>
+        <source>sitewalk-cli export: unknown format &apos;%1&apos;. Use pdf, html, md, json, csv or bcf.</source>
+        <translation>sitewalk-cli export: formato desconocido &apos;%1&apos;. Use pdf, html, md, json, csv o bcf.</translation>
     </message>
     <message>
         <source>Exporting</source>

@@ -101,6 +101,10 @@
         <source>&amp;JSON trace…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;BCF issues for BIM tools…</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::ExportRunner</name>
@@ -1206,6 +1210,10 @@ Ollama: %5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>BCF issues for BIM tools...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1331,6 +1339,10 @@ Ollama: %5</source>
     </message>
     <message>
         <source>CSV checklist (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>BCF issues for BIM tools (*.bcfzip)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -101,6 +101,10 @@
         <source>&amp;JSON trace…</source>
         <translation>Traza &amp;JSON…</translation>
     </message>
+    <message>
+        <source>&amp;BCF issues for BIM tools…</source>
+        <translation>Incidencias &amp;BCF para herramientas BIM…</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::ExportRunner</name>
@@ -1210,6 +1214,10 @@ Ollama: %8</translation>
         <translation>Trazabilidad JSON...</translation>
     </message>
     <message>
+        <source>BCF issues for BIM tools...</source>
+        <translation>Incidencias BCF para herramientas BIM...</translation>
+    </message>
+    <message>
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
@@ -1336,6 +1344,10 @@ Ollama: %8</translation>
     <message>
         <source>CSV checklist (*.csv)</source>
         <translation>Lista de comprobación CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>BCF issues for BIM tools (*.bcfzip)</source>
+        <translation>Incidencias BCF para herramientas BIM (*.bcfzip)</translation>
     </message>
 </context>
 <context>

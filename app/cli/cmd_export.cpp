@@ -1,4 +1,4 @@
-// sitewalk-cli export DIR --format pdf|html|md|json|csv --out FILE
+// sitewalk-cli export DIR --format pdf|html|md|json|csv|bcf --out FILE
 // sitewalk-cli import FILE.json --out DIR
 #include <QCommandLineParser>
 #include <cstdio>
@@ -59,11 +59,11 @@ QString readImportFile(const std::string& file, std::string& text) {
 
 int runExport(const QStringList& args) {
     QCommandLineParser p;
-    p.setApplicationDescription(tr("Export an inspection as a report (pdf, html, md), a checklist (csv) or "
-                                "its full trace (json)."));
+    p.setApplicationDescription(tr("Export an inspection as a report (pdf, html, md), a checklist (csv), "
+                                "its full trace (json) or issues for BIM tools (bcf, a BCF 2.1 .bcfzip)."));
     p.addHelpOption();
     p.addPositionalArgument("DIR", tr("The inspection folder."));
-    p.addOption({"format", tr("pdf, html, md, json or csv (default: from the --out extension)."), "FORMAT"});
+    p.addOption({"format", tr("pdf, html, md, json, csv or bcf (default: from the --out extension)."), "FORMAT"});
     p.addOption({"out", tr("The file to write."), "FILE"});
     p.addOption({"no-images", tr("JSON only: leave the frame images out (the file can't restore frames).")});
     p.addOption({"quiet", tr("No progress on stderr.")});
@@ -78,7 +78,7 @@ int runExport(const QStringList& args) {
     const auto format = core::review::parseExportFormat(fmt);
     if (!format) {
         std::fprintf(stderr, "%s\n",
-                     qPrintable(tr("sitewalk-cli export: unknown format '%1'. Use pdf, html, md, json or csv.")
+                     qPrintable(tr("sitewalk-cli export: unknown format '%1'. Use pdf, html, md, json, csv or bcf.")
                                     .arg(QString::fromStdString(fmt))));
         return 2;
     }

@@ -9,16 +9,15 @@
 namespace sitewalk::gui {
 namespace {
 using core::review::ExportFormat;
-// Menu order: what inspectors use most first.
-constexpr ExportFormat kOrder[5] = {ExportFormat::Pdf, ExportFormat::Html, ExportFormat::Markdown, ExportFormat::Csv,
-                                    ExportFormat::Json};
+using core::review::kExportFormatCount;
+using core::review::kExportFormats;
 }  // namespace
 
 ExportMenu::ExportMenu(ReviewPanel* review, JobProgress* progress, QWidget* parent)
     : QMenu(parent), review_(review), progress_(progress) {
     setObjectName("exportMenu");
-    for (int i = 0; i < 5; ++i) {
-        const ExportFormat f = kOrder[i];
+    for (int i = 0; i < kExportFormatCount; ++i) {
+        const ExportFormat f = kExportFormats[i];
         actions_[i] = addAction(QString(), this, [this, f] { choose(f); });
         actions_[i]->setObjectName(QStringLiteral("export_%1").arg(QString::fromLatin1(core::review::formatName(f))));
     }
@@ -33,8 +32,8 @@ ExportMenu::ExportMenu(ReviewPanel* review, JobProgress* progress, QWidget* pare
 }
 
 QAction* ExportMenu::actionFor(ExportFormat format) const {
-    for (int i = 0; i < 5; ++i)
-        if (kOrder[i] == format) return actions_[i];
+    for (int i = 0; i < kExportFormatCount; ++i)
+        if (kExportFormats[i] == format) return actions_[i];
     return nullptr;
 }
 
@@ -70,9 +69,10 @@ bool ExportMenu::exportTo(ExportFormat format, const QString& out_file) {
 
 void ExportMenu::retranslate() {
     setTitle(tr("E&xport"));
-    const char* names[5] = {QT_TR_NOOP("&PDF report…"), QT_TR_NOOP("&HTML page…"), QT_TR_NOOP("&Markdown…"),
-                            QT_TR_NOOP("&CSV checklist…"), QT_TR_NOOP("&JSON trace…")};
-    for (int i = 0; i < 5; ++i) actions_[i]->setText(tr(names[i]));
+    const char* names[kExportFormatCount] = {QT_TR_NOOP("&PDF report…"), QT_TR_NOOP("&HTML page…"),
+                                             QT_TR_NOOP("&Markdown…"),   QT_TR_NOOP("&CSV checklist…"),
+                                             QT_TR_NOOP("&JSON trace…"), QT_TR_NOOP("&BCF issues for BIM tools…")};
+    for (int i = 0; i < kExportFormatCount; ++i) actions_[i]->setText(tr(names[i]));
 }
 
 void ExportMenu::changeEvent(QEvent* event) {

@@ -31,10 +31,10 @@
 namespace sitewalk::gui {
 
 using core::review::ExportFormat;
+using core::review::kExportFormatCount;
+using core::review::kExportFormats;
 
 namespace {
-constexpr ExportFormat kFormats[5] = {ExportFormat::Pdf, ExportFormat::Html, ExportFormat::Markdown,
-                                      ExportFormat::Csv, ExportFormat::Json};
 enum Column { kLabel, kStatus, kSeverity, kCategory, kTitle, kFrames, kColumns };
 }  // namespace
 
@@ -57,8 +57,8 @@ ReviewPanel::ReviewPanel(QWidget* parent) : QWidget(parent) {
     delete_ = toolbar_->addAction(QString(), this, &ReviewPanel::deleteSelected);
     toolbar_->addSeparator();
     auto* export_menu = new QMenu(this);
-    for (int i = 0; i < 5; ++i) {
-        const ExportFormat f = kFormats[i];
+    for (int i = 0; i < kExportFormatCount; ++i) {
+        const ExportFormat f = kExportFormats[i];
         export_actions_[i] = export_menu->addAction(QString(), this, [this, f] { exportWithDialog(f); });
     }
     auto* export_button = new QToolButton(this);
@@ -167,9 +167,10 @@ void ReviewPanel::retranslate() {
     split_->setText(tr("Split"));
     split_->setToolTip(tr("Split the selected finding into one finding per frame"));
     delete_->setText(tr("Delete"));
-    const char* names[5] = {QT_TR_NOOP("PDF report..."), QT_TR_NOOP("HTML page..."), QT_TR_NOOP("Markdown..."),
-                            QT_TR_NOOP("CSV checklist..."), QT_TR_NOOP("JSON trace...")};
-    for (int i = 0; i < 5; ++i) export_actions_[i]->setText(tr(names[i]));
+    const char* names[kExportFormatCount] = {QT_TR_NOOP("PDF report..."),    QT_TR_NOOP("HTML page..."),
+                                             QT_TR_NOOP("Markdown..."),      QT_TR_NOOP("CSV checklist..."),
+                                             QT_TR_NOOP("JSON trace..."),    QT_TR_NOOP("BCF issues for BIM tools...")};
+    for (int i = 0; i < kExportFormatCount; ++i) export_actions_[i]->setText(tr(names[i]));
     if (auto* b = findChild<QToolButton*>("exportButton")) b->setText(tr("Export"));
     table_->setHorizontalHeaderLabels({tr("Entry"), tr("Status"), tr("Severity"), tr("Category"), tr("Title"), tr("Frames")});
     if (auto* box = findChild<QGroupBox*>("verdictBox")) box->setTitle(tr("Frame verdict"));
@@ -434,10 +435,16 @@ void ReviewPanel::redo() {
 void ReviewPanel::exportWithDialog(ExportFormat format) {
     if (!store_) return;
     const QString suggested = dir_ + "/exports/report" + QString::fromLatin1(core::review::formatExtension(format));
-    const QString filters[5] = {tr("PDF report (*.pdf)"), tr("HTML page (*.html)"), tr("Markdown (*.md)"),
-                                tr("JSON trace (*.json)"), tr("CSV checklist (*.csv)")};
-    QString out = QFileDialog::getSaveFileName(this, tr("Export the inspection"), suggested,
-                                               filters[static_cast<int>(format)]);
+    QString filter;
+    switch (format) {
+        case ExportFormat::Pdf: filter = tr("PDF report (*.pdf)"); break;
+        case ExportFormat::Html: filter = tr("HTML page (*.html)"); break;
+        case ExportFormat::Markdown: filter = tr("Markdown (*.md)"); break;
+        case ExportFormat::Json: filter = tr("JSON trace (*.json)"); break;
+        case ExportFormat::Csv: filter = tr("CSV checklist (*.csv)"); break;
+        case ExportFormat::Bcf: filter = tr("BCF issues for BIM tools (*.bcfzip)"); break;
+    }
+    QString out = QFileDialog::getSaveFileName(this, tr("Export the inspection"), suggested, filter);
     if (out.isEmpty()) return;
     const QString ext = QString::fromLatin1(core::review::formatExtension(format));
     if (!out.endsWith(ext, Qt::CaseInsensitive)) out += ext;

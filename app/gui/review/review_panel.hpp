@@ -107,7 +107,7 @@ private:
 
     QToolBar* toolbar_;
     QAction *undo_, *redo_, *add_, *merge_, *split_, *delete_;
-    QAction* export_actions_[5];
+    QAction* export_actions_[core::review::kExportFormatCount];
     QTableWidget* table_;
     FindingEditor* editor_;
     QLabel* status_;
