@@ -1489,6 +1489,10 @@ Ollama: %5</source>
 <context>
     <name>sitewalk::gui::SettingsDialog</name>
     <message>
+        <source>The system&apos;s (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Settings</source>
         <translation type="unfinished"></translation>
     </message>

@@ -1493,6 +1493,10 @@ Ollama: %8</translation>
 <context>
     <name>sitewalk::gui::SettingsDialog</name>
     <message>
+        <source>The system&apos;s (%1)</source>
+        <translation>El del sistema (%1)</translation>
+    </message>
+    <message>
         <source>Settings</source>
         <translation>Configuración</translation>
     </message>

@@ -7,15 +7,21 @@
 
 namespace sitewalk::app {
 
-QString installProgramTranslator(QCoreApplication& app, const QString& catalogue, const char* program) {
-    const QString asked = qEnvironmentVariable("SITEWALK_LANG").trimmed().toLower();
-    QString code = asked;
+QString systemLanguageCode() {
+    QString code = qEnvironmentVariable("SITEWALK_LANG").trimmed().toLower();
     if (code.isEmpty()) {
         // QLocale::system() reads LC_ALL / LC_MESSAGES / LANG; LANGUAGE's first entry wins if set.
         const QString language = qEnvironmentVariable("LANGUAGE").section(':', 0, 0);
         code = (language.isEmpty() ? QLocale::system().name() : language).section('_', 0, 0).toLower();
     }
-    if (code.isEmpty() || code == "c" || code == "posix" || code == "en") return QStringLiteral("en");
+    if (code.isEmpty() || code == "c" || code == "posix") return QStringLiteral("en");
+    return code;
+}
+
+QString installProgramTranslator(QCoreApplication& app, const QString& catalogue, const char* program) {
+    const QString asked = qEnvironmentVariable("SITEWALK_LANG").trimmed().toLower();
+    const QString code = systemLanguageCode();
+    if (code == "en") return QStringLiteral("en");
     auto* ours = new QTranslator(&app);
     if (!ours->load(QStringLiteral(":/i18n/%1_%2.qm").arg(catalogue, code))) {
         delete ours;

@@ -12,4 +12,9 @@ namespace sitewalk::app {
 // back to English, with a note on stderr (naming `program`) when SITEWALK_LANG asked for it.
 QString installProgramTranslator(QCoreApplication& app, const QString& catalogue, const char* program);
 
+// The language the user's system asks for, by the same rule (SITEWALK_LANG, then LANGUAGE,
+// LC_ALL / LC_MESSAGES / LANG): a lower-case code ("es", "fr"), "en" for C / POSIX or nothing.
+// The console uses it until the inspector picks a language in Settings.
+QString systemLanguageCode();
+
 }  // namespace sitewalk::app

@@ -32,7 +32,7 @@ struct AppSettings {
     core::RetrievalMode retrieval_mode = core::RetrievalMode::Hybrid;  // kept as its word
     // The model hybrid retrieval embeds the regulations and each frame's caption with.
     QString embedding_model = QString::fromLatin1(ai::stages::kDefaultEmbeddingModel);
-    QString language = QStringLiteral("en");             // "en" | "es"
+    QString language;  // "en" | "es", or "" for the system's language (the default)
     QString theme = QStringLiteral("normal");            // "normal" | "daylight"
     bool large_controls = false;
     // Start dialog memory

@@ -18,6 +18,7 @@
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/job_progress.hpp"
+#include "app/common/program_language.hpp"
 #include "app/gui/language.hpp"
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/map_view.hpp"
@@ -372,7 +373,13 @@ void MainWindow::say(const QString& text) {
 }
 
 void MainWindow::applySettings(const AppSettings& settings) {
-    const bool language_changed = settings.language != languages_->language();
+    // No language chosen: the system's, or English when we have no translation for it.
+    QString wanted = settings.language;
+    if (wanted.isEmpty()) {
+        wanted = app::systemLanguageCode();
+        if (!LanguageManager::available().contains(wanted)) wanted = QStringLiteral("en");
+    }
+    const bool language_changed = wanted != languages_->language();
     settings_ = settings;
     if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance()))
         applyTheme(*app, themeFromName(settings_.theme), settings_.large_controls);
@@ -382,8 +389,8 @@ void MainWindow::applySettings(const AppSettings& settings) {
         large_->setChecked(settings_.large_controls);
     }
     map_->setDaylight(settings_.theme == "daylight");
-    if (language_changed && !languages_->setLanguage(settings_.language))
-        say(tr("No translation for language \"%1\"; keeping the current one.").arg(settings_.language));
+    if (language_changed && !languages_->setLanguage(wanted))
+        say(tr("No translation for language \"%1\"; keeping the current one.").arg(wanted));
     ollama_->setEndpoint(QUrl(settings_.ollama_endpoint));
     indicators_->setOllamaEndpoint(QUrl(settings_.ollama_endpoint));
     if (mission_control_) mission_control_->setSettings(settings_);

@@ -14,9 +14,16 @@
 #include <QVBoxLayout>
 
 #include "ai/ollama/ollama_config.hpp"
+#include "app/common/program_language.hpp"
 
 namespace sitewalk::gui {
 namespace {
+
+// What "the system's language" is here, in its own words: the console falls back to English
+// for a language it has no translation for.
+QString systemLanguageName() {
+    return app::systemLanguageCode() == "es" ? QStringLiteral("Español") : QStringLiteral("English");
+}
 QComboBox* modelBox(const QString& current, QWidget* parent) {
     auto* b = new QComboBox(parent);
     b->setEditable(true);  // a model not installed yet can still be named
@@ -66,9 +73,10 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, const QStringList& i
     embedding_->setEnabled(hybrid());
     connect(retrieval_, &QComboBox::currentIndexChanged, this, [this, hybrid] { embedding_->setEnabled(hybrid()); });
     language_ = new QComboBox(this);
+    language_->addItem(tr("The system's (%1)").arg(systemLanguageName()), QString());
     language_->addItem(QStringLiteral("English"), "en");
     language_->addItem(QStringLiteral("Español"), "es");
-    language_->setCurrentIndex(settings.language == "es" ? 1 : 0);
+    language_->setCurrentIndex(std::max(0, language_->findData(settings.language)));
     theme_ = new QComboBox(this);
     theme_->addItem(QString(), "normal");
     theme_->addItem(QString(), "daylight");

@@ -21,10 +21,12 @@
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/link_factory.hpp"
+#include "app/gui/language.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/map_view.hpp"
 #include "app/gui/mission_control.hpp"
 #include "app/gui/robot_panel.hpp"
+#include "app/gui/settings_dialog.hpp"
 #include "app/gui/status_indicators.hpp"
 #include "app/gui/start_dialog.hpp"
 #include "app/gui/trace_panel.hpp"
@@ -64,6 +66,36 @@ TEST(MainWindow, has_every_panel_and_an_emergency_stop_that_cannot_be_hidden) {
 
 // The endpoint in the settings is the one the status bar judges: plain HTTP to another
 // machine is marked "unencrypted" there, with the whole warning in the tooltip.
+// Until the inspector picks a language in Settings, the console speaks the system's (the
+// same rule as the CLI: SITEWALK_LANG, then LANGUAGE and the locale), English when we have
+// no translation for it; a language picked in Settings wins.
+TEST(MainWindow, opens_in_the_systems_language_until_one_is_chosen) {
+    test::app();
+    const QByteArray before = qgetenv("SITEWALK_LANG");
+    MainWindow w(quietServices());
+    auto* file_menu = w.menuBar()->actions().front();
+    AppSettings s = w.settings();
+    s.language.clear();
+    qputenv("SITEWALK_LANG", "es");
+    w.applySettings(s);
+    EXPECT_EQ(w.languages()->language(), "es");
+    EXPECT_TRUE(test::waitFor([&] { return file_menu->text() == "&Archivo"; }, 3000)) << file_menu->text().toStdString();
+    {
+        SettingsDialog dialog(w.settings(), {});
+        EXPECT_EQ(dialog.settings().language, "") << "the system's language stays the choice";
+    }
+    qputenv("SITEWALK_LANG", "fr");  // no French: English, without a complaint
+    w.applySettings(s);
+    EXPECT_EQ(w.languages()->language(), "en");
+    s.language = "es";  // chosen in Settings: kept whatever the system says
+    w.applySettings(s);
+    EXPECT_EQ(w.languages()->language(), "es");
+    s.language = "en";
+    w.applySettings(s);
+    EXPECT_EQ(w.languages()->language(), "en");
+    qputenv("SITEWALK_LANG", before);
+}
+
 TEST(MainWindow, the_status_bar_marks_a_plain_http_endpoint_on_another_machine) {
     test::app();
     MainWindow w(quietServices());
