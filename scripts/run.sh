@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and starts the SiteWalk console on the simulated site.
-# Arguments are passed to the program; SITEWALK_PRESET picks the build (default: dev).
+# Arguments are passed to the program; SITEWALK_PRESET picks the build (default: the one
+# scripts/test.sh made, ci, when it is there, so nothing is built twice; else dev).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-preset="${SITEWALK_PRESET:-dev}"
+default_preset=dev
+[[ -f "$root/build/ci/CMakeCache.txt" ]] && default_preset=ci
+preset="${SITEWALK_PRESET:-$default_preset}"
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh" "$preset"
 bin="$root/build/$preset/app"
