@@ -20,7 +20,8 @@ void recordMapFiles(core::InspectionStore& store) {
     const core::Timestamp now = core::wallNow();
     using K = core::MapFileKind;
     for (const auto& [kind, name] : {std::pair{K::PointsPcd, "map.pcd"}, std::pair{K::OctomapBt, "map.bt"},
-                                     std::pair{K::PoseGraphJson, "graph.json"}}) {
+                                     std::pair{K::PoseGraphJson, "graph.json"},
+                                     std::pair{K::GridPgm, "map.pgm"}}) {
         const std::filesystem::path file = mapsFolder(store.dir()) / name;
         const std::string path = file.lexically_relative(store.dir()).generic_string();
         if (!known.count(path) && std::filesystem::is_regular_file(file))

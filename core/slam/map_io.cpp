@@ -1,7 +1,9 @@
 #include "core/slam/map_io.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <locale>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -10,6 +12,39 @@ namespace sitewalk::core::slam {
 static bool fail(std::string* error, std::string message) {
     if (error) *error = std::move(message);
     return false;
+}
+
+bool writeGridPgm(const std::filesystem::path& pgm, const std::filesystem::path& yaml, const OccupancyGrid& grid,
+                  std::string* error) {
+    std::string image = "P5\n# SiteWalk occupancy grid\n" + std::to_string(grid.width) + " " +
+                        std::to_string(grid.height) + "\n255\n";
+    const std::size_t header = image.size();
+    image.resize(header + static_cast<std::size_t>(std::max(grid.width, 0)) * static_cast<std::size_t>(std::max(grid.height, 0)));
+    std::size_t k = header;
+    for (int y = grid.height - 1; y >= 0; --y)
+        for (int x = 0; x < grid.width; ++x) {
+            const std::int8_t v = grid.at(x, y);
+            image[k++] = static_cast<char>(v == OccupancyGrid::kUnknown ? 205 : v >= 50 ? 0 : 254);
+        }
+    std::ofstream out(pgm, std::ios::binary);
+    out.write(image.data(), static_cast<std::streamsize>(image.size()));
+    if (!out) {
+        if (error) *error = "Writing " + pgm.string() + " failed (disk full?).";
+        return false;
+    }
+    std::ostringstream y;
+    y.imbue(std::locale::classic());
+    y.setf(std::ios::fixed);
+    y.precision(6);
+    y << "image: " << pgm.filename().string() << "\nresolution: " << grid.resolution << "\norigin: ["
+      << grid.origin.x() << ", " << grid.origin.y() << ", 0.000000]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    std::ofstream yout(yaml, std::ios::binary);
+    yout << y.str();
+    if (!yout) {
+        if (error) *error = "Writing " + yaml.string() + " failed (disk full?).";
+        return false;
+    }
+    return true;
 }
 
 bool writePcd(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points, std::string* error) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/slam/occupancy_grid.hpp"
 #include "core/slam/pose_graph.hpp"
 #include "core/slam/scan_context.hpp"
 #include "core/types/time.hpp"
@@ -15,6 +16,13 @@ namespace sitewalk::core::slam {
 bool writePcd(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points, std::string* error);
 // Reads x y z from ASCII or binary PCD (other fields skipped). Non-finite points are dropped.
 bool readPcd(const std::filesystem::path& path, std::vector<Eigen::Vector3f>& points, std::string* error);
+
+// The occupancy grid as the ROS map_server writes it, which other tools read too: `pgm` is
+// a binary PGM (P5, 8 bit; row 0 is the grid's top, the largest y), occupied cells black (0),
+// free white (254), unknown grey (205); `yaml` names the image (by file name, beside it) and
+// gives resolution, origin [x, y, yaw], negate, occupied_thresh and free_thresh.
+bool writeGridPgm(const std::filesystem::path& pgm, const std::filesystem::path& yaml, const OccupancyGrid& grid,
+                  std::string* error);
 
 struct SavedGraph {
     std::vector<Timestamp> stamps;  // per node

@@ -135,7 +135,8 @@ public:
     SlamMapSizes mapSizes() const;
     const PoseGraph& poseGraph() const { return graph_; }
 
-    // Writes map.pcd, map.bt and graph.json into `dir` (created if missing).
+    // Writes map.pcd, map.bt, graph.json and the occupancy grid (map.pgm + map.yaml, the ROS
+    // map_server format) into `dir` (created if missing).
     bool saveMap(const std::filesystem::path& dir, std::string* error) const;
     // Loads a saved map and switches to localization mode; the robot is assumed at the
     // map's origin until a relocalization says otherwise.

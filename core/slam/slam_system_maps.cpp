@@ -119,7 +119,7 @@ bool SlamSystem::saveMap(const std::filesystem::path& dir, std::string* error) c
         if (error) *error = "Writing " + (dir / "map.bt").string() + " failed (disk full?).";
         return false;
     }
-    return true;
+    return writeGridPgm(dir / "map.pgm", dir / "map.yaml", occupancyGrid(), error);
 }
 
 bool SlamSystem::loadMap(const std::filesystem::path& dir, std::string* error) {

@@ -32,7 +32,7 @@ enum class ReportFormat { Formal, Checklist, Log };
 // What an audit-log entry is about.
 enum class AuditEntity { Finding, Frame, Report };
 // What a map file of an inspection holds.
-enum class MapFileKind { PointsPcd, OctomapBt, PoseGraphJson, GridPng };
+enum class MapFileKind { PointsPcd, OctomapBt, PoseGraphJson, GridPgm };
 // The stage a model call served: B1 caption, B2 rules, B3 assessment, B4 report, or embedding.
 enum class ModelStage { Caption, Rules, Assessment, Report, Embed };
 // How a hazard's place on the map was found: its ray met the LiDAR map, or the floor, or
@@ -107,7 +107,7 @@ struct Vocabulary<MapFileKind> {
     static constexpr const char* what = "map file kind";
     static constexpr std::pair<MapFileKind, const char*> words[]{
         {MapFileKind::PointsPcd, "points_pcd"}, {MapFileKind::OctomapBt, "octomap_bt"},
-        {MapFileKind::PoseGraphJson, "pose_graph_json"}, {MapFileKind::GridPng, "grid_png"}};
+        {MapFileKind::PoseGraphJson, "pose_graph_json"}, {MapFileKind::GridPgm, "grid_pgm"}};
 };
 template <>
 struct Vocabulary<ModelStage> {

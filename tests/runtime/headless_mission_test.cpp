@@ -85,6 +85,9 @@ TEST(HeadlessMission, scene_a_stores_frames_with_the_slam_pose_the_truth_apart_a
     int points = 0;
     for (const auto& f : store.mapFiles()) points += f.kind == core::MapFileKind::PointsPcd;
     EXPECT_EQ(points, 1);
+    // The floor grid in the map_server format, recorded for the reports' floor plan.
+    EXPECT_TRUE(fs::is_regular_file(store.dir() / "maps" / "map.yaml"));
+    EXPECT_EQ(store.latestMapFile(core::MapFileKind::GridPgm).filename(), "map.pgm");
     EXPECT_EQ(store.info().source_kind, core::SourceKind::Simulator);
     EXPECT_EQ(frames.front().source, "sim:A");
 }

@@ -46,7 +46,7 @@ TEST(Vocabulary, the_words_are_the_ones_sql_and_the_export_have_always_used) {
     EXPECT_EQ(spellings<FindingStatus>(), R"("open", "confirmed", "false_alarm" or "resolved")");
     EXPECT_EQ(spellings<HazardCategory>(), R"("falls", "housekeeping", "ppe", "electrical", "struck_by" or "other")");
     EXPECT_EQ(spellings<ModelStage>(), R"("B1", "B2", "B3", "B4" or "embed")");
-    EXPECT_EQ(spellings<MapFileKind>(), R"("points_pcd", "octomap_bt", "pose_graph_json" or "grid_png")");
+    EXPECT_EQ(spellings<MapFileKind>(), R"("points_pcd", "octomap_bt", "pose_graph_json" or "grid_pgm")");
     EXPECT_EQ(spellings<SafetyLabel>(), R"("safe" or "unsafe")");
 }
 
