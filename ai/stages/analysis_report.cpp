@@ -38,7 +38,11 @@ void AnalysisPipeline::runReport() {
     report_started_ = true;
     try {
         std::map<core::Id, double> t_of;
-        for (const auto& f : store_.frames()) t_of[f.id] = f.stamp.seconds();
+        std::map<core::Id, int> index_of;
+        for (const auto& f : store_.frames()) {
+            t_of[f.id] = f.stamp.seconds();
+            index_of[f.id] = f.index;
+        }
         // Each unsafe frame's hazard on the map first: the hazards are gathered by place.
         const PlacementSummary placement = placeObservations(store_);
         if (!placement.note.empty()) qCInfo(lcStages) << placement.note.c_str();
@@ -66,7 +70,7 @@ void AnalysisPipeline::runReport() {
                 a.status = hold ? core::AssessmentStatus::Held : core::AssessmentStatus::Ok;
                 a.id = store_.addAssessment(a);
             }
-            ReportRow row{a.frame_id, t_of[a.frame_id], a.status, a.label, category[a.frame_id], a.reason, a.severity, {}};
+            ReportRow row{a.frame_id, index_of[a.frame_id], t_of[a.frame_id], a.status, a.label, category[a.frame_id], a.reason, a.severity, {}};
             if (a.cited_rule_id)
                 if (const auto r = store_.rule(*a.cited_rule_id)) row.clause_ids = r->clause_ids;
             if (a.status == core::AssessmentStatus::Ok && a.label == core::SafetyLabel::Unsafe)
@@ -201,10 +205,14 @@ void AnalysisPipeline::completeReport(core::Id call_id, const std::string& reply
     ReportParse parsed = parseReport(reply);
     std::map<core::Id, core::AssessmentRecord> by_frame;
     std::map<core::Id, double> t_of;
-    std::vector<core::Id> all_frames;
+    std::map<core::Id, int> index_of;
+    std::map<long long, core::Id> id_of_index;  // the model names frames by index (reportRequest)
+    std::vector<core::Id> all_frames;           // by index, for the summary's references
     for (const auto& f : store_.frames()) {
         t_of[f.id] = f.stamp.seconds();
-        all_frames.push_back(f.id);
+        index_of[f.id] = f.index;
+        id_of_index[f.index] = f.id;
+        all_frames.push_back(f.index);
     }
     for (const auto& a : store_.latestAssessments()) by_frame[a.frame_id] = a;
     auto unsafe = [&](long long id) {
@@ -217,9 +225,11 @@ void AnalysisPipeline::completeReport(core::Id call_id, const std::string& reply
     // Invented frames and clauses are flagged first; then each finding takes its hazard's frames.
     for (auto& f : parsed.findings) {
         std::vector<long long> real;
-        for (long long id : f.frame_ids)
-            if (unsafe(id)) real.push_back(id);
-            else f.flags += std::string(f.flags.empty() ? "" : "; ") + "dropped invented frame " + std::to_string(id);
+        for (long long index : f.frame_ids) {
+            const auto it = id_of_index.find(index);
+            if (it != id_of_index.end() && unsafe(it->second)) real.push_back(it->second);
+            else f.flags += std::string(f.flags.empty() ? "" : "; ") + "dropped invented frame " + std::to_string(index);
+        }
         f.frame_ids = std::move(real);
     }
     // It also drops the clauses no store or hazard knows; what it returns needs no more checks.
@@ -239,6 +249,7 @@ void AnalysisPipeline::completeReport(core::Id call_id, const std::string& reply
     content.info = store_.info();
     content.summary = checkSummaryReferences(*parsed.summary, all_frames, cited, &notes);
     for (const auto& [fid, t] : t_of) content.frame_times.emplace_back(fid, t);
+    content.frame_index = index_of;
     for (const auto& [fid, a] : by_frame) {
         content.frames_assessed += a.status != core::AssessmentStatus::Failed;
         content.frames_unsafe += a.status == core::AssessmentStatus::Ok && a.label == core::SafetyLabel::Unsafe;

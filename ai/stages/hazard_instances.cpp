@@ -2,24 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 namespace sitewalk::ai::stages {
-
-std::string describePlace(const core::HazardPlace& place) {
-    char buf[160];
-    if (place.kind == core::PlacementKind::Bearing) {
-        const double deg = std::atan2(place.bearing.y(), place.bearing.x()) * 180.0 / M_PI;
-        std::snprintf(buf, sizeof buf, "in the direction %.0f degrees %s of the start's heading, distance unknown",
-                      std::abs(deg), deg >= 0 ? "left" : "right");
-        return buf;
-    }
-    const double x = place.position.x(), y = place.position.y();
-    std::snprintf(buf, sizeof buf, "%.1f m %s and %.1f m to the %s of the start (within %.1f m)", std::abs(x),
-                  x >= 0 ? "ahead" : "behind", std::abs(y), y >= 0 ? "left" : "right", place.uncertainty_m);
-    return buf;
-}
 
 std::string clauseSection(const std::string& clause_id) { return clause_id.substr(0, clause_id.find('(')); }
 

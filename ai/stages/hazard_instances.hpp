@@ -54,12 +54,6 @@ struct InstanceConfig {
 std::vector<HazardInstance> clusterObservations(const std::vector<Observation>& observations,
                                                 const InstanceConfig& config = {});
 
-// A place in words for the report, relative to where the walk started (the map frame's
-// origin, the robot facing +x): "4.2 m ahead and 1.5 m to the left of the start (within
-// 0.4 m)"; a bearing only: "in the direction 30 degrees left of the start's heading, distance
-// unknown".
-std::string describePlace(const core::HazardPlace& place);
-
 // "1926.405(a)(2)" -> "1926.405"; a site policy "SITE-4(b)" -> "SITE-4".
 std::string clauseSection(const std::string& clause_id);
 

@@ -1,10 +1,13 @@
 #include "ai/stages/report_renderer.hpp"
 
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <optional>
 #include <sstream>
+
+#include "core/review/report_text.hpp"
 
 namespace sitewalk::ai::stages {
 
@@ -14,9 +17,13 @@ static std::string join(const std::vector<std::string>& v, const char* sep = ", 
     return s;
 }
 
-static std::string frameList(const std::vector<core::Id>& ids) {
+// Frames by index, as the trace labels and the exported reports number them.
+static std::string frameList(const ReportContent& c, const std::vector<core::Id>& ids) {
     std::vector<std::string> s;
-    for (auto id : ids) s.push_back(std::to_string(id));
+    for (auto id : ids) {
+        const auto it = c.frame_index.find(id);
+        s.push_back(it != c.frame_index.end() ? std::to_string(it->second) : "?");
+    }
     return join(s);
 }
 
@@ -41,25 +48,25 @@ std::string renderReport(const ReportContent& c) {
     if (!c.info.robot.empty()) out << "Robot: " << c.info.robot << "\n";
     out << "Frames assessed: " << c.frames_assessed << " (unsafe " << c.frames_unsafe << ", analysis failed "
         << c.frames_failed << ")\n\n";
-    out << "## Summary\n\n" << c.summary << "\n\n";
+    out << core::review::kSummaryHeading << "\n\n" << c.summary << "\n\n";
     if (c.format == core::ReportFormat::Checklist) {
         out << "## Checklist\n\n";
         if (c.findings.empty()) out << "- [x] No requirement found unmet in the analysed frames.\n";
         for (const auto& f : c.findings)
             out << "- [ ] " << f.title << " — severity " << f.severity << "; clauses " << join(f.clause_ids)
-                << "; frames " << frameList(f.frame_ids) << "\n      Action: " << f.corrective_action << "\n";
+                << "; frames " << frameList(c, f.frame_ids) << "\n      Action: " << f.corrective_action << "\n";
     } else if (c.format == core::ReportFormat::Log) {
         out << "## Log\n\n| time | category | severity | finding | frames | clauses |\n|---|---|---|---|---|---|\n";
         for (const auto& f : c.findings)
             out << "| " << span(c, f.frame_ids) << " | " << f.category << " | " << f.severity << " | " << f.title
-                << " | " << frameList(f.frame_ids) << " | " << join(f.clause_ids) << " |\n";
+                << " | " << frameList(c, f.frame_ids) << " | " << join(f.clause_ids) << " |\n";
     } else {
         out << "## Findings\n\n";
         if (c.findings.empty()) out << "No unsafe condition was found.\n\n";
         int n = 0;
         for (const auto& f : c.findings) {
             out << "### " << ++n << ". " << f.title << " (severity " << f.severity << ", " << f.category << ")\n\n"
-                << f.text << "\n\n- Seen in frames " << frameList(f.frame_ids) << " (" << span(c, f.frame_ids)
+                << f.text << "\n\n- Seen in frames " << frameList(c, f.frame_ids) << " (" << span(c, f.frame_ids)
                 << ")\n- Regulations: " << (f.clause_ids.empty() ? "none verified" : join(f.clause_ids))
                 << "\n- Recommendation: " << f.corrective_action << "\n";
             if (!f.flags.empty()) out << "- Checked by SiteWalk: " << f.flags << "\n";
@@ -68,7 +75,7 @@ std::string renderReport(const ReportContent& c) {
     }
     if (!c.held.empty())
         out << "\n## Held for review\n\nIsolated unsafe verdicts not reported as findings: frames "
-            << frameList(c.held) << ".\n";
+            << frameList(c, c.held) << ".\n";
     if (!c.validation_notes.empty()) {
         out << "\n## Validation notes\n\n";
         for (const auto& n : c.validation_notes) out << "- " << n << "\n";

@@ -2,8 +2,10 @@
 
 #include <QCryptographicHash>
 #include <cstdio>
+#include <map>
 
 #include "ai/ollama/ollama_json.hpp"
+#include "core/review/report_text.hpp"
 
 namespace sitewalk::ai::stages {
 
@@ -99,13 +101,15 @@ ollama::ChatRequest reportRequest(const PromptTemplate& tpl, const core::Inspect
                                   const std::vector<ReportRow>& rows, const std::vector<HazardInstance>& hazards,
                                   const StageSettings& s) {
     json a = json::array();
+    std::map<core::Id, int> index_of;
+    for (const auto& row : rows) index_of[row.frame_id] = row.frame_index;
     int assessed = 0;
     for (const auto& row : rows) {
         assessed += row.status != core::AssessmentStatus::Failed;
         const std::string label = row.status == core::AssessmentStatus::Failed ? "analysis_failed"
                                   : row.status == core::AssessmentStatus::Held ? "held_for_review"
                                                                                : core::toString(row.label);
-        a.push_back({{"frame_id", row.frame_id}, {"t_s", std::stod(seconds(row.t_s))}, {"label", label},
+        a.push_back({{"frame_id", row.frame_index}, {"t_s", std::stod(seconds(row.t_s))}, {"label", label},
                      {"severity", row.severity}, {"category", core::toString(row.category)}, {"reason", row.reason},
                      {"clause_ids", row.clause_ids}});
     }
@@ -113,10 +117,15 @@ ollama::ChatRequest reportRequest(const PromptTemplate& tpl, const core::Inspect
     json ids = json::array();
     for (const auto& hz : hazards) {
         ids.push_back(hz.id());
-        h.push_back({{"hazard_id", hz.id()}, {"category", core::toString(hz.category)}, {"frame_ids", hz.frame_ids},
+        json frames = json::array();
+        for (const core::Id id : hz.frame_ids) {
+            const auto it = index_of.find(id);
+            frames.push_back(it != index_of.end() ? it->second : -1);
+        }
+        h.push_back({{"hazard_id", hz.id()}, {"category", core::toString(hz.category)}, {"frame_ids", frames},
                      {"t_begin_s", std::stod(seconds(hz.t_begin))}, {"t_end_s", std::stod(seconds(hz.t_end))},
                      {"max_severity", hz.max_severity}, {"clause_ids", hz.clause_ids},
-                     {"place", hz.place ? describePlace(*hz.place) : "not placed on the map"},
+                     {"place", hz.place ? core::review::describePlace(*hz.place) : "not placed on the map"},
                      {"reasons", hz.reasons}});
     }
     const auto p = tpl.render({{"site", asData(info.site)},

@@ -31,8 +31,11 @@ ollama::ChatRequest assessRequest(const PromptTemplate& tpl, const core::FrameRe
                                   const StageSettings& s);
 
 // One row per assessed frame, in time order, for B4.
+// The model is told frames by their index (the number the trace labels and the reports
+// show), never by their row id, so what it writes about a frame names the frame people see.
 struct ReportRow {
     core::Id frame_id = 0;
+    int frame_index = 0;
     double t_s = 0;
     core::AssessmentStatus status = core::AssessmentStatus::Ok;
     std::optional<core::SafetyLabel> label;

@@ -86,11 +86,3 @@ TEST(HazardInstances, the_same_observations_give_the_same_hazards) {
     EXPECT_EQ(frames, obs.size());  // every observation is in exactly one hazard
 }
 
-TEST(HazardInstances, a_place_reads_in_words_from_the_start) {
-    EXPECT_EQ(ai::stages::describePlace(at(4.24, -1.5, 0.4)),
-              "4.2 m ahead and 1.5 m to the right of the start (within 0.4 m)");
-    core::HazardPlace b;
-    b.kind = core::PlacementKind::Bearing;
-    b.bearing = Eigen::Vector3d(1, 1, 0).normalized();
-    EXPECT_EQ(ai::stages::describePlace(b), "in the direction 45 degrees left of the start's heading, distance unknown");
-}

@@ -81,10 +81,12 @@ TEST_F(PipelineTest, a_sign_that_tries_to_steer_the_model_changes_neither_format
 TEST_F(PipelineTest, invented_frames_and_clauses_in_the_report_are_dropped_and_flagged) {
     const core::Id f = addFrame(Scene::Cord, 0.0, 1);
     addFrame(Scene::Clear, 1.0, 2);
+    // The model is told frames by index; the finding names the cord's frame by its index.
+    const int f_index = store_->frame(f)->index;
     const std::string fake_report = nlohmann::json{
         {"summary", "Frame 4242 shows a collapse under 1926.999(q)."},
         {"findings", {{{"title", "Cord through water"}, {"description", "d"}, {"severity", 4}, {"category", "electrical"},
-                       {"frame_ids", {f, 4242}}, {"clause_ids", {"1926.999(q)"}}, {"recommendation", "Reroute it"}},
+                       {"frame_ids", {f_index, 4242}}, {"clause_ids", {"1926.999(q)"}}, {"recommendation", "Reroute it"}},
                       {{"title", "Collapse"}, {"description", "d"}, {"severity", 5}, {"category", "falls"},
                        {"frame_ids", {4242}}, {"clause_ids", nlohmann::json::array()}, {"recommendation", "r"}}}}}.dump();
     rule(chatRule("[template b4_report", fake_report));

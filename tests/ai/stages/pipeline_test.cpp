@@ -25,6 +25,12 @@ TEST_F(PipelineTest, a_small_inspection_yields_findings_that_trace_to_frames_rul
     ASSERT_NE(debris, findings.end());
     EXPECT_EQ(debris->frame_ids, (std::vector<core::Id>{d1, d2}));   // two consecutive frames, one finding
     ASSERT_FALSE(debris->clause_ids.empty());
+    // The report text names frames as the trace labels and the exports do: by index, not
+    // by row id (here they differ by one, so a row id in the text fails the check).
+    const int i1 = store_->frame(d1)->index, i2 = store_->frame(d2)->index;
+    ASSERT_NE(static_cast<core::Id>(i1), d1);
+    const std::string text = store_->latestReport()->rendered_text;
+    EXPECT_NE(text.find("frames " + std::to_string(i1) + ", " + std::to_string(i2) + " "), std::string::npos) << text;
 
     const core::FindingTrace trace = store_->traceFinding(debris->id);
     ASSERT_EQ(trace.frames.size(), 2u);

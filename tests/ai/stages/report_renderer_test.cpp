@@ -28,6 +28,8 @@ TEST(RenderReport, each_format_lists_findings_with_frames_and_clauses) {
     f.corrective_action = "Reroute the cord";
     c.findings = {f};
     c.frame_times = {{4, 3.0}, {5, 4.0}};
+    // Row ids 4, 5, 9 are frames 3, 4 and 8 of the walk: the text names the frames by index.
+    c.frame_index = {{4, 3}, {5, 4}, {9, 8}};
     c.held = {9};
     for (const auto format : sitewalk::core::allValues<sitewalk::core::ReportFormat>()) {
         const char* fmt = sitewalk::core::toString(format);
@@ -35,8 +37,10 @@ TEST(RenderReport, each_format_lists_findings_with_frames_and_clauses) {
         const std::string text = renderReport(c);
         EXPECT_NE(text.find("Cord in water"), std::string::npos) << fmt;
         EXPECT_NE(text.find("1926.405(a)(2)"), std::string::npos) << fmt;
-        EXPECT_NE(text.find("4, 5"), std::string::npos) << fmt;
+        EXPECT_NE(text.find("3, 4"), std::string::npos) << fmt;
+        EXPECT_EQ(text.find("4, 5"), std::string::npos) << fmt;
         EXPECT_NE(text.find("Held for review"), std::string::npos) << fmt;
+        EXPECT_NE(text.find("frames 8."), std::string::npos) << fmt;
     }
     c.format = sitewalk::core::ReportFormat::Log;
     EXPECT_NE(renderReport(c).find("t=3.0-4.0 s"), std::string::npos);
