@@ -117,6 +117,36 @@ std::optional<FakeSighting> hazardInImage(const std::string& base64_image) {
     return sceneCue(img);
 }
 
+std::string recommendationFor(const std::vector<std::string>& clause_ids, const std::string& category) {
+    static const std::pair<const char*, const char*> by_section[] = {
+        {"1926.1053", "Move the ladder off the machine onto firm, level footing, tie it off at the top and "
+                      "check it before anyone climbs it again."},
+        {"1926.25", "Clear the loose bricks and debris off the walkway today and keep a path at least 1 m "
+                    "wide; put the clean-up on the daily checklist."},
+        {"1926.405", "Switch the cord off, lift it out of the water onto cord hooks or a ramp, and feed it "
+                     "from a GFCI-protected outlet."},
+        {"1926.404", "Test the ground-fault protection of this circuit and take the cord out of use until it "
+                     "trips as it should."},
+        {"1926.100", "Stop work in the area until everyone wears a hard hat; keep spare hard hats at the gate."},
+        {"1926.602", "Lower the raised or stacked bricks to a stable pile and keep people out from under the "
+                     "load while it is moved."},
+        {"1926.250", "Restack the material below shoulder height on a level base, away from the walkway."},
+        {"1926.501", "Guard the open edge with a guardrail or cover before work near it resumes."},
+    };
+    for (const auto& c : clause_ids) {
+        const std::string section = c.substr(0, c.find('('));
+        if (section.rfind("SITE-", 0) == 0)
+            return "Correct the condition as site policy " + c + " requires and brief the crew on that rule.";
+        for (const auto& [s, text] : by_section)
+            if (section == s) return text;
+    }
+    if (category == "electrical") return "Take the equipment out of use until a competent person has checked it.";
+    if (category == "falls") return "Guard or remove the fall hazard before work at height resumes.";
+    if (category == "ppe") return "Stop work until everyone in the area wears the protective equipment required.";
+    if (category == "struck_by") return "Secure the load and keep people out of its path.";
+    return "Clear the area and brief the crew on the hazard before work resumes.";
+}
+
 static std::string allText(const json& messages) {
     std::string text;
     for (const auto& m : messages) text += m.value("content", std::string{}) + "\n";
@@ -205,7 +235,7 @@ static json findingsPerHazard(const json& hazards) {
                             {"severity", h.value("max_severity", 4)},
                             {"category", cat},
                             {"clause_ids", h.value("clause_ids", json::array())},
-                            {"recommendation", "Remove the hazard and brief the crew before work resumes."}});
+                            {"recommendation", recommendationFor(h.value("clause_ids", std::vector<std::string>{}), cat)}});
     }
     return findings;
 }
@@ -235,7 +265,7 @@ static json findingsPerCategory(const json& rows) {
                             {"category", cat},
                             {"frame_ids", g["frames"]},
                             {"clause_ids", std::vector<std::string>(clauses.begin(), clauses.end())},
-                            {"recommendation", "Remove the hazard and brief the crew before work resumes."}});
+                            {"recommendation", recommendationFor({clauses.begin(), clauses.end()}, cat)}});
     }
     return findings;
 }

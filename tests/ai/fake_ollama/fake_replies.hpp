@@ -10,6 +10,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sitewalk::test {
 
@@ -26,6 +27,11 @@ struct FakeSighting {
     std::array<double, 4> box{};
 };
 std::optional<FakeSighting> hazardInImage(const std::string& base64_image);
+
+// The corrective action a careful model would write for a hazard citing `clause_ids` (the
+// first clause it has words for decides; the category when none has): what that clause asks
+// for, so the report shows an action that fits the rule, not one sentence for everything.
+std::string recommendationFor(const std::vector<std::string>& clause_ids, const std::string& category);
 
 // Content (and optional thinking) for a chat request with no matching script rule.
 struct FakeReply {

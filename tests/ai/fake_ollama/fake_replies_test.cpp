@@ -115,3 +115,13 @@ TEST(FakeHazardDetector, a_large_saturated_region_decides_by_its_hue) {
 }
 
 TEST(FakeHazardDetector, what_is_no_image_shows_nothing) { EXPECT_FALSE(hazardInImage("bm90IGFuIGltYWdl").has_value()); }
+
+TEST(FakeReport, the_corrective_action_fits_the_clause_the_hazard_cites) {
+    using sitewalk::test::recommendationFor;
+    EXPECT_NE(recommendationFor({"1926.405(a)(2)"}, "electrical").find("GFCI"), std::string::npos);
+    EXPECT_NE(recommendationFor({"1926.1053(b)(6)"}, "falls").find("tie it off"), std::string::npos);
+    EXPECT_NE(recommendationFor({"SITE-4(b)"}, "housekeeping").find("site policy SITE-4(b)"), std::string::npos);
+    // The first clause with words decides; with none, the category does.
+    EXPECT_EQ(recommendationFor({"1926.9999(a)", "1926.25(a)"}, "falls"), recommendationFor({"1926.25(a)"}, "other"));
+    EXPECT_NE(recommendationFor({}, "ppe"), recommendationFor({}, "falls"));
+}
