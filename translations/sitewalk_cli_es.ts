@@ -150,6 +150,10 @@ Ajustes: %3</translation>
         <translation>Solo JSON: dejar fuera las imágenes de los fotogramas (el archivo no podrá restaurarlos).</translation>
     </message>
     <message>
+        <source>PDF only: add the table of every frame as an appendix.</source>
+        <translation>Solo PDF: añadir como apéndice la tabla de todos los fotogramas.</translation>
+    </message>
+    <message>
         <source>No progress on stderr.</source>
         <translation>Sin progreso en stderr.</translation>
     </message>

@@ -66,6 +66,7 @@ int runExport(const QStringList& args) {
     p.addOption({"format", tr("pdf, html, md, json or csv (default: from the --out extension)."), "FORMAT"});
     p.addOption({"out", tr("The file to write."), "FILE"});
     p.addOption({"no-images", tr("JSON only: leave the frame images out (the file can't restore frames).")});
+    p.addOption({"frame-table", tr("PDF only: add the table of every frame as an appendix.")});
     p.addOption({"quiet", tr("No progress on stderr.")});
     p.process(QStringList{"sitewalk-cli export"} + args);
     if (p.positionalArguments().size() != 1 || !p.isSet("out")) {
@@ -85,6 +86,7 @@ int runExport(const QStringList& args) {
     try {
         core::review::ExportOptions options;
         options.embed_images = !p.isSet("no-images");
+        options.frame_table = p.isSet("frame-table");
         core::review::exportInspection(p.positionalArguments()[0].toStdString(), *format, out,
                                        progressPrinter(tr("Exporting"), p.isSet("quiet")), options);
         if (!p.isSet("quiet"))

@@ -1,7 +1,7 @@
 # sitewalk_core_review: the review model over the inspection store, and the exporters.
 add_library(sitewalk_core_review STATIC
   text_codec.cpp helvetica_metrics.cpp jpeg_info.cpp pdf_writer.cpp pdf_layout.cpp
-  inspection_snapshot.cpp hazard_box.cpp map_plan.cpp report_text.cpp
+  inspection_snapshot.cpp hazard_box.cpp map_plan.cpp report_text.cpp floor_grid.cpp floor_plan.cpp report_parts.cpp
   json_pose.cpp record_json.cpp json_export.cpp json_import.cpp
   html_report.cpp markdown_report.cpp csv_checklist.cpp pdf_report.cpp exporter.cpp
   review_commands.cpp review_session.cpp regeneration.cpp)

@@ -58,7 +58,7 @@ std::string renderExport(const InspectionSnapshot& s, ExportFormat format, const
     const auto p = slice(progress, 30, 99);
     std::string out;
     switch (format) {
-        case ExportFormat::Pdf: out = exportPdf(s, p); break;
+        case ExportFormat::Pdf: out = exportPdf(s, p, options.frame_table); break;
         case ExportFormat::Html: out = exportHtml(s, p); break;
         case ExportFormat::Markdown: out = exportMarkdown(s); break;
         case ExportFormat::Json: out = exportJson(s, {options.embed_images}, p); break;

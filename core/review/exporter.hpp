@@ -20,6 +20,7 @@ const char* formatExtension(ExportFormat f);  // ".pdf" ...
 
 struct ExportOptions {
     bool embed_images = true;  // JSON only: frame images as base64
+    bool frame_table = false;  // PDF only: the per-frame table as an appendix (JSON always has it)
 };
 
 class ExportError : public std::runtime_error {

@@ -47,7 +47,7 @@ double frameOffset(const InspectionSnapshot& s, const FrameRecord& f);
 // Trace labels as in the paper (section 7.1) and the trace panel: "B16-1" caption,
 // "B16-2A" rules written from caption A, "B16-3AB" assessment from caption A and rules B.
 std::string traceLabel(const FrameTrace& t, int stage);
-// "4.3": the n-th finding (1-based, export order) of the report stage.
+// "4.3": the n-th finding (1-based, export order), in section 4 (Findings) of the reports.
 std::string findingLabel(int number);
 
 // Findings per category and severity (false alarms left out), for the summary table.

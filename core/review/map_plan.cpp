@@ -50,6 +50,28 @@ PlanPoint MapPlan::toBox(PlanPoint world, const PlanBox& box) const {
     return {px, py};
 }
 
+void MapPlan::extend(PlanPoint lo, PlanPoint hi) {
+    if (empty()) return;
+    const auto ok = [](PlanPoint p) { return std::abs(p.x) <= kMaxCoordinateM && std::abs(p.y) <= kMaxCoordinateM; };
+    if (!ok(lo) || !ok(hi)) return;
+    min_ = {std::min(min_.x, lo.x), std::min(min_.y, lo.y)};
+    max_ = {std::max(max_.x, hi.x), std::max(max_.y, hi.y)};
+}
+
+MapPlan MapPlan::zoomed(PlanPoint centre, double half_m) const {
+    MapPlan z = *this;
+    const auto fit = [half_m](double c, double lo, double hi) {
+        if (hi - lo <= 2 * half_m) return std::pair{lo, hi};
+        const double a = std::clamp(c - half_m, lo, hi - 2 * half_m);
+        return std::pair{a, a + 2 * half_m};
+    };
+    const auto [x0, x1] = fit(centre.x, min_.x, max_.x);
+    const auto [y0, y1] = fit(centre.y, min_.y, max_.y);
+    z.min_ = {x0, y0};
+    z.max_ = {x1, y1};
+    return z;
+}
+
 double MapPlan::metresToBox(double metres, const PlanBox& box) const { return metres * scale(box); }
 
 std::string MapPlan::leftOffNote() const {

@@ -48,6 +48,12 @@ public:
     std::vector<double> gridLines(bool x_axis) const;
     PlanPoint minCorner() const { return min_; }
     PlanPoint maxCorner() const { return max_; }
+    // Grows the plan to hold [lo, hi] too (the walls SLAM mapped, the hazards' places), within
+    // kMaxCoordinateM; nothing when the plan is empty (no pose: nowhere to draw the walk).
+    void extend(PlanPoint lo, PlanPoint hi);
+    // The same plan seen through a window of `half_m` metres each side of `centre`, kept inside
+    // the plan where it is larger than the window.
+    MapPlan zoomed(PlanPoint centre, double half_m) const;
 
 private:
     double scale(const PlanBox& box) const;

@@ -1,4 +1,5 @@
 #include "core/review/report_exporters.hpp"
+#include "core/review/report_text.hpp"
 #include "core/review/text_codec.hpp"
 
 namespace sitewalk::core::review {
@@ -18,6 +19,9 @@ std::string exportMarkdown(const InspectionSnapshot& s) {
     m += "| Inspection id | " + esc(s.info.uuid) + " |\n";
     m += "| Frames | " + std::to_string(s.frames.size()) + " |\n\n";
 
+    const std::string model_summary = s.report ? reportSummary(*s.report) : std::string();
+    m += "## Summary\n\n" + esc(model_summary.empty() ? "The report stage wrote no summary for this inspection." : model_summary) +
+         "\n\n";
     m += "## Summary by category and severity\n\n| Category | 1 | 2 | 3 | 4 | 5 | Total |\n|---|---|---|---|---|---|---|\n";
     for (const auto& [cat, counts] : summary.by_category) {
         int total = counts[0];
@@ -39,30 +43,31 @@ std::string exportMarkdown(const InspectionSnapshot& s) {
         m += "- **Category:** " + esc(categoryText(f.category)) + "\n";
         if (!timeSpan(s, v).empty()) m += "- **Seen:** " + esc(timeSpan(s, v)) + "\n";
         if (f.origin == FindingOrigin::Human) m += "- **Added by the inspector**\n";
+        m += "- **Location:** " + esc(placeText(v)) + "\n";
         m += "\n" + esc(f.text) + "\n\n";
         if (!v.frames.empty()) {
-            m += "**Frames and reasoning trace:**\n\n";
-            for (const auto* t : v.frames) {
-                m += "- Frame " + std::to_string(t->frame.index) + " at " + esc(offsetText(frameOffset(s, t->frame))) +
-                     " (" + esc(traceLabel(*t, 1)) + ", " + esc(traceLabel(*t, 2)) + ", " + esc(traceLabel(*t, 3)) + ")";
-                if (t->assessment)
-                    m += ": " + esc(toString(t->assessment->label)) + ", severity " + std::to_string(t->assessment->severity) +
-                         ". " + esc(t->assessment->reason);
-                if (t->override_) m += " Inspector: " + esc(toString(t->override_->label)) + ", " + esc(t->override_->reason);
-                m += "\n";
-            }
-            m += "\n";
+            m += "**What the assessment saw:**\n\n";
+            for (const auto& r : distinctReasons(v))
+                m += "- " + esc(r.reason) + " (frame" + (r.frames.size() == 1 ? " " : "s ") + frameNumbers(r.frames) + ")\n";
+            for (const auto* t : v.frames)
+                if (t->override_)
+                    m += "- Inspector set frame " + std::to_string(t->frame.index) + " " + esc(toString(t->override_->label)) +
+                         ": " + esc(t->override_->reason) + "\n";
+            std::string labels;
+            for (const auto* t : v.frames) labels += (labels.empty() ? "" : ", ") + esc(traceLabel(*t, 3));
+            m += "\nFrames: " + std::to_string(v.frames.size()) + " (trace " + labels + ")\n\n";
         }
         if (!v.clauses.empty() || !v.missing_clauses.empty()) {
-            m += "**OSHA citations:**\n\n";
+            m += "**Requirements cited:**\n\n";
             for (const auto* c : v.clauses)
-                m += "- **29 CFR " + esc(c->clause_id) + "** " + esc(c->title) + "\n\n  > " + esc(c->text) + "\n";
-            for (const auto& c : v.missing_clauses) m += "- **29 CFR " + esc(c) + "** (text not in this inspection)\n";
+                m += "- **" + esc(citationLabel(c->clause_id)) + "** " + esc(c->title) + "\n\n  > " + esc(clauseShortText(*c)) + "\n";
+            for (const auto& c : v.missing_clauses) m += "- **" + esc(citationLabel(c)) + "** (text not in this inspection)\n";
             m += "\n";
         }
         m += "**Corrective action:** " + esc(f.corrective_action) + "  \n";
         m += "**Responsible:** " + esc(f.responsible) + "  \n";
-        m += "**Due:** " + esc(f.due_date) + "\n\n";
+        m += "**Due:** " + esc(f.due_date) + "  \n";
+        m += "**Inspector's notes:** " + esc(f.notes) + "\n\n";
     }
 
     m += "## Appendix: frames\n\n| Frame | Time | Model | Override | Verdict | Trace | Caption |\n|---|---|---|---|---|---|---|\n";

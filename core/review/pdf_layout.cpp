@@ -18,14 +18,25 @@ void PdfLayout::newPage() {
 
 void PdfLayout::header() {
     w_.setFillColor(0.35, 0.35, 0.35);
-    w_.text(kLeft, 818, PdfFont::Helvetica, 7.5, elide(running_header_, PdfFont::Helvetica, 7.5, kWidth - 60));
-    const std::string num = "Page " + std::to_string(page_);
-    w_.text(kRight - textWidth(num, PdfFont::Helvetica, 7.5), 818, PdfFont::Helvetica, 7.5, num);
+    w_.text(kLeft, 818, PdfFont::Helvetica, 7.5, elide(running_header_, PdfFont::Helvetica, 7.5, kWidth - 80));
     w_.setStrokeColor(0.6, 0.6, 0.6);
     w_.setLineWidth(0.5);
     w_.line(kLeft, 812, kRight, 812);
     w_.text(kLeft, 30, PdfFont::Helvetica, 7, "SiteWalk inspection report. Findings were drafted by AI models and reviewed by the inspector.");
     w_.setFillColor(0, 0, 0);
+}
+
+void PdfLayout::numberPages() {
+    const int current = w_.currentPage(), count = w_.pageCount();
+    for (int i = 0; i < count; ++i) {
+        w_.selectPage(i);
+        const std::string num = "Page " + std::to_string(i + 1) + " of " + std::to_string(count);
+        w_.setFillColor(0.35, 0.35, 0.35);
+        w_.text(kRight - textWidth(num, PdfFont::Helvetica, 7.5), 818, PdfFont::Helvetica, 7.5, num);
+        w_.text(kRight - textWidth(num, PdfFont::Helvetica, 7), 30, PdfFont::Helvetica, 7, num);
+        w_.setFillColor(0, 0, 0);
+    }
+    if (current >= 0) w_.selectPage(current);
 }
 
 void PdfLayout::need(double height) {

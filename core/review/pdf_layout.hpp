@@ -1,7 +1,8 @@
 #pragma once
 // Flowing layout on top of PdfWriter: a cursor that moves down the page, paragraphs
-// wrapped by Helvetica widths, tables whose rows break across pages, page headers and
-// numbers. Text given here is UTF-8; it is converted to WinAnsi once, here.
+// wrapped by Helvetica widths, tables whose rows break across pages, page headers, and
+// "Page N of M" on every page once the document is laid out (numberPages). Text given here
+// is UTF-8; it is converted to WinAnsi once, here.
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ public:
     double y() const { return y_; }
     void setY(double y) { y_ = y; }
     PdfWriter& writer() { return w_; }
+    // The page the cursor is on, 0-based (the writer's page index).
+    int page() const { return w_.currentPage(); }
+    // Writes "Page N of M" on every page; call once, after the last page.
+    void numberPages();
 
     void heading(const std::string& text, double size);
     void paragraph(const std::string& text, PdfFont font = PdfFont::Helvetica, double size = 9.5,

@@ -52,18 +52,73 @@ int PdfWriter::addJpeg(std::span<const std::uint8_t> jpeg, const JpegInfo& info)
 }
 
 void PdfWriter::beginPage(double width, double height) {
-    pages_.push_back({width, height, {}, {}});
+    if (form_ >= 0) throw std::logic_error("PdfWriter: beginPage inside a form");
+    pages_.push_back({width, height, {}, {}, {}, {}});
+    current_ = static_cast<int>(pages_.size()) - 1;
+}
+
+void PdfWriter::selectPage(int index) {
+    if (index < 0 || index >= pageCount()) throw std::out_of_range("PdfWriter: no such page");
+    current_ = index;
 }
 
 PdfWriter::Page& PdfWriter::page() {
-    if (pages_.empty()) throw std::logic_error("PdfWriter: draw call before beginPage");
-    return pages_.back();
+    if (current_ < 0) throw std::logic_error("PdfWriter: draw call before beginPage");
+    return pages_[static_cast<std::size_t>(current_)];
 }
 
 void PdfWriter::op(std::string_view s) {
-    auto& c = page().content;
+    auto& c = form_ >= 0 ? forms_[static_cast<std::size_t>(form_)].content : page().content;
     c += s;
     c += '\n';
+}
+
+int PdfWriter::beginForm(double x0, double y0, double x1, double y1) {
+    if (form_ >= 0) throw std::logic_error("PdfWriter: forms do not nest");
+    forms_.push_back({x0, y0, x1, y1, {}});
+    form_ = static_cast<int>(forms_.size()) - 1;
+    return form_;
+}
+
+void PdfWriter::endForm() { form_ = -1; }
+
+void PdfWriter::drawForm(int handle, double sx, double sy, double tx, double ty) {
+    if (handle < 0 || handle >= static_cast<int>(forms_.size()) || form_ >= 0)
+        throw std::out_of_range("PdfWriter: unknown form");
+    auto& p = page();
+    if (std::find(p.forms.begin(), p.forms.end(), handle) == p.forms.end()) p.forms.push_back(handle);
+    op("q " + num(sx) + " 0 0 " + num(sy) + " " + num(tx) + " " + num(ty) + " cm /Fm" + std::to_string(handle) + " Do Q");
+}
+
+void PdfWriter::fillRects(std::span<const double> r) {
+    if (r.size() < 4) return;
+    std::string s;
+    for (std::size_t i = 0; i + 3 < r.size(); i += 4)
+        s += num(r[i]) + " " + num(r[i + 1]) + " " + num(r[i + 2]) + " " + num(r[i + 3]) + " re\n";
+    op(s + "f");
+}
+
+void PdfWriter::polygon(std::span<const double> xy, bool fill, bool stroke) {
+    if (xy.size() < 6 || (!fill && !stroke)) return;
+    std::string s = num(xy[0]) + " " + num(xy[1]) + " m";
+    for (std::size_t i = 2; i + 1 < xy.size(); i += 2) s += " " + num(xy[i]) + " " + num(xy[i + 1]) + " l";
+    op(s + " h " + (fill && stroke ? "B" : fill ? "f" : "S"));
+}
+
+void PdfWriter::clipRect(double x, double y, double w, double h) {
+    op("q " + num(x) + " " + num(y) + " " + num(w) + " " + num(h) + " re W n");
+}
+
+void PdfWriter::restore() { op("Q"); }
+
+int PdfWriter::addOutline(const std::string& title, int page, double y, int parent) {
+    if (parent >= static_cast<int>(outlines_.size())) throw std::out_of_range("PdfWriter: unknown outline parent");
+    outlines_.push_back({toWinAnsi(title), page, y, parent});
+    return static_cast<int>(outlines_.size()) - 1;
+}
+
+void PdfWriter::addLink(double x, double y, double w, double h, int target, double y_target) {
+    page().links.push_back({x, y, w, h, target, y_target});
 }
 
 void PdfWriter::setFillColor(double r, double g, double b) {
@@ -121,11 +176,21 @@ void PdfWriter::image(int handle, double x, double y, double w, double h) {
 }
 
 std::string PdfWriter::finish(const PdfMetadata& meta) {
-    // Object numbers: 1 catalog, 2 page tree, 3-4 fonts, 5 info, then images, then
-    // a page object and its content stream per page.
+    // Object numbers: 1 catalog, 2 page tree, 3-4 fonts, 5 info, then images, forms, a
+    // page object and its content stream per page, the outline root and its entries, and
+    // the link annotations.
     const int first_image = 6;
-    const int first_page = first_image + static_cast<int>(images_.size());
-    const int object_count = first_page + 2 * static_cast<int>(pages_.size()) - 1;
+    const int first_form = first_image + static_cast<int>(images_.size());
+    const int first_page = first_form + static_cast<int>(forms_.size());
+    const int outline_root = first_page + 2 * static_cast<int>(pages_.size());
+    const int first_outline = outline_root + 1;
+    const int first_link = first_outline + static_cast<int>(outlines_.size());
+    std::size_t links = 0;
+    for (const auto& p : pages_) links += p.links.size();
+    const int object_count = first_link + static_cast<int>(links) - 1;
+    const auto pageRef = [&](int page) {
+        return std::to_string(first_page + 2 * std::clamp(page, 0, std::max(0, pageCount() - 1))) + " 0 R";
+    };
     std::vector<std::size_t> offsets(static_cast<std::size_t>(object_count) + 1, 0);
 
     std::string out = "%PDF-1.4\n%\xE2\xE3\xCF\xD3\n";
@@ -136,7 +201,8 @@ std::string PdfWriter::finish(const PdfMetadata& meta) {
     auto end = [&] { out += "endobj\n"; };
 
     begin(1);
-    out += "<< /Type /Catalog /Pages 2 0 R >>\n";
+    out += "<< /Type /Catalog /Pages 2 0 R /Outlines " + std::to_string(outline_root) + " 0 R" +
+           (outlines_.empty() ? std::string() : std::string(" /PageMode /UseOutlines")) + " >>\n";
     end();
     begin(2);
     out += "<< /Type /Pages /Count " + std::to_string(pages_.size()) + " /Kids [";
@@ -174,25 +240,79 @@ std::string PdfWriter::finish(const PdfMetadata& meta) {
         end();
     }
 
+    for (std::size_t i = 0; i < forms_.size(); ++i) {
+        const auto& f = forms_[i];
+        begin(first_form + static_cast<int>(i));
+        out += "<< /Type /XObject /Subtype /Form /BBox [" + num(f.x0) + " " + num(f.y0) + " " + num(f.x1) + " " +
+               num(f.y1) + "] /Length " + std::to_string(f.content.size()) + " >>\nstream\n" + f.content +
+               "endstream\n";
+        end();
+    }
+
+    int link_obj = first_link;
     for (std::size_t i = 0; i < pages_.size(); ++i) {
         const auto& p = pages_[i];
         const int page_obj = first_page + 2 * static_cast<int>(i);
         begin(page_obj);
         out += "<< /Type /Page /Parent 2 0 R /MediaBox [0 0 " + num(p.width) + " " + num(p.height) +
                "] /Resources << /Font << /F1 3 0 R /F2 4 0 R >>";
-        if (!p.images.empty()) {
+        if (!p.images.empty() || !p.forms.empty()) {
             out += " /XObject <<";
             for (int h : p.images)
                 out += " /Im" + std::to_string(h) + " " + std::to_string(first_image + h) + " 0 R";
+            for (int h : p.forms)
+                out += " /Fm" + std::to_string(h) + " " + std::to_string(first_form + h) + " 0 R";
             out += " >>";
         }
-        out += " >> /Contents " + std::to_string(page_obj + 1) + " 0 R >>\n";
+        out += " >> /Contents " + std::to_string(page_obj + 1) + " 0 R";
+        if (!p.links.empty()) {
+            out += " /Annots [";
+            for (std::size_t k = 0; k < p.links.size(); ++k) out += " " + std::to_string(link_obj + static_cast<int>(k)) + " 0 R";
+            out += " ]";
+            link_obj += static_cast<int>(p.links.size());
+        }
+        out += " >>\n";
         end();
         begin(page_obj + 1);
         out += "<< /Length " + std::to_string(p.content.size()) + " >>\nstream\n" + p.content +
                "endstream\n";
         end();
     }
+
+    // The outline: entries in the order added, children under their parent, linked as the
+    // PDF reference (section 8.2.2) wants: /First /Last on parents, /Prev /Next among siblings.
+    std::vector<std::vector<int>> children(outlines_.size() + 1);  // [0]: the root
+    for (std::size_t i = 0; i < outlines_.size(); ++i)
+        children[static_cast<std::size_t>(outlines_[i].parent + 1)].push_back(static_cast<int>(i));
+    const auto ref = [&](int entry) { return std::to_string(first_outline + entry) + " 0 R"; };
+    const auto kids = [&](const std::vector<int>& c) {
+        if (c.empty()) return std::string();
+        return " /First " + ref(c.front()) + " /Last " + ref(c.back()) + " /Count " + std::to_string(c.size());
+    };
+    begin(outline_root);
+    out += "<< /Type /Outlines" + kids(children[0]) + " >>\n";
+    end();
+    for (std::size_t i = 0; i < outlines_.size(); ++i) {
+        const auto& o = outlines_[i];
+        const auto& sib = children[static_cast<std::size_t>(o.parent + 1)];
+        const auto at = static_cast<std::size_t>(std::find(sib.begin(), sib.end(), static_cast<int>(i)) - sib.begin());
+        begin(first_outline + static_cast<int>(i));
+        out += "<< /Title (" + pdfEscape(o.title) + ") /Parent " +
+               (o.parent < 0 ? std::to_string(outline_root) + " 0 R" : ref(o.parent));
+        if (at > 0) out += " /Prev " + ref(sib[at - 1]);
+        if (at + 1 < sib.size()) out += " /Next " + ref(sib[at + 1]);
+        out += kids(children[i + 1]) + " /Dest [" + pageRef(o.page) + " /XYZ 0 " + num(o.y) + " null] >>\n";
+        end();
+    }
+    link_obj = first_link;
+    for (const auto& p : pages_)
+        for (const auto& l : p.links) {
+            begin(link_obj++);
+            out += "<< /Type /Annot /Subtype /Link /Rect [" + num(l.x) + " " + num(l.y) + " " + num(l.x + l.w) + " " +
+                   num(l.y + l.h) + "] /Border [0 0 0] /Dest [" + pageRef(l.page) + " /XYZ 0 " + num(l.y_target) +
+                   " null] >>\n";
+            end();
+        }
 
     const std::size_t xref = out.size();
     out += "xref\n0 " + std::to_string(object_count + 1) + "\n0000000000 65535 f \n";
@@ -205,6 +325,9 @@ std::string PdfWriter::finish(const PdfMetadata& meta) {
            " /Root 1 0 R /Info 5 0 R >>\nstartxref\n" + std::to_string(xref) + "\n%%EOF\n";
     pages_.clear();
     images_.clear();
+    forms_.clear();
+    outlines_.clear();
+    current_ = form_ = -1;
     return out;
 }
 

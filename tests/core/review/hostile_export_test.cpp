@@ -54,7 +54,7 @@ TEST(HostileExport, a_far_pose_leaves_the_map_with_a_note_and_few_grid_lines) {
     auto snap = loadSnapshot(*s.store);
     setX(snap, 2, 1e12);
     const auto html = exportHtml(snap);
-    EXPECT_LE(count(html, "<line "), 2u * MapPlan::kMaxGridLines);
+    EXPECT_LE(count(html, "<line "), 4 * 2u * MapPlan::kMaxGridLines);  // the plan and 3 findings' insets
     EXPECT_NE(html.find("1 frame has a position more than 10000 km from the map origin, or not a number, and is "
                         "left off the map."),
               std::string::npos);
@@ -77,7 +77,7 @@ TEST(HostileExport, huge_and_non_finite_poses_do_not_hang_the_export) {
     const auto html = exportHtml(snap);
     const auto pdf = exportPdf(snap);
     EXPECT_LT(secondsSince(t0), 10.0);
-    EXPECT_LE(count(html, "<line "), 2u * MapPlan::kMaxGridLines);
+    EXPECT_LE(count(html, "<line "), 4 * 2u * MapPlan::kMaxGridLines);  // the plan and 3 findings' insets
     EXPECT_NE(html.find("4 frames have a position more than 10000 km"), std::string::npos);
     EXPECT_NE(pdfStrings(pdf).find("4 frames have a position"), std::string::npos);
     // The frame tables still give the position as it was stored, in powers of ten when it is long.

@@ -48,6 +48,26 @@ TEST(HtmlExport, is_self_contained_with_images_map_and_every_finding) {
     for (const char* t : {"Ladder side rails too short (B1)", "Hard hat not worn", "Scrap lumber in the walkway",
                           "29 CFR 1926.1053(b)(1)", "B1-3AB", "Appendix A", "@media print"})
         EXPECT_NE(html.find(t), std::string::npos) << t;
+    EXPECT_NE(html.find("no saved floor grid"), std::string::npos);
+}
+
+TEST(HtmlExport, shows_the_summary_the_walls_and_labelled_citations) {
+    TempDir dir("html-report");
+    auto s = makeReportSample(dir.path());
+    const auto html = exportHtml(loadSnapshot(*s.store));
+    EXPECT_NE(html.find(kReportSummary), std::string::npos);
+    // The walls once, as a path in cells, placed in the plan and each finding's inset.
+    const auto defs = html.find("<path id=\"walls\"");
+    ASSERT_NE(defs, std::string::npos);
+    EXPECT_NE(html.find("M0 0h140v3h-140z", defs), std::string::npos) << "the bottom wall, merged into one rectangle";
+    std::size_t uses = 0;
+    for (auto at = html.find("<use href=\"#walls\""); at != std::string::npos; at = html.find("<use href=\"#walls\"", at + 1))
+        ++uses;
+    EXPECT_EQ(uses, 4u);  // the plan and three insets
+    for (const char* t : {"Site policy SITE-4(b)", "29 CFR 1926.25(a)", "Foreman told on site; ladder tagged out.",
+                          "4. Findings", "Highest risks", "3.0 m ahead and 1.5 m to the left of the start"})
+        EXPECT_NE(html.find(t), std::string::npos) << t;
+    EXPECT_EQ(html.find("29 CFR SITE"), std::string::npos);
 }
 
 TEST(CsvExport, one_row_per_finding_with_rfc4180_quoting) {

@@ -162,6 +162,64 @@ Sample makeSample(const std::filesystem::path& dir, const std::string& caption_e
     return s;
 }
 
+Sample makeReportSample(const std::filesystem::path& dir, bool with_grid) {
+    Sample s = makeSample(dir);
+    auto& st = *s.store;
+    st.upsertClause({"SITE-4(b)", "SITE-4", "Housekeeping on this site.",
+                     "\xC2\xA7 SITE-4(b) Housekeeping on this site. Walkways are kept clear of scrap, cords and "
+                     "material at all times; a walkway is at least 1 m wide."});
+    // B3's boxes: a second assessment of each unsafe frame, as a model asked for boxes gives.
+    for (std::size_t i = 1; i < s.frames.size(); i += 2) {
+        auto a = *st.latestAssessment(s.frames[i]);
+        a.id = 0;
+        a.box = ImageBox{0.2, 0.2, 0.75, 0.85};
+        a.category = i == 3 ? HazardCategory::Ppe : HazardCategory::Falls;
+        st.addAssessment(a);
+    }
+    auto findings = st.findings();
+    const auto place = [](double x, double y, double u) {
+        HazardPlace p;
+        p.kind = PlacementKind::Map;
+        p.position = Eigen::Vector3d(x, y, 0.2);
+        p.uncertainty_m = u;
+        return p;
+    };
+    findings[0].place = place(3.0, 1.5, 0.4);
+    findings[0].notes = "Foreman told on site; ladder tagged out.";
+    findings[0].responsible = "J. Ortega (foreman)";
+    findings[0].due_date = "2026-12-20";
+    findings[0].corrective_action = "Use a ladder whose side rails reach 3 ft above the landing, tied off at the top.";
+    findings[1].place = place(4.5, 2.6, 0.8);
+    findings[2].clause_ids = {"1926.25(a)", "SITE-4(b)"};
+    for (const auto& f : findings) st.updateFinding(f, "ana");
+    st.addReport({0, ReportFormat::Formal,
+                  std::string("# Safety inspection report\n\nSite: Scene A (simulated)\n\n## Summary\n\n") + kReportSummary +
+                      "\n\n## Findings\n\n### 1. Ladder side rails too short (B1)\n\n- Seen in frames 1, 2\n",
+                  std::nullopt, Timestamp::fromSeconds(1.7e9 + 200)});
+    if (with_grid) {
+        // 14 m x 11 m at 10 cm, origin (-2, -5): an outer wall 3 cells thick and a wall inside
+        // (kInnerWall*), free inside, unknown nowhere. Row 0 of the image is the top (y = 6 m).
+        const int w = 140, h = 110;
+        std::string pgm = "P5\n# test grid\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+        for (int row = 0; row < h; ++row) {
+            const int cy = h - 1 - row;
+            for (int cx = 0; cx < w; ++cx) {
+                const double x = -2 + (cx + 0.5) * 0.1, y = -5 + (cy + 0.5) * 0.1;
+                const bool outer = cx < 3 || cy < 3 || cx >= w - 3 || cy >= h - 3;
+                const bool inner = x >= kInnerWallX0 && x < kInnerWallX1 && y >= kInnerWallY0 && y < kInnerWallY1;
+                pgm += static_cast<char>(outer || inner ? 0 : 254);
+            }
+        }
+        std::filesystem::create_directories(dir / "maps");
+        std::ofstream(dir / "maps" / "map.pgm", std::ios::binary) << pgm;
+        std::ofstream(dir / "maps" / "map.yaml")
+            << "image: map.pgm\nresolution: 0.100000\norigin: [-2.000000, -5.000000, 0.000000]\nnegate: 0\n"
+               "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+        st.addMapFile({0, MapFileKind::GridPgm, "maps/map.pgm", Timestamp::fromSeconds(1.7e9 + 150)});
+    }
+    return s;
+}
+
 std::string readFile(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

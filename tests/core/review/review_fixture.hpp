@@ -35,6 +35,17 @@ struct Sample {
 // Builds the sample inspection in `dir`. `caption_extra` is appended to frame 1's caption.
 Sample makeSample(const std::filesystem::path& dir, const std::string& caption_extra = "");
 
+// The sample as a finished walk of scene A would leave it, for the report tests: B3's boxes
+// on the unsafe frames, a site policy cited beside the OSHA clauses, the findings placed on
+// the map with the inspector's notes, a report text with its summary, and SLAM's floor grid
+// (maps/map.pgm + map.yaml) with walls around the walk and one inside it. `with_grid`
+// false leaves the grid out.
+Sample makeReportSample(const std::filesystem::path& dir, bool with_grid = true);
+// The walls of makeReportSample's grid: the map-frame box of its inside wall.
+inline constexpr double kInnerWallX0 = 9.0, kInnerWallX1 = 9.6, kInnerWallY0 = -4.0, kInnerWallY1 = 1.0;
+inline constexpr const char* kReportSummary =
+    "The walk found a ladder too short for its landing, a worker without a hard hat and scrap in the walkway.";
+
 std::string readFile(const std::filesystem::path& p);
 
 }  // namespace sitewalk::core::review::test
