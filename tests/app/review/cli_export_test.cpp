@@ -47,3 +47,17 @@ TEST(CliExport, every_format_is_written_and_bad_usage_says_what_to_do) {
     EXPECT_EQ(cli("import '" + (dir / "r.csv").string() + "' --out '" + (dir / "bad").string() + "'", log), 1);
     EXPECT_NE(readFile(log).find("not a SiteWalk inspection export"), std::string::npos) << readFile(log);
 }
+
+TEST(CliExport, the_pdf_has_the_frame_table_only_with_frame_table) {
+    TempDir dir("cli-frames");
+    { auto s = makeSample(dir / "insp"); }
+    const auto log = dir / "log.txt";
+    const std::string in = "export '" + (dir / "insp").string() + "' --quiet --out ";
+    ASSERT_EQ(cli(in + "'" + (dir / "plain.pdf").string() + "'", log), 0) << readFile(log);
+    ASSERT_EQ(cli(in + "'" + (dir / "table.pdf").string() + "' --frame-table", log), 0) << readFile(log);
+    // Our PDF's text is not compressed: the appendix's heading is in the file as it is drawn.
+    EXPECT_EQ(readFile(dir / "plain.pdf").find("(Appendix A. Frame table) Tj"), std::string::npos);
+    EXPECT_NE(readFile(dir / "table.pdf").find("(Appendix A. Frame table) Tj"), std::string::npos);
+    EXPECT_EQ(cli("export --help", log), 0);
+    EXPECT_NE(readFile(log).find("--frame-table"), std::string::npos);
+}
