@@ -147,6 +147,31 @@ std::string recommendationFor(const std::vector<std::string>& clause_ids, const 
     return "Clear the area and brief the crew on the hazard before work resumes.";
 }
 
+std::string titleFor(const std::vector<std::string>& clause_ids, const std::string& category, const std::string& place) {
+    static const std::pair<const char*, const char*> by_section[] = {
+        {"1926.1053", "Ladder not secured, leaning on a machine"}, {"1926.25", "Bricks and debris on the walkway"},
+        {"1926.405", "Extension cord in standing water"},           {"1926.404", "Cord without ground-fault protection"},
+        {"1926.100", "Worker without a hard hat"},                  {"1926.602", "Bricks raised where they can fall"},
+        {"1926.250", "Material stacked unstably"},                  {"1926.501", "Unprotected open edge"},
+    };
+    static const std::pair<const char*, const char*> by_category[] = {
+        {"electrical", "Electrical hazard"}, {"falls", "Fall hazard"},          {"housekeeping", "Walkway not kept clear"},
+        {"ppe", "Protective equipment not worn"}, {"struck_by", "Load that can strike people"},
+    };
+    std::string what;
+    for (const auto& c : clause_ids) {
+        const std::string section = c.substr(0, c.find('('));
+        for (const auto& [s, text] : by_section)
+            if (section == s) what = text;
+        if (!what.empty()) break;
+    }
+    for (const auto& [c, text] : by_category)
+        if (what.empty() && category == c) what = text;
+    if (what.empty()) what = "Hazard";
+    const std::string where = place.substr(0, place.find(" (within"));
+    return where.empty() || where == "not placed on the map" ? what : what + ", " + where;
+}
+
 static std::string allText(const json& messages) {
     std::string text;
     for (const auto& m : messages) text += m.value("content", std::string{}) + "\n";
@@ -230,7 +255,8 @@ static json findingsPerHazard(const json& hazards) {
         const std::string cat = h.value("category", "other");
         const json reasons = h.value("reasons", json::array());
         findings.push_back({{"hazard_id", h.value("hazard_id", "")},
-                            {"title", "The " + cat + " hazard " + h.value("place", std::string("on the route"))},
+                            {"title", titleFor(h.value("clause_ids", std::vector<std::string>{}), cat,
+                                               h.value("place", std::string()))},
                             {"description", reasons.empty() ? json("A hazard was seen.") : reasons[0]},
                             {"severity", h.value("max_severity", 4)},
                             {"category", cat},

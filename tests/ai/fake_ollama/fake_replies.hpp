@@ -33,6 +33,11 @@ std::optional<FakeSighting> hazardInImage(const std::string& base64_image);
 // for, so the report shows an action that fits the rule, not one sentence for everything.
 std::string recommendationFor(const std::vector<std::string>& clause_ids, const std::string& category);
 
+// A finding's title as a careful model would write it: what the hazard is (from the clause
+// or the category), then where ("Cord in standing water, 13.2 m ahead and 5.6 m to the left
+// of the start"; the place as the report prompt words it, without its "(within ...)").
+std::string titleFor(const std::vector<std::string>& clause_ids, const std::string& category, const std::string& place);
+
 // Content (and optional thinking) for a chat request with no matching script rule.
 struct FakeReply {
     std::string content;

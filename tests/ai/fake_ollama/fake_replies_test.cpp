@@ -125,3 +125,10 @@ TEST(FakeReport, the_corrective_action_fits_the_clause_the_hazard_cites) {
     EXPECT_EQ(recommendationFor({"1926.9999(a)", "1926.25(a)"}, "falls"), recommendationFor({"1926.25(a)"}, "other"));
     EXPECT_NE(recommendationFor({}, "ppe"), recommendationFor({}, "falls"));
 }
+
+TEST(FakeReport, a_title_says_what_the_hazard_is_and_where) {
+    using sitewalk::test::titleFor;
+    EXPECT_EQ(titleFor({"1926.405(a)(2)"}, "electrical", "13.2 m ahead and 5.6 m to the left of the start (within 0.2 m)"),
+              "Extension cord in standing water, 13.2 m ahead and 5.6 m to the left of the start");
+    EXPECT_EQ(titleFor({"SITE-4(a)"}, "electrical", "not placed on the map"), "Electrical hazard");
+}
