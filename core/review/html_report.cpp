@@ -308,7 +308,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
             if (i == 0 && !fp.plan.empty()) {
                 const auto* m = fp.marker(v.number);
                 h += "<figure class=\"best\">" +
-                     planSvg(fp, m ? fp.plan.zoomed(m->at, 9.0) : fp.plan, 400, 300, v.number,
+                     planSvg(fp, m ? fp.plan.zoomed(m->at, 5.0) : fp.plan, 400, 300, v.number,
                              "Finding " + std::to_string(v.number) + " on the floor plan") +
                      "<figcaption>Finding " + std::to_string(v.number) + " on the floor plan</figcaption></figure>";
             }

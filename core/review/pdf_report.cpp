@@ -476,7 +476,7 @@ void finding(Structure& st, Images& images, const InspectionSnapshot& s, const F
         const double mx = L_::kLeft + (photos.empty() ? 0 : pw + 12), mw = L_::kRight - mx;
         if (!fp.plan.empty()) {
             const auto* m = fp.marker(v.number);
-            const MapPlan view = m ? fp.plan.zoomed(m->at, 9.0) : fp.plan;
+            const MapPlan view = m ? fp.plan.zoomed(m->at, 5.0) : fp.plan;
             drawPlan(w, fp, view, {mx, top - ph, mw, ph, false}, walls, v.number);
             w.setFillColor(0.35, 0.35, 0.35);
             w.text(mx, top - ph - 9, PdfFont::Helvetica, 7,
