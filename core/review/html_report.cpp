@@ -218,7 +218,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
     h += row({"Inspection id", htmlEscape(s.info.uuid)});
     h += row({"Frames", std::to_string(s.frames.size())});
     h += row({"Findings", std::to_string(ranked.size()) + " need action (" + std::to_string(summary.false_alarms) +
-                              " more marked false alarm)"});
+                              " marked false alarm by the inspector)"});
     h += "</table>\n";
     h += "<nav><h2>Contents</h2><ol><li><a href=\"#summary\">Executive summary</a></li><li><a href=\"#ranked\">Findings "
          "ranked by risk</a></li><li><a href=\"#plan\">Floor plan of the walk</a></li><li><a href=\"#findings\">Findings</a><ol>";
