@@ -134,6 +134,61 @@ std::optional<FakeSighting> hazardInImage(const std::string& base64_image) {
     return sceneCue(img);
 }
 
+std::string recommendationFor(const std::vector<std::string>& clause_ids, const std::string& category) {
+    static const std::pair<const char*, const char*> by_section[] = {
+        {"1926.1053", "Move the ladder off the machine onto firm, level footing, tie it off at the top and "
+                      "check it before anyone climbs it again."},
+        {"1926.25", "Clear the loose bricks and debris off the walkway today and keep a path at least 1 m "
+                    "wide; put the clean-up on the daily checklist."},
+        {"1926.405", "Switch the cord off, lift it out of the water onto cord hooks or a ramp, and feed it "
+                     "from a GFCI-protected outlet."},
+        {"1926.404", "Test the ground-fault protection of this circuit and take the cord out of use until it "
+                     "trips as it should."},
+        {"1926.100", "Stop work in the area until everyone wears a hard hat; keep spare hard hats at the gate."},
+        {"1926.602", "Lower the raised or stacked bricks to a stable pile and keep people out from under the "
+                     "load while it is moved."},
+        {"1926.250", "Restack the material below shoulder height on a level base, away from the walkway."},
+        {"1926.501", "Guard the open edge with a guardrail or cover before work near it resumes."},
+    };
+    for (const auto& c : clause_ids) {
+        const std::string section = c.substr(0, c.find('('));
+        if (section.rfind("SITE-", 0) == 0)
+            return "Correct the condition as site policy " + c + " requires and brief the crew on that rule.";
+        for (const auto& [s, text] : by_section)
+            if (section == s) return text;
+    }
+    if (category == "electrical") return "Take the equipment out of use until a competent person has checked it.";
+    if (category == "falls") return "Guard or remove the fall hazard before work at height resumes.";
+    if (category == "ppe") return "Stop work until everyone in the area wears the protective equipment required.";
+    if (category == "struck_by") return "Secure the load and keep people out of its path.";
+    return "Clear the area and brief the crew on the hazard before work resumes.";
+}
+
+std::string titleFor(const std::vector<std::string>& clause_ids, const std::string& category, const std::string& place) {
+    static const std::pair<const char*, const char*> by_section[] = {
+        {"1926.1053", "Ladder not secured, leaning on a machine"}, {"1926.25", "Bricks and debris on the walkway"},
+        {"1926.405", "Extension cord in standing water"},           {"1926.404", "Cord without ground-fault protection"},
+        {"1926.100", "Worker without a hard hat"},                  {"1926.602", "Bricks raised where they can fall"},
+        {"1926.250", "Material stacked unstably"},                  {"1926.501", "Unprotected open edge"},
+    };
+    static const std::pair<const char*, const char*> by_category[] = {
+        {"electrical", "Electrical hazard"}, {"falls", "Fall hazard"},          {"housekeeping", "Walkway not kept clear"},
+        {"ppe", "Protective equipment not worn"}, {"struck_by", "Load that can strike people"},
+    };
+    std::string what;
+    for (const auto& c : clause_ids) {
+        const std::string section = c.substr(0, c.find('('));
+        for (const auto& [s, text] : by_section)
+            if (section == s) what = text;
+        if (!what.empty()) break;
+    }
+    for (const auto& [c, text] : by_category)
+        if (what.empty() && category == c) what = text;
+    if (what.empty()) what = "Hazard";
+    const std::string where = place.substr(0, place.find(" (within"));
+    return where.empty() || where == "not placed on the map" ? what : what + ", " + where;
+}
+
 static std::string allText(const json& messages) {
     std::string text;
     for (const auto& m : messages) text += m.value("content", std::string{}) + "\n";
@@ -217,12 +272,13 @@ static json findingsPerHazard(const json& hazards) {
         const std::string cat = h.value("category", "other");
         const json reasons = h.value("reasons", json::array());
         findings.push_back({{"hazard_id", h.value("hazard_id", "")},
-                            {"title", "The " + cat + " hazard " + h.value("place", std::string("on the route"))},
+                            {"title", titleFor(h.value("clause_ids", std::vector<std::string>{}), cat,
+                                               h.value("place", std::string()))},
                             {"description", reasons.empty() ? json("A hazard was seen.") : reasons[0]},
                             {"severity", h.value("max_severity", 4)},
                             {"category", cat},
                             {"clause_ids", h.value("clause_ids", json::array())},
-                            {"recommendation", "Remove the hazard and brief the crew before work resumes."}});
+                            {"recommendation", recommendationFor(h.value("clause_ids", std::vector<std::string>{}), cat)}});
     }
     return findings;
 }
@@ -252,7 +308,7 @@ static json findingsPerCategory(const json& rows) {
                             {"category", cat},
                             {"frame_ids", g["frames"]},
                             {"clause_ids", std::vector<std::string>(clauses.begin(), clauses.end())},
-                            {"recommendation", "Remove the hazard and brief the crew before work resumes."}});
+                            {"recommendation", recommendationFor({clauses.begin(), clauses.end()}, cat)}});
     }
     return findings;
 }

@@ -132,3 +132,20 @@ TEST(FakeHazardDetector, a_large_saturated_region_decides_by_its_hue) {
 }
 
 TEST(FakeHazardDetector, what_is_no_image_shows_nothing) { EXPECT_FALSE(hazardInImage("bm90IGFuIGltYWdl").has_value()); }
+
+TEST(FakeReport, the_corrective_action_fits_the_clause_the_hazard_cites) {
+    using sitewalk::test::recommendationFor;
+    EXPECT_NE(recommendationFor({"1926.405(a)(2)"}, "electrical").find("GFCI"), std::string::npos);
+    EXPECT_NE(recommendationFor({"1926.1053(b)(6)"}, "falls").find("tie it off"), std::string::npos);
+    EXPECT_NE(recommendationFor({"SITE-4(b)"}, "housekeeping").find("site policy SITE-4(b)"), std::string::npos);
+    // The first clause with words decides; with none, the category does.
+    EXPECT_EQ(recommendationFor({"1926.9999(a)", "1926.25(a)"}, "falls"), recommendationFor({"1926.25(a)"}, "other"));
+    EXPECT_NE(recommendationFor({}, "ppe"), recommendationFor({}, "falls"));
+}
+
+TEST(FakeReport, a_title_says_what_the_hazard_is_and_where) {
+    using sitewalk::test::titleFor;
+    EXPECT_EQ(titleFor({"1926.405(a)(2)"}, "electrical", "13.2 m ahead and 5.6 m to the left of the start (within 0.2 m)"),
+              "Extension cord in standing water, 13.2 m ahead and 5.6 m to the left of the start");
+    EXPECT_EQ(titleFor({"SITE-4(a)"}, "electrical", "not placed on the map"), "Electrical hazard");
+}
