@@ -12,6 +12,7 @@
 #include "core/review/jpeg_info.hpp"
 #include "core/review/name_uuid.hpp"
 #include "core/review/record_json.hpp"
+#include "core/review/report_text.hpp"
 #include "core/review/text_codec.hpp"
 #include "core/review/xml_writer.hpp"
 #include "core/review/zip_writer.hpp"
@@ -45,27 +46,6 @@ std::string number(double v) {
 double boxArea(const FrameTrace& t) {
     const auto hb = hazardBox(t);
     return hb ? hb->box.width() * hb->box.height() : 0.0;
-}
-
-// The finding's place on the map, in words.
-std::string placeWords(const FindingRecord& f) {
-    if (!f.place) return "";
-    const auto& p = *f.place;
-    const std::string at = "x " + fixed(p.position.x(), 1) + " m, y " + fixed(p.position.y(), 1) + " m";
-    switch (p.kind) {
-        case PlacementKind::Map:
-            return "On the site map at " + at + ", " + fixed(p.position.z(), 1) + " m up, within " +
-                   fixed(p.uncertainty_m, 1) + " m (where the photo's box meets the robot's LiDAR map).";
-        case PlacementKind::Floor:
-            return "On the floor of the site map at " + at + ", within " + fixed(p.uncertainty_m, 1) +
-                   " m (where the photo's box meets the floor).";
-        case PlacementKind::Bearing: {
-            const double deg = std::atan2(p.bearing.y(), p.bearing.x()) * 180.0 / std::numbers::pi;
-            return "Seen from " + at + " on the site map, in the direction " + fixed(deg, 0) +
-                   " degrees from the map's x axis (counter-clockwise); how far away is not known.";
-        }
-    }
-    return "";
 }
 
 // The audit entries about one finding, in log order.
@@ -142,7 +122,7 @@ std::string description(const InspectionSnapshot& s, const FindingView& v) {
         d += text;
     };
     if (!f.corrective_action.empty()) para("Corrective action: " + f.corrective_action);
-    para(placeWords(f));
+    if (f.place) para("Where: " + describePlace(*f.place) + ".");
     if (!v.frames.empty()) {
         std::string frames;
         for (const auto* t : v.frames) frames += (frames.empty() ? "" : ", ") + std::to_string(t->frame.index);
@@ -151,8 +131,8 @@ std::string description(const InspectionSnapshot& s, const FindingView& v) {
     }
     std::string cites;
     for (const auto* c : v.clauses)
-        cites += (cites.empty() ? "" : "; ") + bcfClauseLabel(c->clause_id) + (c->title.empty() ? "" : " " + c->title);
-    for (const auto& c : v.missing_clauses) cites += (cites.empty() ? "" : "; ") + bcfClauseLabel(c);
+        cites += (cites.empty() ? "" : "; ") + citationLabel(c->clause_id) + (c->title.empty() ? "" : " " + c->title);
+    for (const auto& c : v.missing_clauses) cites += (cites.empty() ? "" : "; ") + citationLabel(c);
     if (!cites.empty()) para("Citations: " + cites + (cites.back() == '.' ? "" : "."));
     if (!f.due_date.empty() && !bcfDueDate(f.due_date)) para("Due: " + f.due_date);
     para("Severity " + std::to_string(f.severity) + " of 5. From the SiteWalk inspection of " + s.info.site + " on " +
@@ -189,7 +169,7 @@ std::string markupXml(const InspectionSnapshot& s, const FindingView& v, const s
     x.element("Index", std::to_string(v.number));
     x.element("Labels", categoryText(f.category));
     for (const auto& c : f.clause_ids)
-        if (!c.empty()) x.element("Labels", bcfClauseLabel(c));
+        if (!c.empty()) x.element("Labels", citationLabel(c));
     x.element("Labels", bcfReviewLabel(f.status));
     x.element("CreationDate", bcfDateTime(created));
     x.element("CreationAuthor", creator);
@@ -291,11 +271,6 @@ std::optional<std::string> bcfPriority(int severity) {
         case 5: return "Critical";
         default: return std::nullopt;
     }
-}
-
-std::string bcfClauseLabel(const std::string& clause_id) {
-    if (!clause_id.empty() && std::isdigit(static_cast<unsigned char>(clause_id.front()))) return "29 CFR " + clause_id;
-    return "Site policy " + clause_id;
 }
 
 std::string bcfDateTime(Timestamp t) { return isoTime(t); }

@@ -31,8 +31,6 @@ const char* bcfTopicStatus(FindingStatus status);
 const char* bcfReviewLabel(FindingStatus status);
 // Priority from the severity: 1-2 "Low", 3 "Medium", 4 "High", 5 "Critical"; none outside 1..5.
 std::optional<std::string> bcfPriority(int severity);
-// A citation as a label, naming its source: "29 CFR 1926.1053(b)(1)", "Site policy SITE-4(b)".
-std::string bcfClauseLabel(const std::string& clause_id);
 // xs:dateTime of a wall-clock stamp, in UTC: "2026-12-13T03:42:32Z".
 std::string bcfDateTime(Timestamp t);
 // A due date ("2026-12-31", a real calendar date) as xs:dateTime at noon UTC, the one time

@@ -207,8 +207,6 @@ TEST(BcfExport, maps_status_severity_dates_and_citations_as_documented) {
     EXPECT_EQ(bcfDueDate("2028-02-29"), "2028-02-29T12:00:00Z");
     for (const char* bad : {"", "2027-02-29", "2026-13-01", "2026-00-10", "2026-1-5", "next friday", "2026-12-31T00:00"})
         EXPECT_FALSE(bcfDueDate(bad)) << bad;
-    EXPECT_EQ(bcfClauseLabel("1926.1053(b)(1)"), "29 CFR 1926.1053(b)(1)");
-    EXPECT_EQ(bcfClauseLabel("SITE-4(b)"), "Site policy SITE-4(b)");
     EXPECT_EQ(bcfDateTime(Timestamp::fromSeconds(1.7e9)), "2023-11-14T22:13:20Z");
     EXPECT_EQ(parseExportFormat("bcf"), ExportFormat::Bcf);
     EXPECT_EQ(parseExportFormat("bcfzip"), ExportFormat::Bcf);
