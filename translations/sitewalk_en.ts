@@ -184,7 +184,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>e.g. 1926.1053(b)(1), 1926.100(a)</source>
+        <source>29 CFR or site policy, e.g. 1926.1053(b)(1), SITE-4(b)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -228,7 +228,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>OSHA citations</source>
+        <source>Citations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

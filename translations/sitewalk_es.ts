@@ -184,8 +184,8 @@
         <translation>Otro</translation>
     </message>
     <message>
-        <source>e.g. 1926.1053(b)(1), 1926.100(a)</source>
-        <translation>p. ej. 1926.1053(b)(1), 1926.100(a)</translation>
+        <source>29 CFR or site policy, e.g. 1926.1053(b)(1), SITE-4(b)</source>
+        <translation>29 CFR o norma de la obra, p. ej. 1926.1053(b)(1), SITE-4(b)</translation>
     </message>
     <message>
         <source>frame numbers, e.g. 15, 16</source>
@@ -228,8 +228,8 @@
         <translation>Descripción</translation>
     </message>
     <message>
-        <source>OSHA citations</source>
-        <translation>Citas de OSHA</translation>
+        <source>Citations</source>
+        <translation>Citas</translation>
     </message>
     <message>
         <source>Frames</source>

@@ -122,7 +122,7 @@ void FindingEditor::retranslate() {
     }
     severity_->setSpecialValueText(tr("unknown"));
     severity_->setToolTip(tr("1 minor ... 5 critical; 4 and 5 are unsafe"));
-    clauses_->setPlaceholderText(tr("e.g. 1926.1053(b)(1), 1926.100(a)"));
+    clauses_->setPlaceholderText(tr("29 CFR or site policy, e.g. 1926.1053(b)(1), SITE-4(b)"));
     frames_->setPlaceholderText(tr("frame numbers, e.g. 15, 16"));
     due_->setPlaceholderText(tr("YYYY-MM-DD"));
     apply_->setText(tr("Apply"));
@@ -133,7 +133,7 @@ void FindingEditor::retranslate() {
     severity_label_->setText(tr("Severity"));
     category_label_->setText(tr("Category"));
     text_label_->setText(tr("Description"));
-    clauses_label_->setText(tr("OSHA citations"));
+    clauses_label_->setText(tr("Citations"));
     frames_label_->setText(tr("Frames"));
     action_label_->setText(tr("Corrective action"));
     responsible_label_->setText(tr("Responsible"));
