@@ -22,9 +22,7 @@ namespace sitewalk::core {
 namespace fs = std::filesystem;
 using K = StoreError::Kind;
 
-namespace {
-
-std::string newUuid() {
+std::string rows::newUuid() {
     std::random_device rd;
     std::mt19937_64 gen((static_cast<std::uint64_t>(rd()) << 32) ^ rd());
     const std::uint64_t a = gen(), b = gen();
@@ -35,6 +33,8 @@ std::string newUuid() {
                   static_cast<unsigned long long>(b & 0xffffffffffffULL));
     return buf;
 }
+
+namespace {
 
 sqlite3* openDatabase(const fs::path& file, int flags, const std::string& what) {
     sqlite3* db = nullptr;
@@ -175,7 +175,7 @@ std::unique_ptr<InspectionStore> InspectionStore::create(const fs::path& dir, In
     configureWritable(db);
     sqlite3_wal_hook(db, checkpointAfterCommit, store.get());
     schema::migrate(db, schema::latestVersion());
-    if (info.uuid.empty()) info.uuid = newUuid();
+    if (info.uuid.empty()) info.uuid = rows::newUuid();
     if (info.started_at.ns == 0) info.started_at = wallNow();
     sql::Stmt ins(db, "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, inspector, "
                       "started_at_ns, ended_at_ns, settings_json) VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
@@ -260,10 +260,23 @@ void InspectionStore::begin() {
     if (tx_depth_++ == 0) sql::exec(db_, "BEGIN IMMEDIATE");
 }
 void InspectionStore::commit() {
+    if (tx_depth_ == 1 && report_event_) {
+        // Written last, so the event counts the findings stored in the same transaction.
+        try {
+            recordReportEvent(*report_event_);
+        } catch (...) {
+            rollback();
+            throw;
+        }
+        report_event_.reset();
+    }
     if (--tx_depth_ == 0) sql::exec(db_, "COMMIT");
 }
 void InspectionStore::rollback() {
-    if (--tx_depth_ == 0) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    if (--tx_depth_ == 0) {
+        report_event_.reset();
+        sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    }
 }
 
 InspectionInfo InspectionStore::info() const {

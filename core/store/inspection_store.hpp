@@ -22,7 +22,7 @@ namespace sitewalk::core {
 class InspectionStore {
 public:
     enum class Mode { ReadWrite, ReadOnly };
-    static constexpr int kSchemaVersion = 7;
+    static constexpr int kSchemaVersion = 8;
     static constexpr const char* kDatabaseName = "inspection.sqlite";
 
     // Creates a new inspection in `dir` (made if missing; must be empty or absent).
@@ -105,7 +105,9 @@ public:
     void clearOverride(Id frame_id, const std::string& who);
     std::optional<FrameOverride> override_(Id frame_id) const;
 
-    // Report and findings
+    // Report and findings. Storing a report writes a "report.ready" webhook event when the
+    // outermost transaction around it commits (so it counts the findings stored with it), and a
+    // change of a finding's status in updateFinding a "finding.status_changed" one (below).
     Id addReport(const ReportRecord& report);
     std::optional<ReportRecord> latestReport() const;
     Id addFinding(const FindingRecord& finding);
@@ -124,6 +126,31 @@ public:
     std::vector<MapFileRecord> mapFiles() const;
     // The newest recorded map file of `kind` that is a file inside the folder; empty when none.
     std::filesystem::path latestMapFile(MapFileKind kind) const;
+
+    // Webhook (schema 8): where the inspection's events go, and the outbox of events. Every
+    // report stored and every change of a finding's status writes an event in the same
+    // transaction, whether or not a webhook is set: pending when one is (runtime/webhook_sender
+    // sends it), held when none is. Setting a webhook sends what happens from then on; with
+    // `send_held` also what was held before. Clearing it holds what was still pending. An
+    // inspection older than schema 8 opened read-only has no webhook and no events.
+    std::optional<WebhookTarget> webhook() const;
+    void setWebhook(const WebhookTarget& target, bool send_held = false);
+    void clearWebhook();
+    std::vector<WebhookEventRecord> webhookEvents() const;  // oldest first
+    std::optional<WebhookEventRecord> webhookEvent(Id id) const;
+    // The oldest pending event due at `now` that no sender holds.
+    std::optional<WebhookEventRecord> nextDueWebhookEvent(Timestamp now) const;
+    // Takes `event` (as read) for one attempt: counts the attempt, holds it until `lease_until`
+    // and sets its next attempt to `retry_at`, which stands if this attempt never reports (a
+    // killed process). False when another sender took it since it was read.
+    bool claimWebhookEvent(const WebhookEventRecord& event, Timestamp lease_until, Timestamp retry_at);
+    void webhookDelivered(Id id, int http_status, Timestamp at);
+    void webhookRetryLater(Id id, const std::string& error, std::optional<int> http_status, Timestamp retry_at);
+    void webhookFailed(Id id, const std::string& error, std::optional<int> http_status);
+    // The receiver answered: pending events that wait for a later retry are due at `now`.
+    void webhookEventsDueNow(Timestamp now);
+    int retryFailedWebhookEvents();  // failed ones pending again; how many
+    WebhookCounts webhookCounts() const;
 
     // Trace queries.
     FrameTrace traceFrame(Id frame_id) const;
@@ -154,11 +181,15 @@ private:
     // Copies the WAL into inspection.sqlite (see checkpointAfterCommit in the .cpp).
     void checkpoint();
     static int checkpointAfterCommit(void* self, sqlite3* db, const char* name, int pages);
+    // The webhook events (store_webhook.cpp); inside the caller's transaction.
+    void recordReportEvent(Id report_id);
+    void recordStatusEvent(const FindingRecord& before, const FindingRecord& after, const std::string& who);
 
     std::filesystem::path dir_;
     sqlite3* db_ = nullptr;
     Mode mode_;
     int tx_depth_ = 0;
+    std::optional<Id> report_event_;  // a report stored in the open transaction: its event at commit
     std::chrono::steady_clock::time_point last_checkpoint_;
 };
 

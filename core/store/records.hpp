@@ -207,6 +207,39 @@ struct MapFileRecord {
     Timestamp created_at;
 };
 
+// Where an inspection's webhook events go (schema 8). The secret that signs them is not here:
+// it stays with the user on this machine (runtime/webhook_config.hpp), never in the folder.
+struct WebhookTarget {
+    std::string url;
+    bool allow_plain_http = false;  // the user allowed plain HTTP to another machine
+    Timestamp set_at;
+};
+
+// One event in the store's outbox: written in the transaction of what it announces, then
+// sent (runtime/webhook_sender.hpp). The body is sent as stored, on every attempt.
+struct WebhookEventRecord {
+    Id id = 0;                    // also the event's "sequence" in its body
+    std::string event_id;         // unique, the same on every attempt: receivers de-duplicate by it
+    WebhookEvent type = WebhookEvent::ReportReady;
+    std::string body;             // the JSON sent
+    Timestamp created_at;
+    DeliveryState state = DeliveryState::Held;
+    int attempts = 0;
+    Timestamp next_attempt;       // not sent before this
+    Timestamp lease_until;        // a sender is sending it until then (0: nobody)
+    std::string last_error;       // why the last attempt failed, in words
+    std::optional<int> last_status;  // the HTTP status of the last answer, when there was one
+    std::optional<Timestamp> delivered_at;
+};
+
+// The outbox at a glance, for `webhook status` and the console's status line.
+struct WebhookCounts {
+    int held = 0, pending = 0, delivered = 0, failed = 0;
+    std::string last_error;                  // of the newest attempt that failed ("" if none)
+    std::optional<Timestamp> last_delivered;
+    std::optional<Timestamp> next_attempt;   // the earliest pending event's
+};
+
 // Everything derived from one frame, for the trace view.
 struct FrameTrace {
     FrameRecord frame;

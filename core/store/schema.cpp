@@ -202,7 +202,26 @@ constexpr const char* kV7 = R"SQL(
 ALTER TABLE findings ADD COLUMN notes TEXT NOT NULL DEFAULT '';
 )SQL";
 
-constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4, kV5, kV6, kV7};
+// Version 8: signed webhooks. Where an inspection's events go (one URL, changeable; the secret
+// that signs them is never in the folder), and the outbox: an event is written in the same
+// transaction as the report or status change it announces, then sent and marked. Only tables
+// are added: an inspection of version 7 opened read-only reads as having no webhook.
+constexpr const char* kV8 = R"SQL(
+CREATE TABLE webhook (
+  id INTEGER PRIMARY KEY CHECK (id = 1), url TEXT NOT NULL,
+  allow_plain_http INTEGER NOT NULL DEFAULT 0, set_at_ns INTEGER NOT NULL);
+CREATE TABLE webhook_events (
+  id INTEGER PRIMARY KEY AUTOINCREMENT, event_id TEXT NOT NULL UNIQUE,
+  type TEXT NOT NULL CHECK (type IN ('report.ready', 'finding.status_changed')),
+  body TEXT NOT NULL, created_at_ns INTEGER NOT NULL,
+  state TEXT NOT NULL CHECK (state IN ('held', 'pending', 'delivered', 'failed')),
+  attempts INTEGER NOT NULL DEFAULT 0, next_attempt_ns INTEGER NOT NULL DEFAULT 0,
+  lease_until_ns INTEGER NOT NULL DEFAULT 0, last_error TEXT NOT NULL DEFAULT '',
+  last_status INTEGER, delivered_at_ns INTEGER);
+CREATE INDEX webhook_events_due ON webhook_events(state, next_attempt_ns);
+)SQL";
+
+constexpr const char* const kMigrations[] = {kV1, kV2, kV3, kV4, kV5, kV6, kV7, kV8};
 
 int userVersion(sqlite3* db) {
     sql::Stmt q(db, "PRAGMA user_version");

@@ -13,10 +13,15 @@
 namespace sitewalk::core {
 
 Id InspectionStore::addReport(const ReportRecord& r) {
-    sql::Stmt(db_, "INSERT INTO reports (format, rendered_text, model_call_id, created_at_ns) VALUES (?, ?, ?, ?)")
-        .bind(1, r.format).bind(2, r.rendered_text).bind(3, r.model_call_id)
-        .bind(4, r.created_at.ns ? r.created_at.ns : wallNow().ns).run();
-    return sqlite3_last_insert_rowid(db_);
+    Id id = 0;
+    transaction([&] {
+        sql::Stmt(db_, "INSERT INTO reports (format, rendered_text, model_call_id, created_at_ns) VALUES (?, ?, ?, ?)")
+            .bind(1, r.format).bind(2, r.rendered_text).bind(3, r.model_call_id)
+            .bind(4, r.created_at.ns ? r.created_at.ns : wallNow().ns).run();
+        id = sqlite3_last_insert_rowid(db_);
+        report_event_ = id;  // the newest report of the transaction is the one announced
+    });
+    return id;
 }
 
 std::optional<ReportRecord> InspectionStore::latestReport() const {
@@ -154,6 +159,7 @@ void InspectionStore::updateFinding(const FindingRecord& f, const std::string& w
         rows::bindPlace(up, 13, f.place);
         up.bind(21, f.notes).bind(22, f.id).run();
         writeFindingLinks(db_, f);
+        if (old->status != f.status) recordStatusEvent(*old, f, who);
     });
 }
 

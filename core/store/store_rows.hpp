@@ -5,6 +5,9 @@
 
 namespace sitewalk::core::rows {
 
+// A random (version 4) UUID: an inspection's, a webhook event's.
+std::string newUuid();
+
 FrameRecord frame(const sql::Stmt& q);
 // A pose as seven columns px, py, pz, qw, qx, qy, qz from `first` on (all null: no pose).
 void bindPose(sql::Stmt& q, int first, const std::optional<Pose3>& pose);

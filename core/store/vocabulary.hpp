@@ -38,6 +38,11 @@ enum class ModelStage { Caption, Rules, Assessment, Report, Embed };
 // How a hazard's place on the map was found: its ray met the LiDAR map, or the floor, or
 // neither (then only the direction from the camera is known).
 enum class PlacementKind { Map, Floor, Bearing };
+// What a webhook event announces.
+enum class WebhookEvent { ReportReady, FindingStatusChanged };
+// Where a webhook event stands: held (recorded while no webhook was set), waiting to be sent,
+// received by the webhook, or refused for good.
+enum class DeliveryState { Held, Pending, Delivered, Failed };
 
 // One table of words per enum: `what` names the vocabulary in messages, `words` lists
 // every value with its spelling.
@@ -122,6 +127,20 @@ struct Vocabulary<PlacementKind> {
     static constexpr const char* what = "placement";
     static constexpr std::pair<PlacementKind, const char*> words[]{
         {PlacementKind::Map, "map"}, {PlacementKind::Floor, "floor"}, {PlacementKind::Bearing, "bearing"}};
+};
+
+template <>
+struct Vocabulary<WebhookEvent> {
+    static constexpr const char* what = "webhook event";
+    static constexpr std::pair<WebhookEvent, const char*> words[]{
+        {WebhookEvent::ReportReady, "report.ready"}, {WebhookEvent::FindingStatusChanged, "finding.status_changed"}};
+};
+template <>
+struct Vocabulary<DeliveryState> {
+    static constexpr const char* what = "delivery state";
+    static constexpr std::pair<DeliveryState, const char*> words[]{
+        {DeliveryState::Held, "held"}, {DeliveryState::Pending, "pending"}, {DeliveryState::Delivered, "delivered"},
+        {DeliveryState::Failed, "failed"}};
 };
 
 template <class E>

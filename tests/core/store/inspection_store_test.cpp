@@ -762,3 +762,114 @@ TEST(InspectionStore, LatestMapFileIsTheNewestRecordedFileInsideTheFolder) {
               std::filesystem::weakly_canonical(s->dir() / "maps" / "a" / "map.bt"));
     EXPECT_TRUE(s->latestMapFile(MapFileKind::PoseGraphJson).empty());
 }
+
+// A version-7 inspection has no webhook: read-only it reads as none, with no events; the upgrade
+// adds the tables, and from then on a stored report and a status change write their events.
+TEST(InspectionStore, SchemaSevenReadsWithoutAWebhookAndUpgradesToRecordEvents) {
+    TempDir tmp;
+    const auto dir = tmp.path() / "v7";
+    std::filesystem::create_directories(dir / "frames");
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open((dir / "inspection.sqlite").c_str(), &db), SQLITE_OK);
+        for (int v = 0; v < 7; ++v)
+            ASSERT_EQ(sqlite3_exec(db, schema::migrations()[v], nullptr, nullptr, nullptr), SQLITE_OK) << v;
+        const std::string setup =
+            "PRAGMA user_version = 7; PRAGMA application_id = " + std::to_string(schema::kApplicationId) + ";"
+            "INSERT INTO inspection (id, uuid, site, source_kind, source, robot, started_at_ns) "
+            "VALUES (1, 'u7', 'v7 site', 'simulator', 'A', 'go2', 5);"
+            "INSERT INTO findings (status, title) VALUES ('open', 'Cord in water');";
+        ASSERT_EQ(sqlite3_exec(db, setup.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(db);
+    }
+    {
+        auto ro = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+        EXPECT_EQ(ro->schemaVersion(), 7);
+        EXPECT_FALSE(ro->webhook());
+        EXPECT_TRUE(ro->webhookEvents().empty());
+        EXPECT_EQ(ro->webhookCounts().pending, 0);
+        EXPECT_FALSE(ro->nextDueWebhookEvent(wallNow()));
+    }
+    auto rw = InspectionStore::open(dir);
+    EXPECT_EQ(rw->schemaVersion(), InspectionStore::kSchemaVersion);
+    EXPECT_FALSE(rw->webhook());
+    rw->setWebhook({"https://hooks.example.com/sw", false, wallNow()});
+    auto f = rw->findings().at(0);
+    f.status = FindingStatus::Confirmed;
+    rw->updateFinding(f, "ana");
+    const auto events = rw->webhookEvents();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].type, WebhookEvent::FindingStatusChanged);
+    EXPECT_EQ(events[0].state, DeliveryState::Pending);
+    EXPECT_NE(events[0].body.find("\"uuid\":\"u7\""), std::string::npos) << events[0].body;
+    EXPECT_NE(events[0].body.find("\"to\":\"confirmed\""), std::string::npos) << events[0].body;
+}
+
+// The outbox is transactional: an event exists exactly when what it announces was committed.
+// A report stored in a transaction that rolls back leaves no event; one that commits leaves one,
+// written at the commit so it counts the findings stored with it.
+TEST(InspectionStore, AWebhookEventIsCommittedWithWhatItAnnouncesOrNotAtAll) {
+    TempDir tmp;
+    auto s = InspectionStore::create(tmp.path() / "insp", test::sampleInfo());
+    EXPECT_THROW(s->transaction([&] {
+        s->addReport({0, ReportFormat::Formal, "lost", std::nullopt, wallNow()});
+        throw std::runtime_error("B4 failed half-way");
+    }),
+                 std::runtime_error);
+    EXPECT_TRUE(s->webhookEvents().empty());
+    EXPECT_FALSE(s->latestReport());
+
+    Id finding = 0;
+    s->transaction([&] {
+        const Id report = s->addReport({0, ReportFormat::Checklist, "kept", std::nullopt, wallNow()});
+        FindingRecord f;
+        f.report_id = report;
+        f.title = "Open edge";
+        f.severity = 5;
+        finding = s->addFinding(f);
+    });
+    auto events = s->webhookEvents();
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].type, WebhookEvent::ReportReady);
+    EXPECT_EQ(events[0].state, DeliveryState::Held);  // no webhook set
+    EXPECT_NE(events[0].body.find("\"findings\":1"), std::string::npos) << events[0].body;
+    EXPECT_NE(events[0].body.find("\"format\":\"checklist\""), std::string::npos) << events[0].body;
+
+    // A status change that rolls back with its transaction leaves no event either.
+    EXPECT_THROW(s->transaction([&] {
+        auto f = *s->finding(finding);
+        f.status = FindingStatus::Resolved;
+        s->updateFinding(f, "ana");
+        throw std::runtime_error("undo");
+    }),
+                 std::runtime_error);
+    EXPECT_EQ(s->webhookEvents().size(), 1u);
+    EXPECT_EQ(s->finding(finding)->status, FindingStatus::Open);
+}
+
+// Two senders (the console and the CLI) never take the same attempt: a claim only holds when
+// the event is as the claimer read it. The lease keeps it from others until the attempt ends.
+TEST(InspectionStore, AWebhookEventIsClaimedByOneSenderAtATime) {
+    TempDir tmp;
+    auto a = InspectionStore::create(tmp.path() / "insp", test::sampleInfo());
+    a->setWebhook({"http://127.0.0.1:9/x", false, wallNow()});
+    a->addReport({0, ReportFormat::Formal, "r", std::nullopt, wallNow()});
+    auto b = InspectionStore::open(tmp.path() / "insp");
+    const Timestamp now = wallNow();
+    const auto seen_a = a->nextDueWebhookEvent(now), seen_b = b->nextDueWebhookEvent(now);
+    ASSERT_TRUE(seen_a && seen_b);
+    EXPECT_TRUE(a->claimWebhookEvent(*seen_a, now + 10.0, now + 20.0));
+    EXPECT_FALSE(b->claimWebhookEvent(*seen_b, now + 10.0, now + 20.0));
+    EXPECT_FALSE(b->nextDueWebhookEvent(now + 15.0));  // leased; its retry comes at +20 s
+    EXPECT_TRUE(b->nextDueWebhookEvent(now + 21.0));
+    b->webhookEventsDueNow(now + 1.0);                 // a success elsewhere does not break the lease
+    EXPECT_FALSE(b->nextDueWebhookEvent(now + 1.0));
+    a->webhookRetryLater(seen_a->id, "refused", std::nullopt, now + 5.0);
+    const auto e = *b->webhookEvent(seen_a->id);
+    EXPECT_EQ(e.attempts, 1);
+    EXPECT_EQ(e.lease_until.ns, 0);
+    EXPECT_EQ(e.next_attempt, now + 5.0);
+    EXPECT_EQ(e.last_error, "refused");
+    b->webhookEventsDueNow(now + 1.0);
+    EXPECT_TRUE(b->nextDueWebhookEvent(now + 1.0));
+}

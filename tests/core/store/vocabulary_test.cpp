@@ -19,7 +19,8 @@ template <class E>
 class VocabularyTest : public ::testing::Test {};
 
 using Vocabularies = ::testing::Types<SafetyLabel, SourceKind, RetrievalMode, AssessmentStatus, FindingStatus,
-                                      FindingOrigin, HazardCategory, ReportFormat, AuditEntity, MapFileKind, ModelStage>;
+                                      FindingOrigin, HazardCategory, ReportFormat, AuditEntity, MapFileKind, ModelStage,
+                                      PlacementKind, WebhookEvent, DeliveryState>;
 TYPED_TEST_SUITE(VocabularyTest, Vocabularies);
 
 TYPED_TEST(VocabularyTest, every_value_has_one_spelling_that_reads_back_exactly) {
@@ -48,6 +49,8 @@ TEST(Vocabulary, the_words_are_the_ones_sql_and_the_export_have_always_used) {
     EXPECT_EQ(spellings<ModelStage>(), R"("B1", "B2", "B3", "B4" or "embed")");
     EXPECT_EQ(spellings<MapFileKind>(), R"("points_pcd", "octomap_bt", "pose_graph_json" or "grid_png")");
     EXPECT_EQ(spellings<SafetyLabel>(), R"("safe" or "unsafe")");
+    EXPECT_EQ(spellings<WebhookEvent>(), R"("report.ready" or "finding.status_changed")");
+    EXPECT_EQ(spellings<DeliveryState>(), R"("held", "pending", "delivered" or "failed")");
 }
 
 // A store with one record of each kind that carries a vocabulary word.
