@@ -1,6 +1,7 @@
-# sitewalk_runtime: the inspection runtime both programs run (Qt Core only): localization,
-# navigation, the recorder, how inspections begin, the headless simulator mission, and the
-# live inspection's worker threads (LiveRuntime and its workers) the console drives.
+# sitewalk_runtime: the inspection runtime both programs run (Qt Core; Qt Network for the
+# webhook): localization, navigation, the recorder, how inspections begin, the headless
+# simulator mission, the live inspection's worker threads (LiveRuntime and its workers) the
+# console drives, and the webhook's delivery.
 set(CMAKE_AUTOMOC ON)
 add_library(sitewalk_runtime STATIC
   odometry_history.cpp
@@ -22,8 +23,10 @@ add_library(sitewalk_runtime STATIC
   robot_worker.cpp robot_worker.hpp
   ai_worker.cpp ai_worker.hpp
   live_runtime.cpp live_runtime.hpp
+  webhook_config.cpp webhook_config.hpp
+  webhook_sender.cpp webhook_sender.hpp
 )
 target_include_directories(sitewalk_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sitewalk_runtime PUBLIC sitewalk_ai sitewalk_core sitewalk_robot_sim Qt6::Core Qt6::Concurrent
+target_link_libraries(sitewalk_runtime PUBLIC sitewalk_ai sitewalk_core sitewalk_robot_sim Qt6::Core Qt6::Concurrent Qt6::Network
                       nlohmann_json::nlohmann_json)
 sitewalk_target_options(sitewalk_runtime)

@@ -12,3 +12,10 @@ sitewalk_add_gtest(sitewalk_runtime_mission_tests
   LIBS sitewalk_runtime
   LABELS integration
   TIMEOUT 600)
+
+# Signed webhooks against a receiver on 127.0.0.1 (real sockets): signatures, retries, a receiver
+# that is down, hostile receivers.
+sitewalk_add_gtest(sitewalk_runtime_webhook_tests
+  SOURCES webhook_test.cpp
+  LIBS sitewalk_runtime Qt6::Network
+  TIMEOUT 120)

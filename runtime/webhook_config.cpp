@@ -1,0 +1,169 @@
+#include "runtime/webhook_config.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <QMessageAuthenticationCode>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "ai/ollama/ollama_config.hpp"
+#include "core/store/inspection_store.hpp"
+
+namespace sitewalk::runtime {
+
+namespace fs = std::filesystem;
+using Tx = WebhookText;
+
+std::optional<QString> webhookUrlProblem(const QUrl& url, bool allow_plain_http) {
+    const QString shown = url.toString(QUrl::RemoveUserInfo);
+    if (!url.isValid() || url.host().isEmpty() ||
+        (url.scheme() != QLatin1String("http") && url.scheme() != QLatin1String("https")))
+        return Tx::tr("'%1' is not a webhook address; give one like https://example.com/sitewalk or "
+                      "http://127.0.0.1:8080/hook.")
+            .arg(url.toString(QUrl::RemoveUserInfo));
+    if (!url.userInfo().isEmpty())
+        return Tx::tr("The webhook address %1 holds a user name or password; leave them out: the events are "
+                      "signed with the secret instead.")
+            .arg(shown);
+    if (!allow_plain_http && ai::ollama::isPlainHttpOffThisMachine(url))
+        return Tx::tr("The webhook %1 is another machine reached over plain HTTP: the events would leave this "
+                      "machine unencrypted. Use an https:// address, or http://127.0.0.1 for a receiver on this "
+                      "machine.")
+            .arg(shown);
+    return std::nullopt;
+}
+
+std::optional<QString> webhookSecretProblem(const QByteArray& secret) {
+    if (secret.size() < kMinWebhookSecretBytes)
+        return Tx::tr("The webhook secret is too short (%1 characters): give one of at least %2, for example "
+                      "the output of 'openssl rand -hex 32'.")
+            .arg(secret.size())
+            .arg(kMinWebhookSecretBytes);
+    return std::nullopt;
+}
+
+QByteArray secretFromFileContents(QByteArray contents) {
+    while (!contents.isEmpty() && (contents.endsWith('\n') || contents.endsWith('\r'))) contents.chop(1);
+    return contents;
+}
+
+fs::path webhookSecretFile(const fs::path& secrets_dir, const std::string& inspection_uuid) {
+    return secrets_dir / (inspection_uuid + ".secret");
+}
+
+std::optional<QByteArray> readWebhookSecret(const fs::path& secrets_dir, const std::string& inspection_uuid) {
+    std::ifstream in(webhookSecretFile(secrets_dir, inspection_uuid), std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.empty()) return std::nullopt;
+    return QByteArray::fromStdString(bytes);
+}
+
+QByteArray webhookSignature(const QByteArray& secret, qint64 timestamp, const QByteArray& body) {
+    const QByteArray signed_text = QByteArray::number(timestamp) + '.' + body;
+    return "sha256=" + QMessageAuthenticationCode::hash(signed_text, secret, QCryptographicHash::Sha256).toHex();
+}
+
+namespace {
+
+// Written beside its final name with mode 0600 from the start, then renamed: no other user can
+// read it at any moment, and a reader never sees half of it.
+std::optional<QString> writeSecret(const fs::path& secrets_dir, const std::string& uuid, const QByteArray& secret) {
+    std::error_code ec;
+    fs::create_directories(secrets_dir, ec);
+    if (ec || ::chmod(secrets_dir.c_str(), 0700) != 0)
+        return Tx::tr("Cannot keep the webhook secret in %1: %2. Check that the folder can be written.")
+            .arg(QString::fromStdString(secrets_dir.string()),
+                 QString::fromLocal8Bit(ec ? ec.message().c_str() : std::strerror(errno)));
+    const fs::path file = webhookSecretFile(secrets_dir, uuid);
+    const fs::path tmp = file.string() + ".partial";
+    ::unlink(tmp.c_str());
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    bool ok = fd >= 0;
+    if (ok) ok = ::write(fd, secret.constData(), static_cast<size_t>(secret.size())) == secret.size();
+    if (ok) ok = ::fsync(fd) == 0;
+    const int err = errno;
+    if (fd >= 0) ok = (::close(fd) == 0) && ok;
+    if (ok) ok = ::rename(tmp.c_str(), file.c_str()) == 0;
+    if (!ok) {
+        ::unlink(tmp.c_str());
+        return Tx::tr("Cannot keep the webhook secret in %1: %2. Check that the folder can be written.")
+            .arg(QString::fromStdString(secrets_dir.string()), QString::fromLocal8Bit(std::strerror(err ? err : errno)));
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<QString> setInspectionWebhook(const fs::path& dir, const QUrl& url, const QByteArray& secret,
+                                            const fs::path& secrets_dir, bool allow_plain_http, bool send_held) {
+    if (auto problem = webhookUrlProblem(url, allow_plain_http)) return problem;
+    if (auto problem = webhookSecretProblem(secret)) return problem;
+    try {
+        auto store = core::InspectionStore::open(dir);
+        const std::string uuid = store->info().uuid;
+        if (auto problem = writeSecret(secrets_dir, uuid, secret)) return problem;
+        store->setWebhook({url.toString(QUrl::FullyEncoded).toStdString(), allow_plain_http, core::wallNow()}, send_held);
+    } catch (const core::StoreError& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return std::nullopt;
+}
+
+std::optional<QString> clearInspectionWebhook(const fs::path& dir, const fs::path& secrets_dir) {
+    try {
+        auto store = core::InspectionStore::open(dir);
+        store->clearWebhook();
+        std::error_code ec;
+        fs::remove(webhookSecretFile(secrets_dir, store->info().uuid), ec);
+    } catch (const core::StoreError& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return std::nullopt;
+}
+
+WebhookStatus inspectionWebhookStatus(const fs::path& dir, const fs::path& secrets_dir) {
+    auto store = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
+    return webhookStatusOf(*store, secrets_dir);
+}
+
+WebhookStatus webhookStatusOf(const core::InspectionStore& store, const fs::path& secrets_dir) {
+    WebhookStatus s;
+    s.counts = store.webhookCounts();
+    const auto target = store.webhook();
+    if (!target) return s;
+    s.set = true;
+    const QUrl url(QString::fromStdString(target->url));
+    s.url = url.toString(QUrl::RemoveUserInfo);
+    s.has_secret = readWebhookSecret(secrets_dir, store.info().uuid).has_value();
+    if (auto problem = webhookUrlProblem(url, target->allow_plain_http))
+        s.problem = *problem;
+    else if (!s.has_secret)
+        s.problem = Tx::tr("This computer has no secret for the webhook of this inspection (the folder was copied "
+                           "or the secret removed), so nothing is sent: set the webhook again here.");
+    return s;
+}
+
+QString webhookStatusLine(const WebhookStatus& s) {
+    if (!s.set) {
+        if (s.counts.held > 0)
+            return Tx::tr("Webhook: none set (%n event(s) kept, not sent)", nullptr, s.counts.held);
+        return Tx::tr("Webhook: none set");
+    }
+    QString line = Tx::tr("Webhook: %1 sent, %2 waiting").arg(s.counts.delivered).arg(s.counts.pending);
+    if (s.counts.failed > 0) line += Tx::tr(", %n refused by the receiver", nullptr, s.counts.failed);
+    if (!s.problem.isEmpty()) return line + QStringLiteral(". ") + s.problem;
+    if (s.counts.pending > 0 && s.counts.next_attempt) {
+        const double in_s = *s.counts.next_attempt - core::wallNow();
+        if (in_s > 1) line += Tx::tr(" (next try in %1 s)").arg(static_cast<int>(in_s + 0.5));
+    }
+    if ((s.counts.pending > 0 || s.counts.failed > 0) && !s.counts.last_error.empty())
+        line += QStringLiteral(". ") + Tx::tr("Last problem: %1").arg(QString::fromStdString(s.counts.last_error));
+    return line;
+}
+
+}  // namespace sitewalk::runtime
