@@ -16,31 +16,34 @@
 namespace sitewalk::runtime {
 
 namespace fs = std::filesystem;
-using Tx = WebhookText;
 
 std::optional<QString> webhookUrlProblem(const QUrl& url, bool allow_plain_http) {
     const QString shown = url.toString(QUrl::RemoveUserInfo);
     if (!url.isValid() || url.host().isEmpty() ||
         (url.scheme() != QLatin1String("http") && url.scheme() != QLatin1String("https")))
-        return Tx::tr("'%1' is not a webhook address; give one like https://example.com/sitewalk or "
-                      "http://127.0.0.1:8080/hook.")
+        return WebhookText::tr(
+                   "'%1' is not a webhook address; give one like https://example.com/sitewalk or "
+                   "http://127.0.0.1:8080/hook.")
             .arg(url.toString(QUrl::RemoveUserInfo));
     if (!url.userInfo().isEmpty())
-        return Tx::tr("The webhook address %1 holds a user name or password; leave them out: the events are "
-                      "signed with the secret instead.")
+        return WebhookText::tr(
+                   "The webhook address %1 holds a user name or password; leave them out: the events are "
+                   "signed with the secret instead.")
             .arg(shown);
     if (!allow_plain_http && ai::ollama::isPlainHttpOffThisMachine(url))
-        return Tx::tr("The webhook %1 is another machine reached over plain HTTP: the events would leave this "
-                      "machine unencrypted. Use an https:// address, or http://127.0.0.1 for a receiver on this "
-                      "machine.")
+        return WebhookText::tr(
+                   "The webhook %1 is another machine reached over plain HTTP: the events would leave this "
+                   "machine unencrypted. Use an https:// address, or http://127.0.0.1 for a receiver on this "
+                   "machine.")
             .arg(shown);
     return std::nullopt;
 }
 
 std::optional<QString> webhookSecretProblem(const QByteArray& secret) {
     if (secret.size() < kMinWebhookSecretBytes)
-        return Tx::tr("The webhook secret is too short (%1 characters): give one of at least %2, for example "
-                      "the output of 'openssl rand -hex 32'.")
+        return WebhookText::tr(
+                   "The webhook secret is too short (%1 characters): give one of at least %2, for example "
+                   "the output of 'openssl rand -hex 32'.")
             .arg(secret.size())
             .arg(kMinWebhookSecretBytes);
     return std::nullopt;
@@ -76,7 +79,7 @@ std::optional<QString> writeSecret(const fs::path& secrets_dir, const std::strin
     std::error_code ec;
     fs::create_directories(secrets_dir, ec);
     if (ec || ::chmod(secrets_dir.c_str(), 0700) != 0)
-        return Tx::tr("Cannot keep the webhook secret in %1: %2. Check that the folder can be written.")
+        return WebhookText::tr("Cannot keep the webhook secret in %1: %2. Check that the folder can be written.")
             .arg(QString::fromStdString(secrets_dir.string()),
                  QString::fromLocal8Bit(ec ? ec.message().c_str() : std::strerror(errno)));
     const fs::path file = webhookSecretFile(secrets_dir, uuid);
@@ -91,8 +94,9 @@ std::optional<QString> writeSecret(const fs::path& secrets_dir, const std::strin
     if (ok) ok = ::rename(tmp.c_str(), file.c_str()) == 0;
     if (!ok) {
         ::unlink(tmp.c_str());
-        return Tx::tr("Cannot keep the webhook secret in %1: %2. Check that the folder can be written.")
-            .arg(QString::fromStdString(secrets_dir.string()), QString::fromLocal8Bit(std::strerror(err ? err : errno)));
+        return WebhookText::tr("Cannot keep the webhook secret in %1: %2. Check that the folder can be written.")
+            .arg(QString::fromStdString(secrets_dir.string()),
+                 QString::fromLocal8Bit(std::strerror(err ? err : errno)));
     }
     return std::nullopt;
 }
@@ -107,7 +111,8 @@ std::optional<QString> setInspectionWebhook(const fs::path& dir, const QUrl& url
         auto store = core::InspectionStore::open(dir);
         const std::string uuid = store->info().uuid;
         if (auto problem = writeSecret(secrets_dir, uuid, secret)) return problem;
-        store->setWebhook({url.toString(QUrl::FullyEncoded).toStdString(), allow_plain_http, core::wallNow()}, send_held);
+        store->setWebhook({url.toString(QUrl::FullyEncoded).toStdString(), allow_plain_http, core::wallNow()},
+                          send_held);
     } catch (const core::StoreError& e) {
         return QString::fromUtf8(e.what());
     }
@@ -143,26 +148,29 @@ WebhookStatus webhookStatusOf(const core::InspectionStore& store, const fs::path
     if (auto problem = webhookUrlProblem(url, target->allow_plain_http))
         s.problem = *problem;
     else if (!s.has_secret)
-        s.problem = Tx::tr("This computer has no secret for the webhook of this inspection (the folder was copied "
-                           "or the secret removed), so nothing is sent: set the webhook again here.");
+        s.problem = WebhookText::tr(
+            "This computer has no secret for the webhook of this inspection (the folder was "
+            "copied or the secret removed), so nothing is sent: set the webhook again on this "
+            "computer (sitewalk-cli webhook set, or Edit ▸ Webhook in the console).");
     return s;
 }
 
 QString webhookStatusLine(const WebhookStatus& s) {
     if (!s.set) {
         if (s.counts.held > 0)
-            return Tx::tr("Webhook: none set (%n event(s) kept, not sent)", nullptr, s.counts.held);
-        return Tx::tr("Webhook: none set");
+            return WebhookText::tr("Webhook: none set (%n event(s) kept, not sent)", nullptr, s.counts.held);
+        return WebhookText::tr("Webhook: none set");
     }
-    QString line = Tx::tr("Webhook: %1 sent, %2 waiting").arg(s.counts.delivered).arg(s.counts.pending);
-    if (s.counts.failed > 0) line += Tx::tr(", %n refused by the receiver", nullptr, s.counts.failed);
+    QString line = WebhookText::tr("Webhook: %1 sent, %2 waiting").arg(s.counts.delivered).arg(s.counts.pending);
+    if (s.counts.failed > 0) line += WebhookText::tr(", %n refused by the receiver", nullptr, s.counts.failed);
     if (!s.problem.isEmpty()) return line + QStringLiteral(". ") + s.problem;
     if (s.counts.pending > 0 && s.counts.next_attempt) {
         const double in_s = *s.counts.next_attempt - core::wallNow();
-        if (in_s > 1) line += Tx::tr(" (next try in %1 s)").arg(static_cast<int>(in_s + 0.5));
+        if (in_s > 1) line += WebhookText::tr(" (next try in %1 s)").arg(static_cast<int>(in_s + 0.5));
     }
     if ((s.counts.pending > 0 || s.counts.failed > 0) && !s.counts.last_error.empty())
-        line += QStringLiteral(". ") + Tx::tr("Last problem: %1").arg(QString::fromStdString(s.counts.last_error));
+        line +=
+            QStringLiteral(". ") + WebhookText::tr("Last problem: %1").arg(QString::fromStdString(s.counts.last_error));
     return line;
 }
 

@@ -16,7 +16,6 @@
 namespace sitewalk::runtime {
 
 namespace fs = std::filesystem;
-using Tx = WebhookText;
 using std::chrono::milliseconds;
 
 milliseconds webhookBackoff(const WebhookOptions& o, int attempt) {
@@ -30,7 +29,9 @@ milliseconds webhookBackoff(const WebhookOptions& o, int attempt) {
 
 namespace {
 
-core::Timestamp after(core::Timestamp t, milliseconds d) { return {t.ns + d.count() * 1'000'000}; }
+core::Timestamp after(core::Timestamp t, milliseconds d) {
+    return {t.ns + d.count() * 1'000'000};
+}
 
 // The first line of an answer, short and printable, for the reason kept in the store.
 QString answerSnippet(const QByteArray& body) {
@@ -54,12 +55,14 @@ WebhookSender::WebhookSender(fs::path inspection_dir, fs::path secrets_dir, Webh
     deadline_.setSingleShot(true);
     poll_.setSingleShot(true);
     connect(&deadline_, &QTimer::timeout, this, [this] {
-        finishAttempt(Tx::tr("no answer within %1 s").arg(options_.request_timeout.count() / 1000.0));
+        finishAttempt(WebhookText::tr("no answer within %1 s").arg(options_.request_timeout.count() / 1000.0));
     });
     connect(&poll_, &QTimer::timeout, this, &WebhookSender::step);
 }
 
-WebhookSender::~WebhookSender() { stop(); }
+WebhookSender::~WebhookSender() {
+    stop();
+}
 
 bool WebhookSender::ensureStore() {
     if (store_) return true;
@@ -67,7 +70,7 @@ bool WebhookSender::ensureStore() {
         store_ = core::InspectionStore::open(dir_);
         return true;
     } catch (const core::StoreError& e) {
-        status_.problem = Tx::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
+        status_.problem = WebhookText::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
         return false;
     }
 }
@@ -83,7 +86,7 @@ void WebhookSender::start() {
 void WebhookSender::stop() {
     running_ = false;
     poll_.stop();
-    if (reply_) finishAttempt(Tx::tr("SiteWalk stopped before the webhook answered"));
+    if (reply_) finishAttempt(WebhookText::tr("SiteWalk stopped before the webhook answered"));
 }
 
 void WebhookSender::wake() {
@@ -105,7 +108,7 @@ void WebhookSender::publish() {
         try {
             status_ = webhookStatusOf(*store_, secrets_dir_);
         } catch (const core::StoreError& e) {
-            status_.problem = Tx::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
+            status_.problem = WebhookText::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
         }
     }
     emit statusChanged(status_);
@@ -144,7 +147,8 @@ void WebhookSender::step() {
                 // Held until the attempt must have ended; if it never reports (a killed
                 // process), it is tried again after its back-off.
                 const core::Timestamp lease = after(now, options_.request_timeout + milliseconds(2000));
-                if (!store_->claimWebhookEvent(*event, lease, after(lease, webhookBackoff(options_, event->attempts + 1)))) {
+                if (!store_->claimWebhookEvent(*event, lease,
+                                               after(lease, webhookBackoff(options_, event->attempts + 1)))) {
                     QTimer::singleShot(0, this, &WebhookSender::step);  // another sender took it
                     return;
                 }
@@ -152,7 +156,7 @@ void WebhookSender::step() {
             }
         }
     } catch (const core::StoreError& e) {
-        status_.problem = Tx::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
+        status_.problem = WebhookText::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
         store_.reset();
         event.reset();
     }
@@ -244,33 +248,34 @@ void WebhookSender::finishAttempt(const QString& cut_reason) {
             store_->webhookDelivered(event_.id, *status, now);
             store_->webhookEventsDueNow(now);  // the receiver is back: what waits for a retry goes now
         } else if (status && *status >= 300 && *status < 400) {
-            store_->webhookFailed(event_.id,
-                                  Tx::tr("the webhook answered with a redirect (HTTP %1 to %2), which SiteWalk does "
-                                         "not follow: set the webhook to the address the events should go to")
-                                      .arg(*status)
-                                      .arg(location.isEmpty() ? Tx::tr("nowhere") : location)
-                                      .toStdString(),
-                                  status);
+            store_->webhookFailed(
+                event_.id,
+                WebhookText::tr("the webhook answered with a redirect (HTTP %1 to %2), which SiteWalk does "
+                                "not follow: set the webhook to the address the events should go to")
+                    .arg(*status)
+                    .arg(location.isEmpty() ? WebhookText::tr("nowhere") : location)
+                    .toStdString(),
+                status);
         } else if (status && *status >= 400 && *status < 500 && *status != 408 && *status != 429) {
-            store_->webhookFailed(event_.id, Tx::tr("the webhook refused the event: %1").arg(answered).toStdString(),
-                                  status);
+            store_->webhookFailed(
+                event_.id, WebhookText::tr("the webhook refused the event: %1").arg(answered).toStdString(), status);
         } else {
             QString why;
             if (status) {
-                why = Tx::tr("the webhook answered %1; trying again later").arg(answered);
+                why = WebhookText::tr("the webhook answered %1; trying again later").arg(answered);
                 if ((*status == 429 || *status == 503) && retry_after_ok && retry_after_s > 0)
                     backoff = std::max(backoff, std::min(milliseconds(retry_after_s * 1000), options_.longest_retry));
             } else if (!cut_reason.isEmpty()) {
-                why = Tx::tr("%1; trying again later").arg(cut_reason);
+                why = WebhookText::tr("%1; trying again later").arg(cut_reason);
             } else {
-                why = Tx::tr("the webhook could not be reached (%1); trying again later")
-                          .arg(network_failed ? network_error : Tx::tr("no answer"));
+                why = WebhookText::tr("the webhook could not be reached (%1); trying again later")
+                          .arg(network_failed ? network_error : WebhookText::tr("no answer"));
             }
             store_->webhookRetryLater(event_.id, why.toStdString(), status, after(now, backoff));
         }
     } catch (const core::StoreError& e) {
         // The attempt stays counted; its lease runs out and the event is tried again.
-        status_.problem = Tx::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
+        status_.problem = WebhookText::tr("Webhook events cannot be sent: %1").arg(QString::fromUtf8(e.what()));
         store_.reset();
     }
     publish();
@@ -284,7 +289,9 @@ WebhookDelivery::WebhookDelivery(fs::path secrets_dir, WebhookOptions options, Q
     qRegisterMetaType<sitewalk::runtime::WebhookStatus>();
 }
 
-WebhookDelivery::~WebhookDelivery() { close(); }
+WebhookDelivery::~WebhookDelivery() {
+    close();
+}
 
 void WebhookDelivery::open(const fs::path& inspection_dir) {
     close();
@@ -293,12 +300,13 @@ void WebhookDelivery::open(const fs::path& inspection_dir) {
     sender_ = new WebhookSender(inspection_dir, secrets_dir_, options_);
     sender_->moveToThread(thread_);
     connect(thread_, &QThread::finished, sender_, &QObject::deleteLater);
-    connect(sender_, &WebhookSender::statusChanged, this,
-            [this](const WebhookStatus& s) {
-                status_ = s;
-                emit statusChanged(s);
-            },
-            Qt::QueuedConnection);
+    connect(
+        sender_, &WebhookSender::statusChanged, this,
+        [this](const WebhookStatus& s) {
+            status_ = s;
+            emit statusChanged(s);
+        },
+        Qt::QueuedConnection);
     startBelowMain(thread_, WorkPriority::Batch);
     QMetaObject::invokeMethod(sender_, &WebhookSender::start, Qt::QueuedConnection);
 }
