@@ -685,5 +685,256 @@ Ajustes: %3</translation>
         <source>sitewalk-cli: the benchmarks are now a program of their own (built with the sources, not installed): run &apos;sitewalk-bench %1&apos;.</source>
         <translation>sitewalk-cli: las pruebas de rendimiento son ahora un programa aparte (se compila con las fuentes, no se instala): ejecute &apos;sitewalk-bench %1&apos;.</translation>
     </message>
+    <message>
+        <source>Send an inspection&apos;s events, signed, to a URL: set, clear, status, send</source>
+        <translation>Enviar los eventos de una inspección, firmados, a una URL: set, clear, status, send</translation>
+    </message>
+    <message>
+        <source>Webhook secrets: %1</source>
+        <translation>Secretos de webhook: %1</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nunca</translation>
+    </message>
+    <message>
+        <source>Webhook: %1 (secret on this computer: %2)</source>
+        <translation>Webhook: %1 (secreto en este equipo: %2)</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>Webhook: none set</source>
+        <translation>Webhook: ninguno</translation>
+    </message>
+    <message>
+        <source>  events: %1 waiting, %2 delivered, %3 failed, %4 held (recorded while no webhook was set)</source>
+        <translation>  eventos: %1 en espera, %2 entregados, %3 fallidos, %4 retenidos (registrados mientras no había webhook)</translation>
+    </message>
+    <message>
+        <source>  next try: %1</source>
+        <translation>  próximo intento: %1</translation>
+    </message>
+    <message>
+        <source>  last delivered: %1</source>
+        <translation>  última entrega: %1</translation>
+    </message>
+    <message>
+        <source>  last problem: %1</source>
+        <translation>  último problema: %1</translation>
+    </message>
+    <message>
+        <source>Send the inspection&apos;s events (report ready, a finding&apos;s status changed) to a URL, signed with a secret.</source>
+        <translation>Enviar los eventos de la inspección (informe listo, cambio de estado de un hallazgo) a una URL, firmados con un secreto.</translation>
+    </message>
+    <message>
+        <source>Where the events go: https://..., or http://127.0.0.1:PORT/... on this machine.</source>
+        <translation>Adónde van los eventos: https://..., o http://127.0.0.1:PUERTO/... en esta máquina.</translation>
+    </message>
+    <message>
+        <source>A file holding the secret the receiver checks the signature with (at least 16 characters). It is copied to your configuration folder, never into the inspection.</source>
+        <translation>Un archivo con el secreto con el que el receptor comprueba la firma (al menos 16 caracteres). Se copia a su carpeta de configuración, nunca a la inspección.</translation>
+    </message>
+    <message>
+        <source>Also send the events recorded before a webhook was set.</source>
+        <translation>Enviar también los eventos registrados antes de configurar un webhook.</translation>
+    </message>
+    <message>
+        <source>Allow plain http:// to another machine (the events travel unencrypted).</source>
+        <translation>Permitir http:// sin cifrar a otra máquina (los eventos viajan sin cifrar).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli webhook set: give the inspection folder, --url and --secret-file. See --help.</source>
+        <translation>sitewalk-cli webhook set: indique la carpeta de la inspección, --url y --secret-file. Vea --help.</translation>
+    </message>
+    <message>
+        <source>cannot read the secret file %1: %2</source>
+        <translation>no se puede leer el archivo del secreto %1: %2</translation>
+    </message>
+    <message>
+        <source>Webhook set: events of this inspection go to %1, signed with the secret (kept in %2).</source>
+        <translation>Webhook configurado: los eventos de esta inspección van a %1, firmados con el secreto (guardado en %2).</translation>
+    </message>
+    <message>
+        <source>They are sent while the console has the inspection open, or by &apos;sitewalk-cli webhook send&apos;.</source>
+        <translation>Se envían mientras la consola tiene la inspección abierta, o con &apos;sitewalk-cli webhook send&apos;.</translation>
+    </message>
+    <message>
+        <source>Stop sending the inspection&apos;s events; the waiting ones are kept, not sent.</source>
+        <translation>Dejar de enviar los eventos de la inspección; los que esperan se guardan, sin enviar.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli webhook clear: give one inspection folder. See --help.</source>
+        <translation>sitewalk-cli webhook clear: indique una carpeta de inspección. Vea --help.</translation>
+    </message>
+    <message>
+        <source>Webhook cleared: events are still recorded, and kept until a webhook is set.</source>
+        <translation>Webhook quitado: los eventos se siguen registrando y se guardan hasta que se configure un webhook.</translation>
+    </message>
+    <message>
+        <source>Show the inspection&apos;s webhook and how its events stand.</source>
+        <translation>Mostrar el webhook de la inspección y el estado de sus eventos.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli webhook status: give one inspection folder. See --help.</source>
+        <translation>sitewalk-cli webhook status: indique una carpeta de inspección. Vea --help.</translation>
+    </message>
+    <message>
+        <source>Send the inspection&apos;s waiting events now, trying again while --max-time lasts. Exit code 0: nothing is left waiting; 1: events are left (see &apos;webhook status&apos;).</source>
+        <translation>Enviar ahora los eventos en espera de la inspección, reintentando mientras dure --max-time. Código de salida 0: no queda nada en espera; 1: quedan eventos (vea &apos;webhook status&apos;).</translation>
+    </message>
+    <message>
+        <source>Stop after this many seconds (default 30).</source>
+        <translation>Parar tras estos segundos (por omisión 30).</translation>
+    </message>
+    <message>
+        <source>Give up one attempt after this many seconds (default 10).</source>
+        <translation>Abandonar un intento tras estos segundos (por omisión 10).</translation>
+    </message>
+    <message>
+        <source>Also send again the events the receiver refused before.</source>
+        <translation>Enviar de nuevo también los eventos que el receptor rechazó antes.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli webhook send: give one inspection folder. See --help.</source>
+        <translation>sitewalk-cli webhook send: indique una carpeta de inspección. Vea --help.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli webhook send: --max-time must be a number of seconds from 0.1 to 86400.</source>
+        <translation>sitewalk-cli webhook send: --max-time debe ser un número de segundos de 0.1 a 86400.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli webhook send: --timeout must be a number of seconds from 0.1 to 600.</source>
+        <translation>sitewalk-cli webhook send: --timeout debe ser un número de segundos de 0.1 a 600.</translation>
+    </message>
+    <message>
+        <source>no webhook is set for this inspection, so its events are kept, not sent (%1 of them). Set one with &apos;sitewalk-cli webhook set&apos;.</source>
+        <translation>esta inspección no tiene webhook, así que sus eventos se guardan sin enviar (%1). Configure uno con &apos;sitewalk-cli webhook set&apos;.</translation>
+    </message>
+    <message>
+        <source>Delivered %1, refused %2 in this run.</source>
+        <translation>Entregados %1, rechazados %2 en esta ejecución.</translation>
+    </message>
+    <message>
+        <source>Usage: sitewalk-cli webhook set|clear|status|send DIR [options]
+  set DIR --url URL --secret-file FILE   send the inspection&apos;s events to URL
+  clear DIR                              stop sending them
+  status DIR [--json]                    how its events stand
+  send DIR                               send the waiting events now
+Run &apos;sitewalk-cli webhook &lt;action&gt; --help&apos; for an action&apos;s options.</source>
+        <translation>Uso: sitewalk-cli webhook set|clear|status|send DIR [opciones]
+  set DIR --url URL --secret-file ARCHIVO   enviar los eventos de la inspección a URL
+  clear DIR                                 dejar de enviarlos
+  status DIR [--json]                       el estado de sus eventos
+  send DIR                                  enviar ahora los eventos en espera
+Ejecute &apos;sitewalk-cli webhook &lt;acción&gt; --help&apos; para ver las opciones de una acción.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli webhook: say set, clear, status or send, then the inspection folder. See &apos;sitewalk-cli webhook --help&apos;.</source>
+        <translation>sitewalk-cli webhook: indique set, clear, status o send, y luego la carpeta de la inspección. Vea &apos;sitewalk-cli webhook --help&apos;.</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::runtime::Webhook</name>
+    <message>
+        <source>&apos;%1&apos; is not a webhook address; give one like https://example.com/sitewalk or http://127.0.0.1:8080/hook.</source>
+        <translation>&apos;%1&apos; no es una dirección de webhook; indique una como https://example.com/sitewalk o http://127.0.0.1:8080/hook.</translation>
+    </message>
+    <message>
+        <source>The webhook address %1 holds a user name or password; leave them out: the events are signed with the secret instead.</source>
+        <translation>La dirección del webhook %1 contiene un usuario o una contraseña; quítelos: los eventos se firman con el secreto.</translation>
+    </message>
+    <message>
+        <source>The webhook %1 is another machine reached over plain HTTP: the events would leave this machine unencrypted. Use an https:// address, or http://127.0.0.1 for a receiver on this machine.</source>
+        <translation>El webhook %1 es otra máquina a la que se llega por HTTP sin cifrar: los eventos saldrían de esta máquina sin cifrar. Use una dirección https://, o http://127.0.0.1 para un receptor en esta máquina.</translation>
+    </message>
+    <message>
+        <source>The webhook secret is too short (%1 characters): give one of at least %2, for example the output of &apos;openssl rand -hex 32&apos;.</source>
+        <translation>El secreto del webhook es demasiado corto (%1 caracteres): indique uno de al menos %2, por ejemplo la salida de &apos;openssl rand -hex 32&apos;.</translation>
+    </message>
+    <message>
+        <source>Cannot keep the webhook secret in %1: %2. Check that the folder can be written.</source>
+        <translation>No se puede guardar el secreto del webhook en %1: %2. Compruebe que se puede escribir en la carpeta.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Webhook: none set (%n event(s) kept, not sent)</source>
+        <translation>
+            <numerusform>Webhook: ninguno (%n evento guardado, sin enviar)</numerusform>
+            <numerusform>Webhook: ninguno (%n eventos guardados, sin enviar)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Webhook: none set</source>
+        <translation>Webhook: ninguno</translation>
+    </message>
+    <message>
+        <source>Webhook: %1 sent, %2 waiting</source>
+        <translation>Webhook: %1 enviados, %2 en espera</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n refused by the receiver</source>
+        <translation>
+            <numerusform>, %n rechazado por el receptor</numerusform>
+            <numerusform>, %n rechazados por el receptor</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> (next try in %1 s)</source>
+        <translation> (próximo intento en %1 s)</translation>
+    </message>
+    <message>
+        <source>Last problem: %1</source>
+        <translation>Último problema: %1</translation>
+    </message>
+    <message>
+        <source>no answer within %1 s</source>
+        <translation>sin respuesta en %1 s</translation>
+    </message>
+    <message>
+        <source>Webhook events cannot be sent: %1</source>
+        <translation>No se pueden enviar los eventos del webhook: %1</translation>
+    </message>
+    <message>
+        <source>SiteWalk stopped before the webhook answered</source>
+        <translation>SiteWalk se detuvo antes de que el webhook respondiera</translation>
+    </message>
+    <message>
+        <source>the webhook answered with a redirect (HTTP %1 to %2), which SiteWalk does not follow: set the webhook to the address the events should go to</source>
+        <translation>el webhook respondió con una redirección (HTTP %1 a %2), que SiteWalk no sigue: configure el webhook con la dirección a la que deben ir los eventos</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>ninguna parte</translation>
+    </message>
+    <message>
+        <source>the webhook refused the event: %1</source>
+        <translation>el webhook rechazó el evento: %1</translation>
+    </message>
+    <message>
+        <source>the webhook answered %1; trying again later</source>
+        <translation>el webhook respondió %1; se intentará de nuevo más tarde</translation>
+    </message>
+    <message>
+        <source>%1; trying again later</source>
+        <translation>%1; se intentará de nuevo más tarde</translation>
+    </message>
+    <message>
+        <source>the webhook could not be reached (%1); trying again later</source>
+        <translation>no se pudo alcanzar el webhook (%1); se intentará de nuevo más tarde</translation>
+    </message>
+    <message>
+        <source>no answer</source>
+        <translation>sin respuesta</translation>
+    </message>
+    <message>
+        <source>This computer has no secret for the webhook of this inspection (the folder was copied or the secret removed), so nothing is sent: set the webhook again on this computer (sitewalk-cli webhook set, or Edit ▸ Webhook in the console).</source>
+        <translation>Este equipo no tiene el secreto del webhook de esta inspección (la carpeta se copió o el secreto se quitó), así que no se envía nada: configure el webhook de nuevo en este equipo (sitewalk-cli webhook set, o Editar ▸ Webhook en la consola).</translation>
+    </message>
 </context>
 </TS>

@@ -13,6 +13,7 @@ add_executable(sitewalk-cli
   analysis_options.cpp
   cmd_mission.cpp
   cmd_go2.cpp
+  cmd_webhook.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_runtime sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)
@@ -21,8 +22,12 @@ sitewalk_target_options(sitewalk-cli)
 # The CLI's messages in Spanish (SITEWALK_LANG=es or a Spanish locale), compiled into the
 # program's resources under :/i18n/. `update_translations` refreshes the .ts from the sources.
 # lupdate looks only in our own headers: following Eigen's and PCL's takes it 15 minutes.
+# The webhook's words come from the runtime (the console shows them too): lupdate reads them there.
+get_target_property(sitewalk_cli_sources sitewalk-cli SOURCES)
 qt_add_translations(sitewalk-cli
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/sitewalk_cli_es.ts
+  SOURCES ${sitewalk_cli_sources} ${PROJECT_SOURCE_DIR}/runtime/webhook_config.cpp
+          ${PROJECT_SOURCE_DIR}/runtime/webhook_sender.cpp
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
   LUPDATE_OPTIONS -no-obsolete -locations none)
 install(TARGETS sitewalk-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

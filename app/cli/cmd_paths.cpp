@@ -18,13 +18,15 @@ int runPaths(const QStringList& args) {
     p.process(QStringList{"sitewalk-cli paths"} + args);
     const nlohmann::json j{{"data_dir", core::dataDir().string()},
                            {"inspections_dir", app::defaultInspectionsDir().toStdString()},
-                           {"settings_file", app::settingsFile().toStdString()}};
+                           {"settings_file", app::settingsFile().toStdString()},
+                           {"webhook_secrets_dir", app::webhookSecretsDir().toStdString()}};
     if (p.isSet("json")) {
         std::printf("%s\n", jsonOutput(j).c_str());
     } else {
         const auto q = [&j](const char* key) { return QString::fromStdString(j[key].get<std::string>()); };
         std::printf("%s\n", qPrintable(tr("Program data (scenes, prompts, regulations): %1\nInspections: %2\nSettings: %3")
                                            .arg(q("data_dir"), q("inspections_dir"), q("settings_file"))));
+        std::printf("%s\n", qPrintable(tr("Webhook secrets: %1").arg(q("webhook_secrets_dir"))));
     }
     return 0;
 }

@@ -24,6 +24,10 @@ QString embeddingCacheFile() {
     return QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/embeddings.bin";
 }
 
+QString webhookSecretsDir() {
+    return QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + "/webhook-secrets";
+}
+
 QString settingsFile() { return QSettings().fileName(); }
 
 }  // namespace sitewalk::app

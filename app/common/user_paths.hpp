@@ -12,6 +12,10 @@ QString newInspectionDir(const QString& label);
 // The cache file of the regulation embeddings for hybrid retrieval
 // (~/.cache/SiteWalk/sitewalk/embeddings.bin; keyed inside by model and corpus).
 QString embeddingCacheFile();
+// Where the secrets that sign each inspection's webhook events are kept, one file per
+// inspection (~/.config/SiteWalk/sitewalk/webhook-secrets; not made here: the runtime makes it
+// with mode 0700). Never inside an inspection folder, which is handed to others.
+QString webhookSecretsDir();
 // The settings file QSettings uses (~/.config/SiteWalk/sitewalk.conf).
 QString settingsFile();
 

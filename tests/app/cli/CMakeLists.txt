@@ -41,3 +41,12 @@ sitewalk_add_gtest(sitewalk_cli_eval_tests
 target_compile_definitions(sitewalk_cli_eval_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
                            SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sitewalk_cli_eval_tests sitewalk-cli)
+
+# `sitewalk-cli webhook` against a receiver on 127.0.0.1 that checks the signatures; a send
+# killed in the middle of an attempt.
+sitewalk_add_gtest(sitewalk_cli_webhook_tests
+  SOURCES cli_webhook_test.cpp
+  LIBS sitewalk_core_store Qt6::Core nlohmann_json::nlohmann_json
+  TIMEOUT 180)
+target_compile_definitions(sitewalk_cli_webhook_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>")
+add_dependencies(sitewalk_cli_webhook_tests sitewalk-cli)
