@@ -625,12 +625,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>GUI event loop: worst stall %1 ms, mean lateness %2 ms over %3 samples.
-Robot link: %4
-Ollama: %5</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>none</source>
         <translation type="unfinished"></translation>
     </message>
@@ -652,6 +646,32 @@ Ollama: %5</source>
     </message>
     <message>
         <source>Simulated Go2 (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Webhook…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send this inspection&apos;s events (report ready, a finding&apos;s status changed) to a site office&apos;s system</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open an inspection first: a webhook belongs to one inspection.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The webhook cannot be set: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Webhook saved. Events are sent while this inspection is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GUI event loop: worst stall %1 ms (%2 ms of it the console&apos;s own work), mean lateness %3 ms over %4 samples; pauses of the whole computer: %5 (longest %6 ms).
+Robot link: %7
+Ollama: %8</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1144,6 +1164,13 @@ Ollama: %5</source>
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::OllamaProbe</name>
+    <message>
+        <source>The server&apos;s model list is far too large: is it Ollama?</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::gui::ReviewPanel</name>
     <message>
         <source>Exported to %1</source>
@@ -1331,13 +1358,6 @@ Ollama: %5</source>
     </message>
     <message>
         <source>CSV checklist (*.csv)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>sitewalk::gui::OllamaProbe</name>
-    <message>
-        <source>The server&apos;s model list is far too large: is it Ollama?</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1741,6 +1761,10 @@ Ollama: %5</source>
         <source>unencrypted</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Webhook: %1 sent, %2 waiting</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::ToolbarLabels</name>
@@ -2064,6 +2088,68 @@ Ollama: %5</source>
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::WebhookDialog</name>
+    <message>
+        <source>Webhook</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SiteWalk can tell a site office&apos;s system when this inspection&apos;s report is ready and when a finding&apos;s status changes: it sends a JSON event to the address below, signed with the secret you share with that system. Events wait while it is unreachable.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>https://example.com/sitewalk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leave empty to keep the current secret</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At least %1 characters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Also send the %n event(s) recorded while no webhook was set</source>
+        <translation>
+            <numerusform>Also send the event recorded while no webhook was set</numerusform>
+            <numerusform>Also send the %n events recorded while no webhook was set</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Allow plain http:// to another machine (events travel unencrypted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Address:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Secret:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove webhook</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file that holds the webhook secret</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::runtime::AiWorker</name>
     <message>
         <source>The SLAM map could not be recorded with the inspection: %1</source>
@@ -2189,6 +2275,103 @@ Ollama: %5</source>
     <name>sitewalk::runtime::Verdict</name>
     <message>
         <source>Not analysed: nearly the same image and place as the frame before it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::runtime::Webhook</name>
+    <message>
+        <source>&apos;%1&apos; is not a webhook address; give one like https://example.com/sitewalk or http://127.0.0.1:8080/hook.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The webhook address %1 holds a user name or password; leave them out: the events are signed with the secret instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The webhook %1 is another machine reached over plain HTTP: the events would leave this machine unencrypted. Use an https:// address, or http://127.0.0.1 for a receiver on this machine.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The webhook secret is too short (%1 characters): give one of at least %2, for example the output of &apos;openssl rand -hex 32&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot keep the webhook secret in %1: %2. Check that the folder can be written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Webhook: none set (%n event(s) kept, not sent)</source>
+        <translation>
+            <numerusform>Webhook: none set (%n event kept, not sent)</numerusform>
+            <numerusform>Webhook: none set (%n events kept, not sent)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Webhook: none set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Webhook: %1 sent, %2 waiting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n refused by the receiver</source>
+        <translation>
+            <numerusform>, %n refused by the receiver</numerusform>
+            <numerusform>, %n refused by the receiver</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> (next try in %1 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last problem: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no answer within %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Webhook events cannot be sent: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SiteWalk stopped before the webhook answered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the webhook answered with a redirect (HTTP %1 to %2), which SiteWalk does not follow: set the webhook to the address the events should go to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the webhook refused the event: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the webhook answered %1; trying again later</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; trying again later</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the webhook could not be reached (%1); trying again later</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no answer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This computer has no secret for the webhook of this inspection (the folder was copied or the secret removed), so nothing is sent: set the webhook again on this computer (sitewalk-cli webhook set, or Edit ▸ Webhook in the console).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -658,6 +658,26 @@ Ollama: %8</translation>
         <source>Simulated Go2 (%1)</source>
         <translation>Go2 simulado (%1)</translation>
     </message>
+    <message>
+        <source>&amp;Webhook…</source>
+        <translation>&amp;Webhook…</translation>
+    </message>
+    <message>
+        <source>Send this inspection&apos;s events (report ready, a finding&apos;s status changed) to a site office&apos;s system</source>
+        <translation>Enviar los eventos de esta inspección (informe listo, cambio de estado de un hallazgo) al sistema de la oficina de obra</translation>
+    </message>
+    <message>
+        <source>Open an inspection first: a webhook belongs to one inspection.</source>
+        <translation>Abra primero una inspección: un webhook pertenece a una inspección.</translation>
+    </message>
+    <message>
+        <source>The webhook cannot be set: %1</source>
+        <translation>No se puede configurar el webhook: %1</translation>
+    </message>
+    <message>
+        <source>Webhook saved. Events are sent while this inspection is open.</source>
+        <translation>Webhook guardado. Los eventos se envían mientras esta inspección esté abierta.</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::MapView</name>
@@ -1148,6 +1168,13 @@ Ollama: %8</translation>
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::OllamaProbe</name>
+    <message>
+        <source>The server&apos;s model list is far too large: is it Ollama?</source>
+        <translation>La lista de modelos del servidor es demasiado grande: ¿es Ollama?</translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::gui::ReviewPanel</name>
     <message>
         <source>Exported to %1</source>
@@ -1336,13 +1363,6 @@ Ollama: %8</translation>
     <message>
         <source>CSV checklist (*.csv)</source>
         <translation>Lista de comprobación CSV (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>sitewalk::gui::OllamaProbe</name>
-    <message>
-        <source>The server&apos;s model list is far too large: is it Ollama?</source>
-        <translation>La lista de modelos del servidor es demasiado grande: ¿es Ollama?</translation>
     </message>
 </context>
 <context>
@@ -1745,6 +1765,10 @@ Ollama: %8</translation>
         <source>unencrypted</source>
         <translation>sin cifrar</translation>
     </message>
+    <message>
+        <source>Webhook: %1 sent, %2 waiting</source>
+        <translation>Webhook: %1 enviados, %2 en espera</translation>
+    </message>
 </context>
 <context>
     <name>sitewalk::gui::ToolbarLabels</name>
@@ -2068,6 +2092,68 @@ Ollama: %8</translation>
     </message>
 </context>
 <context>
+    <name>sitewalk::gui::WebhookDialog</name>
+    <message>
+        <source>Webhook</source>
+        <translation>Webhook</translation>
+    </message>
+    <message>
+        <source>SiteWalk can tell a site office&apos;s system when this inspection&apos;s report is ready and when a finding&apos;s status changes: it sends a JSON event to the address below, signed with the secret you share with that system. Events wait while it is unreachable.</source>
+        <translation>SiteWalk puede avisar al sistema de la oficina de obra cuando el informe de esta inspección está listo y cuando cambia el estado de un hallazgo: envía un evento JSON a la dirección de abajo, firmado con el secreto que comparte con ese sistema. Los eventos esperan mientras no se pueda alcanzar.</translation>
+    </message>
+    <message>
+        <source>https://example.com/sitewalk</source>
+        <translation>https://example.com/sitewalk</translation>
+    </message>
+    <message>
+        <source>Leave empty to keep the current secret</source>
+        <translation>Déjelo vacío para conservar el secreto actual</translation>
+    </message>
+    <message>
+        <source>At least %1 characters</source>
+        <translation>Al menos %1 caracteres</translation>
+    </message>
+    <message>
+        <source>From file…</source>
+        <translation>Desde un archivo…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Also send the %n event(s) recorded while no webhook was set</source>
+        <translation>
+            <numerusform>Enviar también el evento registrado mientras no había webhook</numerusform>
+            <numerusform>Enviar también los %n eventos registrados mientras no había webhook</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Allow plain http:// to another machine (events travel unencrypted)</source>
+        <translation>Permitir http:// sin cifrar a otra máquina (los eventos viajan sin cifrar)</translation>
+    </message>
+    <message>
+        <source>Address:</source>
+        <translation>Dirección:</translation>
+    </message>
+    <message>
+        <source>Secret:</source>
+        <translation>Secreto:</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Guardar</translation>
+    </message>
+    <message>
+        <source>Remove webhook</source>
+        <translation>Quitar el webhook</translation>
+    </message>
+    <message>
+        <source>The file that holds the webhook secret</source>
+        <translation>El archivo que contiene el secreto del webhook</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>No se puede leer %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>sitewalk::runtime::AiWorker</name>
     <message>
         <source>The SLAM map could not be recorded with the inspection: %1</source>
@@ -2194,6 +2280,103 @@ Ollama: %8</translation>
     <message>
         <source>Not analysed: nearly the same image and place as the frame before it.</source>
         <translation>No analizado: casi la misma imagen y el mismo lugar que el fotograma anterior.</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::runtime::Webhook</name>
+    <message>
+        <source>&apos;%1&apos; is not a webhook address; give one like https://example.com/sitewalk or http://127.0.0.1:8080/hook.</source>
+        <translation>&apos;%1&apos; no es una dirección de webhook; indique una como https://example.com/sitewalk o http://127.0.0.1:8080/hook.</translation>
+    </message>
+    <message>
+        <source>The webhook address %1 holds a user name or password; leave them out: the events are signed with the secret instead.</source>
+        <translation>La dirección del webhook %1 contiene un usuario o una contraseña; quítelos: los eventos se firman con el secreto.</translation>
+    </message>
+    <message>
+        <source>The webhook %1 is another machine reached over plain HTTP: the events would leave this machine unencrypted. Use an https:// address, or http://127.0.0.1 for a receiver on this machine.</source>
+        <translation>El webhook %1 es otra máquina a la que se llega por HTTP sin cifrar: los eventos saldrían de esta máquina sin cifrar. Use una dirección https://, o http://127.0.0.1 para un receptor en esta máquina.</translation>
+    </message>
+    <message>
+        <source>The webhook secret is too short (%1 characters): give one of at least %2, for example the output of &apos;openssl rand -hex 32&apos;.</source>
+        <translation>El secreto del webhook es demasiado corto (%1 caracteres): indique uno de al menos %2, por ejemplo la salida de &apos;openssl rand -hex 32&apos;.</translation>
+    </message>
+    <message>
+        <source>Cannot keep the webhook secret in %1: %2. Check that the folder can be written.</source>
+        <translation>No se puede guardar el secreto del webhook en %1: %2. Compruebe que se puede escribir en la carpeta.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Webhook: none set (%n event(s) kept, not sent)</source>
+        <translation>
+            <numerusform>Webhook: ninguno (%n evento guardado, sin enviar)</numerusform>
+            <numerusform>Webhook: ninguno (%n eventos guardados, sin enviar)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Webhook: none set</source>
+        <translation>Webhook: ninguno</translation>
+    </message>
+    <message>
+        <source>Webhook: %1 sent, %2 waiting</source>
+        <translation>Webhook: %1 enviados, %2 en espera</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n refused by the receiver</source>
+        <translation>
+            <numerusform>, %n rechazado por el receptor</numerusform>
+            <numerusform>, %n rechazados por el receptor</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> (next try in %1 s)</source>
+        <translation> (próximo intento en %1 s)</translation>
+    </message>
+    <message>
+        <source>Last problem: %1</source>
+        <translation>Último problema: %1</translation>
+    </message>
+    <message>
+        <source>no answer within %1 s</source>
+        <translation>sin respuesta en %1 s</translation>
+    </message>
+    <message>
+        <source>Webhook events cannot be sent: %1</source>
+        <translation>No se pueden enviar los eventos del webhook: %1</translation>
+    </message>
+    <message>
+        <source>SiteWalk stopped before the webhook answered</source>
+        <translation>SiteWalk se detuvo antes de que el webhook respondiera</translation>
+    </message>
+    <message>
+        <source>the webhook answered with a redirect (HTTP %1 to %2), which SiteWalk does not follow: set the webhook to the address the events should go to</source>
+        <translation>el webhook respondió con una redirección (HTTP %1 a %2), que SiteWalk no sigue: configure el webhook con la dirección a la que deben ir los eventos</translation>
+    </message>
+    <message>
+        <source>nowhere</source>
+        <translation>ninguna parte</translation>
+    </message>
+    <message>
+        <source>the webhook refused the event: %1</source>
+        <translation>el webhook rechazó el evento: %1</translation>
+    </message>
+    <message>
+        <source>the webhook answered %1; trying again later</source>
+        <translation>el webhook respondió %1; se intentará de nuevo más tarde</translation>
+    </message>
+    <message>
+        <source>%1; trying again later</source>
+        <translation>%1; se intentará de nuevo más tarde</translation>
+    </message>
+    <message>
+        <source>the webhook could not be reached (%1); trying again later</source>
+        <translation>no se pudo alcanzar el webhook (%1); se intentará de nuevo más tarde</translation>
+    </message>
+    <message>
+        <source>no answer</source>
+        <translation>sin respuesta</translation>
+    </message>
+    <message>
+        <source>This computer has no secret for the webhook of this inspection (the folder was copied or the secret removed), so nothing is sent: set the webhook again on this computer (sitewalk-cli webhook set, or Edit ▸ Webhook in the console).</source>
+        <translation>Este equipo no tiene el secreto del webhook de esta inspección (la carpeta se copió o el secreto se quitó), así que no se envía nada: configure el webhook de nuevo en este equipo (sitewalk-cli webhook set, o Editar ▸ Webhook en la consola).</translation>
     </message>
 </context>
 </TS>

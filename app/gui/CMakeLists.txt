@@ -45,6 +45,7 @@ add_library(sitewalk_gui STATIC
   vtk_view.cpp vtk_view.hpp
   walk_through.cpp walk_through.hpp
   waypoint_list.cpp waypoint_list.hpp
+  webhook_dialog.cpp webhook_dialog.hpp
 )
 # Qt6::Multimedia (the laptop camera) is checked in cmake/SitewalkDependencies.cmake.
 target_link_libraries(sitewalk_gui PUBLIC sitewalk_runtime sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version

@@ -14,6 +14,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "app/common/user_paths.hpp"
 #include "app/gui/background.hpp"
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
@@ -68,6 +69,10 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
             findings_->setFindings(snapshot_.findings);
         });
     });
+    // The open inspection's webhook events go out on their own thread; an edit may have written one.
+    webhooks_ = new runtime::WebhookDelivery(app::webhookSecretsDir().toStdString(), {}, this);
+    connect(webhooks_, &runtime::WebhookDelivery::statusChanged, indicators_, &StatusIndicators::setWebhook);
+    connect(review, &ReviewPanel::findingsChanged, webhooks_, &runtime::WebhookDelivery::wake);
     connect(review, &ReviewPanel::frameVerdictChanged, this, [this](core::Id) {
         reader_->refresh([this](InspectionSnapshot s) {
             if (s.error.isEmpty()) timeline_->setFrames(s.verdicts);
@@ -102,6 +107,7 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
     });
     ollama_->setPeriodic(15000);
     wireLive();  // run/pause/stop, click-to-goal, recording and live analysis
+    connect(mission_control_, &MissionControl::reportReady, webhooks_, &runtime::WebhookDelivery::wake);
 
     latency_ = new LatencyProbe(10, this);
     latency_->start();
@@ -185,6 +191,8 @@ void MainWindow::buildActions() {
     export_ = make(QKeySequence(Qt::CTRL | Qt::Key_E));
     quit_ = make(QKeySequence::Quit);
     settings_action_ = make(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+    webhook_action_ = make();
+    webhook_action_->setObjectName("webhookAction");
     daylight_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));
     daylight_->setCheckable(true);
     large_ = make(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
@@ -245,6 +253,7 @@ void MainWindow::buildMenus() {
     file_menu_->addAction(quit_);
     edit_menu_ = menuBar()->addMenu(QString());
     edit_menu_->addAction(settings_action_);
+    edit_menu_->addAction(webhook_action_);
     view_menu_ = menuBar()->addMenu(QString());
     for (auto* d : {map_dock_, camera_dock_, timeline_dock_, report_dock_, trace_dock_, mission_dock_, robot_dock_})
         view_menu_->addAction(d->toggleViewAction());
@@ -293,6 +302,9 @@ void MainWindow::retranslate() {
     export_->setText(tr("&Export report…"));
     quit_->setText(tr("&Quit"));
     settings_action_->setText(tr("&Settings…"));
+    webhook_action_->setText(tr("&Webhook…"));
+    webhook_action_->setToolTip(tr("Send this inspection's events (report ready, a finding's status changed) to a "
+                                   "site office's system"));
     daylight_->setText(tr("&Daylight theme"));
     large_->setText(tr("&Large controls"));
     reset_layout_->setText(tr("&Reset layout"));

@@ -17,6 +17,7 @@
 #include "app/gui/start_dialog.hpp"
 #include "app/gui/teleop.hpp"
 #include "runtime/live_runtime.hpp"
+#include "runtime/webhook_sender.hpp"
 
 class QAction;
 class QDockWidget;
@@ -78,6 +79,9 @@ public:
     // The SLAM worker (lives on its own thread; its counters may be read from any thread).
     runtime::AutonomyWorker* autonomyWorker() const { return live_->autonomy(); }
     runtime::LiveRuntime* liveRuntime() const { return live_; }
+    // The open inspection's webhook delivery (on its own thread) and Edit ▸ Webhook.
+    runtime::WebhookDelivery* webhookDelivery() const { return webhooks_; }
+    QAction* webhookAction() const { return webhook_action_; }
     // Video import and the laptop-camera walk-through; their progress and the export's.
     MediaSources* mediaSources() const { return media_; }
     JobProgress* jobProgress() const { return jobs_; }
@@ -137,6 +141,9 @@ private:
     void onRobotState(const robot::RobotState& state);
     void sendTeleop();
     void openSettings();
+    // Delivers the webhook events of the inspection in `dir` from now on (the one shown).
+    void followWebhook(const std::filesystem::path& dir);
+    void openWebhookDialog();
     void showShortcuts();
     void showDiagnostics();
     void say(const QString& text);
@@ -193,6 +200,9 @@ private:
     JobProgress *jobs_ = nullptr, *export_jobs_ = nullptr;
     QMenu* export_menu_ = nullptr;
     QAction* camera_action_ = nullptr;
+    runtime::WebhookDelivery* webhooks_ = nullptr;
+    std::filesystem::path webhook_dir_;
+    QAction* webhook_action_ = nullptr;
 };
 
 }  // namespace sitewalk::gui

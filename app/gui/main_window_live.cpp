@@ -68,6 +68,7 @@ void MainWindow::onLiveSnapshot(InspectionSnapshot s, bool with_report) {
             timeline_->upsertFrame(v);
     }
     snapshot_ = std::move(s);
+    followWebhook(snapshot_.dir);
     findings_->setFindings(snapshot_.findings,
                            snapshot_.report ? QString::fromStdString(snapshot_.report->rendered_text) : QString());
     map_->setFindingMarkers(findingMarkers(snapshot_.findings, snapshot_.frames));

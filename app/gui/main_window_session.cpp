@@ -16,6 +16,8 @@
 #include "app/gui/map_view.hpp"
 #include "app/gui/media_sources.hpp"
 #include "app/gui/walk_through.hpp"
+#include "app/gui/webhook_dialog.hpp"
+#include "app/common/user_paths.hpp"
 #include "app/gui/mission_control.hpp"
 #include "app/gui/mission_panel.hpp"
 #include "app/gui/ollama_probe.hpp"
@@ -67,6 +69,7 @@ void MainWindow::wirePanels() {
     });
     connect(quit_, &QAction::triggered, this, &QWidget::close);
     connect(settings_action_, &QAction::triggered, this, &MainWindow::openSettings);
+    connect(webhook_action_, &QAction::triggered, this, &MainWindow::openWebhookDialog);
     connect(daylight_, &QAction::toggled, this, [this](bool on) {
         AppSettings s = settings_;
         s.theme = on ? "daylight" : "normal";
@@ -180,6 +183,7 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
         if (last.pose) map_->setRobotPose(core::toPose2(*last.pose));
     }
     map_->resetView();
+    followWebhook(snapshot_.dir);
     if (!review_->setInspection(QString::fromStdString(snapshot_.dir.string())))
         say(tr("The report can be read but not edited: %1").arg(review_->lastError()));
     trace_->clear();
@@ -396,6 +400,33 @@ void MainWindow::openSettings() {
     applySettings(dialog.settings());
     QSettings store;
     settings_.save(store);
+}
+
+void MainWindow::followWebhook(const std::filesystem::path& dir) {
+    if (dir == webhook_dir_) return;
+    webhook_dir_ = dir;
+    if (dir.empty())
+        webhooks_->close();
+    else
+        webhooks_->open(dir);
+}
+
+void MainWindow::openWebhookDialog() {
+    if (webhook_dir_.empty()) {
+        say(tr("Open an inspection first: a webhook belongs to one inspection."));
+        return;
+    }
+    runtime::WebhookStatus status;
+    try {
+        status = runtime::inspectionWebhookStatus(webhook_dir_, webhooks_->secretsDir());
+    } catch (const core::StoreError& e) {
+        say(tr("The webhook cannot be set: %1").arg(QString::fromUtf8(e.what())));
+        return;
+    }
+    WebhookDialog dialog(webhook_dir_, webhooks_->secretsDir(), status, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    webhooks_->sendNow();
+    say(tr("Webhook saved. Events are sent while this inspection is open."));
 }
 
 void MainWindow::showShortcuts() { QMessageBox::information(this, tr("Keyboard shortcuts"), shortcutsText()); }

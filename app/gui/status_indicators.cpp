@@ -23,6 +23,10 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
     battery_ = new QLabel(bar);
     localization_ = new QLabel(bar);
     ollama_ = new QLabel(bar);
+    webhook_ = new QLabel(bar);
+    webhook_->setTextFormat(Qt::RichText);
+    webhook_->setObjectName("statusWebhook");
+    webhook_->hide();
     queue_ = new QProgressBar(bar);
     job_ = new QProgressBar(bar);
     for (auto* p : {queue_, job_}) {
@@ -37,7 +41,7 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
     link_->setObjectName("statusLink");
     ollama_->setObjectName("statusOllama");
     queue_->setObjectName("statusQueue");
-    for (QWidget* w : std::initializer_list<QWidget*>{link_, battery_, localization_, ollama_, queue_, job_})
+    for (QWidget* w : std::initializer_list<QWidget*>{link_, battery_, localization_, ollama_, webhook_, queue_, job_})
         bar->addPermanentWidget(w);
     retranslate();
 }
@@ -47,8 +51,27 @@ void StatusIndicators::retranslate() {
     showBattery();
     showLocalization();
     showOllama();
+    showWebhook();
     showQueue();
     showJob();
+}
+
+void StatusIndicators::setWebhook(const runtime::WebhookStatus& status) {
+    webhook_status_ = status;
+    showWebhook();
+}
+
+QString StatusIndicators::webhookText() const { return webhook_status_.set ? webhook_->toolTip() : QString(); }
+
+void StatusIndicators::showWebhook() {
+    const auto& s = webhook_status_;
+    webhook_->setVisible(s.set);
+    if (!s.set) return;
+    // Plain words in the tooltip; on the bar the counts, green while nothing is wrong.
+    const bool ok = s.problem.isEmpty() && s.counts.failed == 0 && (s.counts.pending == 0 || s.counts.last_error.empty());
+    const QString full = runtime::webhookStatusLine(s);
+    webhook_->setText(dot(ok) + tr("Webhook: %1 sent, %2 waiting").arg(s.counts.delivered).arg(s.counts.pending).toHtmlEscaped());
+    webhook_->setToolTip(full);
 }
 
 // Each setter redraws its own indicator, and only when it changed: the robot's state arrives

@@ -4,6 +4,8 @@
 #include <QUrl>
 #include <QWidget>
 
+#include "runtime/webhook_config.hpp"
+
 class QLabel;
 class QProgressBar;
 class QStatusBar;
@@ -30,6 +32,10 @@ public:
     void setQueueNote(const QString& note, const QString& details = {}, int done = 0, int total = 0);
     QString queueNote() const { return queue_note_; }
     void setJob(const QString& what, int percent);  // percent < 0 hides (import, export)
+    // The open inspection's webhook: shown while one is set (what was sent, what waits, the
+    // last problem in the tooltip); hidden otherwise.
+    void setWebhook(const runtime::WebhookStatus& status);
+    QString webhookText() const;
 
     QString linkText() const;
     QString ollamaText() const;
@@ -44,7 +50,9 @@ private:
     void showLocalization();
     void showOllama();
     void showJob();
-    QLabel *link_, *battery_, *localization_, *ollama_;
+    void showWebhook();
+    QLabel *link_, *battery_, *localization_, *ollama_, *webhook_;
+    runtime::WebhookStatus webhook_status_;
     QProgressBar *queue_, *job_;
     void showQueue();
     QUrl ollama_endpoint_;
