@@ -344,6 +344,10 @@
 </context>
 <context>
     <name>sitewalk::gui::MainWindow</name>
+    <message>
+        <source>Floor plan</source>
+        <translation type="unfinished"></translation>
+    </message>
     <message numerus="yes">
         <source>%n model(s)</source>
         <translation>
@@ -2388,6 +2392,25 @@ Ollama: %8</source>
     </message>
     <message>
         <source>This computer has no secret for the webhook of this inspection (the folder was copied or the secret removed), so nothing is sent: set the webhook again on this computer (sitewalk-cli webhook set, or Edit ▸ Webhook in the console).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::FloorPlanView</name>
+    <message>
+        <source>map +y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open an inspection to see its floor plan.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No frame of this inspection has a position, so there is no plan to draw.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

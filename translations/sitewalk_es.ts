@@ -344,6 +344,10 @@
 </context>
 <context>
     <name>sitewalk::gui::MainWindow</name>
+    <message>
+        <source>Floor plan</source>
+        <translation>Plano de planta</translation>
+    </message>
     <message numerus="yes">
         <source>%n model(s)</source>
         <translation>
@@ -2393,6 +2397,25 @@ Ollama: %8</translation>
     <message>
         <source>This computer has no secret for the webhook of this inspection (the folder was copied or the secret removed), so nothing is sent: set the webhook again on this computer (sitewalk-cli webhook set, or Edit ▸ Webhook in the console).</source>
         <translation>Este equipo no tiene el secreto del webhook de esta inspección (la carpeta se copió o el secreto se quitó), así que no se envía nada: configure el webhook de nuevo en este equipo (sitewalk-cli webhook set, o Editar ▸ Webhook en la consola).</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::FloorPlanView</name>
+    <message>
+        <source>map +y</source>
+        <translation>+y del mapa</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>Open an inspection to see its floor plan.</source>
+        <translation>Abra una inspección para ver su plano de planta.</translation>
+    </message>
+    <message>
+        <source>No frame of this inspection has a position, so there is no plan to draw.</source>
+        <translation>Ningún fotograma de esta inspección tiene posición: no hay plano que dibujar.</translation>
     </message>
 </context>
 </TS>

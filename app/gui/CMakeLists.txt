@@ -20,7 +20,7 @@ add_library(sitewalk_gui STATIC
   main_window_live.cpp
   map_accumulator.cpp map_accumulator.hpp
   map_scene.cpp map_scene.hpp
-  map_view.cpp map_view.hpp
+  map_view.cpp map_view.hpp floor_plan_view.cpp floor_plan_view.hpp
   mission_control.cpp mission_control.hpp
   media_sources.cpp media_sources.hpp
   mission_panel.cpp mission_panel.hpp

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "app/gui/background.hpp"
+#include "core/review/report_exporters.hpp"
 
 namespace sitewalk::gui {
 
@@ -97,6 +98,16 @@ void InspectionReader::open(const std::filesystem::path& dir, std::function<void
                 *store = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
                 InspectionSnapshot snap = readSnapshot(**store);
                 snap.map = loadSavedMap(**store);
+                // The plan as the reports draw it; a plan that cannot be built leaves the
+                // panel empty and the rest of the inspection open.
+                try {
+                    const auto full = core::review::loadSnapshot(**store);
+                    const auto views = core::review::findingViews(full);
+                    snap.floor_plan = core::review::buildFloorPlan(full, views);
+                    for (const auto& v : views) snap.plan_finding_ids.push_back(v.finding->id);
+                } catch (const std::exception&) {
+                    snap.floor_plan.reset();
+                }
                 return snap;
             } catch (const std::exception& e) {
                 s.error = QCoreApplication::translate("sitewalk::gui::InspectionReader", "Could not open the inspection: %1").arg(QString::fromUtf8(e.what()));

@@ -13,6 +13,7 @@
 
 #include "app/gui/saved_map.hpp"
 #include "app/gui/verdict.hpp"
+#include "core/review/floor_plan.hpp"
 #include "core/store/inspection_store.hpp"
 
 class QThread;
@@ -27,6 +28,10 @@ struct InspectionSnapshot {
     std::optional<core::ReportRecord> report;    // the newest report
     std::vector<core::FindingRecord> findings;   // of that report (all when no report)
     SavedMap map;                                // the saved SLAM map, read by open() only
+    // The reports' floor plan (walls of SLAM's grid, the path, a marker per finding), read by
+    // open() only; `plan_finding_ids[n - 1]` is the finding of marker n.
+    std::optional<core::review::FloorPlan> floor_plan;
+    std::vector<core::Id> plan_finding_ids;
     QString error;                               // non-empty when it failed
 };
 

@@ -20,6 +20,7 @@
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/job_progress.hpp"
 #include "app/common/program_language.hpp"
+#include "app/gui/floor_plan_view.hpp"
 #include "app/gui/language.hpp"
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/map_view.hpp"
@@ -150,6 +151,8 @@ void MainWindow::buildPanels() {
     robot_panel_ = new RobotPanel(this);
     // A small central area keeps docks resizable; the map is the natural centre.
     map_dock_ = addPanel(map_, "mapDock", Qt::LeftDockWidgetArea);
+    floor_plan_ = new FloorPlanView(this);
+    floor_plan_dock_ = addPanel(floor_plan_, "floorPlanDock", Qt::LeftDockWidgetArea);
     camera_dock_ = addPanel(camera_, "cameraDock", Qt::RightDockWidgetArea);
     trace_dock_ = addPanel(trace_, "traceDock", Qt::RightDockWidgetArea);
     report_dock_ = addPanel(findings_, "reportDock", Qt::RightDockWidgetArea);
@@ -162,6 +165,8 @@ void MainWindow::buildPanels() {
     splitDockWidget(map_dock_, mission_dock_, Qt::Vertical);
     tabifyDockWidget(mission_dock_, robot_dock_);
     mission_dock_->raise();
+    tabifyDockWidget(map_dock_, floor_plan_dock_);
+    map_dock_->raise();
     splitDockWidget(camera_dock_, trace_dock_, Qt::Vertical);
     tabifyDockWidget(trace_dock_, report_dock_);
     trace_dock_->raise();
@@ -281,6 +286,7 @@ void MainWindow::retranslate() {
                        ? tr("SiteWalk")
                        : tr("SiteWalk – %1").arg(QString::fromStdString(snapshot_.info.site)));
     map_dock_->setWindowTitle(tr("3D map"));
+    floor_plan_dock_->setWindowTitle(tr("Floor plan"));
     camera_dock_->setWindowTitle(tr("Camera"));
     timeline_dock_->setWindowTitle(tr("Verdict timeline"));
     report_dock_->setWindowTitle(tr("Report"));

@@ -33,6 +33,7 @@ class JobProgress;
 class MediaSources;
 class LanguageManager;
 class LatencyProbe;
+class FloorPlanView;
 class MapView;
 class MissionControl;
 class MissionPanel;
@@ -94,6 +95,7 @@ public:
     // The review engineer's findings editor takes the Report dock's place.
     void setReportWidget(QWidget* widget);
     QDockWidget* reportDock() const { return report_dock_; }
+    FloorPlanView* floorPlan() const { return floor_plan_; }
     // The review engineer's findings editor when it is built in, else null.
     ReviewPanel* reviewPanel() const { return review_; }
 
@@ -156,6 +158,7 @@ private:
     InspectionSnapshot snapshot_;
 
     MapView* map_ = nullptr;
+    FloorPlanView* floor_plan_ = nullptr;
     VerdictTimeline* timeline_ = nullptr;
     TracePanel* trace_ = nullptr;
     CameraPanel* camera_ = nullptr;
@@ -165,7 +168,7 @@ private:
     StatusIndicators* indicators_ = nullptr;
     OllamaProbe* ollama_ = nullptr;
     LatencyProbe* latency_ = nullptr;
-    QDockWidget *map_dock_, *camera_dock_, *timeline_dock_, *report_dock_, *trace_dock_, *mission_dock_,
+    QDockWidget *map_dock_, *floor_plan_dock_, *camera_dock_, *timeline_dock_, *report_dock_, *trace_dock_, *mission_dock_,
         *robot_dock_;
 
     QToolBar* safety_bar_ = nullptr;

@@ -10,6 +10,7 @@
 #include "app/gui/background.hpp"
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/findings_panel.hpp"
+#include "app/gui/floor_plan_view.hpp"
 #include "app/gui/language.hpp"
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/main_window.hpp"
@@ -33,6 +34,13 @@ namespace sitewalk::gui {
 
 void MainWindow::wirePanels() {
     connect(estop_, &QAction::triggered, this, &MainWindow::emergencyStop);
+    // A finding's marker on the floor plan selects it in the findings list (and so traces it).
+    connect(floor_plan_, &FloorPlanView::findingClicked, this, [this](int number) {
+        if (number < 1 || number > static_cast<int>(snapshot_.plan_finding_ids.size())) return;
+        const core::Id id = snapshot_.plan_finding_ids[static_cast<std::size_t>(number - 1)];
+        for (std::size_t row = 0; row < snapshot_.findings.size(); ++row)
+            if (snapshot_.findings[row].id == id) findings_->selectRow(static_cast<int>(row));
+    });
     connect(start_, &QAction::triggered, this, &MainWindow::showStartDialog);
     connect(open_, &QAction::triggered, this, [this] {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Open an inspection folder"));
@@ -183,6 +191,7 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
         if (last.pose) map_->setRobotPose(core::toPose2(*last.pose));
     }
     map_->resetView();
+    floor_plan_->setPlan(snapshot_.floor_plan);
     followWebhook(snapshot_.dir);
     if (!review_->setInspection(QString::fromStdString(snapshot_.dir.string())))
         say(tr("The report can be read but not edited: %1").arg(review_->lastError()));

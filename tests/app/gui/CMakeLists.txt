@@ -2,7 +2,7 @@
 # Screenshots land in ${SITEWALK_BINARY_DIR}/artifacts/gui/.
 sitewalk_add_gtest(sitewalk_gui_tests
   SOURCES orbit_camera_test.cpp plain_parts_test.cpp verdict_timeline_test.cpp vtk_view_test.cpp panels_test.cpp
-          main_window_test.cpp hazard_box_test.cpp webhook_console_test.cpp
+          main_window_test.cpp hazard_box_test.cpp webhook_console_test.cpp floor_plan_view_test.cpp
   LIBS sitewalk_gui Qt6::Test SQLite::SQLite3
   TIMEOUT 180)
 
