@@ -29,7 +29,11 @@ bool isSitePolicy(const std::string& clause_id) {
 }
 
 std::string citationLabel(const std::string& clause_id) {
-    return (isSitePolicy(clause_id) ? "Site policy " : "29 CFR ") + clause_id;
+    if (isSitePolicy(clause_id)) return "Site policy " + clause_id;
+    // An OSHA citation starts with its part number; anything else (a hand-typed word, an
+    // imported file's oddity) is shown as written, under no source it does not have.
+    if (!clause_id.empty() && std::isdigit(static_cast<unsigned char>(clause_id.front()))) return "29 CFR " + clause_id;
+    return clause_id;
 }
 
 std::string clauseShortText(const ClauseRecord& c, std::size_t max_chars) {

@@ -19,7 +19,7 @@ std::string describePlace(const HazardPlace& place);
 // than a 29 CFR one ("1926.501(b)(1)").
 bool isSitePolicy(const std::string& clause_id);
 // The citation as a reader looks it up: "29 CFR 1926.501(b)(1)" for OSHA, "Site policy
-// SITE-4(b)" for the site's own rules.
+// SITE-4(b)" for the site's own rules; an id of neither form as written.
 std::string citationLabel(const std::string& clause_id);
 // The clause's own words without the "§ 1926.501(b)(1) Title." lead the store keeps, cut at
 // a word boundary to at most `max_chars` bytes (with "..." when cut).

@@ -406,7 +406,7 @@ TEST(BcfExport, hostile_finding_text_stays_text_and_names_stay_inside) {
     std::set<std::string> labels;
     for (const auto* l : t->all("Labels")) labels.insert(l->text);
     EXPECT_TRUE(labels.count("../../../etc"));
-    EXPECT_TRUE(labels.count("Site policy ../../x"));
+    EXPECT_TRUE(labels.count("../../x")) << "a citation of no known form is a label as written";
 }
 
 TEST(BcfExport, the_cli_path_writes_the_file_whole) {

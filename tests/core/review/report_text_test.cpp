@@ -29,6 +29,7 @@ TEST(ReportText, a_citation_is_labelled_by_its_source) {
     EXPECT_EQ(citationLabel("1926.501(b)(1)"), "29 CFR 1926.501(b)(1)");
     EXPECT_EQ(citationLabel("SITE-4(b)"), "Site policy SITE-4(b)");
     EXPECT_EQ(citationLabel("1926.25"), "29 CFR 1926.25");
+    EXPECT_EQ(citationLabel("guardrail missing"), "guardrail missing") << "no source it does not have";
     EXPECT_TRUE(isSitePolicy("SITE-12"));
     EXPECT_FALSE(isSitePolicy("1926.1053(b)(1)"));
     EXPECT_FALSE(isSitePolicy("-4"));
