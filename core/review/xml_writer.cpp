@@ -56,7 +56,11 @@ std::string xmlCleanText(std::string_view text) {
     return withoutControls(out);
 }
 
-std::string xmlEscapeText(std::string_view raw) {
+namespace {
+
+// The escaped form of cleaned text: markup characters always, and in an attribute also the
+// quotes and the white space that attribute-value normalisation would turn into spaces.
+std::string xmlEscape(std::string_view raw, bool attribute) {
     const std::string text = xmlCleanText(raw);
     std::string out;
     out.reserve(text.size() + text.size() / 8);
@@ -66,31 +70,21 @@ std::string xmlEscapeText(std::string_view raw) {
             case '<': out += "&lt;"; break;
             case '>': out += "&gt;"; break;  // so "]]>" never appears in content
             case '\r': out += "&#13;"; break;
+            case '"': out += attribute ? "&quot;" : "\""; break;
+            case '\'': out += attribute ? "&apos;" : "'"; break;
+            case '\t': out += attribute ? "&#9;" : "\t"; break;
+            case '\n': out += attribute ? "&#10;" : "\n"; break;
             default: out += c;
         }
     }
     return out;
 }
 
-std::string xmlEscapeAttribute(std::string_view raw) {
-    const std::string text = xmlCleanText(raw);
-    std::string out;
-    out.reserve(text.size() + text.size() / 8);
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
-            case '\t': out += "&#9;"; break;
-            case '\n': out += "&#10;"; break;
-            case '\r': out += "&#13;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+}  // namespace
+
+std::string xmlEscapeText(std::string_view raw) { return xmlEscape(raw, false); }
+
+std::string xmlEscapeAttribute(std::string_view raw) { return xmlEscape(raw, true); }
 
 XmlWriter::XmlWriter() { out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"; }
 
