@@ -19,6 +19,10 @@
 <context>
     <name>sitewalk::cli</name>
     <message>
+        <source>Report saying the analysis failed: %1</source>
+        <translation>Informe que dice que el análisis falló: %1</translation>
+    </message>
+    <message>
         <source>--servers names the file --server reads; give --server NAME too.</source>
         <translation>--servers indica el archivo que lee --server; indique también --server NOMBRE.</translation>
     </message>

@@ -1597,6 +1597,26 @@ Ollama: %8</source>
 <context>
     <name>sitewalk::gui::SettingsDialog</name>
     <message>
+        <source>How long any later request may wait for its first words before it is tried again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How long a model&apos;s first request may wait for its first words while the server loads the model (a large model on a laptop GPU can take minutes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wait for an &amp;answer to start:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wait for a mo&amp;del to load:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The system&apos;s (%1)</source>
         <translation type="unfinished"></translation>
     </message>

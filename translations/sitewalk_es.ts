@@ -1601,6 +1601,26 @@ Ollama: %8</translation>
 <context>
     <name>sitewalk::gui::SettingsDialog</name>
     <message>
+        <source>How long any later request may wait for its first words before it is tried again</source>
+        <translation>Cuánto puede esperar cualquier petición posterior sus primeras palabras antes de reintentarla</translation>
+    </message>
+    <message>
+        <source>How long a model&apos;s first request may wait for its first words while the server loads the model (a large model on a laptop GPU can take minutes)</source>
+        <translation>Cuánto puede esperar la primera petición a un modelo sus primeras palabras mientras el servidor carga el modelo (un modelo grande en la GPU de un portátil puede tardar minutos)</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Wait for an &amp;answer to start:</source>
+        <translation>Espera al &amp;inicio de la respuesta:</translation>
+    </message>
+    <message>
+        <source>Wait for a mo&amp;del to load:</source>
+        <translation>Espera a que cargue el mo&amp;delo:</translation>
+    </message>
+    <message>
         <source>The system&apos;s (%1)</source>
         <translation>El del sistema (%1)</translation>
     </message>

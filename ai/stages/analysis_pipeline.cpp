@@ -352,16 +352,29 @@ void AnalysisPipeline::runAssess(std::shared_ptr<FrameJob> job) {
 }
 
 // A run in which every frame failed has nothing to report on: B4 would call it a walk without
-// hazards. It ends failed instead, saying why.
+// hazards. It stores a report that says the analysis failed and why (no model writes it), and
+// ends failed.
 bool AnalysisPipeline::allFailed() {
     if (stats_.frames_failed == 0 || stats_.frames_analysed > 0) return false;
     const auto latest = store_.latestAssessments();
     if (std::any_of(latest.begin(), latest.end(), [](const auto& a) { return a.status != core::AssessmentStatus::Failed; }))
         return false;
     report_started_ = true;
-    end(false, QStringLiteral("The analysis failed: all %1 frame(s) failed, so no report was written and nothing "
-                              "is known about the site's safety. Last error: %2")
-                   .arg(stats_.frames_failed)
+    const int failed = static_cast<int>(latest.size());
+    ReportContent content;
+    content.format = settings_.report_format;
+    content.info = store_.info();
+    content.frames_failed = failed;
+    content.failure = "All " + std::to_string(failed) + " frame(s) sent to the models failed. The last error: " +
+                      last_failure_;
+    content.summary = "The analysis failed: no frame could be assessed, so nothing is known about the site's safety.";
+    for (const auto& f : store_.frames()) content.frame_index[f.id] = f.index;
+    const core::Id report_id =
+        store_.addReport({0, settings_.report_format, renderReport(content), std::nullopt, core::wallNow()});
+    emit reportReady(report_id);
+    end(false, QStringLiteral("The analysis failed: all %1 frame(s) failed, so the stored report says the analysis "
+                              "failed and nothing is known about the site's safety. Last error: %2")
+                   .arg(failed)
                    .arg(QString::fromStdString(last_failure_)));
     return true;
 }
@@ -464,14 +477,15 @@ bool AnalysisPipeline::retryCut(const std::shared_ptr<Call>& c, const std::strin
 
 void AnalysisPipeline::call(std::shared_ptr<Call> c) {
     c->started = core::wallNow();
-    if (const int need = budget_.estimate(c->request); need > budget_.limit(c->request)) {
+    const int need = budget_.estimate(c->request);
+    if (need > budget_.limit(c->request)) {
         ++stats_.prompts_refused;
         const int context = budget_.contextFor(c->request.model, c->request.options.num_ctx.value_or(0));
         c->fail(tooLong(c->request, need, context, budget_.config().margin_tokens), std::nullopt);
         return;
     }
     auto id_holder = std::make_shared<ollama::RequestId>(0);
-    *id_holder = client_.chat(c->request, [this, c, id_holder](const ollama::ChatResult& r) {
+    *id_holder = client_.chat(c->request, [this, c, id_holder, need](const ollama::ChatResult& r) {
         OverheadScope scope(stats_.overhead_ns);
         requests_.erase(*id_holder);
         if (ended_) return;
@@ -482,6 +496,7 @@ void AnalysisPipeline::call(std::shared_ptr<Call> c) {
             }
             const core::Id call_id = record(*c, r);
             if (c->stage == core::ModelStage::Report) noteB4(c->request, r.prompt_eval_count);
+            if (r.status.ok() && r.prompt_eval_count > need) ++stats_.prompts_over_estimate;
             budget_.observe(c->request, r);
             if (r.status.kind == ollama::ErrorKind::Connection || r.status.kind == ollama::ErrorKind::ModelMissing) {
                 // The server is gone or lost a model: every further frame would fail the same way.

@@ -43,6 +43,7 @@ struct PipelineStats {
     int model_calls = 0, repairs = 0, cached_artifacts = 0;
     std::int64_t overhead_ns = 0;   // time in our own code (requests, parsing, store), model time excluded
     int prompts_refused = 0;        // not sent: they would not fit their model's context
+    int prompts_over_estimate = 0;  // the server counted more prompt tokens than we estimated
     int replies_cut = 0;            // cut by num_predict or the context, then retried or failed
     // B4: calls (per hazard, then the summary; reused ones included), the largest prompt in
     // tokens (the server's prompt_eval_count or our estimate, whichever is larger) and the

@@ -43,13 +43,19 @@ std::string renderReport(const ReportContent& c) {
     const std::string title = c.format == core::ReportFormat::Checklist ? "Compliance checklist"
                               : c.format == core::ReportFormat::Log     ? "Inspection log"
                                                                         : "Safety inspection report";
-    out << "# " << title << "\n\n";
+    out << "# " << title << (c.failure.empty() ? "" : ": the analysis failed") << "\n\n";
     out << "Site: " << c.info.site << "\nSource: " << core::toString(c.info.source_kind) << " " << c.info.source << "\n";
     if (!c.info.robot.empty()) out << "Robot: " << c.info.robot << "\n";
     out << "Frames assessed: " << c.frames_assessed << " (unsafe " << c.frames_unsafe << ", analysis failed "
         << c.frames_failed << ")\n\n";
     out << core::review::kSummaryHeading << "\n\n" << c.summary << "\n\n";
-    if (c.format == core::ReportFormat::Checklist) {
+    if (!c.failure.empty()) {
+        out << "## The analysis failed\n\n" << c.failure
+            << "\n\nNo frame was assessed, so this report draws no conclusion about the site's safety: the "
+               "absence of findings here means nothing was checked, not that nothing is wrong.\n\n"
+               "What to do: fix the cause above (often the model server or a model setting), then run the "
+               "analysis again on this inspection; the frames are kept.\n";
+    } else if (c.format == core::ReportFormat::Checklist) {
         out << "## Checklist\n\n";
         if (c.findings.empty()) out << "- [x] No requirement found unmet in the analysed frames.\n";
         for (const auto& f : c.findings)

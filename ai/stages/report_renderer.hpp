@@ -19,6 +19,9 @@ struct ReportContent {
     int frames_assessed = 0, frames_unsafe = 0, frames_failed = 0;
     std::vector<core::Id> held;              // held for review
     std::vector<std::string> validation_notes;
+    // Set when no frame could be assessed: why, in words. The report then says the analysis
+    // failed and draws no conclusion, instead of listing no findings as if the site were clean.
+    std::string failure;
 };
 
 std::string renderReport(const ReportContent& content);

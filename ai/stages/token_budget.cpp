@@ -35,10 +35,21 @@ double TokenBudget::charsPerToken(const std::string& model) const {
     return it == chars_per_token_.end() ? config_.prior_chars_per_token : it->second;
 }
 
+int TokenBudget::imageTokens(const std::string& model) const {
+    const auto it = image_tokens_.find(model);
+    return it == image_tokens_.end() ? config_.image_tokens : it->second;
+}
+
+// The text's share of the estimate: characters at the model's ratio plus the template's
+// tokens per message.
+static int textEstimate(const ollama::ChatRequest& request, double chars_per_token, int per_message) {
+    const double text = static_cast<double>(promptChars(request)) / chars_per_token;
+    return static_cast<int>(std::ceil(text)) + per_message * static_cast<int>(request.messages.size());
+}
+
 int TokenBudget::estimate(const ollama::ChatRequest& request) const {
-    const double text = static_cast<double>(promptChars(request)) / charsPerToken(request.model);
-    return static_cast<int>(std::ceil(text)) + config_.tokens_per_message * static_cast<int>(request.messages.size()) +
-           config_.image_tokens * promptImages(request);
+    return textEstimate(request, charsPerToken(request.model), config_.tokens_per_message) +
+           imageTokens(request.model) * promptImages(request);
 }
 
 int TokenBudget::limit(const ollama::ChatRequest& request) const {
@@ -52,7 +63,19 @@ int TokenBudget::roomToPredict(const ollama::ChatRequest& request) const {
 }
 
 void TokenBudget::observe(const ollama::ChatRequest& request, const ollama::ChatResult& result) {
-    if (!result.status.ok() || result.prompt_eval_count <= 0 || promptImages(request) > 0) return;
+    if (!result.status.ok() || result.prompt_eval_count <= 0) return;
+    if (const int images = promptImages(request); images > 0) {
+        // What the count leaves after the text's estimate is the images' share. The text's
+        // estimate errs long, so the share errs short, but never the sum: a prompt like this
+        // one is estimated at least at what it measured. A cached prompt counts fewer tokens;
+        // the largest share seen wins, so a cached one cannot lower it.
+        const int text = textEstimate(request, charsPerToken(request.model), config_.tokens_per_message);
+        const int share = static_cast<int>(std::ceil(static_cast<double>(result.prompt_eval_count - text) / images));
+        if (share <= 0) return;
+        auto& known = image_tokens_[request.model];
+        known = std::max(known, share);
+        return;
+    }
     const double overhead = config_.tokens_per_message * static_cast<double>(request.messages.size());
     const double text_tokens = result.prompt_eval_count - overhead;
     const std::size_t chars = promptChars(request);

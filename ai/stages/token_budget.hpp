@@ -8,8 +8,10 @@
 // calibrated per model from prompt_eval_count after each text-only call, plus a few tokens
 // per message for the chat template. Calibration only ever makes the estimate larger than
 // what was measured: a cached prompt reports fewer tokens than it has (Ollama counts what it
-// evaluated), a truncated one at most the context. Images count `image_tokens` each: one
-// count cannot tell an image's tokens from the text's.
+// evaluated), a truncated one at most the context. Images count `image_tokens` each until a
+// call with images has been measured: then each image counts what that call's count leaves
+// after its text's estimate, the largest such share seen (models make a fixed number of
+// tokens per image: gemma3 256, llava 576), so the estimate is never below a measured prompt.
 #include <map>
 #include <string>
 
@@ -20,7 +22,7 @@ namespace sitewalk::ai::stages {
 struct TokenBudgetConfig {
     double prior_chars_per_token = 3.0;   // before any measurement: JSON-heavy text, erring long
     int tokens_per_message = 8;           // chat-template markers around each message
-    int image_tokens = 1024;              // per image (gemma3 256, llava 576, qwen2.5-vl ~1,200 at 720p)
+    int image_tokens = 1024;              // per image before a measurement (gemma3 256, llava 576, qwen2.5-vl ~1,200 at 720p)
     int margin_tokens = 256;              // kept free besides num_predict
 };
 
@@ -41,15 +43,19 @@ public:
     // The largest num_predict with which the request still fits (0 if none).
     int roomToPredict(const ollama::ChatRequest& request) const;
 
-    // Learns from a finished call's prompt_eval_count (text-only requests only).
+    // Learns from a finished call's prompt_eval_count: the text ratio from text-only calls,
+    // the tokens per image from calls with images.
     void observe(const ollama::ChatRequest& request, const ollama::ChatResult& result);
     double charsPerToken(const std::string& model) const;
+    int imageTokens(const std::string& model) const;
+    bool imageTokensMeasured(const std::string& model) const { return image_tokens_.count(model) > 0; }
     const TokenBudgetConfig& config() const { return config_; }
 
 private:
     TokenBudgetConfig config_;
     std::map<std::string, int> context_;          // by model, as /api/show says
     std::map<std::string, double> chars_per_token_;
+    std::map<std::string, int> image_tokens_;     // by model, once measured
 };
 
 // The characters of a request's messages (text only) and its images.

@@ -92,8 +92,11 @@ int runAnalyze(const QStringList& args) {
             const auto path = store->dir() / "exports" / (std::string("report_") + core::toString(report->format) + ".md");
             std::filesystem::create_directories(path.parent_path());
             std::ofstream(path) << report->rendered_text;
-            say(tr("Report (%1 findings): %2").arg(store->findings(report->id).size())
-                    .arg(QString::fromStdString(path.string())));
+            if (s.frames_failed > 0 && s.frames_analysed == 0)
+                say(tr("Report saying the analysis failed: %1").arg(QString::fromStdString(path.string())));
+            else
+                say(tr("Report (%1 findings): %2").arg(store->findings(report->id).size())
+                        .arg(QString::fromStdString(path.string())));
         }
         return outcome.ok ? 0 : 1;
     } catch (const std::exception& e) {

@@ -21,6 +21,11 @@ AppSettings AppSettings::load(QSettings& s) {
     bool ok = false;
     const double rate = s.value("frame_rate", a.frame_rate).toDouble(&ok);
     if (ok && std::isfinite(rate) && rate >= kMinFrameRate && rate <= kMaxFrameRate) a.frame_rate = rate;
+    for (int* wait : {&a.first_load_timeout_s, &a.first_token_timeout_s}) {
+        const char* key = wait == &a.first_load_timeout_s ? "first_load_timeout_s" : "first_token_timeout_s";
+        const int seconds = s.value(key, *wait).toInt(&ok);
+        if (ok && seconds >= kMinTimeout && seconds <= kMaxTimeout) *wait = seconds;
+    }
     for (const auto c : core::allValues<core::HazardCategory>()) {
         const int threshold = s.value(thresholdKey(c), a.severity_threshold[c]).toInt(&ok);
         if (ok && threshold >= 1 && threshold <= 5) a.severity_threshold[c] = threshold;
@@ -48,6 +53,8 @@ void AppSettings::save(QSettings& s) const {
     s.setValue("model_b3", model_b3);
     s.setValue("model_b4", model_b4);
     s.setValue("frame_rate", frame_rate);
+    s.setValue("first_load_timeout_s", first_load_timeout_s);
+    s.setValue("first_token_timeout_s", first_token_timeout_s);
     for (const auto& [category, threshold] : severity_threshold) s.setValue(thresholdKey(category), threshold);
     s.setValue("retrieval_mode", QLatin1String(core::toString(retrieval_mode)));
     s.setValue("embedding_model", embedding_model);

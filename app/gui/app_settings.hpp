@@ -14,6 +14,9 @@ namespace sitewalk::gui {
 // The analysis frame rate the settings offer (frames per second).
 constexpr double kMinFrameRate = 0.1;
 constexpr double kMaxFrameRate = 10.0;
+// The waits for a model's first token the settings offer (seconds): up to an hour, as the CLI.
+constexpr int kMinTimeout = 1;
+constexpr int kMaxTimeout = 3600;
 
 struct AppSettings {
     QString ollama_endpoint = QStringLiteral("http://127.0.0.1:11434");
@@ -23,6 +26,10 @@ struct AppSettings {
     QString model_b3 = QStringLiteral("gemma3:12b");
     QString model_b4 = QStringLiteral("deepseek-r1");
     double frame_rate = 1.0;  // frames per second sent to analysis, kMinFrameRate..kMaxFrameRate
+    // Seconds a model's first request may wait for its first token while the server loads it,
+    // and any later request (the CLI's --first-load-timeout and --first-token-timeout).
+    int first_load_timeout_s = 300;   // kMinTimeout..kMaxTimeout
+    int first_token_timeout_s = 60;   // kMinTimeout..kMaxTimeout
     // Severity at or above which a frame of that category counts as unsafe (paper: 4).
     // Kept as "threshold_<category word>".
     std::map<core::HazardCategory, int> severity_threshold{

@@ -7,6 +7,7 @@
 #include <QMessageBox>
 #include <QtConcurrent/QtConcurrentRun>
 #include <filesystem>
+#include <algorithm>
 
 #include "app/common/user_paths.hpp"
 #include "app/gui/background.hpp"
@@ -118,6 +119,9 @@ AiWorkerOptions analysisWorkerOptions(const AppSettings& settings, const StartCh
                                       const QString& inspections_dir) {
     AiWorkerOptions o;
     o.session.ollama.endpoint = QUrl(settings.ollama_endpoint);
+    // The CLI's rule: a first load never waits less than any later request.
+    o.session.ollama.first_token_timeout_ms = settings.first_token_timeout_s * 1000;
+    o.session.ollama.first_load_timeout_ms = std::max(settings.first_load_timeout_s, settings.first_token_timeout_s) * 1000;
     auto& models = o.session.settings.models;
     models.caption = settings.model_b1.toStdString();
     models.rules = settings.model_b2.toStdString();

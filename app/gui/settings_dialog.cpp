@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "ai/ollama/ollama_config.hpp"
 #include "app/common/program_language.hpp"
@@ -52,6 +53,15 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, const QStringList& i
     rate_->setSingleStep(0.5);
     rate_->setDecimals(1);
     rate_->setValue(settings.frame_rate);
+    const auto seconds = [this](int value, const char* name) {
+        auto* box = new QSpinBox(this);
+        box->setRange(kMinTimeout, kMaxTimeout);
+        box->setValue(std::clamp(value, kMinTimeout, kMaxTimeout));
+        box->setObjectName(QLatin1String(name));
+        return box;
+    };
+    load_wait_ = seconds(settings.first_load_timeout_s, "firstLoadTimeout");
+    token_wait_ = seconds(settings.first_token_timeout_s, "firstTokenTimeout");
     for (const auto c : core::allValues<core::HazardCategory>()) {
         auto* s = new QSpinBox(this);
         s->setRange(1, 5);
@@ -93,6 +103,8 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, const QStringList& i
     form_->addRow(new QLabel(this), models_note_);
     for (auto* w : {b1_, b2_, b3_, b4_}) form_->addRow(new QLabel(this), w);
     form_->addRow(new QLabel(this), rate_);
+    form_->addRow(new QLabel(this), load_wait_);
+    form_->addRow(new QLabel(this), token_wait_);
     for (const auto& [category, box] : thresholds_) form_->addRow(new QLabel(this), box);
     form_->addRow(new QLabel(this), retrieval_);
     form_->addRow(new QLabel(this), embedding_);
@@ -129,7 +141,8 @@ void SettingsDialog::retranslate() {
     const QStringList labels = {tr("Ollama &endpoint:"), QString(), QString(),
                                 tr("B1 &caption model:"), tr("B2 &rules model:"),
                                 tr("B3 &assessment model:"), tr("B4 re&port model:"),
-                                tr("Analysis &frame rate (per s):")};
+                                tr("Analysis &frame rate (per s):"), tr("Wait for a mo&del to load:"),
+                                tr("Wait for an &answer to start:")};
     for (int row = 0; row < labels.size(); ++row)
         if (auto* item = form_->itemAt(row, QFormLayout::LabelRole))
             if (auto* l = qobject_cast<QLabel*>(item->widget())) l->setText(labels[row]);
@@ -162,6 +175,10 @@ void SettingsDialog::retranslate() {
     theme_->setItemText(0, tr("Normal"));
     theme_->setItemText(1, tr("Daylight (high contrast)"));
     large_->setText(tr("&Large touch-friendly controls"));
+    for (auto* box : {load_wait_, token_wait_}) box->setSuffix(tr(" s"));
+    load_wait_->setToolTip(tr("How long a model's first request may wait for its first words while the server "
+                              "loads the model (a large model on a laptop GPU can take minutes)"));
+    token_wait_->setToolTip(tr("How long any later request may wait for its first words before it is tried again"));
     for (const auto& [category, t] : thresholds_) t->setToolTip(tr("Frames of this category at or above this severity count as unsafe"));
     showEndpointWarning();
 }
@@ -203,6 +220,8 @@ AppSettings SettingsDialog::settings() const {
     s.model_b3 = b3_->currentText();
     s.model_b4 = b4_->currentText();
     s.frame_rate = rate_->value();
+    s.first_load_timeout_s = load_wait_->value();
+    s.first_token_timeout_s = token_wait_->value();
     for (const auto& [category, box] : thresholds_) s.severity_threshold[category] = box->value();
     s.retrieval_mode = static_cast<core::RetrievalMode>(retrieval_->currentData().toInt());
     s.embedding_model = embedding_->currentText().trimmed();

@@ -46,6 +46,8 @@ private:
     QLineEdit* endpoint_;
     QComboBox *b1_, *b2_, *b3_, *b4_, *retrieval_, *embedding_, *language_, *theme_;
     QDoubleSpinBox* rate_;
+    QSpinBox* load_wait_;
+    QSpinBox* token_wait_;
     std::map<core::HazardCategory, QSpinBox*> thresholds_;
     QCheckBox* large_;
     QFormLayout* form_;

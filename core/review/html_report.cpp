@@ -251,7 +251,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
              htmlEscape(v.finding->title) + "</a>: severity " + std::to_string(v.finding->severity) + " (" +
              severityWord(v.finding->severity) + "), " + htmlEscape(placeText(v)) + ".</li>";
     }
-    h += ranked.empty() ? "</ol><p>No finding needs action.</p>\n" : "</ol>\n";
+    h += ranked.empty() ? "</ol><p>" + htmlEscape(emptyFindingsText(s)) + "</p>\n" : std::string("</ol>\n");
 
     h += "<h2 id=\"ranked\">2. Findings ranked by risk</h2>\n<table><tr><th>Rank</th><th>No.</th><th>Finding</th><th>Severity</th>"
          "<th>Category</th><th>Status</th><th>Responsible</th><th>Due</th></tr>\n";
@@ -268,7 +268,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
          "\n<p class=\"legend\">" + htmlEscape(floorPlanLegend(fp)) + "</p>\n";
 
     h += "<h2 id=\"findings\">4. Findings</h2>\n";
-    if (views.empty()) h += "<p>No findings.</p>\n";
+    if (views.empty()) h += "<p>" + htmlEscape(analysisCounts(s).failedEntirely() ? emptyFindingsText(s) : "No findings.") + "</p>\n";
     int done = 0;
     for (const auto& v : views) {
         const auto& f = *v.finding;

@@ -69,6 +69,24 @@ std::string modelText(const FrameTrace& t) {
     return t.skip ? "skipped" : "-";
 }
 
+AnalysisCounts analysisCounts(const InspectionSnapshot& s) {
+    AnalysisCounts c;
+    for (const auto& t : s.frames) {
+        if (!t.assessment) ++c.not_analysed;
+        else if (t.assessment->status == AssessmentStatus::Failed) ++c.failed;
+        else ++c.assessed;
+    }
+    return c;
+}
+
+std::string emptyFindingsText(const InspectionSnapshot& s) {
+    const AnalysisCounts c = analysisCounts(s);
+    if (!c.failedEntirely()) return "No finding needs action.";
+    return "The analysis failed: none of the " + std::to_string(c.failed) +
+           " frames sent to the models could be assessed, so this report says nothing about the site's safety. "
+           "Run the analysis again once the model server works.";
+}
+
 double frameOffset(const InspectionSnapshot& s, const FrameRecord& f) {
     if (s.frames.empty()) return 0;
     return f.stamp - s.frames.front().frame.stamp;

@@ -42,6 +42,18 @@ std::optional<SafetyLabel> effectiveLabel(const FrameTrace& t);
 // The model's side of a frame for the reports' frame tables: "unsafe (4)", "failed",
 // "skipped" (the frame selection left it out as a near-duplicate) or "-" (not analysed).
 std::string modelText(const FrameTrace& t);
+// How far the AI analysis got, by each frame's latest assessment.
+struct AnalysisCounts {
+    int assessed = 0;      // a verdict (ok or held for review)
+    int failed = 0;        // the models gave none
+    int not_analysed = 0;  // never sent, or skipped as a near-duplicate
+    // Frames were sent and none could be assessed: no findings then means nothing was checked.
+    bool failedEntirely() const { return failed > 0 && assessed == 0; }
+};
+AnalysisCounts analysisCounts(const InspectionSnapshot& s);
+// What the reports say where a list of findings needing action is empty: "No finding needs
+// action.", or, when the analysis failed on every frame, that nothing is known.
+std::string emptyFindingsText(const InspectionSnapshot& s);
 // Seconds from the first frame's capture to this one's.
 double frameOffset(const InspectionSnapshot& s, const FrameRecord& f);
 // Trace labels as in the paper (section 7.1) and the trace panel: "B16-1" caption,

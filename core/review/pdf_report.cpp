@@ -258,9 +258,10 @@ void cover(PdfLayout& L, const InspectionSnapshot& s, const std::vector<FindingV
     const int false_alarms = static_cast<int>(views.size() - ranked.size());
     L.gap(16);
     const double top = L.y();
-    std::string result = ranked.empty() ? "No finding needs action."
-                                        : std::to_string(ranked.size()) + (ranked.size() == 1 ? " finding needs" : " findings need") +
-                                              " action:";
+    const bool failed = analysisCounts(s).failedEntirely();
+    std::string result = std::to_string(ranked.size()) + (ranked.size() == 1 ? " finding needs" : " findings need") + " action:";
+    if (ranked.empty())
+        result = failed ? "The analysis failed: no frame could be assessed." : "No finding needs action.";
     std::string counts;
     for (int sev = 5; sev >= 0; --sev)
         if (by[static_cast<std::size_t>(sev)] > 0)
@@ -367,7 +368,7 @@ void executiveSummary(Structure& st, const InspectionSnapshot& s, const std::vec
 
     L.paragraph("Highest risks", PdfFont::HelveticaBold, 10.5);
     const auto ranked = riskRanked(views);
-    if (ranked.empty()) L.paragraph("None: no finding needs action.");
+    if (ranked.empty()) L.paragraph(analysisCounts(s).failedEntirely() ? emptyFindingsText(s) : "None: no finding needs action.");
     for (std::size_t i = 0; i < ranked.size() && i < 3; ++i) {
         const auto& v = *ranked[i];
         const auto& f = *v.finding;
@@ -379,13 +380,13 @@ void executiveSummary(Structure& st, const InspectionSnapshot& s, const std::vec
     }
 }
 
-void rankedTable(Structure& st, const std::vector<FindingView>& views) {
+void rankedTable(Structure& st, const InspectionSnapshot& s, const std::vector<FindingView>& views) {
     auto& L = st.L;
     L.gap(10);
     st.section("2. Findings ranked by risk");
     const auto ranked = riskRanked(views);
     if (ranked.empty()) {
-        L.paragraph("No finding needs action.");
+        L.paragraph(emptyFindingsText(s));
         return;
     }
     std::vector<std::vector<std::string>> rows;
@@ -568,14 +569,14 @@ std::string exportPdf(const InspectionSnapshot& s, const ProgressFn& progress, b
     w.addOutline("Contents", toc_first, PdfLayout::kTop);
 
     executiveSummary(st, s, views);
-    rankedTable(st, views);
+    rankedTable(st, s, views);
     floorPlanSection(st, fp, walls);
     if (progress && !progress(++done, total)) return {};
 
     L.newPage();
     st.section("4. Findings");
     st.findings_outline = st.last_section;
-    L.paragraph(views.empty() ? "No findings."
+    L.paragraph(views.empty() ? (analysisCounts(s).failedEntirely() ? emptyFindingsText(s) : "No findings.")
                               : "One section per finding, in the order the report stage wrote them; section 2 ranks "
                                 "them by risk. Photos show the hazard's box where the assessment drew one.");
     for (const auto& v : views) {

@@ -86,9 +86,16 @@ void InspectionStore::recordReportEvent(Id report_id) {
         count += static_cast<int>(f.i64(1));
         highest = std::max(highest, static_cast<int>(f.i64(2)));
     }
+    // Frames by their latest verdict, so a report with no findings because no frame could be
+    // assessed is not read as a clean walk.
+    int assessed = 0, failed = 0;
+    for (const auto& a : latestAssessments()) (a.status == AssessmentStatus::Failed ? failed : assessed) += 1;
     writeEvent(db_, info(), WebhookEvent::ReportReady,
                {{"report",
                  {{"id", report_id},
+                  {"frames_assessed", assessed},
+                  {"frames_failed", failed},
+                  {"analysis_failed", failed > 0 && assessed == 0},
                   {"format", r.text(0)},
                   {"created_at", isoTime({r.i64(1)})},
                   {"findings", count},

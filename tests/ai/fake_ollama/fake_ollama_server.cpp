@@ -533,7 +533,7 @@ void FakeOllamaServer::generate(QTcpSocket* s, const ojson& body, bool chat) {
         }
         if (!piece.empty()) pieces.push_back(piece);
     }
-    const int prompt_tokens = static_cast<int>(body.dump().size() / 4);
+    const int prompt_tokens = promptTokenCount(m, messages);
     auto chunk = [shaped](const std::string& text, const std::string& thought = {}) {
         return line(shaped(ojson{{"done", false}}, text, thought));
     };
@@ -651,7 +651,9 @@ void FakeOllamaServer::openAi(QTcpSocket* s, const std::string& method, const st
     }
     std::vector<std::string> pieces;
     for (std::size_t at = 0; at < reply.content.size(); at += 24) pieces.push_back(reply.content.substr(at, 24));
-    const int prompt_tokens = static_cast<int>(body.dump().size() / 4);
+    FakeModel served;
+    installed(model, &served);
+    const int prompt_tokens = promptTokenCount(served, messages);
     const int completion_tokens = static_cast<int>(pieces.size() * 6);
     if (!body.value("stream", false)) {
         QPointer<QTcpSocket> sp(s);

@@ -45,6 +45,24 @@ std::string modelFamily(const std::string& name) {
     return "llama";
 }
 
+int promptTokenCount(const FakeModel& model, const nlohmann::json& messages) {
+    int per_image = model.image_tokens;
+    if (per_image < 0) {
+        const std::string family = modelFamily(model.name);
+        per_image = family == "gemma3" ? 256 : model.name.rfind("llava", 0) == 0 ? 576 : 1024;
+    }
+    int tokens = 0;
+    if (!messages.is_array()) return tokens;
+    for (const auto& m : messages) {
+        if (!m.is_object()) continue;
+        const auto content = m.value("content", nlohmann::json());
+        const std::size_t chars = content.is_string() ? content.get_ref<const std::string&>().size() : 0;
+        tokens += static_cast<int>((chars + 3) / 4) + 4;
+        if (m.contains("images") && m["images"].is_array()) tokens += per_image * static_cast<int>(m["images"].size());
+    }
+    return tokens;
+}
+
 FakeScript FakeScript::defaults() {
     FakeScript s;
     s.models = {{"gemma3:12b", "sha256:6fd036cefda5", 131072},
@@ -71,6 +89,7 @@ FakeScript FakeScript::fromJson(const nlohmann::json& j) {
             FakeModel fm{m.value("name", ""), m.value("digest", "sha256:0"), m.value("context_length", 8192)};
             fm.capabilities = m.value("capabilities", std::vector<std::string>{});
             fm.load_ms = m.value("load_ms", 0);
+            fm.image_tokens = m.value("image_tokens", -1);
             s.models.push_back(std::move(fm));
         }
     }

@@ -47,7 +47,13 @@ struct FakeModel {
     std::string quantization_level = "Q4_K_M";
     long long size = 4'000'000'000;
     int load_ms = 0;                         // the first request to the model waits this long (loading)
+    int image_tokens = -1;                   // each image's share of prompt_eval_count; -1: by family
 };
+
+// prompt_eval_count as a server reports it for these (Ollama-shaped) messages: about four
+// characters a token, a few tokens of chat template per message, and each image's fixed
+// share (gemma3 256, as its projector makes; llava 576; other vision models 1,024).
+int promptTokenCount(const FakeModel& model, const nlohmann::json& messages);
 
 // The capabilities a model of this name has in Ollama's library: embedding models ("embed"
 // in the name) only embed; the rest complete, gemma3/llava/qwen2.5vl/... also see images,

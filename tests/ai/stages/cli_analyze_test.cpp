@@ -134,6 +134,22 @@ TEST_F(CliAnalyze, a_run_in_which_every_frame_failed_exits_non_zero_and_says_so)
     EXPECT_TRUE(out.contains("0 analysed")) << out.toStdString();
     EXPECT_FALSE(out.contains("No unsafe")) << out.toStdString();
     EXPECT_FALSE(out.contains("Report (")) << out.toStdString();
+    // The report it stored says so, and so does an export of the inspection.
+    EXPECT_TRUE(out.contains("Report saying the analysis failed:")) << out.toStdString();
+    auto store = core::InspectionStore::open(tmp_.filePath("f").toStdString(), core::InspectionStore::Mode::ReadOnly);
+    const auto report = store->latestReport();
+    ASSERT_TRUE(report);
+    EXPECT_NE(report->rendered_text.find("## The analysis failed"), std::string::npos) << report->rendered_text;
+    EXPECT_NE(report->rendered_text.find("the request was refused"), std::string::npos) << report->rendered_text;
+    EXPECT_EQ(report->rendered_text.find("No unsafe"), std::string::npos) << report->rendered_text;
+    store.reset();
+    const QString md = tmp_.filePath("f.md");
+    ASSERT_EQ(cli({"export", tmp_.filePath("f"), "--format", "md", "--out", md}, &out), 0) << out.toStdString();
+    std::ifstream in(md.toStdString());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("The analysis failed: none of the 6 frames sent to the models could be assessed"),
+              std::string::npos) << text;
+    EXPECT_EQ(text.find("No findings."), std::string::npos) << text;
 }
 
 // An OpenAI-compatible engine (the fake answers /v1 as vLLM does, and wants its key) named in a

@@ -103,8 +103,8 @@ TEST_F(PipelineTest, every_b4_prompt_of_a_2000_frame_walk_fits_the_report_models
     EXPECT_EQ(debris->frame_ids.size(), 390u);
     EXPECT_TRUE(debris->flags.find("added by SiteWalk") == std::string::npos) << debris->flags;
 
-    // Every B4 request, as the server counts its tokens (the fake: a quarter of the body's
-    // bytes), leaves room for its num_predict within the context.
+    // Every B4 request, counted as a quarter of its body's bytes (more than any server counts:
+    // the JSON around the text is not prompt), leaves room for its num_predict within the context.
     int b4 = 0;
     for (const auto& req : server_->requests()) {
         if (req.path != "/api/chat" || req.body.dump().find("[template b4_") == std::string::npos) continue;
@@ -120,6 +120,7 @@ TEST_F(PipelineTest, every_b4_prompt_of_a_2000_frame_walk_fits_the_report_models
     EXPECT_LE(last_stats_.b4_max_prompt_tokens + settings.report_num_predict, last_stats_.b4_context_tokens);
     EXPECT_GT(last_stats_.b4_rows_thinned, 0);   // the 400-frame hazard was sampled
     EXPECT_EQ(last_stats_.prompts_refused, 0);
+    EXPECT_EQ(last_stats_.prompts_over_estimate, 0);   // no prompt measured more than its estimate
 
     const std::string text = store_->latestReport()->rendered_text;
     EXPECT_NE(text.find("## Summary"), std::string::npos);
@@ -179,4 +180,22 @@ TEST_F(PipelineTest, a_prompt_longer_than_its_models_context_is_never_sent) {
     EXPECT_EQ(a->status, core::AssessmentStatus::Failed);
     EXPECT_NE(a->reason.find("more than model gemma3:12b has room for"), std::string::npos) << a->reason;
     EXPECT_NE(a->reason.find("its context is 1024 tokens"), std::string::npos) << a->reason;
+}
+
+// A vision model whose images take more tokens than the first estimate allows (3,000 where the
+// prior is 1,024): its first call measures it, and no later call of that model is estimated
+// below what the server counts.
+TEST_F(PipelineTest, the_first_call_with_an_image_measures_the_models_tokens_per_image) {
+    const core::Id f = addFrame(Scene::Cord, 0.0, 1);
+    FakeScript script = FakeScript::defaults();
+    script.models[0].image_tokens = 3000;   // gemma3:12b: B1 and B3
+    server_->setScript(script);
+    const RunOutcome r = run();
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_EQ(server_->chatCount("[template b1_caption"), 1);
+    EXPECT_EQ(server_->chatCount("[template b3_assess"), 1);
+    // The caption's call was estimated with the prior and measured more; the assessment's, on
+    // the same model, was estimated with what the caption measured.
+    EXPECT_EQ(last_stats_.prompts_over_estimate, 1);
+    EXPECT_EQ(store_->latestAssessment(f)->status, core::AssessmentStatus::Ok);
 }

@@ -207,7 +207,7 @@ TEST_F(PipelineTest, an_embedding_model_set_for_a_stage_is_refused_before_any_fr
     EXPECT_EQ(server_->count("/api/chat"), 0);
 }
 
-TEST_F(PipelineTest, a_run_in_which_every_frame_failed_ends_failed_and_writes_no_clean_report) {
+TEST_F(PipelineTest, a_run_in_which_every_frame_failed_ends_failed_with_a_report_that_says_so) {
     addFrame(Scene::Debris, 0.0, 1);
     addFrame(Scene::Clear, 1.0, 2);
     FakeRule refuse;
@@ -221,8 +221,25 @@ TEST_F(PipelineTest, a_run_in_which_every_frame_failed_ends_failed_and_writes_no
     EXPECT_NE(r.message.find("The analysis failed: all 2 frame(s) failed"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("the request was refused"), std::string::npos) << r.message;
     EXPECT_EQ(r.message.find("No unsafe"), std::string::npos) << r.message;
-    EXPECT_FALSE(store_->latestReport().has_value());
     EXPECT_EQ(server_->chatCount("[template b4_"), 0);
+    const auto report = store_->latestReport();
+    ASSERT_TRUE(report);
+    EXPECT_FALSE(report->model_call_id.has_value());   // SiteWalk wrote it, not a model
+    const std::string& text = report->rendered_text;
+    EXPECT_NE(text.find("the analysis failed"), std::string::npos) << text;
+    EXPECT_NE(text.find("All 2 frame(s) sent to the models failed"), std::string::npos) << text;
+    EXPECT_NE(text.find("the request was refused"), std::string::npos) << text;
+    EXPECT_NE(text.find("What to do:"), std::string::npos) << text;
+    EXPECT_EQ(text.find("No unsafe"), std::string::npos) << text;
+    EXPECT_EQ(text.find("## Findings"), std::string::npos) << text;
+    EXPECT_TRUE(store_->findings().empty());
+    // Its webhook event says no frame was assessed, so "0 findings" is not read as a clean walk.
+    const auto events = store_->webhookEvents();
+    ASSERT_FALSE(events.empty());
+    const auto body = nlohmann::json::parse(events.back().body);
+    EXPECT_EQ(body["report"]["analysis_failed"], true) << body.dump();
+    EXPECT_EQ(body["report"]["frames_failed"], 2) << body.dump();
+    EXPECT_EQ(body["report"]["frames_assessed"], 0) << body.dump();
     EXPECT_EQ(last_stats_.frames_failed, 2);
     EXPECT_EQ(last_stats_.frames_analysed, 0);
 }

@@ -72,7 +72,39 @@ TEST(TokenBudget, cached_prompts_images_and_failed_calls_do_not_calibrate) {
     auto with_image = r;
     with_image.messages.back().images.push_back({1, 2, 3});
     b.observe(with_image, counted(30000));
-    EXPECT_EQ(b.charsPerToken("m"), b.config().prior_chars_per_token);
+    EXPECT_EQ(b.charsPerToken("m"), b.config().prior_chars_per_token);   // images calibrate the images only
+}
+
+TEST(TokenBudget, calls_with_images_measure_each_models_tokens_per_image) {
+    TokenBudget b;
+    auto r = request("gemma3", 1500);
+    r.messages.back().images.push_back({1, 2, 3});
+    EXPECT_FALSE(b.imageTokensMeasured("gemma3"));
+    EXPECT_EQ(b.estimate(r), 500 + 16 + 1024);         // the prior before any measurement
+    // gemma3 makes 256 tokens per image; the text was 1500 / 4 + 8 tokens of template.
+    b.observe(r, counted(375 + 8 + 256));
+    EXPECT_TRUE(b.imageTokensMeasured("gemma3"));
+    // The text's estimate (516) errs long, so the image's share comes out short (123), but
+    // the same prompt is estimated at what it measured.
+    EXPECT_EQ(b.imageTokens("gemma3"), 375 + 8 + 256 - 516);
+    EXPECT_GE(b.estimate(r), 375 + 8 + 256);
+    // Two images: more than one share each way.
+    auto two = r;
+    two.messages.back().images.push_back({4, 5, 6});
+    b.observe(two, counted(375 + 8 + 512));
+    EXPECT_GE(b.estimate(two), 375 + 8 + 512);
+    EXPECT_GE(b.estimate(r), 375 + 8 + 256);
+    // A cached prompt counts fewer tokens: it cannot lower the share.
+    const int share = b.imageTokens("gemma3");
+    b.observe(r, counted(100));
+    EXPECT_EQ(b.imageTokens("gemma3"), share);
+    // Each model on its own: llava's images are larger; another model keeps the prior.
+    auto llava = r;
+    llava.model = "llava";
+    b.observe(llava, counted(375 + 8 + 576));
+    EXPECT_GE(b.estimate(llava), 375 + 8 + 576);
+    EXPECT_GT(b.imageTokens("llava"), b.imageTokens("gemma3"));
+    EXPECT_EQ(b.imageTokens("qwen2.5vl"), b.config().image_tokens);
 }
 
 TEST(TokenBudget, replies_cut_by_num_predict_by_the_context_or_mid_json_are_told_apart) {

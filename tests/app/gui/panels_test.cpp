@@ -9,12 +9,14 @@
 #include <QProgressBar>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
 
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/language.hpp"
 #include "app/gui/map_view.hpp"
+#include "app/gui/mission_control.hpp"
 #include "app/gui/robot_panel.hpp"
 #include "app/gui/settings_dialog.hpp"
 #include "app/gui/start_dialog.hpp"
@@ -76,6 +78,53 @@ TEST(SettingsDialog, returns_what_the_user_edited) {
     EXPECT_DOUBLE_EQ(out.frame_rate, 2.5);
     EXPECT_EQ(out.model_b1, "qwen2.5vl:7b");
     EXPECT_EQ(out.model_b2, s.model_b2);
+}
+
+// The waits for a model's first token are settings, as in the CLI: saved, read back within
+// their range, and handed to the analysis (a first load never waits less than a later request).
+TEST(SettingsDialog, the_waits_for_a_loading_model_and_a_first_answer_are_settings) {
+    test::app();
+    AppSettings s;
+    SettingsDialog dialog(s, {});
+    auto* load = dialog.findChild<QSpinBox*>("firstLoadTimeout");
+    auto* token = dialog.findChild<QSpinBox*>("firstTokenTimeout");
+    ASSERT_NE(load, nullptr);
+    ASSERT_NE(token, nullptr);
+    EXPECT_EQ(load->value(), 300);
+    EXPECT_EQ(token->value(), 60);
+    EXPECT_EQ(load->maximum(), 3600);
+    load->setValue(900);
+    token->setValue(90);
+    const AppSettings out = dialog.settings();
+    EXPECT_EQ(out.first_load_timeout_s, 900);
+    EXPECT_EQ(out.first_token_timeout_s, 90);
+    QTemporaryDir tmp;
+    ASSERT_TRUE(tmp.isValid());
+    {
+        QSettings ini(tmp.filePath("s.ini"), QSettings::IniFormat);
+        out.save(ini);
+    }
+    {
+        QSettings ini(tmp.filePath("s.ini"), QSettings::IniFormat);
+        const AppSettings back = AppSettings::load(ini);
+        EXPECT_EQ(back.first_load_timeout_s, 900);
+        EXPECT_EQ(back.first_token_timeout_s, 90);
+        const AiWorkerOptions o = analysisWorkerOptions(back, StartChoice{}, tmp.path());
+        EXPECT_EQ(o.session.ollama.first_load_timeout_ms, 900'000);
+        EXPECT_EQ(o.session.ollama.first_token_timeout_ms, 90'000);
+    }
+    // A hand-edited file: out of range keeps the default; a load wait below the answer wait
+    // is raised to it.
+    QSettings ini(tmp.filePath("s.ini"), QSettings::IniFormat);
+    ini.setValue("settings/first_load_timeout_s", 0);
+    ini.setValue("settings/first_token_timeout_s", "soon");
+    const AppSettings bad = AppSettings::load(ini);
+    EXPECT_EQ(bad.first_load_timeout_s, 300);
+    EXPECT_EQ(bad.first_token_timeout_s, 60);
+    ini.setValue("settings/first_load_timeout_s", 30);
+    ini.setValue("settings/first_token_timeout_s", 120);
+    const AiWorkerOptions raised = analysisWorkerOptions(AppSettings::load(ini), StartChoice{}, tmp.path());
+    EXPECT_EQ(raised.session.ollama.first_load_timeout_ms, 120'000);
 }
 
 // Only the CLI used to say that plain HTTP to another machine sends the camera frames

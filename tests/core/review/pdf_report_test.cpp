@@ -274,3 +274,51 @@ TEST(PdfReport, frames_go_by_index_and_the_frame_table_is_only_there_on_request)
     const std::string json = exportJson(snap, {false});
     EXPECT_NE(json.find("\"index\": 5"), std::string::npos);
 }
+
+// An inspection whose every frame failed analysis has no findings because nothing was
+// checked: every report format says the analysis failed where it would say "no finding".
+TEST(PdfReport, an_inspection_whose_every_frame_failed_says_the_analysis_failed_not_no_finding) {
+    if (!havePoppler()) GTEST_SKIP() << "poppler-utils (pdftotext, pdftoppm) is not installed";
+    TempDir dir("pdf-failed");
+    InspectionInfo info;
+    info.site = "Scene A (simulated)";
+    info.started_at = Timestamp::fromSeconds(1.7e9);
+    auto store = InspectionStore::create(dir.path(), info);
+    for (int i = 0; i < 3; ++i) {
+        FrameRecord f;
+        f.index = i;
+        f.stamp = Timestamp::fromSeconds(10.0 + i);
+        f.width = 160;
+        f.height = 120;
+        const Id id = store->addFrame(f, makeJpeg(160, 120, i));
+        AssessmentRecord a;
+        a.frame_id = id;
+        a.status = AssessmentStatus::Failed;
+        a.reason = "caption (B1) failed: the model server refused the request";
+        store->addAssessment(a);
+    }
+    const auto snap = loadSnapshot(*store);
+    EXPECT_TRUE(analysisCounts(snap).failedEntirely());
+    EXPECT_EQ(analysisCounts(snap).failed, 3);
+    writeFile(dir / "failed.pdf", exportPdf(snap));
+    const std::string pdf = folded(pdfText(dir / "failed.pdf"));
+    EXPECT_NE(pdf.find("The analysis failed: no frame could be assessed."), std::string::npos) << pdf;
+    EXPECT_NE(pdf.find("none of the 3 frames sent to the models could be assessed"), std::string::npos) << pdf;
+    EXPECT_EQ(pdf.find("No finding needs action"), std::string::npos) << pdf;
+    for (const auto format : {ExportFormat::Html, ExportFormat::Markdown}) {
+        const std::string text = folded(renderExport(snap, format));
+        EXPECT_NE(text.find("none of the 3 frames sent to the models could be assessed"), std::string::npos) << text;
+        EXPECT_EQ(text.find("No finding needs action"), std::string::npos) << text;
+        EXPECT_EQ(text.find("No findings."), std::string::npos) << text;
+    }
+    // One frame assessed: the usual words again.
+    AssessmentRecord ok;
+    ok.frame_id = snap.frames[0].frame.id;
+    ok.status = AssessmentStatus::Ok;
+    ok.label = SafetyLabel::Safe;
+    ok.severity = 1;
+    store->addAssessment(ok);
+    const auto again = loadSnapshot(*store);
+    EXPECT_FALSE(analysisCounts(again).failedEntirely());
+    EXPECT_EQ(emptyFindingsText(again), "No finding needs action.");
+}
