@@ -24,7 +24,7 @@ add_library(sitewalk_runtime STATIC
   mission_worker.cpp mission_worker.hpp
   robot_worker.cpp robot_worker.hpp
   ai_worker.cpp ai_worker.hpp
-  live_runtime.cpp live_runtime.hpp
+  live_runtime.cpp live_runtime.hpp foxglove_slot.hpp
   webhook_config.cpp webhook_config.hpp
   webhook_sender.cpp webhook_sender.hpp
 )

@@ -103,6 +103,9 @@ void AiWorker::storeNow(const std::shared_ptr<const SourceFrame>& frame, const s
         return;
     }
     order_.push_back(rec.id);
+    if (const auto recording = foxglove_ ? foxglove_->recording() : nullptr) recordForFoxglove([&] {
+        recording->addFrame(rec, frame->image.bytes);
+    });
     emit frameStored(verdictFor(rec, t0_, std::nullopt, std::nullopt));
     held_.push_back(rec.id);
     // While a session is being built (hybrid retrieval embeds the regulations in a local event
@@ -112,6 +115,17 @@ void AiWorker::storeNow(const std::shared_ptr<const SourceFrame>& frame, const s
         held_.clear();  // stalled: retry() queues every frame without a verdict
     }
     emitQueue();
+}
+
+void AiWorker::recordForFoxglove(const std::function<void()>& write) {
+    try {
+        write();
+    } catch (const std::exception& e) {
+        // Said once: the file keeps every chunk written before (a streaming reader reads them).
+        if (!foxglove_failed_)
+            emit problem(tr("The recording for Foxglove could not go on: %1").arg(QString::fromUtf8(e.what())));
+        foxglove_failed_ = true;
+    }
 }
 
 void AiWorker::drainHeld() {
@@ -206,7 +220,15 @@ void AiWorker::onFrameDone(qint64 frame_id, core::AssessmentStatus status) {
     const auto frame = store_->frame(frame_id);
     if (!frame) return;
     const auto assessment = store_->latestAssessment(frame_id);
-    emit frameAnalysed(verdictFor(*frame, t0_, assessment, store_->override_(frame_id)));
+    const auto override_ = store_->override_(frame_id);
+    emit frameAnalysed(verdictFor(*frame, t0_, assessment, override_));
+    if (const auto recording = foxglove_ ? foxglove_->recording() : nullptr) recordForFoxglove([&] {
+        core::FrameTrace t;
+        t.frame = *frame;
+        t.assessment = assessment;
+        t.override_ = override_;
+        recording->addVerdict(t);
+    });
     if (status == core::AssessmentStatus::Failed)
         emit problem(tr("Frame %1 could not be analysed: %2. It is marked failed; Mission ▸ Retry analysis tries again.")
                          .arg(frame->index + 1)

@@ -14,6 +14,7 @@
 #include <QString>
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -22,6 +23,7 @@
 #include "runtime/verdict.hpp"
 #include "core/store/inspection_store.hpp"
 #include "runtime/first_pose_gate.hpp"
+#include "runtime/foxglove_slot.hpp"
 #include "runtime/frame_source.hpp"
 #include "runtime/frame_recorder.hpp"
 #include "runtime/inspection_setup.hpp"
@@ -50,6 +52,9 @@ public:
     // Any thread.
     void setRecording(bool on) { recording_ = on; }
     void captureBurst(int frames) { burst_ += frames; }
+    // Before the first frame: where stored frames and verdicts are also recorded for Foxglove
+    // while a recording runs (LiveRuntime's).
+    void setFoxgloveSlot(std::shared_ptr<const FoxgloveSlot> slot) { foxglove_ = std::move(slot); }
     // Any thread: the newest localization; frames taken while it is not tracking are stored without a pose.
     void setMapFromOdom(const core::Pose3& map_from_odom, bool tracking = true);
 
@@ -96,6 +101,7 @@ private:
     std::optional<core::Pose3> poseNow(const SourceFrame& frame);
     bool ensureStore(const SourceFrame& first);
     bool ensureSession();
+    void recordForFoxglove(const std::function<void()>& write);
     void drainHeld();  // after ensureSession(): queue the frames stored while it was built
     void onFrameDone(qint64 frame_id, core::AssessmentStatus status);
     void onFinished(bool ok, const QString& message);
@@ -126,6 +132,8 @@ private:
     double last_taken_s_ = -1e18;
     core::Pose3 map_from_odom_ = core::Pose3::Identity();
     bool tracking_ = false;  // no pose until localization gives one
+    std::shared_ptr<const FoxgloveSlot> foxglove_;
+    bool foxglove_failed_ = false;
 };
 
 }  // namespace sitewalk::runtime

@@ -108,6 +108,41 @@ HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::
         analysis->start(analysis_line);
     }
     const Localization& slam = own_slam_ ? *own_slam_ : *nav_->localization();
+    std::unique_ptr<core::review::McapRecording> recording;
+    if (!options_.record.empty()) {
+        recording = std::make_unique<core::review::McapRecording>(options_.record, options_.record_options);
+        recording->setMounts(mission_->world().lidarExtrinsic(), mission_->world().cameraExtrinsic());
+        // Added after SLAM's sink: the correction recorded with a sweep is the one SLAM made of it.
+        mission_->addSweepSink([&recording, &slam](const robot::sim::LidarSweep& s) {
+            recording->addSweep(s.cloud, s.odom_start, slam.mapFromOdom());
+        });
+        if (analysis) {
+            auto& pipeline = analysis->pipeline();
+            QObject::connect(&pipeline, &ai::stages::AnalysisPipeline::frameDone, &pipeline,
+                             [this, &recording](qint64 frame_id) {
+                                 core::FrameTrace t;
+                                 const auto frame = store_->frame(frame_id);
+                                 if (!frame) return;
+                                 t.frame = *frame;
+                                 t.assessment = store_->latestAssessment(frame_id);
+                                 recording->addVerdict(t);
+                             });
+            QObject::connect(&pipeline, &ai::stages::AnalysisPipeline::stageStarted, &pipeline,
+                             [this, &recording](qint64 frame_id, const QString& stage) {
+                                 const auto frame = store_->frame(frame_id);
+                                 recording->addStageEvent(stage.toStdString() + " for frame " +
+                                                              std::to_string(frame ? frame->index : -1),
+                                                          stage.toStdString(), 2);
+                             });
+            QObject::connect(&pipeline, &ai::stages::AnalysisPipeline::frameSkipped, &pipeline,
+                             [this, &recording](qint64 frame_id, const QString& reason) {
+                                 const auto frame = store_->frame(frame_id);
+                                 recording->addStageEvent("Frame " + std::to_string(frame ? frame->index : -1) +
+                                                              " skipped: " + reason.toStdString(),
+                                                          "selection", 2);
+                             });
+        }
+    }
     FrameRecorder recorder(*store_, frameSource(SourceKind::Simulator, scene_->id));
     if (analysis)
         recorder.addSink([&analysis](const core::FrameRecord& rec) {
@@ -117,6 +152,7 @@ HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::
     auto store = [&](const robot::sim::SimCameraFrame& f, const std::optional<core::Pose3>& pose) {
         if (!pose) ++result.frames_without_pose;
         const core::FrameRecord rec = recorder.record(f.frame.image, pose, simFrameTruth(f, scene_from_truth_));
+        if (recording) recording->addFrame(rec, f.frame.image.bytes);
         if (!options_.snapshots.empty()) {
             char name[64];
             std::snprintf(name, sizeof name, "%s_%05d.jpg", scene_->id.c_str(), rec.index);
@@ -152,6 +188,11 @@ HeadlessMissionResult HeadlessMission::run(const Progress& progress, const std::
     }
     if (nav_) result.navigation = nav_->stats();
     if (analysis) result.analysis = analysis->finishAndWait();
+    if (recording) {
+        // The verdicts that came in after the walk are in; then the summary and index.
+        recording->finish();
+        result.recording = recording->stats();
+    }
     return result;
 }
 

@@ -13,6 +13,7 @@
 #include "ai/eval/pose_agreement.hpp"
 #include "ai/stages/analysis_session.hpp"
 #include "core/nav/mission.hpp"
+#include "core/review/mcap_recording.hpp"
 #include "core/store/inspection_store.hpp"
 #include "robot/sim/sim_mission.hpp"
 #include "runtime/nav_motion_driver.hpp"
@@ -42,6 +43,10 @@ struct HeadlessMissionOptions {
     // The simulator only: where the stored truth's map frame is in the scene. Default: where the
     // robot starts (its SLAM map's origin); a site visit passes the site's first visit's start.
     std::optional<core::Pose3> truth_origin;
+    // Also record the walk live as MCAP for Foxglove (core/review/mcap_recording.hpp): every
+    // sweep, frame, transform and verdict as it comes. Empty: no recording.
+    std::filesystem::path record;
+    core::review::McapRecordingOptions record_options;
 };
 
 struct HeadlessMissionResult {
@@ -54,6 +59,7 @@ struct HeadlessMissionResult {
     // With a site map: whether the walk stayed localized on it (and why not, in words).
     bool on_site_map = false;
     std::string site_map_note;
+    std::optional<core::review::McapRecordingStats> recording;  // with `record`
 };
 
 class HeadlessMission {

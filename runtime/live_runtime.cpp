@@ -38,8 +38,13 @@ LiveRuntime::LiveRuntime(QObject* parent) : QObject(parent) {
     // (set directly from SLAM's thread: the analysis reads it when a frame arrives).
     AiWorker* analysis = analysis_;
     connect(autonomy_, &AutonomyWorker::mapFromOdomChanged, mission_, &MissionWorker::setMapFromOdom);
+    std::shared_ptr<FoxgloveSlot> foxglove = foxglove_;
+    analysis_->setFoxgloveSlot(foxglove);
     connect(autonomy_, &AutonomyWorker::mapFromOdomChanged, autonomy_,
-            [analysis](const core::Pose3& correction, bool tracking) { analysis->setMapFromOdom(correction, tracking); },
+            [analysis, foxglove](const core::Pose3& correction, bool tracking) {
+                analysis->setMapFromOdom(correction, tracking);
+                foxglove->setMapFromOdom(correction);
+            },
             Qt::DirectConnection);
     connect(autonomy_, &AutonomyWorker::costmapUpdated, mission_, &MissionWorker::setGlobalCostmap);
     connect(mission_, &MissionWorker::progress, this, &LiveRuntime::onProgress);
@@ -68,10 +73,25 @@ RobotWorker* LiveRuntime::attachRobot(RobotLinkFactory factory, const AiWorkerOp
     MissionWorker* mission = mission_;
     AiWorker* analysis = analysis_;
     auto& c = robot_connections_;
+    std::shared_ptr<FoxgloveSlot> foxglove = foxglove_;
+    QPointer<LiveRuntime> self = this;
     // Sweeps and frames go straight from the link's thread to the workers (newest wins there).
     c << connect(robot, &RobotWorker::sweepArrived, autonomy,
-                 [autonomy, mission](std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom,
-                                     const core::Pose3& extrinsic, const SweepOdometry& motion) {
+                 [autonomy, mission, foxglove, self](std::shared_ptr<const core::PointCloud> sweep, const core::Pose3& odom,
+                                                     const core::Pose3& extrinsic, const SweepOdometry& motion) {
+                     if (const auto recording = foxglove->recording()) {
+                         // The correction is SLAM's newest, made of the sweeps before this one.
+                         try {
+                             recording->setMounts(extrinsic);
+                             recording->addSweep(*sweep, odom, foxglove->mapFromOdom());
+                         } catch (const std::exception& e) {
+                             foxglove->setRecording(nullptr);  // stopped: the file keeps its chunks so far
+                             const QString why = QString::fromUtf8(e.what());
+                             QMetaObject::invokeMethod(self.data(), [self, why] {
+                                 if (self) emit self->problem(tr("The recording for Foxglove stopped: %1").arg(why));
+                             });
+                         }
+                     }
                      mission->offerSweep(sweep, odom, extrinsic, motion);
                      autonomy->offerSweep(std::move(sweep), odom, extrinsic, motion);
                  },
@@ -123,6 +143,20 @@ void LiveRuntime::startMission(const core::nav::Mission& mission) {
 void LiveRuntime::goTo(const core::Pose2& goal) {
     if (robot_) robot_->rearm();
     QMetaObject::invokeMethod(mission_, [w = mission_, goal] { w->goTo(goal, true); }, Qt::QueuedConnection);
+}
+
+void LiveRuntime::startFoxgloveRecording(const std::filesystem::path& path) {
+    stopFoxgloveRecording();
+    foxglove_->setRecording(std::make_shared<core::review::McapRecording>(path));
+}
+
+std::optional<core::review::McapRecordingStats> LiveRuntime::stopFoxgloveRecording() {
+    const auto recording = foxglove_->recording();
+    if (!recording) return std::nullopt;
+    foxglove_->setRecording(nullptr);
+    // A worker may still hold it for a sweep or frame in flight: that one is dropped after finish().
+    recording->finish();
+    return recording->stats();
 }
 
 void LiveRuntime::haltMission() {

@@ -13,9 +13,12 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <filesystem>
+#include <optional>
 
 #include "runtime/ai_worker.hpp"
 #include "runtime/autonomy_worker.hpp"
+#include "runtime/foxglove_slot.hpp"
 #include "runtime/mission_worker.hpp"
 #include "runtime/robot_worker.hpp"
 
@@ -52,6 +55,14 @@ public:
     // At once, from any thread: no mission command leaves after this, recording stops.
     void haltMission();
 
+    // Records the live walk for Foxglove into `path` (core/review/mcap_recording.hpp) until
+    // stopFoxgloveRecording(): every sweep with SLAM's correction, each stored frame and each
+    // verdict. Replaces a recording in progress. Throws core::review::McapError with a sentence.
+    void startFoxgloveRecording(const std::filesystem::path& path);
+    // Finishes the file (its summary and index); what it holds. Nothing when none runs.
+    std::optional<core::review::McapRecordingStats> stopFoxgloveRecording();
+    bool foxgloveRecording() const { return foxglove_->recording() != nullptr; }
+
     // The live inspection's folder (empty until its first frame is stored).
     QString inspectionDir() const { return inspection_dir_; }
 
@@ -76,6 +87,7 @@ private:
     QList<QMetaObject::Connection> robot_connections_;
     QString inspection_dir_;
     bool route_active_ = false;
+    std::shared_ptr<FoxgloveSlot> foxglove_ = std::make_shared<FoxgloveSlot>();
 };
 
 }  // namespace sitewalk::runtime

@@ -19,6 +19,14 @@
 <context>
     <name>sitewalk::cli</name>
     <message>
+        <source>Also record the walk for Foxglove as it runs: every LiDAR sweep, camera frame, transform and verdict into this MCAP file.</source>
+        <translation>Grabar también el recorrido para Foxglove mientras se hace: cada barrido LiDAR, fotograma, transformación y veredicto en este archivo MCAP.</translation>
+    </message>
+    <message>
+        <source>Recorded for Foxglove in %1: %2 LiDAR sweeps, %3 frames, %4 verdicts, %5 bytes.</source>
+        <translation>Grabado para Foxglove en %1: %2 barridos LiDAR, %3 fotogramas, %4 veredictos, %5 bytes.</translation>
+    </message>
+    <message>
         <source>--servers names the file --server reads; give --server NAME too.</source>
         <translation>--servers indica el archivo que lee --server; indique también --server NOMBRE.</translation>
     </message>

@@ -38,6 +38,8 @@ int runMission(const QStringList& args) {
     p.addOption({"snapshots", tr("Also save every frame's JPEG into this folder, for a look."), "dir"});
     p.addOption({"max-seconds", tr("Stop after this many simulated seconds."), "s", "1800"});
     p.addOption({"json", tr("Print the summary as JSON.")});
+    p.addOption({"record", tr("Also record the walk for Foxglove as it runs: every LiDAR sweep, camera frame, "
+                              "transform and verdict into this MCAP file."), "file.mcap"});
     p.addOption({"lidar", tr("LiDAR to simulate: l1 (the Go2's built-in Unitree L1) or 32beam; default: the scene's."),
                  "l1|32beam"});
     p.addOption({"nav", tr("Walk the route with the navigation stack (planner, controller, recovery) instead of the simple follower.")});
@@ -167,6 +169,7 @@ int runMission(const QStringList& args) {
         options.speedup = speedup;
         options.max_seconds = max_s;
         options.snapshots = snapshots;
+        if (p.isSet("record")) options.record = p.value("record").toStdString();
         const bool slam = p.isSet("slam") || p.isSet("slam-map");
         if (p.isSet("nav"))
             options.navigation = runtime::HeadlessNavigation{
@@ -272,6 +275,12 @@ int runMission(const QStringList& args) {
                              {"map_rebuild_cpu_ms_median", st.map_rebuild_cpu_ms_median}};
             j_out["navigation"] = n;
         }
+        if (result.recording) {
+            const core::review::McapRecordingStats& r = *result.recording;
+            j_out["recording"] = {{"file", options.record.string()}, {"bytes", r.bytes},
+                                  {"start_ns", std::to_string(r.start_ns)}, {"end_ns", std::to_string(r.end_ns)},
+                                  {"messages", r.messages}};
+        }
         if (outcome)
             j_out["analysis"] = {{"ok", outcome->ok}, {"message", outcome->message.toStdString()},
                                  {"frames_analysed", outcome->stats.frames_analysed},
@@ -340,6 +349,19 @@ int runMission(const QStringList& args) {
         }
         if (outcome && !json)
             std::printf("  %s: %s\n", qPrintable(tr("analysis")), qPrintable(outcome->message));
+        if (result.recording && !json) {
+            const auto& m = result.recording->messages;
+            const auto count = [&m](const char* topic) {
+                const auto it = m.find(topic);
+                return it == m.end() ? 0ull : static_cast<unsigned long long>(it->second);
+            };
+            std::printf("  %s\n", qPrintable(tr("Recorded for Foxglove in %1: %2 LiDAR sweeps, %3 frames, %4 verdicts, %5 bytes.")
+                                                 .arg(QString::fromStdString(options.record.string()))
+                                                 .arg(count(core::review::mcap_topic::kLidarPoints))
+                                                 .arg(count(core::review::mcap_topic::kImage))
+                                                 .arg(count(core::review::mcap_topic::kVerdicts))
+                                                 .arg(static_cast<qulonglong>(result.recording->bytes))));
+        }
         if (visit && !json) {
             const QString site = QString::fromStdString(visit->site.name);
             if (visit->created_site)

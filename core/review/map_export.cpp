@@ -108,6 +108,15 @@ const char* mapFormatName(MapFormat f) {
     return "";
 }
 
+bool isPointFormat(MapFormat f) { return f == MapFormat::Pcd || f == MapFormat::Ply || f == MapFormat::Las; }
+
+bool hasMapFor(const fs::path& dir, MapFormat format) {
+    auto store = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+    const fs::path file = store->latestMapFile(isPointFormat(format) ? MapFileKind::PointsPcd : MapFileKind::GridPgm);
+    std::error_code ec;
+    return !file.empty() && fs::is_regular_file(file, ec);
+}
+
 std::vector<fs::path> exportMap(const fs::path& dir, MapFormat format, const fs::path& out) {
     auto store = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
     Timestamp created;

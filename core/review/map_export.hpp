@@ -17,6 +17,12 @@ enum class MapFormat { Pcd, Ply, Las, RosMap, Png };
 std::optional<MapFormat> parseMapFormat(std::string_view name);
 const char* mapFormatName(MapFormat f);  // "pcd", "ply", "las", "rosmap", "png"
 
+// Whether the inspection in `inspection_dir` has the map `format` is made of: the saved LiDAR
+// map for las/ply/pcd, the floor plan for rosmap/png. Throws StoreError.
+bool hasMapFor(const std::filesystem::path& inspection_dir, MapFormat format);
+// True for the formats of the LiDAR points (pcd, ply, las), false for the floor plan's.
+bool isPointFormat(MapFormat format);
+
 // Writes the newest saved map of the inspection in `inspection_dir` to `out` and returns
 // every file written: `out` itself; for a ROS map the .yaml and the .pgm beside it (`out`
 // may name either); for a PNG also its .pgw world file. Each file is written whole or not

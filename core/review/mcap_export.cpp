@@ -7,6 +7,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "core/review/foxglove_messages.hpp"
 #include "core/review/foxglove_schemas.hpp"
 #include "core/review/hazard_box.hpp"
 #include "core/review/mcap_writer.hpp"
@@ -20,21 +21,12 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kMapFrame = "map";
-constexpr const char* kOdomFrame = "odom";
-constexpr const char* kBaseFrame = "base_link";
-constexpr const char* kCameraFrame = "camera";
+using namespace foxglove_json;
 
-std::uint64_t clampTime(Timestamp t) { return t.ns < 0 ? 0 : static_cast<std::uint64_t>(t.ns); }
-
-json stamp(std::uint64_t ns) {
-    return {{"sec", ns / 1'000'000'000u}, {"nsec", ns % 1'000'000'000u}};
-}
 json colour(double r, double g, double b, double a = 1.0) { return {{"r", r}, {"g", g}, {"b", b}, {"a", a}}; }
 json vec3(const Eigen::Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
-json quat(const Eigen::Quaterniond& q) { return {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}; }
-json pose(const Eigen::Vector3d& p, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-    return {{"position", vec3(p)}, {"orientation", quat(q)}};
+json pose(const Eigen::Vector3d& p) {
+    return {{"position", vec3(p)}, {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", 0.0}, {"w", 1.0}}}};
 }
 json zeroDuration() { return {{"sec", 0}, {"nsec", 0}}; }
 
@@ -69,8 +61,6 @@ std::vector<Eigen::Vector3f> mapPoints(const InspectionSnapshot& s, std::size_t 
     return points;
 }
 
-std::string levelWord(SafetyLabel l) { return toString(l); }
-
 }  // namespace
 
 std::string exportMcap(const InspectionSnapshot& s, const ProgressFn& progress, const McapExportOptions& options) {
@@ -91,9 +81,9 @@ std::string exportMcap(const InspectionSnapshot& s, const ProgressFn& progress, 
         pending.push_back({0, time, j.dump()});
     };
 
-    const std::uint64_t start = s.frames.empty() ? 0 : clampTime(s.frames.front().frame.stamp);
+    const std::uint64_t start = s.frames.empty() ? 0 : timeOf(s.frames.front().frame.stamp);
     std::uint64_t end = start;
-    for (const auto& t : s.frames) end = std::max(end, clampTime(t.frame.stamp));
+    for (const auto& t : s.frames) end = std::max(end, timeOf(t.frame.stamp));
 
     // Frames: image, its hazard box, the robot's pose and the walk so far, the verdict.
     json path_points = json::array();
@@ -102,93 +92,28 @@ std::string exportMcap(const InspectionSnapshot& s, const ProgressFn& progress, 
     for (int i = 0; i < total; ++i) {
         if (progress && i % 8 == 0 && !progress(i, total + 1)) return {};
         const FrameTrace& t = s.frames[static_cast<std::size_t>(i)];
-        const std::uint64_t ts = clampTime(t.frame.stamp);
+        const std::uint64_t ts = timeOf(t.frame.stamp);
         const std::vector<std::uint8_t> jpeg = s.readImage(t.frame);
         if (!jpeg.empty()) {
-            add(mcap_topic::kImage, ts,
-                {{"timestamp", stamp(ts)}, {"frame_id", kCameraFrame}, {"data", base64Encode(jpeg)}, {"format", "jpeg"}});
-            json points = json::array(), texts = json::array();
-            if (const auto hb = hazardBox(t); hb && t.frame.width > 0 && t.frame.height > 0) {
-                const double W = t.frame.width, H = t.frame.height;
-                const BoxColour c = boxColour(hb->tone), tc = boxTextColour(hb->tone);
-                const json col = colour(c.r / 255.0, c.g / 255.0, c.b / 255.0);
-                points.push_back({{"timestamp", stamp(ts)},
-                                  {"type", foxglove::kPointsLineLoop},
-                                  {"points", json::array({{{"x", hb->box.x0 * W}, {"y", hb->box.y0 * H}},
-                                                          {{"x", hb->box.x1 * W}, {"y", hb->box.y0 * H}},
-                                                          {{"x", hb->box.x1 * W}, {"y", hb->box.y1 * H}},
-                                                          {{"x", hb->box.x0 * W}, {"y", hb->box.y1 * H}}})},
-                                  {"outline_color", col},
-                                  {"outline_colors", json::array()},
-                                  {"fill_color", colour(0, 0, 0, 0)},
-                                  {"thickness", std::max(2.0, W / 320)}});
-                texts.push_back({{"timestamp", stamp(ts)},
-                                 {"position", {{"x", hb->box.x0 * W}, {"y", std::max(0.0, hb->box.y0 * H - 4)}}},
-                                 {"text", boxLabel(*hb)},
-                                 {"font_size", std::max(12.0, H / 36)},
-                                 {"text_color", colour(tc.r / 255.0, tc.g / 255.0, tc.b / 255.0)},
-                                 {"background_color", col}});
-            }
-            add(mcap_topic::kHazards, ts, {{"circles", json::array()}, {"points", points}, {"texts", texts}});
+            add(mcap_topic::kImage, ts, compressedImage(ts, jpeg));
+            add(mcap_topic::kHazards, ts, hazardAnnotations(ts, t));
         }
         if (t.frame.pose) {
             const Pose3& T = *t.frame.pose;
             if (!any_pose) {
                 // The store keeps the corrected (map-frame) pose only: odom coincides with map.
-                add(mcap_topic::kTf, start,
-                    {{"timestamp", stamp(start)}, {"parent_frame_id", kMapFrame}, {"child_frame_id", kOdomFrame},
-                     {"translation", vec3(Eigen::Vector3d::Zero())}, {"rotation", quat(Eigen::Quaterniond::Identity())}});
+                add(mcap_topic::kTf, start, frameTransform(start, kMapFrame, kOdomFrame, Pose3::Identity()));
                 any_pose = true;
             }
-            const Eigen::Quaterniond q(T.rotation());
-            add(mcap_topic::kTf, ts,
-                {{"timestamp", stamp(ts)}, {"parent_frame_id", kOdomFrame}, {"child_frame_id", kBaseFrame},
-                 {"translation", vec3(T.translation())}, {"rotation", quat(q)}});
+            add(mcap_topic::kTf, ts, frameTransform(ts, kOdomFrame, kBaseFrame, T));
             path_points.push_back(vec3(T.translation()));
-            json line = {{"type", foxglove::kLineStrip},
-                         {"pose", pose(Eigen::Vector3d::Zero())},
-                         {"thickness", 0.05},
-                         {"scale_invariant", false},
-                         {"points", path_points},
-                         {"color", colour(0.1, 0.45, 0.9)},
-                         {"colors", json::array()},
-                         {"indices", json::array()}};
-            json robot = {{"pose", pose(T.translation(), q)}, {"size", vec3({0.3, 0.3, 0.3})}, {"color", colour(0.1, 0.45, 0.9)}};
-            add(mcap_topic::kPath, ts,
-                {{"deletions", json::array()},
-                 {"entities", json::array({{{"timestamp", stamp(ts)},
-                                            {"frame_id", kMapFrame},
-                                            {"id", "walk"},
-                                            {"lifetime", zeroDuration()},
-                                            {"frame_locked", false},
-                                            {"metadata", json::array()},
-                                            {"lines", json::array({line})},
-                                            {"spheres", json::array({robot})},
-                                            {"texts", json::array()}}})}});
+            add(mcap_topic::kPath, ts, walkUpdate(ts, path_points, T));
         }
-        if (const auto label = effectiveLabel(t)) {
-            std::string msg = "Frame " + std::to_string(t.frame.index) + ": " + levelWord(*label);
-            int level = *label == SafetyLabel::Unsafe ? foxglove::kLogWarning : foxglove::kLogInfo;
-            if (t.override_) {
-                msg += " (set by " + t.override_->who + ": " + t.override_->reason + ")";
-            } else if (t.assessment) {
-                if (t.assessment->severity > 0) msg += ", severity " + std::to_string(t.assessment->severity);
-                if (t.assessment->status == AssessmentStatus::Held) msg += ", held for the inspector";
-                if (!t.assessment->reason.empty()) msg += ": " + t.assessment->reason;
-            }
-            add(mcap_topic::kVerdicts, ts,
-                {{"timestamp", stamp(ts)}, {"level", level}, {"message", msg}, {"name", "verdict"}, {"file", ""}, {"line", 0}});
-        } else if (t.assessment && t.assessment->status == AssessmentStatus::Failed) {
-            add(mcap_topic::kVerdicts, ts,
-                {{"timestamp", stamp(ts)}, {"level", foxglove::kLogError},
-                 {"message", "Frame " + std::to_string(t.frame.index) + ": the assessment failed"},
-                 {"name", "verdict"}, {"file", ""}, {"line", 0}});
-        }
+        if (const auto verdict = verdictLog(ts, t)) add(mcap_topic::kVerdicts, ts, *verdict);
         if (t.skip) {
             add(mcap_topic::kStages, ts,
-                {{"timestamp", stamp(ts)}, {"level", foxglove::kLogInfo},
-                 {"message", "Frame " + std::to_string(t.frame.index) + " skipped: " + t.skip->reason},
-                 {"name", "selection"}, {"file", ""}, {"line", 0}});
+                logEntry(ts, foxglove::kLogInfo, "Frame " + std::to_string(t.frame.index) + " skipped: " + t.skip->reason,
+                         "selection"));
         }
     }
 
@@ -198,7 +123,7 @@ std::string exportMcap(const InspectionSnapshot& s, const ProgressFn& progress, 
         std::string what;
         if (call.frame_id)
             if (const FrameTrace* t = s.frameById(*call.frame_id)) {
-                ts = clampTime(t->frame.stamp);
+                ts = timeOf(t->frame.stamp);
                 what = " for frame " + std::to_string(t->frame.index);
             }
         char ms[32];
@@ -206,8 +131,7 @@ std::string exportMcap(const InspectionSnapshot& s, const ProgressFn& progress, 
         std::string msg = std::string(toString(call.stage)) + what + ": " + call.model + ", " + ms;
         if (!call.error.empty()) msg += ", failed: " + call.error;
         add(mcap_topic::kStages, ts,
-            {{"timestamp", stamp(ts)}, {"level", call.error.empty() ? foxglove::kLogInfo : foxglove::kLogError},
-             {"message", msg}, {"name", toString(call.stage)}, {"file", ""}, {"line", 0}});
+            logEntry(ts, call.error.empty() ? foxglove::kLogInfo : foxglove::kLogError, msg, toString(call.stage)));
     }
 
     // Placed findings, once at the start, so they show wherever a reader seeks.
@@ -240,16 +164,8 @@ std::string exportMcap(const InspectionSnapshot& s, const ProgressFn& progress, 
     if (!entities.empty()) add(mcap_topic::kFindings, start, {{"deletions", json::array()}, {"entities", entities}});
 
     // The LiDAR map, once.
-    if (const auto points = mapPoints(s, options.max_map_points); !points.empty()) {
-        std::vector<std::uint8_t> data(points.size() * 12);
-        for (std::size_t i = 0; i < points.size(); ++i) std::memcpy(data.data() + 12 * i, points[i].data(), 12);
-        json fields = json::array();
-        for (int k = 0; k < 3; ++k)
-            fields.push_back({{"name", std::string(1, static_cast<char>('x' + k))}, {"offset", 4 * k}, {"type", foxglove::kFloat32}});
-        add(mcap_topic::kMapPoints, start,
-            {{"timestamp", stamp(start)}, {"frame_id", kMapFrame}, {"pose", pose(Eigen::Vector3d::Zero())},
-             {"point_stride", 12}, {"fields", fields}, {"data", base64Encode(data)}});
-    }
+    if (const auto points = mapPoints(s, options.max_map_points); !points.empty())
+        add(mcap_topic::kMapPoints, start, pointCloud(start, kMapFrame, points));
 
     // Channels in a fixed order, each with its schema.
     const std::pair<const char*, FoxgloveType> channels[] = {

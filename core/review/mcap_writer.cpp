@@ -124,7 +124,21 @@ void McapWriter::addMessage(std::uint16_t channel_id, std::uint64_t log_time, st
     if (message_count_ == 0 || log_time > end_) end_ = log_time;
     ++message_count_;
     ++channel_counts_[channel_id];
-    if (chunk_.size() >= options_.chunk_bytes) flushChunk();
+    if (chunk_.size() >= options_.chunk_bytes || (options_.chunk_ns > 0 && chunk_end_ - chunk_start_ >= options_.chunk_ns))
+        closeChunk();
+}
+
+void McapWriter::closeChunk() {
+    flushChunk();
+    drain();
+}
+
+void McapWriter::drain() {
+    if (!options_.sink || out_.empty() || finished_) return;
+    data_crc_ = crc(out_, data_crc_);
+    options_.sink(out_);
+    base_ += out_.size();
+    out_.clear();
 }
 
 void McapWriter::flushChunk() {
@@ -132,7 +146,7 @@ void McapWriter::flushChunk() {
     ChunkIndex ix;
     ix.start = chunk_start_;
     ix.end = chunk_end_;
-    ix.offset = out_.size();
+    ix.offset = pos();
     ix.records_size = chunk_.size();
     std::string c;
     c.reserve(chunk_.size() + 64);
@@ -144,13 +158,13 @@ void McapWriter::flushChunk() {
     u64(c, chunk_.size());
     c += chunk_;
     record(out_, kChunk, c);
-    ix.length = out_.size() - ix.offset;
-    const std::size_t index_start = out_.size();
+    ix.length = pos() - ix.offset;
+    const std::uint64_t index_start = pos();
     for (auto& [channel, entries] : chunk_index_) {
         // Readers binary-search an index by time: keep it sorted (stable, so equal times keep file order).
         std::stable_sort(entries.begin(), entries.end(),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
-        ix.index_offsets[channel] = out_.size();
+        ix.index_offsets[channel] = pos();
         std::string m;
         u16(m, channel);
         u32(m, len32(entries.size() * 16));
@@ -160,7 +174,7 @@ void McapWriter::flushChunk() {
         }
         record(out_, kMessageIndex, m);
     }
-    ix.index_length = out_.size() - index_start;
+    ix.index_length = pos() - index_start;
     chunk_indexes_.push_back(std::move(ix));
     chunk_.clear();
     chunk_index_.clear();
@@ -170,22 +184,22 @@ void McapWriter::flushChunk() {
 std::string McapWriter::finish() {
     if (finished_) throw McapError("The MCAP file is finished already.");
     flushChunk();
-    finished_ = true;
     {
         std::string c;
-        u32(c, crc(out_));
+        u32(c, crc(out_, data_crc_));
         record(out_, kDataEnd, c);
     }
-    const std::uint64_t summary_start = out_.size();
+    finished_ = true;
+    const std::uint64_t summary_start = pos();
     struct Group {
         Op op;
         std::uint64_t start, length;
     };
     std::vector<Group> groups;
     auto group = [&](Op op, const auto& write) {
-        const std::uint64_t start = out_.size();
+        const std::uint64_t start = pos();
         write();
-        if (out_.size() > start) groups.push_back({op, start, out_.size() - start});
+        if (pos() > start) groups.push_back({op, start, pos() - start});
     };
     group(kSchema, [&] {
         for (const auto& r : schemas_) out_ += r;
@@ -231,7 +245,7 @@ std::string McapWriter::finish() {
             record(out_, kChunkIndex, c);
         }
     });
-    const std::uint64_t summary_offset_start = out_.size();
+    const std::uint64_t summary_offset_start = pos();
     for (const Group& g : groups) {
         std::string c;
         u8(c, g.op);
@@ -244,8 +258,14 @@ std::string McapWriter::finish() {
     u64(out_, 20);
     u64(out_, summary_start);
     u64(out_, summary_offset_start);
-    u32(out_, crc(std::string_view(out_).substr(summary_start)));
+    u32(out_, crc(std::string_view(out_).substr(summary_start - base_)));
     out_.append(kMagic, sizeof kMagic);
+    if (options_.sink) {
+        options_.sink(out_);
+        base_ += out_.size();
+        out_.clear();
+        return {};
+    }
     return std::move(out_);
 }
 

@@ -4,8 +4,12 @@
 // Chunks each followed by its Message Index records, Data End with the data section's CRC,
 // then a summary (Schemas, Channels, Statistics, Chunk Indexes) grouped by opcode, Summary
 // Offsets and the Footer with the summary's CRC. Readers use the summary to seek to a time.
-// One writer per file, any thread.
+// With a sink the bytes leave as they are made (a live recording, core/review/mcap_recording.hpp):
+// the header, schemas and channels on drain(), each chunk and its indexes once it is closed,
+// the summary on finish(); a file cut short then still holds every chunk closed before.
+// One writer per file, one thread at a time.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -26,6 +30,12 @@ public:
         std::string profile;                 // "" (no well-known profile: the JSON channels say theirs)
         std::string library = "SiteWalk";    // who wrote the file, for debugging
         std::size_t chunk_bytes = 1u << 20;  // a chunk is closed once its records pass this size
+        // A chunk is also closed once its messages span this much log time (0: by size only),
+        // so a live recording loses at most that much when the process dies.
+        std::uint64_t chunk_ns = 0;
+        // Where the bytes go as they are made; empty: kept until finish() returns them.
+        // It throws (McapError) when it cannot write.
+        std::function<void(std::string_view)> sink;
     };
     McapWriter();
     explicit McapWriter(Options options);
@@ -41,8 +51,15 @@ public:
     void addMessage(std::uint16_t channel_id, std::uint64_t log_time, std::string_view data, std::uint32_t sequence = 0,
                     std::optional<std::uint64_t> publish_time = std::nullopt);
 
-    // The file. The writer is spent afterwards.
+    // Closes the open chunk (if any) and hands everything made so far to the sink.
+    void closeChunk();
+    // Hands what is made so far (without closing the chunk) to the sink.
+    void drain();
+    // The file (with a sink: the rest went to it, and "" comes back). The writer is spent afterwards.
     std::string finish();
+    bool finished() const { return finished_; }
+    std::uint64_t bytesWritten() const { return base_ + out_.size(); }
+    std::uint64_t messageCount() const { return message_count_; }
 
     std::size_t chunkCount() const { return chunk_indexes_.size() + (chunk_messages_ > 0 ? 1 : 0); }
 
@@ -52,9 +69,12 @@ private:
         std::map<std::uint16_t, std::uint64_t> index_offsets;
     };
     void flushChunk();
+    std::uint64_t pos() const { return base_ + out_.size(); }
 
     Options options_;
-    std::string out_;                       // magic, header and the data section so far
+    std::string out_;                       // what is made and not yet drained
+    std::uint64_t base_ = 0;                // bytes drained to the sink before out_
+    std::uint32_t data_crc_ = 0;            // CRC of the drained bytes (all in the data section)
     std::vector<std::string> schemas_;      // each schema record, for the summary
     std::vector<std::string> channels_;     // each channel record, for the summary
     std::vector<std::uint16_t> channel_schema_;

@@ -13,8 +13,8 @@ target_include_directories(sitewalk_ai_pipeline_tests PRIVATE ${OpenCV_INCLUDE_D
 
 # sitewalk-cli analyze against the fake-ollama program (both as processes).
 sitewalk_add_gtest(sitewalk_ai_cli_tests
-  SOURCES cli_analyze_test.cpp cli_mission_test.cpp
-  LIBS sitewalk_core_store Qt6::Core opencv_core opencv_imgproc opencv_videoio
+  SOURCES cli_analyze_test.cpp cli_mission_test.cpp cli_record_test.cpp
+  LIBS sitewalk_core_store sitewalk_core_review Qt6::Core opencv_core opencv_imgproc opencv_videoio
   LABELS integration
   TIMEOUT 900)
 target_include_directories(sitewalk_ai_cli_tests PRIVATE ${OpenCV_INCLUDE_DIRS})

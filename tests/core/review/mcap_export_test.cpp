@@ -186,3 +186,31 @@ TEST(McapWriter, many_small_chunks_out_of_order_are_indexed_for_the_reader) {
     EXPECT_EQ(r.rc, 0) << r.out;
     EXPECT_THROW(w.addMessage(a, 0, "{}"), McapError);
 }
+
+TEST(McapWriter, a_sink_gets_the_same_file_chunk_by_chunk_as_it_is_written) {
+    auto fill = [](McapWriter& w) {
+        const auto s = w.addSchema("foxglove.Log", "jsonschema", "{}");
+        const auto c = w.addChannel(s, "/log", "json");
+        w.drain();
+        for (int i = 0; i < 50; ++i) w.addMessage(c, 1'000'000'000ull + i * 100'000'000ull, "{\"i\":" + std::to_string(i) + "}");
+    };
+    McapWriter::Options o;
+    o.chunk_ns = 1'000'000'000;  // a chunk per simulated second
+    McapWriter whole(o);
+    fill(whole);
+    const std::string expected = whole.finish();
+
+    std::string streamed;
+    std::vector<std::size_t> sizes;  // the file's size after each hand-over
+    o.sink = [&](std::string_view b) {
+        streamed.append(b);
+        sizes.push_back(streamed.size());
+    };
+    McapWriter w(o);
+    fill(w);
+    // 50 messages 0.1 s apart: four whole seconds are closed chunks already in the sink.
+    EXPECT_EQ(w.chunkCount(), 5u);
+    EXPECT_EQ(sizes.size(), 5u);  // the header and channels, then four chunks
+    EXPECT_EQ(w.finish(), "");
+    EXPECT_EQ(streamed, expected);
+}
