@@ -81,6 +81,82 @@
 <context>
     <name>sitewalk::gui::ExportMenu</name>
     <message>
+        <source>Exported the map to %1</source>
+        <translation>Mapa exportado a %1</translation>
+    </message>
+    <message>
+        <source>A map export is already running: wait for it to finish.</source>
+        <translation>Ya se está exportando un mapa: espere a que termine.</translation>
+    </message>
+    <message>
+        <source>The inspection cannot be read: %1</source>
+        <translation>No se puede leer la inspección: %1</translation>
+    </message>
+    <message>
+        <source>This inspection has no LiDAR map to export. Walk it with SLAM running, or export a report instead.</source>
+        <translation>Esta inspección no tiene mapa LiDAR que exportar. Recórrala con el SLAM en marcha, o exporte un informe.</translation>
+    </message>
+    <message>
+        <source>This inspection has no floor plan to export. Walk it with SLAM running, or export a report instead.</source>
+        <translation>Esta inspección no tiene plano de planta que exportar. Recórrala con el SLAM en marcha, o exporte un informe.</translation>
+    </message>
+    <message>
+        <source>LAS point clouds (*.las)</source>
+        <translation>Nubes de puntos LAS (*.las)</translation>
+    </message>
+    <message>
+        <source>PLY point clouds (*.ply)</source>
+        <translation>Nubes de puntos PLY (*.ply)</translation>
+    </message>
+    <message>
+        <source>PCD point clouds (*.pcd)</source>
+        <translation>Nubes de puntos PCD (*.pcd)</translation>
+    </message>
+    <message>
+        <source>ROS maps (*.yaml)</source>
+        <translation>Mapas de ROS (*.yaml)</translation>
+    </message>
+    <message>
+        <source>PNG images with a world file (*.png)</source>
+        <translation>Imágenes PNG con archivo de georreferencia (*.png)</translation>
+    </message>
+    <message>
+        <source>Export the map</source>
+        <translation>Exportar el mapa</translation>
+    </message>
+    <message>
+        <source>The map could not be exported: %1</source>
+        <translation>No se pudo exportar el mapa: %1</translation>
+    </message>
+    <message>
+        <source>Exporting the map to %1…</source>
+        <translation>Exportando el mapa a %1…</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>Espere</translation>
+    </message>
+    <message>
+        <source>Map as &amp;LAS point cloud…</source>
+        <translation>Mapa como nube de puntos &amp;LAS…</translation>
+    </message>
+    <message>
+        <source>Map as PL&amp;Y point cloud…</source>
+        <translation>Mapa como nube de puntos PL&amp;Y…</translation>
+    </message>
+    <message>
+        <source>Map as PC&amp;D point cloud…</source>
+        <translation>Mapa como nube de puntos PC&amp;D…</translation>
+    </message>
+    <message>
+        <source>Floor plan as &amp;ROS map…</source>
+        <translation>Plano de planta como mapa de &amp;ROS…</translation>
+    </message>
+    <message>
+        <source>Floor plan as PN&amp;G with world file…</source>
+        <translation>Plano de planta como PN&amp;G con georreferencia…</translation>
+    </message>
+    <message>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
@@ -2270,6 +2346,10 @@ Ollama: %8</translation>
 <context>
     <name>sitewalk::runtime::AiWorker</name>
     <message>
+        <source>The recording for Foxglove could not go on: %1</source>
+        <translation>La grabación para Foxglove no pudo continuar: %1</translation>
+    </message>
+    <message>
         <source>The SLAM map could not be recorded with the inspection: %1</source>
         <translation>El mapa SLAM no pudo registrarse con la inspección: %1</translation>
     </message>
@@ -2341,6 +2421,10 @@ Ollama: %8</translation>
 </context>
 <context>
     <name>sitewalk::runtime::LiveRuntime</name>
+    <message>
+        <source>The recording for Foxglove stopped: %1</source>
+        <translation>La grabación para Foxglove se detuvo: %1</translation>
+    </message>
     <message>
         <source>The SLAM map was not saved with the inspection: %1</source>
         <translation>El mapa SLAM no se guardó con la inspección: %1</translation>
@@ -2546,6 +2630,41 @@ Ollama: %8</translation>
     <message>
         <source>Other hazard</source>
         <translation>Otro peligro</translation>
+    </message>
+</context>
+<context>
+    <name>sitewalk::gui::FoxgloveRecordAction</name>
+    <message>
+        <source>Record for Foxglove</source>
+        <translation>Grabar para Foxglove</translation>
+    </message>
+    <message>
+        <source>MCAP recordings (*.mcap)</source>
+        <translation>Grabaciones MCAP (*.mcap)</translation>
+    </message>
+    <message>
+        <source>Recording for Foxglove could not start: %1</source>
+        <translation>La grabación para Foxglove no pudo empezar: %1</translation>
+    </message>
+    <message>
+        <source>Recording for Foxglove into %1: every LiDAR sweep, frame and verdict from now on. Uncheck File ▸ Record for Foxglove to finish the file.</source>
+        <translation>Grabando para Foxglove en %1: cada barrido LiDAR, fotograma y veredicto desde ahora. Desmarque Archivo ▸ Grabar para Foxglove para terminar el archivo.</translation>
+    </message>
+    <message>
+        <source>The recording for Foxglove could not be finished: %1</source>
+        <translation>La grabación para Foxglove no se pudo terminar: %1</translation>
+    </message>
+    <message>
+        <source>Recorded for Foxglove in %1: %2 LiDAR sweeps, %3 frames, %4 verdicts.</source>
+        <translation>Grabado para Foxglove en %1: %2 barridos LiDAR, %3 fotogramas, %4 veredictos.</translation>
+    </message>
+    <message>
+        <source>&amp;Record for Foxglove…</source>
+        <translation>&amp;Grabar para Foxglove…</translation>
+    </message>
+    <message>
+        <source>Record the live walk as an MCAP file for Foxglove while it runs.</source>
+        <translation>Grabar el recorrido en directo como archivo MCAP para Foxglove mientras se hace.</translation>
     </message>
 </context>
 </TS>

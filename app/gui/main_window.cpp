@@ -35,6 +35,7 @@
 #include "app/gui/trace_panel.hpp"
 #include "app/gui/verdict_timeline.hpp"
 #include "app/gui/review/export_menu.hpp"
+#include "app/gui/review/foxglove_record_action.hpp"
 #include "app/gui/review/review_panel.hpp"
 
 namespace sitewalk::gui {
@@ -96,6 +97,15 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
             [this](std::shared_ptr<const std::vector<Eigen::Vector3f>> pts) { map_->setMapPoints(*pts); });
     connect(live_->autonomy(), &runtime::AutonomyWorker::localizationChanged, this,
             [this](const QString& s) { indicators_->setLocalization(s); });
+    // File ▸ Record for Foxglove, under Export.
+    auto* record = new FoxgloveRecordAction(live_, this);
+    {
+        const QList<QAction*> items = file_menu_->actions();
+        const qsizetype at = items.indexOf(exports->menuAction()) + 1;
+        if (at > 0 && at < items.size()) file_menu_->insertAction(items[at], record);
+        else file_menu_->addAction(record);
+    }
+    connect(record, &FoxgloveRecordAction::message, this, &MainWindow::say);
 
     ollama_ = new OllamaProbe(this);
     connect(ollama_, &OllamaProbe::statusChanged, this, [this](OllamaProbe::Status s, const QStringList& models) {
