@@ -7,6 +7,7 @@
 
 #include "core/review/exporter.hpp"
 #include "core/review/floor_grid.hpp"
+#include "core/review/map_colours.hpp"
 #include "core/slam/las_writer.hpp"
 #include "core/slam/map_io.hpp"
 
@@ -135,7 +136,9 @@ std::vector<fs::path> exportMap(const fs::path& dir, MapFormat format, const fs:
             const auto points = mapPoints(*store, &created);
             slam::LasOptions o;
             o.created = created;
-            writeFileWhole(out, slam::lasBytes(points, o));
+            // Point format 7 when the camera frames colour the map, 6 otherwise. The saved map
+            // keeps no intensity (SLAM's map is positions only): it stays 0.
+            writeFileWhole(out, slam::lasBytes(points, o, {}, mapColours(*store, points)));
             return {out};
         }
         case MapFormat::RosMap: {

@@ -3,7 +3,11 @@
 // YAML keys as Nav2's map_server reads them, the PNG by OpenCV with its world file.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <pcl/io/pcd_io.h>
@@ -15,6 +19,7 @@
 #include "core/review/exporter.hpp"
 #include "core/review/floor_grid.hpp"
 #include "core/review/map_export.hpp"
+#include "core/review/record_json.hpp"
 #include "core/slam/las_writer.hpp"
 #include "core/slam/map_io.hpp"
 #include "review_fixture.hpp"
@@ -282,4 +287,62 @@ TEST(MapExport, an_inspection_without_maps_says_what_is_missing) {
     EXPECT_EQ(parseMapFormat("pdf"), std::nullopt);
     EXPECT_EQ(parseExportFormat("mcap"), ExportFormat::Mcap);
     EXPECT_STREQ(formatExtension(ExportFormat::Mcap), ".mcap");
+}
+
+// LAS colours from the camera (issue 26, part 2): a frame looking along +x whose image is red
+// on its left half and blue on its right, one looking back along -x that is all green. The
+// points in front take the half they project into, the point behind the green, a point off to
+// the side that neither camera sees none; then the file is point format 7.
+TEST(MapExport, las_points_take_their_colour_from_the_frames_that_see_them) {
+    TempDir dir{"las-rgb"};
+    CameraModel camera;
+    camera.width = 160;
+    camera.height = 120;
+    camera.hfov_deg = 100;
+    InspectionInfo info;
+    info.site = "colours";
+    info.started_at = Timestamp::fromSeconds(1.7e9);
+    info.settings_json = nlohmann::json{{"camera", nlohmann::json::parse(toJson(camera).dump())}}.dump();
+    auto store = InspectionStore::create(dir.path(), info);
+    auto jpeg = [](const cv::Mat& img) {
+        std::vector<std::uint8_t> out;
+        cv::imencode(".jpg", img, out, {cv::IMWRITE_JPEG_QUALITY, 95});
+        return out;
+    };
+    cv::Mat front(120, 160, CV_8UC3, cv::Scalar(255, 0, 0));  // BGR: blue
+    front(cv::Rect(0, 0, 80, 120)).setTo(cv::Scalar(0, 0, 255));  // the left half red
+    const cv::Mat back(120, 160, CV_8UC3, cv::Scalar(0, 255, 0));
+    for (int i = 0; i < 2; ++i) {
+        FrameRecord f;
+        f.index = i;
+        f.stamp = Timestamp::fromSeconds(1.7e9 + i);
+        f.width = 160;
+        f.height = 120;
+        Pose3 p = Pose3::Identity();
+        if (i == 1) p.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        f.pose = p;
+        store->addFrame(f, jpeg(i == 0 ? front : back));
+    }
+    // Left of the camera is +y (core/types/camera_model.hpp).
+    const std::vector<Eigen::Vector3f> points = {{3, 0.5f, 0}, {3, -0.5f, 0.2f}, {-3, 0.3f, 0}, {0, 5, 0}};
+    std::string error;
+    fs::create_directories(dir.path() / "maps");
+    ASSERT_TRUE(slam::writePcd(dir.path() / "maps" / "map.pcd", points, &error)) << error;
+    store->addMapFile({0, MapFileKind::PointsPcd, "maps/map.pcd", Timestamp::fromSeconds(1.7e9 + 5)});
+    store.reset();
+
+    const fs::path out = dir / "colour.las";
+    exportMap(dir.path(), MapFormat::Las, out);
+    const std::string las = readFile(out);
+    EXPECT_EQ(static_cast<int>(las[104]), 7);  // with colours
+    const auto record = at<std::uint16_t>(las, 105);
+    ASSERT_EQ(record, 36);
+    const auto data = at<std::uint32_t>(las, 96);
+    ASSERT_EQ(at<std::uint64_t>(las, 247), points.size());
+    const std::array<std::array<int, 3>, 4> want = {{{255, 0, 0}, {0, 0, 255}, {0, 255, 0}, {0, 0, 0}}};
+    for (std::size_t i = 0; i < points.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            const int got = at<std::uint16_t>(las, data + i * record + 30 + 2 * static_cast<std::size_t>(c)) / 257;
+            EXPECT_NEAR(got, want[i][static_cast<std::size_t>(c)], 12) << "point " << i << " channel " << c;
+        }
 }
