@@ -1,4 +1,5 @@
-// sitewalk-bench export [--frames N] [--json]: how long the exports of a synthetic
+// sitewalk-bench export [--frames N] [--json]: how long the exports (PDF, HTML, Markdown, CSV,
+// JSON and the MCAP recording, as <format>_ms and <format>_bytes) of a synthetic
 // inspection take (N frames of 640x480 JPEG, one finding per 8 frames), their sizes,
 // and whether JSON export -> import -> export gives the same bytes.
 #include <unistd.h>
@@ -100,7 +101,7 @@ int benchExport(const QStringList& args) {
         std::string json;
         for (auto fmt : {core::review::ExportFormat::Pdf, core::review::ExportFormat::Html,
                          core::review::ExportFormat::Markdown, core::review::ExportFormat::Csv,
-                         core::review::ExportFormat::Json}) {
+                         core::review::ExportFormat::Json, core::review::ExportFormat::Mcap}) {
             t0 = std::chrono::steady_clock::now();
             const std::string bytes = core::review::renderExport(snap, fmt);
             out[std::string(core::review::formatName(fmt)) + "_ms"] = msSince(t0);

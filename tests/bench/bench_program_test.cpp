@@ -114,3 +114,17 @@ TEST(BenchProgram, plan_prints_both_grids_and_both_algorithms_as_json) {
     EXPECT_EQ(j.at("results")[0].at("grid"), "1000x1000");
     EXPECT_TRUE(j.at("results")[0].at("goal_met").is_boolean());
 }
+
+TEST(BenchProgram, export_times_every_format_with_the_mcap_recording) {
+    const BenchRun r = bench("", "export --json --frames 8", false);
+    ASSERT_EQ(r.rc, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("bench"), "export");
+    for (const char* f : {"pdf", "html", "md", "csv", "json", "mcap"}) {
+        EXPECT_GE(j.at(std::string(f) + "_ms").get<double>(), 0.0) << f;
+        EXPECT_GT(j.at(std::string(f) + "_bytes").get<std::uint64_t>(), 0u) << f;
+    }
+    // Eight 640 x 480 JPEGs at least, base64 in the recording.
+    EXPECT_GT(j.at("mcap_bytes").get<std::uint64_t>(), 8u * 4000u);
+    EXPECT_TRUE(j.at("round_trip_identical").get<bool>());
+}
