@@ -19,6 +19,18 @@
 <context>
     <name>sitewalk::cli</name>
     <message>
+        <source>With --record: keep at most this many points of each LiDAR sweep (evenly thinned; default 4096).</source>
+        <translation>Con --record: conservar como mucho tantos puntos de cada barrido LiDAR (reducidos de forma uniforme; 4096 por omisión).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: --record-points needs --record FILE.mcap.</source>
+        <translation>sitewalk-cli mission: --record-points necesita --record ARCHIVO.mcap.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: --record-points takes a whole number of points from 1 to 1000000.</source>
+        <translation>sitewalk-cli mission: --record-points admite un número entero de puntos de 1 a 1000000.</translation>
+    </message>
+    <message>
         <source>Also record the walk for Foxglove as it runs: every LiDAR sweep, camera frame, transform and verdict into this MCAP file.</source>
         <translation>Grabar también el recorrido para Foxglove mientras se hace: cada barrido LiDAR, fotograma, transformación y veredicto en este archivo MCAP.</translation>
     </message>

@@ -40,6 +40,8 @@ int runMission(const QStringList& args) {
     p.addOption({"json", tr("Print the summary as JSON.")});
     p.addOption({"record", tr("Also record the walk for Foxglove as it runs: every LiDAR sweep, camera frame, "
                               "transform and verdict into this MCAP file."), "file.mcap"});
+    p.addOption({"record-points", tr("With --record: keep at most this many points of each LiDAR sweep (evenly thinned; "
+                                     "default 4096)."), "n", "4096"});
     p.addOption({"lidar", tr("LiDAR to simulate: l1 (the Go2's built-in Unitree L1) or 32beam; default: the scene's."),
                  "l1|32beam"});
     p.addOption({"nav", tr("Walk the route with the navigation stack (planner, controller, recovery) instead of the simple follower.")});
@@ -170,6 +172,12 @@ int runMission(const QStringList& args) {
         options.max_seconds = max_s;
         options.snapshots = snapshots;
         if (p.isSet("record")) options.record = p.value("record").toStdString();
+        if (p.isSet("record-points") && !p.isSet("record"))
+            return refuse(tr("sitewalk-cli mission: --record-points needs --record FILE.mcap."));
+        const std::optional<double> record_points = numberWithin(p.value("record-points"), 1, 1e6);
+        if (!record_points || *record_points != std::floor(*record_points))
+            return refuse(tr("sitewalk-cli mission: --record-points takes a whole number of points from 1 to 1000000."));
+        options.record_options.max_sweep_points = static_cast<std::size_t>(*record_points);
         const bool slam = p.isSet("slam") || p.isSet("slam-map");
         if (p.isSet("nav"))
             options.navigation = runtime::HeadlessNavigation{
