@@ -7,6 +7,7 @@
 
 #include "core/review/exporter.hpp"
 #include "core/review/floor_grid.hpp"
+#include "core/review/map_colours.hpp"
 #include "core/slam/las_writer.hpp"
 #include "core/slam/map_io.hpp"
 
@@ -108,6 +109,15 @@ const char* mapFormatName(MapFormat f) {
     return "";
 }
 
+bool isPointFormat(MapFormat f) { return f == MapFormat::Pcd || f == MapFormat::Ply || f == MapFormat::Las; }
+
+bool hasMapFor(const fs::path& dir, MapFormat format) {
+    auto store = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
+    const fs::path file = store->latestMapFile(isPointFormat(format) ? MapFileKind::PointsPcd : MapFileKind::GridPgm);
+    std::error_code ec;
+    return !file.empty() && fs::is_regular_file(file, ec);
+}
+
 std::vector<fs::path> exportMap(const fs::path& dir, MapFormat format, const fs::path& out) {
     auto store = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
     Timestamp created;
@@ -126,7 +136,9 @@ std::vector<fs::path> exportMap(const fs::path& dir, MapFormat format, const fs:
             const auto points = mapPoints(*store, &created);
             slam::LasOptions o;
             o.created = created;
-            writeFileWhole(out, slam::lasBytes(points, o));
+            // Point format 7 when the camera frames colour the map, 6 otherwise. The saved map
+            // keeps no intensity (SLAM's map is positions only): it stays 0.
+            writeFileWhole(out, slam::lasBytes(points, o, {}, mapColours(*store, points)));
             return {out};
         }
         case MapFormat::RosMap: {
