@@ -2512,6 +2512,26 @@ Ollama: %8</source>
         <comment>north arrow</comment>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Legend</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Path walked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waiting for the map: it is drawn here as the robot walks.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>HazardIcon</name>
@@ -2541,6 +2561,33 @@ Ollama: %8</source>
     </message>
     <message>
         <source>Other hazard</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>HazardState</name>
+    <message>
+        <source>New</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seen again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not seen where it was</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not covered this visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resolved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>False alarm</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

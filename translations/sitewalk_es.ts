@@ -2516,6 +2516,26 @@ Ollama: %8</translation>
         <comment>north arrow</comment>
         <translation>N</translation>
     </message>
+    <message>
+        <source>Legend</source>
+        <translation>Leyenda</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Planned path</source>
+        <translation>Ruta planificada</translation>
+    </message>
+    <message>
+        <source>Path walked</source>
+        <translation>Recorrido hecho</translation>
+    </message>
+    <message>
+        <source>Waiting for the map: it is drawn here as the robot walks.</source>
+        <translation>Esperando el mapa: se dibuja aquí a medida que el robot camina.</translation>
+    </message>
 </context>
 <context>
     <name>HazardIcon</name>
@@ -2546,6 +2566,33 @@ Ollama: %8</translation>
     <message>
         <source>Other hazard</source>
         <translation>Otro peligro</translation>
+    </message>
+</context>
+<context>
+    <name>HazardState</name>
+    <message>
+        <source>New</source>
+        <translation>Nuevo</translation>
+    </message>
+    <message>
+        <source>Seen again</source>
+        <translation>Visto de nuevo</translation>
+    </message>
+    <message>
+        <source>Not seen where it was</source>
+        <translation>No visto donde estaba</translation>
+    </message>
+    <message>
+        <source>Not covered this visit</source>
+        <translation>No cubierto en esta visita</translation>
+    </message>
+    <message>
+        <source>Resolved</source>
+        <translation>Resuelto</translation>
+    </message>
+    <message>
+        <source>False alarm</source>
+        <translation>Falsa alarma</translation>
     </message>
 </context>
 </TS>

@@ -10,6 +10,7 @@ add_library(sitewalk_gui STATIC
   camera_recorder.cpp camera_recorder.hpp
   findings_panel.cpp findings_panel.hpp
   hazard_box_painter.cpp hazard_box_painter.hpp hazard_icon.cpp hazard_icon.hpp
+  hazard_state.cpp hazard_state.hpp
   inspection_reader.cpp inspection_reader.hpp
   job_progress.cpp job_progress.hpp
   language.cpp language.hpp

@@ -6,6 +6,7 @@
 #include <exception>
 #include <unordered_map>
 
+#include "app/common/user_paths.hpp"
 #include "app/gui/background.hpp"
 #include "core/review/report_exporters.hpp"
 
@@ -107,6 +108,13 @@ void InspectionReader::open(const std::filesystem::path& dir, std::function<void
                     for (const auto& v : views) snap.plan_finding_ids.push_back(v.finding->id);
                 } catch (const std::exception&) {
                     snap.floor_plan.reset();
+                }
+                // The site's register, when this is a visit in the site's frame; a site store
+                // that cannot be read leaves the hazards coloured as in a lone inspection.
+                try {
+                    snap.site_register = readSiteRegister(**store, app::defaultSitesDir().toStdString());
+                } catch (const std::exception&) {
+                    snap.site_register.reset();
                 }
                 return snap;
             } catch (const std::exception& e) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/gui/hazard_state.hpp"
 #include "app/gui/saved_map.hpp"
 #include "app/gui/verdict.hpp"
 #include "core/review/floor_plan.hpp"
@@ -32,6 +33,9 @@ struct InspectionSnapshot {
     // open() only; `plan_finding_ids[n - 1]` is the finding of marker n.
     std::optional<core::review::FloorPlan> floor_plan;
     std::vector<core::Id> plan_finding_ids;
+    // The site register as this visit left it (open() only; nullopt: no site visit in the
+    // site's frame). Read from the user's site store.
+    std::optional<SiteRegisterView> site_register;
     QString error;                               // non-empty when it failed
 };
 

@@ -93,7 +93,10 @@ MainWindow::MainWindow(MainWindowServices services, QWidget* parent)
     // The live inspection's workers (SLAM, navigation, analysis, the robot link) on their threads.
     live_ = new runtime::LiveRuntime(this);
     connect(live_->autonomy(), &runtime::AutonomyWorker::mapUpdated, this,
-            [this](std::shared_ptr<const std::vector<Eigen::Vector3f>> pts) { map_->setMapPoints(*pts); });
+            [this](std::shared_ptr<const std::vector<Eigen::Vector3f>> pts) { map_->setMapPoints(std::move(pts)); });
+    // The live floor plan: SLAM's costmap (made into an image off this thread) and the path planned.
+    connect(live_->autonomy(), &runtime::AutonomyWorker::costmapUpdated, floor_plan_, &FloorPlanView::setLiveCostmap);
+    connect(live_->mission(), &runtime::MissionWorker::pathChanged, floor_plan_, &FloorPlanView::setLivePlannedPath);
     connect(live_->autonomy(), &runtime::AutonomyWorker::localizationChanged, this,
             [this](const QString& s) { indicators_->setLocalization(s); });
 

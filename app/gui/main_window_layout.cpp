@@ -2,8 +2,9 @@
 // toolbar or View menu and remembered between runs.
 //   Drive:  the 3D map large on the left (trace and report tabs behind it); the camera on the
 //           right over the floor plan, mission and robot (tabs); the timeline along the bottom.
-//   Review: the report on the left, the trace beside it, the camera over the floor plan (the
-//           3D map, mission and robot behind it) on the right; the timeline along the bottom.
+//   Review: the report on the left, the trace beside it (mission and robot behind it), the
+//           camera over the floor plan (the 3D map behind it) on the right; the timeline
+//           along the bottom.
 // GUI thread only.
 #include <QAction>
 #include <QDockWidget>
@@ -73,10 +74,15 @@ void MainWindow::arrangeDocks(Layout layout) {
         splitDockWidget(trace_dock_, camera_dock_, Qt::Horizontal);
         floor_plan_dock_->show();
         splitDockWidget(camera_dock_, floor_plan_dock_, Qt::Vertical);
-        for (auto* d : {map_dock_, mission_dock_, robot_dock_}) {
+        // Two tabs under the camera, so their titles fit a 1366 px screen in full; mission
+        // and robot behind the trace.
+        map_dock_->show();
+        tabifyDockWidget(floor_plan_dock_, map_dock_);
+        for (auto* d : {mission_dock_, robot_dock_}) {
             d->show();
-            tabifyDockWidget(floor_plan_dock_, d);
+            tabifyDockWidget(trace_dock_, d);
         }
+        trace_dock_->raise();
         floor_plan_dock_->raise();
     }
     place(timeline_dock_, Qt::BottomDockWidgetArea);

@@ -46,6 +46,7 @@ void MainWindow::wirePanels() {
     connect(back_to_live_, &QAction::triggered, camera_, &CameraPanel::showLive);
     connect(camera_, &CameraPanel::liveShown, this, [this] {
         floor_plan_->setSelection(0, std::nullopt);
+        if (robot()) floor_plan_->showLive();  // the live mission's plan, when there is one
         map_->setSelectedFrame(std::nullopt);
         std::vector<FindingMarker> markers = map_->scene().findings;
         for (auto& m : markers) m.selected = false;
@@ -197,7 +198,8 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
     map_->setMapPoints(snapshot_.map.points ? snapshot_.map.points
                                             : std::make_shared<const std::vector<Eigen::Vector3f>>());
     map_->setVoxels(snapshot_.map.voxels);
-    map_->setFindingMarkers(findingMarkers(snapshot_.findings, snapshot_.frames));
+    map_->setFindingMarkers(findingMarkers(snapshot_.findings, snapshot_.frames,
+                                           snapshot_.site_register ? &*snapshot_.site_register : nullptr));
     map_->setSelectedFrame(std::nullopt);
     if (!path.empty()) {
         const auto& last = snapshot_.frames.back();
@@ -205,6 +207,9 @@ void MainWindow::onSnapshot(InspectionSnapshot s) {
     }
     map_->resetView();
     floor_plan_->setPlan(snapshot_.floor_plan);
+    if (snapshot_.site_register)  // the hazards coloured by the site register's states
+        floor_plan_->setRegister(snapshot_.site_register,
+                                 registerMarkerNumbers(*snapshot_.site_register, snapshot_.plan_finding_ids));
     followWebhook(snapshot_.dir);
     if (!review_->setInspection(QString::fromStdString(snapshot_.dir.string())))
         say(tr("The report can be read but not edited: %1").arg(review_->lastError()));
@@ -319,6 +324,7 @@ void MainWindow::startRobot(const StartChoice& choice) {
     stopRobot();
     last_link_ = choice;
     map_placed_ = false;
+    floor_plan_->startLive();  // the map as SLAM grows it, the robot on it
     if (!services_.make_link) {
         say(tr("No robot link is built into this program."));
         return;
@@ -400,6 +406,7 @@ void MainWindow::onRobotState(const robot::RobotState& state) {
     const core::Pose2 p = core::toPose2(mission_control_->toMap(state.odom_pose));  // in the SLAM map
     map_->setRobotPose(p);
     map_->appendTrajectory({p.x, p.y, 0});
+    floor_plan_->setLiveRobot(p);
 }
 
 void MainWindow::sendTeleop() {

@@ -7,22 +7,64 @@
 
 namespace sitewalk::gui {
 
-Rgb heightColour(float z, float z_min, float z_max) {
-    const float span = std::max(1e-3f, z_max - z_min);
-    const float t = std::clamp((z - z_min) / span, 0.0f, 1.0f);
-    // Four stops: blue, cyan-green, yellow, red.
-    static constexpr std::array<std::array<float, 3>, 4> kStops{
-        {{40, 90, 220}, {40, 200, 120}, {240, 220, 40}, {220, 50, 40}}};
-    const float s = t * 3.0f;
-    const int i = std::min(2, static_cast<int>(s));
-    const float f = s - static_cast<float>(i);
-    auto mix = [&](int c) {
-        return static_cast<unsigned char>(kStops[i][c] + (kStops[i + 1][c] - kStops[i][c]) * f);
-    };
-    return {mix(0), mix(1), mix(2)};
+namespace {
+
+// The height ramp: a cividis-like ramp worked out here in CIELAB, navy blue to a pale
+// yellow with lightness rising evenly (L* 18 to 94) and chroma kept moderate, so equal
+// steps of height look like equal steps, the order reads without a legend, and it survives
+// red-green colour blindness (no red-green axis: a* stays near 0, the hue runs along b*).
+Rgb labToRgb(double l, double a, double b) {
+    // CIELAB (D65) -> XYZ -> linear sRGB -> sRGB, clamped into the gamut.
+    const double fy = (l + 16) / 116, fx = fy + a / 500, fz = fy - b / 200;
+    auto inv = [](double f) { return f * f * f > 0.008856 ? f * f * f : (f - 16.0 / 116) / 7.787; };
+    const double x = 0.95047 * inv(fx), y = 1.0 * inv(fy), z = 1.08883 * inv(fz);
+    const double lin[3] = {3.2406 * x - 1.5372 * y - 0.4986 * z, -0.9689 * x + 1.8758 * y + 0.0415 * z,
+                           0.0557 * x - 0.2040 * y + 1.0570 * z};
+    unsigned char out[3];
+    for (int i = 0; i < 3; ++i) {
+        const double c = std::clamp(lin[i], 0.0, 1.0);
+        const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+        out[i] = static_cast<unsigned char>(std::lround(std::clamp(s, 0.0, 1.0) * 255));
+    }
+    return {out[0], out[1], out[2]};
 }
 
-DisplayCloud displayCloud(const std::vector<Eigen::Vector3f>& cloud, float voxel, float floor_band) {
+const std::array<Rgb, 256>& heightRamp() {
+    static const std::array<Rgb, 256> ramp = [] {
+        std::array<Rgb, 256> r{};
+        for (int i = 0; i < 256; ++i) {
+            const double t = i / 255.0;
+            // b* from blue (-45) to yellow (+75), staying blue a little longer than linear so
+            // both themes' parts of the ramp start bluish; a* a touch warm, near zero throughout.
+            r[static_cast<std::size_t>(i)] = labToRgb(18 + 76 * t, 4 - 2 * t, -45 + 120 * std::pow(t, 1.4));
+        }
+        return r;
+    }();
+    return ramp;
+}
+
+}  // namespace
+
+namespace {
+constexpr float kDaylightRampTop = 0.55f, kDarkRampBottom = 0.35f;
+}  // namespace
+
+Rgb heightRampColour(float t) {
+    const float c = std::clamp(t, 0.0f, 1.0f);
+    return heightRamp()[static_cast<std::size_t>(std::lround(c * 255.0f))];
+}
+
+Rgb heightColour(float z, float z_min, float z_max, bool daylight) {
+    const float span = std::max(1e-3f, z_max - z_min);
+    const float t = std::clamp((z - z_min) / span, 0.0f, 1.0f);
+    // Only the part of the ramp that stands out from the background (a contrast of at least
+    // 2.5:1, tests/app/gui/console_layout_test.cpp): navy to olive grey on the daylight
+    // theme's pale grey, slate blue to pale yellow on the dark one.
+    return daylight ? heightRampColour(kDaylightRampTop * t)
+                    : heightRampColour(kDarkRampBottom + (1.0f - kDarkRampBottom) * t);
+}
+
+DisplayCloud displayCloud(const std::vector<Eigen::Vector3f>& cloud, float voxel, float floor_band, bool daylight) {
     DisplayCloud out;
     if (cloud.empty()) return out;
     // The floor level: a low percentile, so a few points under the floor (noise, a pit) don't set it.
@@ -53,7 +95,7 @@ DisplayCloud displayCloud(const std::vector<Eigen::Vector3f>& cloud, float voxel
             out.colours.push_back(kFloorColour);
             ++out.floor_points;
         } else {
-            out.colours.push_back(heightColour(p.z(), out.floor_z + floor_band, top));
+            out.colours.push_back(heightColour(p.z(), out.floor_z + floor_band, top, daylight));
         }
     }
     return out;
@@ -71,18 +113,29 @@ Rgb severityColour(int severity) {
 }
 
 std::vector<FindingMarker> findingMarkers(const std::vector<core::FindingRecord>& findings,
-                                          const std::vector<core::FrameRecord>& frames) {
+                                          const std::vector<core::FrameRecord>& frames,
+                                          const SiteRegisterView* site_register) {
     std::unordered_map<core::Id, Eigen::Vector3d> where;
     for (const auto& f : frames)
         if (f.pose) where[f.id] = f.pose->translation();
     std::vector<FindingMarker> markers;
     for (const auto& f : findings) {
+        std::optional<HazardState> state;
+        if (site_register)
+            if (const auto* m = site_register->forFinding(f.id)) state = m->state;
         if (f.place && f.place->kind != core::PlacementKind::Bearing) {
-            markers.push_back({f.place->position, f.severity, false, f.id});
+            markers.push_back({f.place->position, f.severity, false, f.id, state});
             continue;
         }
         for (core::Id id : f.frame_ids)
-            if (auto it = where.find(id); it != where.end()) markers.push_back({it->second, f.severity, false, f.id});
+            if (auto it = where.find(id); it != where.end())
+                markers.push_back({it->second, f.severity, false, f.id, state});
+    }
+    if (site_register) {
+        std::unordered_map<core::Id, bool> shown;
+        for (const auto& f : findings) shown[f.id] = true;
+        for (const auto& m : site_register->marks)
+            if (m.finding_id == 0 || !shown.count(m.finding_id)) markers.push_back({m.position, 0, false, 0, m.state});
     }
     return markers;
 }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/gui/hazard_state.hpp"
 #include "app/gui/voxel_layer.hpp"
 #include "core/store/records.hpp"
 #include "core/types/pose.hpp"
@@ -17,14 +18,19 @@ struct FindingMarker {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     int severity = 0;  // 1..5
     bool selected = false;
-    core::Id finding_id = 0;
+    core::Id finding_id = 0;  // 0: a register entry this visit's findings did not see
+    // The site register's state (coloured by it instead of the severity, hazard_state.hpp);
+    // a hazard not there now is drawn as a ring on the floor instead of a pin.
+    std::optional<HazardState> state = std::nullopt;
 };
 
 // The map's markers for these findings: one at the hazard when the finding has a place on the
 // map (or the floor), else one at each of its frames' poses (where the robot stood: a finding
-// from before places, or one whose frames could not be placed).
+// from before places, or one whose frames could not be placed). With the site's register: each
+// finding's register state, and a marker for each entry no finding of this visit saw.
 std::vector<FindingMarker> findingMarkers(const std::vector<core::FindingRecord>& findings,
-                                          const std::vector<core::FrameRecord>& frames);
+                                          const std::vector<core::FrameRecord>& frames,
+                                          const SiteRegisterView* site_register = nullptr);
 
 struct MapScene {
     // Map points (map frame), shared between snapshots: replace the pointer and bump the
@@ -52,11 +58,16 @@ struct MapScene {
 
 using MapSceneSnapshot = std::shared_ptr<const MapScene>;
 
-// Height → colour ramp (blue low, green, yellow, red high), in 0..255 RGB.
+// Height → colour: a calm perceptual ramp (map_scene.cpp: navy low, grey, pale yellow high,
+// lightness rising evenly; not a rainbow), in 0..255 RGB. `daylight`: the part of the ramp
+// that stands out on the daylight theme's light background (dark to mid), else the part for
+// the dark one (mid to light).
 struct Rgb {
     unsigned char r, g, b;
 };
-Rgb heightColour(float z, float z_min, float z_max);
+Rgb heightColour(float z, float z_min, float z_max, bool daylight = false);
+// The whole ramp, t in 0..1.
+Rgb heightRampColour(float t);
 // Severity 1..5 → colour (yellow to dark red); 0 → grey.
 Rgb severityColour(int severity);
 
@@ -64,7 +75,7 @@ Rgb severityColour(int severity);
 // LiDAR map is far denser than a screen shows, and a carpet of floor points hides the
 // walls), the floor (within `floor_band` of the floor level, the 5th percentile of the
 // heights) in a faded grey, everything above it coloured by its height over the floor
-// (blue at the floor, red at 2.5 m and above). Pure; runs on the render thread.
+// (heightColour: dark at the floor, light at 2.5 m and above). Pure; runs on the render thread.
 struct DisplayCloud {
     std::vector<Eigen::Vector3f> points;
     std::vector<Rgb> colours;
@@ -72,6 +83,7 @@ struct DisplayCloud {
     std::size_t floor_points = 0;  // of `points`
 };
 inline constexpr Rgb kFloorColour{128, 132, 138};
-DisplayCloud displayCloud(const std::vector<Eigen::Vector3f>& cloud, float voxel = 0.08f, float floor_band = 0.12f);
+DisplayCloud displayCloud(const std::vector<Eigen::Vector3f>& cloud, float voxel = 0.08f, float floor_band = 0.12f,
+                          bool daylight = false);
 
 }  // namespace sitewalk::gui

@@ -5,6 +5,7 @@
 #include <vtkCellArray.h>
 #include <vtkConeSource.h>
 #include <vtkCubeSource.h>
+#include <vtkDiskSource.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkGlyph3DMapper.h>
@@ -78,6 +79,11 @@ struct VtkSceneRenderer::Impl {
     vtkNew<vtkGlyph3D> waypoint_glyphs, finding_glyphs;
     vtkNew<vtkPolyDataMapper> waypoint_mapper, finding_mapper;
     vtkNew<vtkActor> waypoint_actor, finding_actor;
+    // Register hazards not there on this visit: a ring on the floor instead of a pin.
+    vtkNew<vtkPolyData> ring_seeds;
+    vtkNew<vtkGlyph3D> ring_glyphs;
+    vtkNew<vtkPolyDataMapper> ring_mapper;
+    vtkNew<vtkActor> ring_actor;
     vtkNew<vtkCubeSource> robot_box;
     vtkNew<vtkConeSource> heading_cone, goal_cone, frame_cone;
     // OctoMap voxels: one unit cube per voxel, scaled by its size (instanced by the mapper).
@@ -88,14 +94,15 @@ struct VtkSceneRenderer::Impl {
     std::shared_ptr<const VoxelSet> live_voxels, shown_voxels;
     std::uint64_t live_voxels_version = ~0ull;
     std::uint64_t points_version = ~0ull;
+    bool points_daylight = false, voxels_daylight = false;  // the theme the colours were made for
     Eigen::Vector3d bounds_min{-10, -10, 0}, bounds_max{10, 10, 0};
 
     void setup();
-    void updatePoints(const MapScene& s);
+    void updatePoints(const MapScene& s, bool daylight);
     void updateGrid();
     void updateGlyphs(const MapScene& s);
     void updateRobot(const MapScene& s);
-    void updateVoxels(const MapScene& s);
+    void updateVoxels(const MapScene& s, bool daylight);
     void applyCamera(const OrbitCamera& c);
 };
 
@@ -165,6 +172,19 @@ void VtkSceneRenderer::Impl::setup() {
     finding_mapper->SetColorModeToDirectScalars();
     finding_actor->SetMapper(finding_mapper);
 
+    vtkNew<vtkDiskSource> ring;
+    ring->SetInnerRadius(0.32);
+    ring->SetOuterRadius(0.5);
+    ring->SetCircumferentialResolution(32);
+    ring_glyphs->SetSourceConnection(ring->GetOutputPort());
+    ring_glyphs->SetInputData(ring_seeds);
+    ring_glyphs->ScalingOff();
+    ring_glyphs->SetColorModeToColorByScalar();
+    ring_mapper->SetInputConnection(ring_glyphs->GetOutputPort());
+    ring_mapper->SetColorModeToDirectScalars();
+    ring_actor->SetMapper(ring_mapper);
+    ring_actor->SetVisibility(0);
+
     voxel_mapper->SetInputData(voxel_seeds);
     voxel_mapper->SetSourceConnection(voxel_cube->GetOutputPort());
     voxel_mapper->SetScaleArray("sizes");
@@ -177,17 +197,18 @@ void VtkSceneRenderer::Impl::setup() {
 
     for (vtkActor* a : {voxel_actor.Get(), grid.actor.Get(), points.actor.Get(), trajectory.actor.Get(),
                         path.actor.Get(), robot.actor.Get(), heading.actor.Get(),
-                        goal.actor.Get(), frame.actor.Get(), waypoint_actor.Get(), finding_actor.Get()})
+                        goal.actor.Get(), frame.actor.Get(), waypoint_actor.Get(), finding_actor.Get(), ring_actor.Get()})
         renderer->AddActor(a);
     updateGrid();
 }
 
-void VtkSceneRenderer::Impl::updatePoints(const MapScene& s) {
-    if (s.points_version == points_version) return;
+void VtkSceneRenderer::Impl::updatePoints(const MapScene& s, bool daylight) {
+    if (s.points_version == points_version && daylight == points_daylight) return;
     points_version = s.points_version;
+    points_daylight = daylight;
     static const std::vector<Eigen::Vector3f> kNone;
     // Thinned, the floor faded and obstacles by height (map_scene.hpp), here on the render thread.
-    const DisplayCloud shown = displayCloud(s.points ? *s.points : kNone);
+    const DisplayCloud shown = displayCloud(s.points ? *s.points : kNone, 0.08f, 0.12f, daylight);
     const auto& cloud = shown.points;
     vtkNew<vtkPoints> pts;
     vtkNew<vtkCellArray> verts;
@@ -259,20 +280,37 @@ void VtkSceneRenderer::Impl::updateGlyphs(const MapScene& s) {
         waypoint_actor->SetVisibility(!s.waypoints.empty());
     }
     {
-        vtkNew<vtkPoints> pts;
-        auto colours = makeColours(static_cast<vtkIdType>(s.findings.size()));
-        for (std::size_t i = 0; i < s.findings.size(); ++i) {
-            const auto& f = s.findings[i];
-            pts->InsertNextPoint(f.position.x(), f.position.y(), f.position.z() + 1.2);
-            const Rgb col = f.selected ? Rgb{255, 255, 255} : severityColour(f.severity);
+        // Pins for hazards there now (coloured by the register state when the inspection is a
+        // site visit, else by severity); rings on the floor for those only remembered.
+        vtkNew<vtkPoints> pins, rings;
+        auto pin_colours = makeColours(0), ring_colours = makeColours(0);
+        for (const auto& f : s.findings) {
+            Rgb col = severityColour(f.severity);
+            if (f.state) {
+                const QColor c = hazardStateColour(*f.state);
+                col = {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+                       static_cast<unsigned char>(c.blue())};
+            }
+            if (f.selected) col = Rgb{255, 255, 255};
             const unsigned char rgb[3] = {col.r, col.g, col.b};
-            colours->SetTypedTuple(static_cast<vtkIdType>(i), rgb);
+            if (f.state && !hazardStatePresent(*f.state)) {
+                rings->InsertNextPoint(f.position.x(), f.position.y(), 0.04);
+                ring_colours->InsertNextTypedTuple(rgb);
+            } else {
+                pins->InsertNextPoint(f.position.x(), f.position.y(), f.position.z() + 1.2);
+                pin_colours->InsertNextTypedTuple(rgb);
+            }
         }
         finding_seeds->Initialize();
-        finding_seeds->SetPoints(pts);
-        finding_seeds->GetPointData()->SetScalars(colours);
+        finding_seeds->SetPoints(pins);
+        finding_seeds->GetPointData()->SetScalars(pin_colours);
         finding_seeds->Modified();
-        finding_actor->SetVisibility(!s.findings.empty());
+        finding_actor->SetVisibility(pins->GetNumberOfPoints() > 0);
+        ring_seeds->Initialize();
+        ring_seeds->SetPoints(rings);
+        ring_seeds->GetPointData()->SetScalars(ring_colours);
+        ring_seeds->Modified();
+        ring_actor->SetVisibility(rings->GetNumberOfPoints() > 0);
     }
 }
 
@@ -303,7 +341,7 @@ void VtkSceneRenderer::Impl::updateRobot(const MapScene& s) {
     }
 }
 
-void VtkSceneRenderer::Impl::updateVoxels(const MapScene& s) {
+void VtkSceneRenderer::Impl::updateVoxels(const MapScene& s, bool daylight) {
     voxel_actor->SetVisibility(s.show_voxels ? 1 : 0);
     if (!s.show_voxels) return;
     std::shared_ptr<const VoxelSet> set = s.voxels;
@@ -316,8 +354,9 @@ void VtkSceneRenderer::Impl::updateVoxels(const MapScene& s) {
         }
         set = live_voxels;
     }
-    if (set == shown_voxels) return;
+    if (set == shown_voxels && daylight == voxels_daylight) return;
     shown_voxels = set;
+    voxels_daylight = daylight;
     const auto n = static_cast<vtkIdType>(set->centres.size());
     vtkNew<vtkPoints> pts;
     pts->SetNumberOfPoints(n);
@@ -334,7 +373,7 @@ void VtkSceneRenderer::Impl::updateVoxels(const MapScene& s) {
         const auto& c = set->centres[static_cast<std::size_t>(i)];
         pts->SetPoint(i, c.x(), c.y(), c.z());
         sizes->SetValue(i, set->sizes[static_cast<std::size_t>(i)] * 0.92f);  // small gaps show the grid
-        const Rgb col = heightColour(c.z(), z_min, z_max);
+        const Rgb col = heightColour(c.z(), z_min, z_max, daylight);
         const unsigned char rgb[3] = {col.r, col.g, col.b};
         colours->SetTypedTuple(i, rgb);
     }
@@ -393,12 +432,12 @@ QImage VtkSceneRenderer::render(const MapScene& scene, const OrbitCamera& camera
     else
         d.renderer->SetBackground(0.10, 0.12, 0.15);
     d.grid.actor->SetVisibility(scene.show_grid);
-    d.updatePoints(scene);
+    d.updatePoints(scene, style.daylight);
     setPolyline(d.trajectory.data, scene.trajectory, 0.05);
     setPolyline(d.path.data, scene.planned_path, 0.08);
     d.updateGlyphs(scene);
     d.updateRobot(scene);
-    d.updateVoxels(scene);
+    d.updateVoxels(scene, style.daylight);
     d.applyCamera(camera);
     d.window->Render();
 

@@ -13,10 +13,12 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTabBar>
 #include <QTableWidget>
 #include <QTest>
 #include <QToolBar>
 #include <QToolButton>
+#include <cmath>
 
 #include "app/gui/camera_panel.hpp"
 #include "app/gui/floor_plan_view.hpp"
@@ -84,6 +86,52 @@ QStringList clippedTexts(QWidget* root) {
                            .arg(w->height());
     }
     return clipped;
+}
+
+// The width a tab's whole title needs (QTabBar::tabSizeHint is protected: reached through a
+// pointer to the member, taken in a subclass).
+struct TabHint : QTabBar {
+    static QSize of(const QTabBar* bar, int i) {
+        constexpr QSize (QTabBar::*hint)(int) const = &TabHint::tabSizeHint;
+        return (bar->*hint)(i);
+    }
+};
+
+// Dock tabs whose title is cut short ("Plano de pla…") or pushed off the bar.
+QStringList elidedTabs(QWidget* root) {
+    QStringList cut;
+    for (QTabBar* bar : root->findChildren<QTabBar*>()) {
+        if (!bar->isVisible() || bar->window() != root) continue;
+        for (int i = 0; i < bar->count(); ++i) {
+            const QRect r = bar->tabRect(i);
+            if (r.width() < TabHint::of(bar, i).width() || r.right() > bar->width() || r.left() < 0)
+                cut << QString("tab \"%1\" has %2 px, needs %3 (bar %4 px)")
+                           .arg(bar->tabText(i))
+                           .arg(r.width())
+                           .arg(TabHint::of(bar, i).width())
+                           .arg(bar->width());
+        }
+    }
+    return cut;
+}
+
+// Floor-plan markers the legend covers.
+QStringList coveredMarkers(const FloorPlanView* plan) {
+    QStringList covered;
+    const QRectF legend = plan->legendRect();
+    for (int n = 1; n <= plan->markerCount(); ++n) {
+        const auto r = plan->markerRect(n);
+        if (r && legend.intersects(*r))
+            covered << QString("marker %1 at (%2, %3) under the legend (%4, %5 %6x%7)")
+                           .arg(n)
+                           .arg(r->center().x())
+                           .arg(r->center().y())
+                           .arg(legend.x())
+                           .arg(legend.y())
+                           .arg(legend.width())
+                           .arg(legend.height());
+    }
+    return covered;
 }
 
 // Pixels of `colour` (within 40 per channel) along the middle of the box's left edge.
@@ -168,9 +216,12 @@ TEST_P(ConsoleLayouts, drive_and_review_show_what_the_inspector_needs) {
                      camera->frameRect().top() + 0.3 * camera->frameRect().height(),
                      0.4 * camera->frameRect().width(), 0.45 * camera->frameRect().height());
     EXPECT_GT(edgePixels(cam, box, hazardBoxColour(BoxTone::Unsafe)), 10) << "the box's left edge in the camera panel";
-    QStringList clipped = clippedTexts(&w);
+    QStringList clipped = clippedTexts(&w) + elidedTabs(&w);
     EXPECT_TRUE(clipped.isEmpty()) << "Drive " << size.toStdString() << " " << language << ": "
                                    << clipped.join("; ").toStdString();
+    ASSERT_FALSE(w.floorPlan()->legendRect().isEmpty()) << "the legend is shown";
+    QStringList covered = coveredMarkers(w.floorPlan());
+    EXPECT_TRUE(covered.isEmpty()) << "Drive " << size.toStdString() << ": " << covered.join("; ").toStdString();
 
     // Review, in one click: at least eight findings rows, the trace, camera and floor plan.
     w.reviewLayoutAction()->trigger();
@@ -187,9 +238,27 @@ TEST_P(ConsoleLayouts, drive_and_review_show_what_the_inspector_needs) {
     const QImage review = w.grab().toImage();
     review.save(test::artifactPath(QString("layout_review_%1_%2.png").arg(size, language)));
     EXPECT_GT(test::distinctColours(review), 200) << "Review screenshot looks blank";
-    clipped = clippedTexts(&w);
+    clipped = clippedTexts(&w) + elidedTabs(&w);
     EXPECT_TRUE(clipped.isEmpty()) << "Review " << size.toStdString() << " " << language << ": "
                                    << clipped.join("; ").toStdString();
+    ASSERT_FALSE(w.floorPlan()->legendRect().isEmpty()) << "the legend is shown";
+    covered = coveredMarkers(w.floorPlan());
+    EXPECT_TRUE(covered.isEmpty()) << "Review " << size.toStdString() << ": " << covered.join("; ").toStdString();
+    // A click on its title folds the legend to one line, or unfolds it; either way it stays
+    // clear of the markers.
+    const bool folded = w.floorPlan()->legendCollapsed();
+    const QRectF first = w.floorPlan()->legendRect();
+    QTest::mouseClick(w.floorPlan(), Qt::LeftButton, {}, (first.topLeft() + QPointF(12, 8)).toPoint());
+    EXPECT_NE(w.floorPlan()->legendCollapsed(), folded);
+    const QRectF second = w.floorPlan()->legendRect();
+    EXPECT_LT(std::min(first.height(), second.height()), std::max(first.height(), second.height()) / 2)
+        << "folded, the legend is its title line";
+    covered = coveredMarkers(w.floorPlan());
+    EXPECT_TRUE(covered.isEmpty()) << "Review " << size.toStdString() << ", legend "
+                                   << (folded ? "unfolded: " : "folded: ") << covered.join("; ").toStdString();
+    w.floorPlan()->grab().save(test::artifactPath(QString("layout_plan_%1_%2.png").arg(size, language)));
+    QTest::mouseClick(w.floorPlan(), Qt::LeftButton, {}, (second.topLeft() + QPointF(12, 8)).toPoint());
+    EXPECT_EQ(w.floorPlan()->legendCollapsed(), folded);
 
     // Esc: back to live (no robot here: the empty panel), the map following the robot again.
     QSignalSpy live(camera, &CameraPanel::liveShown);
@@ -260,7 +329,7 @@ TEST(FloorPlanIcons, every_category_has_its_own_icon) {
 }
 
 // The 3D view's display cloud: thinned to one point per 8 cm cube, the floor grey, a wall
-// coloured by height (blue low, red high).
+// coloured by height (dark blue low, light yellow high).
 TEST(DisplayCloud, thins_the_map_fades_the_floor_and_shades_obstacles_by_height) {
     std::vector<Eigen::Vector3f> cloud;
     for (int i = 0; i < 200; ++i)
@@ -284,5 +353,52 @@ TEST(DisplayCloud, thins_the_map_fades_the_floor_and_shades_obstacles_by_height)
     }
     ASSERT_TRUE(low && high);
     EXPECT_GT(low->b, low->r) << "low obstacle parts are blue";
-    EXPECT_GT(high->r, high->b) << "high ones red";
+    EXPECT_GT(high->r, high->b) << "high ones yellow";
+    EXPECT_GT(int(high->r) + high->g + high->b, int(low->r) + low->g + low->b) << "and lighter";
+}
+
+namespace {
+// WCAG's relative luminance and contrast ratio.
+double luminance(Rgb c) {
+    auto lin = [](unsigned char v) {
+        const double s = v / 255.0;
+        return s <= 0.03928 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+    };
+    return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
+}
+double contrast(Rgb a, Rgb b) {
+    const double la = luminance(a), lb = luminance(b);
+    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+}  // namespace
+
+// The height ramp is calm and ordered, not a rainbow: lightness rises all along it, the hue
+// turns one way only (blue to yellow, never through green and red), and on both themes every
+// height stands out from the background (the daylight theme's pale grey, the dark one's slate).
+TEST(DisplayCloud, the_height_ramp_is_perceptual_and_reads_on_the_daylight_theme) {
+    double last_l = -1;
+    int hue_turns = 0;
+    double last_yb = -1e9;
+    for (int i = 0; i <= 100; ++i) {
+        const Rgb c = heightRampColour(i / 100.0f);
+        const double l = luminance(c);
+        EXPECT_GT(l, last_l) << "lightness rises at " << i;
+        last_l = l;
+        // Blue-yellow opponent axis: (r + g) / 2 - b rises monotonically along the ramp.
+        const double yb = (c.r + c.g) / 2.0 - c.b;
+        hue_turns += yb < last_yb - 1.0;
+        last_yb = yb;
+        // A rainbow passes through green and red; this ramp through neither.
+        EXPECT_FALSE(c.g > c.r + 10 && c.g > c.b + 10) << "green at " << i;
+        EXPECT_FALSE(c.r > c.g + 50 && c.r > c.b + 50) << "red at " << i;
+    }
+    EXPECT_EQ(hue_turns, 0);
+    const Rgb daylight_bg{237, 240, 242}, dark_bg{26, 31, 38};  // vtk_scene_renderer.cpp's backgrounds
+    for (int i = 0; i <= 100; ++i) {
+        const float z = i / 100.0f * 2.5f;
+        EXPECT_GE(contrast(heightColour(z, 0, 2.5f, true), daylight_bg), 2.5) << "daylight, " << z << " m";
+        EXPECT_GE(contrast(heightColour(z, 0, 2.5f, false), dark_bg), 2.5) << "dark theme, " << z << " m";
+    }
+    EXPECT_GT(luminance(heightColour(2.5f, 0, 2.5f, true)), luminance(heightColour(0, 0, 2.5f, true)))
+        << "daylight: the top still the lightest";
 }
