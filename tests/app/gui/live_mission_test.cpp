@@ -28,6 +28,7 @@
 #include "app/common/load_average.hpp"
 #include "runtime/autonomy_worker.hpp"
 #include "app/gui/camera_panel.hpp"
+#include "app/gui/floor_plan_view.hpp"
 #include "app/gui/findings_panel.hpp"
 #include "app/gui/latency_probe.hpp"
 #include "app/gui/main_window.hpp"
@@ -162,11 +163,28 @@ TEST(LiveMission, scene_a_route_with_the_test_ollama_server_gives_findings_that_
                                                ? qEnvironmentVariableIntValue("SITEWALK_E2E_ROUTE_S") : 90));
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
     bool saw_path = false, saw_queue = false;
+    // Mid-mission, the floor plan shows the map as it grows with the robot on it: a screenshot
+    // once the robot has walked a little, checked for its marker at its pose.
+    int robot_pixels = -1;
     ASSERT_TRUE(test::waitFor([&] {
         saw_path = saw_path || w.mapView()->scene().planned_path.size() > 1;
         saw_queue = saw_queue || w.indicators()->queueBar()->isVisible();
+        FloorPlanView* plan = w.floorPlan();
+        if (robot_pixels < 0 && plan->liveMode() && plan->hasLiveMap() && plan->liveRobot() && plan->liveWalkedPoints() > 20) {
+            const QImage shot = plan->grab().toImage();
+            shot.save(test::artifactPath("live_mission_floor_plan.png"));
+            const core::Pose2 r = *plan->liveRobot();
+            const QPointF at = *plan->toWidget({r.x, r.y});
+            robot_pixels = 0;
+            for (int dy = -7; dy <= 7; ++dy)
+                for (int dx = -7; dx <= 7; ++dx) {
+                    const QColor c = shot.pixelColor(int(at.x()) + dx, int(at.y()) + dy);
+                    robot_pixels += std::abs(c.red() - 20) < 30 && std::abs(c.green() - 150) < 30 && std::abs(c.blue() - 60) < 30;
+                }
+        }
         return finished.count() > 0;
     }, route_ms)) << "the route did not finish: " << panel->statusText().toStdString();
+    EXPECT_GT(robot_pixels, 30) << "the live floor plan shows the robot at its pose (-1: never shown with a map)";
     QStringList status;
     // The indicators' labels belong to the status bar (the indicators object only fills them).
     for (const QLabel* l : w.statusBar()->findChildren<QLabel*>())
