@@ -1,5 +1,5 @@
 // sitewalk-bench slam [--json] [--max-seconds S] [--sequences A,B,C,corridor] [--no-gicp]
-//                     [--lidar-only] [--trace] [--odometry-only] [--seed N] [--every-sweep]
+//                     [--lidar-only | --lidar-imu] [--trace] [--odometry-only] [--seed N] [--every-sweep]
 //                     [--lidars 32beam,l1]
 // --lidars: the sensors to simulate on each walk (default both): the 32-beam sensor's figures
 // under the existing names, the Go2's built-in Unitree L1's under "l1" (with odometry and
@@ -13,7 +13,9 @@
 // the path when it is shorter than 10 m).
 // By default SlamSystem gets the robot's leg odometry/IMU with each sweep, as the console and
 // the navigation driver give it; the LiDAR-alone figures are printed beside them
-// (`sitewalk_lidar_only`), or alone with --lidar-only. --trace prints every sweep's error.
+// (`sitewalk_lidar_only`), or alone with --lidar-only; for the L1 also with its own IMU's
+// attitude and no leg odometry (`sitewalk_lidar_imu`; alone with --lidar-imu). --trace prints
+// every sweep's error (with --odometry-only, LidarOdometry's own trace).
 // Runs the simulator's sequences through SlamSystem and, in the same run, PCL's GICP
 // frame-to-frame as the baseline; prints accuracy (ATE, RTE), per-sweep cost on one core
 // (thread CPU time), dropped sweeps under real-time arrival, loop closure's effect on the
@@ -193,10 +195,11 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
     for (std::size_t k = 0; k < data.sweeps.size(); ++k) {
         const double t0 = runtime::threadCpuMs();
         slam::MotionHints hints;
-        if (inputs == Inputs::WithOdometry) {
+        if (inputs != Inputs::LidarOnly) {
             const Pose3 mid = data.odomAtMiddle(k);
             if (k > 0) hints.motion = E.inverse() * (data.odomAtMiddle(k - 1).inverse() * mid) * E;
             hints.sweep_motion = E.inverse() * (data.odomInSweep(k, 0).inverse() * data.odomInSweep(k, 1)) * E;
+            hints.attitude_only = inputs == Inputs::WithImu;  // only their rotations are used
             hints.up = (mid.linear() * E.linear()).transpose() * Eigen::Vector3d::UnitZ();
         }
         const auto r = odom.registerSweep(data.sweeps[k], hints);
@@ -210,9 +213,11 @@ Figures runOdometry(sim::SimSequence& seq, const SequenceData& data, Inputs inpu
         if (trace) {
             const Eigen::Vector3d gt_rpy = core::rollPitchYaw(gt.linear()) * kDeg;
             std::fprintf(stderr,
-                         "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d rmse=%.3f ms=%6.1f map=%zu sigma=%.3f %s guess_%s "
+                         "%4zu t=%7.2f %-12s fit=%.2f it=%2d corr=%5d struct=%4zu info=(%.0f %.0f %.0f) held=%d "
+                         "rmse=%.3f ms=%6.1f map=%zu sigma=%.3f %s guess_%s "
                          "gt=(%.2f %.2f %.1f) gt_rp(%+.2f %+.2f)%s%s\n",
                          k, r.stamp.seconds(), slam::toString(r.state), r.fitness, r.iterations, r.correspondences,
+                         r.structure_points, r.information(0), r.information(1), r.information(2), r.held_directions,
                          r.rmse, cost, odom.map().pointCount(), odom.sigma(), errorText(est, gt).c_str(),
                          errorText(r.predicted * E.inverse(), gt).c_str(), gt.translation().x(),
                          gt.translation().y(), gt_rpy.z(), gt_rpy.x(), gt_rpy.y(), r.note.empty() ? "" : " ",
@@ -291,14 +296,14 @@ nlohmann::json toJson(const Figures& f) {
 // Every option `sitewalk-bench slam` and its back-end runs (bench_slam_backend) read. An option that is
 // not here is refused: a mistyped one used to be ignored and the whole 15-minute bench ran.
 constexpr std::array kSlamFlags = {"--json",        "--no-gicp",         "--odometry-only",   "--trace",
-                                   "--lidar-only",  "--backend-only",    "--no-backend",      "--no-loop-run",
+                                   "--lidar-only",  "--lidar-imu", "--backend-only",    "--no-backend",      "--no-loop-run",
                                    "--no-drifting-run", "--isotropic-loops", "--print-loops", "--every-sweep"};
 constexpr std::array kSlamValued = {"--max-seconds",  "--sequences",    "--backend-scene", "--backend-seconds",
                                     "--long-minutes", "--long-columns", "--report-every",  "--seed", "--lidars"};
 
 void slamUsage(std::FILE* to) {
     std::fprintf(to, "%s\n", qPrintable(tr("Usage: sitewalk-bench slam [--json] [--sequences A,B,C,corridor] "
-                                            "[--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] "
+                                            "[--max-seconds S] [--lidar-only] [--lidar-imu] [--odometry-only] [--no-gicp] [--trace] "
                                             "[--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] "
                                             "[--seed N] [--every-sweep] [--lidars 32beam,l1]")));
 }
@@ -345,7 +350,9 @@ int benchSlam(const QStringList& args) {
     const bool odometry_only = args.contains("--odometry-only");
     const bool trace = args.contains("--trace");
     const Feed feed = args.contains("--every-sweep") ? Feed::EverySweep : Feed::RealTime;
-    const Inputs inputs = args.contains("--lidar-only") ? Inputs::LidarOnly : Inputs::WithOdometry;
+    const Inputs inputs = args.contains("--lidar-only") ? Inputs::LidarOnly
+                          : args.contains("--lidar-imu") ? Inputs::WithImu
+                                                         : Inputs::WithOdometry;
     double max_seconds = 240;
     std::uint64_t seed = sim::SimConfig{}.seed;
     QStringList names = {"A", "B", "C", "corridor"};
@@ -370,8 +377,9 @@ int benchSlam(const QStringList& args) {
                          : "none: --every-sweep processes every sweep in turn (as sitewalk-cli slam does)";
     out["inputs"] = inputs == Inputs::WithOdometry
                         ? "LiDAR + the robot's leg odometry/IMU as motion prior (as the console and nav pass it); "
-                          "sitewalk_lidar_only: LiDAR alone"
-                        : "LiDAR alone";
+                          "sitewalk_lidar_only: LiDAR alone; l1.sitewalk_lidar_imu: the L1 + its own IMU's attitude"
+                    : inputs == Inputs::WithImu ? "LiDAR + an IMU's attitude (no leg odometry)"
+                                                : "LiDAR alone; l1.sitewalk_lidar_imu: the L1 + its own IMU's attitude";
     // One simulated walk with the given LiDAR, all its sweeps and the robot's odometry
     auto collect = [&](const QString& name, sim::LidarKind kind) {
         sim::SimSequenceConfig cfg;
@@ -393,12 +401,19 @@ int benchSlam(const QStringList& args) {
         nlohmann::json entry;
         try {
             // The Go2's own Unitree L1 beside the 32-beam sensor, on the same walk (same seed)
-            if (run_l1 && !odometry_only) {
+            if (run_l1) {
                 auto [l1_seq, l1_data] = collect(name, sim::LidarKind::UnitreeL1);
                 nlohmann::json l1{{"points_per_sweep", meanPoints(l1_data)}};
-                l1["sitewalk"] = toJson(runSlam(*l1_seq, l1_data, true, inputs, feed, trace && !run_32));
-                if (inputs == Inputs::WithOdometry)
-                    l1["sitewalk_lidar_only"] = toJson(runSlam(*l1_seq, l1_data, true, Inputs::LidarOnly, feed));
+                if (odometry_only) {
+                    l1["odometry"] = toJson(runOdometry(*l1_seq, l1_data, inputs, trace && !run_32));
+                } else {
+                    l1["sitewalk"] = toJson(runSlam(*l1_seq, l1_data, true, inputs, feed, trace && !run_32));
+                    if (inputs == Inputs::WithOdometry)
+                        l1["sitewalk_lidar_only"] = toJson(runSlam(*l1_seq, l1_data, true, Inputs::LidarOnly, feed));
+                    // The L1's own IMU (its attitude; no leg odometry) beside LiDAR alone
+                    if (inputs != Inputs::WithImu)
+                        l1["sitewalk_lidar_imu"] = toJson(runSlam(*l1_seq, l1_data, true, Inputs::WithImu, feed));
+                }
                 entry["l1"] = l1;
             }
             if (!run_32) {

@@ -134,8 +134,8 @@
         <translation>Segundos simulados por ejecución (por defecto 20).</translation>
     </message>
     <message>
-        <source>Usage: sitewalk-bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N] [--every-sweep] [--lidars 32beam,l1]</source>
-        <translation>Uso: sitewalk-bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N] [--every-sweep] [--lidars 32beam,l1]</translation>
+        <source>Usage: sitewalk-bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--lidar-imu] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N] [--every-sweep] [--lidars 32beam,l1]</source>
+        <translation>Uso: sitewalk-bench slam [--json] [--sequences A,B,C,corridor] [--max-seconds S] [--lidar-only] [--lidar-imu] [--odometry-only] [--no-gicp] [--trace] [--no-backend | --backend-only] [--backend-seconds S] [--long-minutes M] [--seed N] [--every-sweep] [--lidars 32beam,l1]</translation>
     </message>
     <message>
         <source>sitewalk-bench slam: unknown option &apos;%1&apos;.</source>

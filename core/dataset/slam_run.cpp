@@ -27,18 +27,31 @@ nlohmann::json errorJson(const slam::TrajectoryError& e) {
             {"rte_segments", e.rte_segments}, {"tilt_rms_deg", e.tilt_rms_deg}};
 }
 
+namespace {
+
+slam::SlamConfig withInputs(slam::SlamConfig config, SlamInputs inputs) {
+    config.odometry_attitude_only = inputs == SlamInputs::WithImu;
+    return config;
+}
+
+}  // namespace
+
 SlamRun::SlamRun(const slam::SlamConfig& config, SlamInputs inputs, const PoseSamples* odometry)
-    : system_(config), inputs_(inputs), odometry_(odometry) {
-    if (inputs_ == SlamInputs::WithOdometry && (!odometry_ || odometry_->empty()))
+    : system_(withInputs(config, inputs)), inputs_(inputs), odometry_(odometry) {
+    if (inputs_ != SlamInputs::LidarOnly && (!odometry_ || odometry_->empty()))
         throw std::invalid_argument("SlamRun: odometry inputs without odometry samples");
 }
 
 slam::SlamUpdate SlamRun::process(const PointCloud& sweep) {
-    const slam::SlamUpdate u =
-        inputs_ == SlamInputs::WithOdometry
-            ? system_.processSweep(sweep, odometryInSweep(*odometry_, sweep, 0.5), odometryInSweep(*odometry_, sweep, 0),
-                                   odometryInSweep(*odometry_, sweep, 1))
-            : system_.processSweep(sweep);
+    // An IMU tells the attitude, not where the robot went: the translation is dropped here
+    // too, so nothing of the leg odometry reaches the SLAM
+    auto at = [&](double u) {
+        Pose3 p = odometryInSweep(*odometry_, sweep, u);
+        if (inputs_ == SlamInputs::WithImu) p.translation().setZero();
+        return p;
+    };
+    const slam::SlamUpdate u = inputs_ != SlamInputs::LidarOnly ? system_.processSweep(sweep, at(0.5), at(0), at(1))
+                                                                : system_.processSweep(sweep);
     if (u.processed) stamps_.push_back(u.stamp);
     return u;
 }

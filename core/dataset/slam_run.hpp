@@ -31,9 +31,11 @@ Pose3 poseAtTime(const PoseSamples& samples, Timestamp t);
 // not between a sweep's ends: across 0.1 s that chord cuts the 2 Hz gait's pitch and bob.
 Pose3 odometryInSweep(const PoseSamples& odometry, const PointCloud& sweep, double u);
 
-// What the odometry is given besides the sweep: nothing (LiDAR alone), or the robot's leg
-// odometry + IMU as the console and the navigation driver pass it.
-enum class SlamInputs { LidarOnly, WithOdometry };
+// What the odometry is given besides the sweep: nothing (LiDAR alone), the robot's leg
+// odometry + IMU as the console and the navigation driver pass it, or an IMU's attitude
+// alone (the rotation of the odometry samples, their translation dropped: the Unitree L1's
+// own IMU on rt/utlidar/imu, no leg odometry).
+enum class SlamInputs { LidarOnly, WithOdometry, WithImu };
 
 // The error figures under the names `sitewalk-bench slam --json` and `sitewalk-cli slam --json` print.
 nlohmann::json errorJson(const slam::TrajectoryError& e);
@@ -41,7 +43,7 @@ nlohmann::json errorJson(const slam::TrajectoryError& e);
 class SlamRun {
 public:
     // `odometry` (odom <- base, the state rate) must outlive the run; it is read only
-    // with SlamInputs::WithOdometry and must then not be empty.
+    // with SlamInputs::WithOdometry or WithImu and must then not be empty.
     SlamRun(const slam::SlamConfig& config, SlamInputs inputs, const PoseSamples* odometry = nullptr);
 
     slam::SlamUpdate process(const PointCloud& sweep);

@@ -111,16 +111,29 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     if (dt > config_.max_gap) velocity_.setZero();
     Pose3 motion = exp(velocity_ * dt);
     Vector6d twist_guess = velocity_;
+    bool turn_given = false;   // an IMU says how the sensor turned (MotionHints::attitude_only)
     if (prior_motion && prior_motion->matrix().allFinite()) {
-        motion = *prior_motion;
-        if (dt > 1e-3) twist_guess = log(motion) / dt;
+        if (hints.attitude_only) {
+            motion.linear() = prior_motion->linear();
+            if (dt > 1e-3) twist_guess.tail<3>() = log(*prior_motion).tail<3>() / dt;
+            turn_given = true;
+        } else {
+            motion = *prior_motion;
+            if (dt > 1e-3) twist_guess = log(motion) / dt;
+        }
     }
     bool twist_given = false;  // the robot's odometry says how the sensor moved across the sweep
     if (prior_sweep_motion && prior_sweep_motion->matrix().allFinite() && !fine.times.empty()) {
         const auto [lo, hi] = std::minmax_element(fine.times.begin(), fine.times.end());
         if (*hi - *lo > 1e-3) {
-            twist_guess = log(*prior_sweep_motion) / (*hi - *lo);
-            twist_given = true;
+            const Vector6d across = log(*prior_sweep_motion) / (*hi - *lo);
+            if (hints.attitude_only) {
+                twist_guess.tail<3>() = across.tail<3>();
+                turn_given = true;
+            } else {
+                twist_guess = across;
+                twist_given = true;
+            }
         }
     }
     const Pose3 predicted = pose_ * motion;
@@ -186,6 +199,17 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
                         *floor_isotropy_ >= config_.broad_floor_isotropy &&
                         (predicted.translation() - map_start_).norm() < config_.young_map_distance;
     if (r.floor_held_tilt) icp_cfg.floor_share = config_.young_floor_share;
+    // The sparse sensor's floor levels and held weak directions are for a guess that is the
+    // LiDAR's own (or only an IMU's turn): with the robot's odometry giving the whole motion they
+    // cost accuracy (the L1 on scene C, 240 s: ATE 0.04 -> 1.06 m)
+    if (prior_motion && !hints.attitude_only) {
+        icp_cfg.sparse_floor_planes = false;
+        icp_cfg.degenerate_information = 0;
+    }
+    if (turn_given) {
+        icp_cfg.pose_sigma_r = config_.imu_rotation_sigma;
+        icp_cfg.twist_sigma_r = config_.imu_turn_rate_sigma;
+    }
     const double sigma = threshold_.sigma();
     const double max_corr = 3.0 * sigma, kernel = sigma / 3.0;
     auto judged = [&](const SweepIcpResult& x) {
@@ -213,6 +237,9 @@ OdometryResult LidarOdometry::registerSweep(const PointCloud& sweep, const Motio
     r.rmse = icp.rmse;
     r.iterations = icp.iterations;
     r.correspondences = icp.correspondences;
+    r.structure_points = icp.structure_points;
+    r.information = icp.information;
+    r.held_directions = icp.held_directions;
     r.sweep_twist = icp.twist;
     if (icp.floor_isotropy && fitness >= config_.ok_fitness) {
         const double x = *icp.floor_isotropy;

@@ -61,6 +61,11 @@ struct OdometryConfig {
     // next one to register against: the standing robot slid 0.18 m and 3.5 deg in its first
     // second. 0: register from the second sweep on (dense sensors).
     int warmup_sweeps = 0;
+    // With an IMU's attitude only (MotionHints::attitude_only): how far the sweep's rotation may
+    // stray from the gyro's (rad) and the in-sweep turn rate from its (rad/s). The LiDAR then
+    // solves the translation and the in-sweep velocity.
+    double imu_rotation_sigma = 0.01;
+    double imu_turn_rate_sigma = 0.05;
 };
 
 // What the robot's other sensors (leg odometry, IMU) say about one sweep; all optional.
@@ -71,6 +76,9 @@ struct MotionHints {
     // one ties "up" in the odometry frame, later ones keep roll and pitch from drifting
     // (a corridor tells pitch poorly, and a few tenths of a degree become centimetres per metre).
     std::optional<Eigen::Vector3d> up;
+    // `motion` and `sweep_motion` come from an IMU alone (the Unitree L1's own, say): their
+    // rotation is used, their translation is not (the velocity stays the LiDAR's).
+    bool attitude_only = false;
 };
 
 struct OdometryResult {
@@ -85,6 +93,9 @@ struct OdometryResult {
     Vector6d sweep_twist = Vector6d::Zero();  // twist solved across this sweep (deskew)
     int iterations = 0;
     int correspondences = 0;         // of the registration's last iteration
+    std::size_t structure_points = 0;  // of the registration: points not on the floor or ceiling
+    Vector6d information = Vector6d::Zero();  // SweepIcpResult::information
+    int held_directions = 0;         // SweepIcpResult::held_directions
     Pose3 predicted = Pose3::Identity();  // the initial guess the registration started from
     std::size_t valid_points = 0;
     bool floor_held_tilt = false;    // registered with the young map's floor share (OdometryConfig::young_floor_share)

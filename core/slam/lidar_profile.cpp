@@ -22,6 +22,13 @@ SlamConfig slamConfigFor(LidarProfile profile, const Pose3& lidar_extrinsic) {
         o.min_structure_points = 60;
         o.sweep_icp.floor_below = 0.2;
         o.warmup_sweeps = 9;  // the first second's clouds make the first map
+        // Its floor voxels hold a few scattered points for many clouds: matched to their level,
+        // not to their points, which held the estimate back where the map saw them (scene A,
+        // 40 s, LiDAR alone: ATE 2.96 -> 0.24 m). And it sees walls in a thin band: where the
+        // matches tell x, y or yaw less than 100 full-weight matches would, the pose keeps the
+        // motion guess (0.24 -> 0.05 m). See docs/BENCHMARKS.md, "The Go2's Unitree L1".
+        o.sweep_icp.sparse_floor_planes = true;
+        o.sweep_icp.degenerate_information = 100;
     }
     return c;
 }

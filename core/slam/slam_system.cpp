@@ -65,6 +65,7 @@ SlamUpdate SlamSystem::processSweep(const PointCloud& sweep, const std::optional
     }
     MotionHints hints;
     hints.motion = prior;
+    hints.attitude_only = config_.odometry_attitude_only;
     const Pose3& E = config_.lidar_extrinsic;
     if (odom_first && odom_last && odom_first->matrix().allFinite() && odom_last->matrix().allFinite())
         hints.sweep_motion = E.inverse() * (odom_first->inverse() * *odom_last) * E;

@@ -30,6 +30,10 @@ enum class SlamMode { Mapping, Localization };
 struct SlamConfig {
     OdometryConfig odometry;
     Pose3 lidar_extrinsic = Pose3::Identity();  // base <- lidar
+    // The odometry poses processSweep is given are an IMU's attitude only (the Unitree L1's
+    // own IMU, no leg odometry): their rotations turn and level the sweeps, their
+    // translations are not used (MotionHints::attitude_only).
+    bool odometry_attitude_only = false;
     double keyframe_distance = 0.5;              // m
     double keyframe_angle = 0.25;                // rad
     double keyframe_voxel = 0.1;                 // m, keyframe cloud thinning

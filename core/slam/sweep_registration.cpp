@@ -151,8 +151,15 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
             nn.point -= centre;
             if (config.wide && nn.planar) nn.dist2 = std::pow(nn.normal.dot(q - nn.point), 2);
             if (nn.dist2 > max2) continue;
-            const bool horizontal = nn.planar && std::abs(nn.normal.z()) > config.horizontal_normal_z;
             const bool below = q.z() - T.translation().z() < -config.floor_below;
+            if (config.sparse_floor_planes && below && !nn.planar) {
+                // See SweepIcpConfig::sparse_floor_planes: the floor's level, not its point
+                nn.planar = true;
+                nn.normal = Eigen::Vector3d::UnitZ();
+                nn.dist2 = std::pow(q.z() - nn.point.z(), 2);
+                if (nn.dist2 > max2) continue;
+            }
+            const bool horizontal = nn.planar && std::abs(nn.normal.z()) > config.horizontal_normal_z;
             if (nn.dist2 < q2) {
                 ++matched;
                 sum2 += nn.dist2;
@@ -239,6 +246,34 @@ SweepIcpResult alignSweep(const Points& points, const std::vector<double>& times
             const double w = gravity->share / (1.0 - gravity->share) * points_info;
             H.block<3, 3>(3, 3) += w * JtJ;
             g.segment<3>(3) += w * Jg.transpose() * (v - gravity->up_map);
+        }
+        // Degeneracy (see SweepIcpConfig::degenerate_information): eigen-directions of the pose
+        // information the matches tell too little about are held to the guess, and so are the
+        // same directions of the twist
+        {
+            Vector6d scale;
+            scale << Eigen::Vector3d::Ones(), Eigen::Vector3d::Constant(config.degenerate_lever);
+            const Matrix6d Hs = scale.asDiagonal().inverse() * H.topLeftCorner<6, 6>() * scale.asDiagonal().inverse();
+            Eigen::SelfAdjointEigenSolver<Matrix6d> es(Hs);
+            result.information = es.eigenvalues();
+            result.held_directions = 0;
+            if (config.degenerate_information > 0) {
+                for (int k = 0; k < 6; ++k) {
+                    const double missing = config.degenerate_information - es.eigenvalues()(k);
+                    if (missing <= 0) continue;
+                    ++result.held_directions;
+                    // Back to unscaled unknowns (H is in points: one match at weight 1 adds 1)
+                    const Vector6d v = scale.asDiagonal() * es.eigenvectors().col(k);
+                    const Matrix6d P = missing * v * v.transpose();
+                    H.topLeftCorner<6, 6>() += P;
+                    g.head<6>() += P * dev.head<6>();
+                    if (solve) {
+                        const Matrix6d Pt = P * (half * half);
+                        H.bottomRightCorner<6, 6>() += Pt;
+                        g.tail<6>() += Pt * dev.tail<6>();
+                    }
+                }
+            }
         }
         H.diagonal() += prior;
         g += prior.cwiseProduct(dev);

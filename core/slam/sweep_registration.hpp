@@ -44,6 +44,20 @@ struct SweepIcpConfig {
     // below the sensor are no floor to hold the tilt by).
     double floor_max_gain = 1e4;
     int floor_min_matches = 20;
+    // Degeneracy: where the matches' information about the pose (rotation in metres at
+    // degenerate_lever m) is below this, in units of one full-weight match, the pose is
+    // held to its guess along that eigen-direction with the missing information, and the
+    // in-sweep twist to its guess likewise. A sparse sensor that sees a thin band of wall
+    // tells x, y or yaw from a few dozen points, and an unheld solve slides along them with the
+    // noise. 0: off (dense sensors). See docs/BENCHMARKS.md, "The Go2's Unitree L1".
+    double degenerate_information = 0;
+    // A point floor_below or more under the sensor whose map voxel is no fitted plane is matched
+    // to the level of that voxel's points (a horizontal plane: z, roll and pitch only), not to
+    // its nearest point. A sparse sensor's floor voxels hold a few scattered points for many
+    // sweeps, and point-to-point matches to them pull x and y back to where the map saw them:
+    // the estimate lags the walk. false: point to point (dense sensors fit floor planes at once).
+    bool sparse_floor_planes = false;
+    double degenerate_lever = 2.0;   // m
 };
 
 struct SweepIcpResult {
@@ -60,6 +74,10 @@ struct SweepIcpResult {
     std::optional<double> floor_isotropy;
     double rmse = 0;               // m, over matched points
     bool converged = false;
+    // Eigenvalues (ascending) of the matches' pose information, rotation scaled to
+    // degenerate_lever m, in units of one full-weight match; and how many directions were held.
+    Vector6d information = Vector6d::Zero();
+    int held_directions = 0;
 };
 
 // "Up" from the IMU: pulls roll and pitch (never yaw) towards it.

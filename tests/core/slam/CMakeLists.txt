@@ -5,9 +5,9 @@ sitewalk_add_gtest(sitewalk_core_slam_tests
   LIBS sitewalk_core_slam
   TIMEOUT 120)
 
-# LiDAR-alone odometry on the simulator's scene C (in-place turns)
+# LiDAR-alone odometry on the simulator's scene C (in-place turns), and on the Go2's own L1
 sitewalk_add_gtest(sitewalk_core_slam_sim_tests
-  SOURCES lidar_only_turn_test.cpp
+  SOURCES lidar_only_turn_test.cpp lidar_l1_test.cpp
   LIBS sitewalk_core_slam sitewalk_robot_sim
   LABELS integration
   TIMEOUT 180)
