@@ -103,7 +103,7 @@ TEST(LidarL1Odometry, scene_a_from_the_lidar_alone_and_with_its_own_imu) {
                 "floor matched point to point %.3f m\n",
                 alone.ate, alone.not_ok, imu.ate, imu.not_ok, points.ate);
     // Measured: LiDAR alone 0.049 m, with the IMU 0.037 m; the floor's sparse voxels matched
-    // point to point held the estimate back (it walked 5 m, the estimate about 1 m: 1.6 m)
+    // point to point held the estimate back where the map saw them (2.9 m)
     EXPECT_LT(alone.ate, 0.1);
     EXPECT_LT(imu.ate, 0.06);
     EXPECT_GT(points.ate, 5 * alone.ate);
