@@ -88,12 +88,6 @@ static std::vector<NdjsonSplitter::Line> streamLines(bool sse, NdjsonSplitter& l
     return out;
 }
 
-static std::string lowerName(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (s.find(':', s.rfind('/') == std::string::npos ? 0 : s.rfind('/')) == std::string::npos) s += ":latest";
-    return s;
-}
-
 static std::string pullMessage(const std::string& model) {
     return "The model " + model + " is not installed in Ollama; run: ollama pull " + model;
 }
@@ -102,14 +96,33 @@ static std::string duration(int ms) {
     return ms >= 120'000 ? std::to_string(ms / 60'000) + " min" : std::to_string(std::max(1, ms / 1000)) + " s";
 }
 
+// How the messages name the server and what they advise: Ollama's own advice only for Ollama.
+struct ServerWords {
+    std::string who, whose, who_in_text;  // "Ollama", "Ollama's"; "Ollama" / "the model server" mid-sentence
+    std::string check;                    // what to look at when it misbehaves
+    std::string shows_loaded;             // what shows the loaded models
+    std::string not_running;              // said after "Nothing answers at <where>"
+    std::string start_again;              // said after "It may have stopped: <check>"
+    std::string what_it_is;               // the kind of server the endpoint should be
+};
+
+static const ServerWords& wordsFor(Protocol protocol) {
+    static const ServerWords ollama{"Ollama", "Ollama's", "Ollama", "check it with ollama ps", "ollama ps",
+                                    ". Is Ollama running? Start it with: ollama serve",
+                                    ", or start it again with: ollama serve", "an Ollama server."};
+    static const ServerWords openai{"The model server", "The model server's", "the model server", "check the server's log",
+                                    "the server's log", ". Is the model server (vLLM, llama-server, ...) running there?",
+                                    ", or start it again.", "an OpenAI-compatible model server."};
+    return protocol == Protocol::OpenAi ? openai : ollama;
+}
+
 static CallStatus tooLarge(const OllamaConfig& c) {
     CallStatus st;
     st.kind = ErrorKind::Malformed;
-    const bool oa = c.protocol == Protocol::OpenAi;
-    st.error = std::string(oa ? "The model server's" : "Ollama's") + " reply passed " +
-               std::to_string(std::max<qint64>(1, c.max_reply_bytes >> 20)) +
+    const ServerWords& w = wordsFor(c.protocol);
+    st.error = w.whose + " reply passed " + std::to_string(std::max<qint64>(1, c.max_reply_bytes >> 20)) +
                " MB, far more than any answer SiteWalk asks for, so it was dropped. Check that the endpoint is " +
-               (oa ? "an OpenAI-compatible model server." : "an Ollama server.");
+               w.what_it_is;
     return st;
 }
 
@@ -203,7 +216,7 @@ void OllamaClient::startAttempt(Job& job) {
     connect(job.reply, &QNetworkReply::readyRead, this, [this, id] { onReadyRead(id); });
     connect(job.reply, &QNetworkReply::finished, this, [this, id] { onFinished(id); });
     // Until a model has answered once, Ollama may still be loading it before the first token.
-    const bool cold = !job.model.empty() && !warm_models_.count(lowerName(job.model));
+    const bool cold = !job.model.empty() && !warm_models_.count(canonicalModelName(job.model));
     job.first_token_ms = cold ? config_.first_load_timeout_ms : config_.first_token_timeout_ms;
     job.timer->start(job.first_token_ms);
 }
@@ -217,7 +230,7 @@ void OllamaClient::onReadyRead(RequestId id) {
         job.first_byte_ms = static_cast<double>(job.attempt_clock.nsecsElapsed()) / 1e6;
         // A first byte of a successful reply means the model is loaded now.
         if (!job.model.empty() && job.reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt() < 400)
-            warm_models_.insert(lowerName(job.model));
+            warm_models_.insert(canonicalModelName(job.model));
     }
     job.timer->start(config_.idle_timeout_ms);
     const QByteArray bytes = job.reply->readAll();
@@ -296,11 +309,11 @@ void OllamaClient::onFinished(RequestId id) {
     job.received += rest.size();
     if (job.received > config_.max_reply_bytes && job.line_status.ok()) job.line_status = tooLarge(config_);
     json body;
-    // The words of the messages: Ollama's own advice only for Ollama.
     const bool oa = config_.protocol == Protocol::OpenAi;
-    const std::string who = oa ? "The model server" : "Ollama";
-    const std::string whose = oa ? "The model server's" : "Ollama's";
-    const std::string check = oa ? "check the server's log" : "check it with ollama ps";
+    const ServerWords& words = wordsFor(config_.protocol);
+    const std::string& who = words.who;
+    const std::string& whose = words.whose;
+    const std::string& check = words.check;
     if (job.deadline_passed) {
         st.kind = ErrorKind::Timeout;
         st.error = deadlineMessage(config_);
@@ -308,7 +321,7 @@ void OllamaClient::onFinished(RequestId id) {
         st.kind = ErrorKind::Timeout;
         st.error = job.first_token_ms > config_.first_token_timeout_ms
                        ? who + " sent nothing for " + duration(job.first_token_ms) + " while loading " + job.model +
-                             ". Check that the model fits the machine (" + (oa ? "the server's log" : "ollama ps") +
+                             ". Check that the model fits the machine (" + words.shows_loaded +
                              " shows what is loaded), or raise the first-load time-out."
                        : who + " sent nothing for " + duration(job.first_token_ms) + ". The server is busy or "
                              "overloaded: " + check + ", or raise the first-token time-out.";
@@ -353,16 +366,14 @@ void OllamaClient::onFinished(RequestId id) {
                        "). The server may have stopped or restarted: " + check + ", then run again.";
         } else if (net_error == QNetworkReply::ConnectionRefusedError) {
             st.kind = ErrorKind::Connection;
-            st.error = "Nothing answers at " + where +
-                       (oa ? ". Is the model server (vLLM, llama-server, ...) running there?"
-                           : ". Is Ollama running? Start it with: ollama serve");
+            st.error = "Nothing answers at " + where + words.not_running;
         } else if (net_error == QNetworkReply::RemoteHostClosedError) {
             st.kind = ErrorKind::Connection;
             st.error = who + " at " + where + " closed the connection without answering (" + why +
-                       "). It may have stopped: " + check + (oa ? ", or start it again." : ", or start it again with: ollama serve");
+                       "). It may have stopped: " + check + words.start_again;
         } else {
             st.kind = ErrorKind::Connection;
-            st.error = "Cannot reach " + (oa ? std::string("the model server") : std::string("Ollama")) + " at " + where +
+            st.error = "Cannot reach " + words.who_in_text + " at " + where +
                        " (" + why + "). Check the address and the network.";
         }
     } else if (job.streaming) {
@@ -572,6 +583,16 @@ TagsResult OllamaClient::servedAsInstalled(const openai::ModelsResult& served) {
 // OpenAI-compatible servers have no /api/show: the context length comes from /v1/models
 // (vLLM's max_model_len), the capabilities are not told.
 RequestId OllamaClient::showServed(const std::string& model, std::function<void(const ShowResult&)> done) {
+    // The list of the last /v1/models answers for the models it names (the check fetched it
+    // just before); only a model not in it is asked for again.
+    if (const auto it = std::find_if(served_context_.begin(), served_context_.end(),
+                                     [&model](const auto& m) { return modelNameMatches(model, m.first); });
+        it != served_context_.end()) {
+        ShowResult r;
+        r.context_length = it->second;
+        QTimer::singleShot(0, this, [done = std::move(done), r] { done(r); });
+        return next_id_++;
+    }
     return tags([this, model, done = std::move(done)](const TagsResult& t) {
         ShowResult r;
         r.status = t.status;

@@ -106,9 +106,7 @@ bool foldChatChunk(const json& chunk, ChatResult& result) {
     return true;
 }
 
-// A model name as Ollama resolves it: lower case, ":latest" when it names no tag (a ':' before
-// the last '/' is a registry's port, not a tag).
-static std::string canonicalName(std::string_view name) {
+std::string canonicalModelName(std::string_view name) {
     std::string n;
     for (char c : name) n += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     const auto slash = n.rfind('/');
@@ -117,7 +115,7 @@ static std::string canonicalName(std::string_view name) {
 }
 
 bool modelNameMatches(std::string_view configured, std::string_view installed) {
-    return !configured.empty() && canonicalName(configured) == canonicalName(installed);
+    return !configured.empty() && canonicalModelName(configured) == canonicalModelName(installed);
 }
 
 bool isModelNotFound(std::string_view error) {

@@ -14,6 +14,9 @@ std::string chatBody(const ChatRequest& request, const std::string& default_keep
 // Returns false when the object carries "error" (result.status is set then).
 bool foldChatChunk(const nlohmann::json& chunk, ChatResult& result);
 
+// A model name as Ollama resolves it: lower case, ":latest" when it names no tag (a ':' before
+// the last '/' is a registry's port, not a tag).
+std::string canonicalModelName(std::string_view name);
 // Does a model name from /api/tags satisfy a configured name? As Ollama resolves names:
 // case-insensitive, and a name without a tag means ":latest" ("llama3.3" matches
 // "Llama3.3:latest"; "gemma3:12b" needs that tag).

@@ -4,6 +4,8 @@
 #include <QTimer>
 #include <algorithm>
 
+#include "ai/ollama/ollama_json.hpp"
+
 Q_LOGGING_CATEGORY(lcPool, "sitewalk.ai.pool")
 
 namespace sitewalk::ai::serving {
@@ -43,7 +45,7 @@ struct EndpointPool::Endpoint {
 
 bool EndpointPool::endpointFault(const CallStatus& s) {
     return s.kind == ErrorKind::Connection || s.kind == ErrorKind::Timeout || s.kind == ErrorKind::Stalled ||
-           (s.kind == ErrorKind::Http && s.http_status >= 500);
+           s.kind == ErrorKind::Interrupted || (s.kind == ErrorKind::Http && s.http_status >= 500);
 }
 
 EndpointPool::EndpointPool(PoolConfig config, QObject* parent) : QObject(parent), config_(std::move(config)) {
@@ -241,6 +243,119 @@ void EndpointPool::cancel(PoolRequestId id) {
         r.status.error = "cancelled";
         call->done(r, -1);
     });
+}
+
+ChatId EndpointPool::chat(core::ModelStage, const ollama::ChatRequest& request, Done done,
+                          std::function<void(const std::string&)> on_token, std::function<void()> on_restart) {
+    const std::string model = request.model;
+    return chat(
+        request,
+        [this, model, done = std::move(done)](const ChatResult& r, int served_by) { done(r, servedBy(served_by, model)); },
+        std::move(on_token), std::move(on_restart));
+}
+
+ServedBy EndpointPool::servedBy(int index, const std::string& model) const {
+    if (index < 0 || index >= endpointCount()) return {};
+    const Endpoint& ep = *endpoints_[static_cast<std::size_t>(index)];
+    return {ep.state.endpoint.toStdString(), ep.client->digestOf(model)};
+}
+
+std::vector<QUrl> EndpointPool::endpoints() const {
+    std::vector<QUrl> out;
+    for (const auto& ep : endpoints_) out.push_back(ep->client->config().endpoint);
+    return out;
+}
+
+void EndpointPool::checkModels(const std::vector<StageNeed>& needs, std::function<void(const ollama::ModelCheck&)> done) {
+    std::vector<ollama::ModelNeed> plain;
+    for (const auto& n : needs) plain.push_back(n.need);
+    checkModels(mergeNeeds(plain), std::move(done));
+}
+
+void EndpointPool::checkModels(const std::vector<ollama::ModelNeed>& needs,
+                               std::function<void(const ollama::ModelCheck&)> done) {
+    if (endpoints_.empty()) {
+        ollama::ModelCheck none;
+        none.status.kind = ErrorKind::Connection;
+        none.status.error = none.message = "No model server is configured for this stage; add one to the servers file.";
+        QTimer::singleShot(0, this, [done, none] { done(none); });
+        return;
+    }
+    struct Gather {
+        std::vector<ollama::ModelCheck> checks;
+        std::size_t left = 0;
+    };
+    auto gather = std::make_shared<Gather>();
+    gather->checks.resize(endpoints_.size());
+    gather->left = endpoints_.size();
+    for (std::size_t i = 0; i < endpoints_.size(); ++i) {
+        endpoints_[i]->client->checkModels(needs, [this, gather, i, done](const ollama::ModelCheck& c) {
+            gather->checks[i] = c;
+            if (--gather->left > 0) return;
+            if (gather->checks.size() == 1) {
+                done(gather->checks.front());
+                return;
+            }
+            // Every server must have the models: a request may go to any of them.
+            ollama::ModelCheck all = gather->checks.front();
+            all.message.clear();
+            all.missing.clear();
+            all.incapable.clear();
+            for (std::size_t k = 0; k < gather->checks.size(); ++k) {
+                const ollama::ModelCheck& one = gather->checks[k];
+                if (all.status.ok() && !one.status.ok()) all.status = one.status;
+                for (const auto& m : one.missing)
+                    if (std::find(all.missing.begin(), all.missing.end(), m) == all.missing.end()) all.missing.push_back(m);
+                for (const auto& m : one.incapable)
+                    if (std::find(all.incapable.begin(), all.incapable.end(), m) == all.incapable.end())
+                        all.incapable.push_back(m);
+                const std::string where = endpoints_[k]->state.endpoint.toStdString();
+                std::string text = one.message;
+                if (text.empty() && !one.status.ok()) text = one.status.error;
+                std::size_t from = 0;
+                while (from < text.size()) {
+                    std::size_t to = text.find('\n', from);
+                    if (to == std::string::npos) to = text.size();
+                    if (to > from) all.message += "On " + where + ": " + text.substr(from, to - from) + "\n";
+                    from = to + 1;
+                }
+            }
+            done(all);
+        });
+    }
+}
+
+void EndpointPool::contextLength(core::ModelStage, const std::string& model, std::function<void(int)> done) {
+    if (endpoints_.empty()) {
+        QTimer::singleShot(0, this, [done] { done(0); });
+        return;
+    }
+    auto smallest = std::make_shared<int>(0);
+    auto left = std::make_shared<std::size_t>(endpoints_.size());
+    for (const auto& ep : endpoints_) {
+        ep->client->show(model, [smallest, left, done](const ollama::ShowResult& r) {
+            if (r.status.ok() && r.context_length > 0)
+                *smallest = *smallest == 0 ? r.context_length : std::min(*smallest, r.context_length);
+            if (--*left == 0) done(*smallest);
+        });
+    }
+}
+
+std::vector<ollama::ModelNeed> mergeNeeds(const std::vector<ollama::ModelNeed>& needs) {
+    std::vector<ollama::ModelNeed> out;
+    for (const auto& n : needs) {
+        const auto same = std::find_if(out.begin(), out.end(),
+                                       [&](const ollama::ModelNeed& o) { return ollama::modelNameMatches(o.model, n.model); });
+        if (same == out.end()) {
+            out.push_back(n);
+            continue;
+        }
+        for (const auto& c : n.capabilities)
+            if (std::find(same->capabilities.begin(), same->capabilities.end(), c) == same->capabilities.end())
+                same->capabilities.push_back(c);
+        same->use += " and " + n.use;
+    }
+    return out;
 }
 
 void EndpointPool::cancelAll() {

@@ -1,11 +1,12 @@
 #pragma once
 // Several model servers behind one chat() call: each endpoint has a number of slots (the
 // requests it serves at once), a request goes to the least busy healthy endpoint, and a
-// request whose endpoint fails (unreachable, cut, stalled, no first token, HTTP 5xx) goes to
+// request whose endpoint fails (unreachable, cut off, stalled, no first token, HTTP 5xx) goes to
 // another one. A failed endpoint is left alone, then probed (GET /api/tags) with growing
 // pauses until it answers again. With every endpoint down, requests wait for one to come back
 // (up to `all_down_give_up_ms`); none fails before it has been tried `max_attempts` times.
 // A pool of one endpoint passes every result through: the client's own retries apply.
+// As a ChatService it serves every stage alike (StagePools gives each stage its own).
 //
 // Threads: like OllamaClient, create it on the AI worker thread and call it only there; the
 // callbacks run on that thread. It owns one OllamaClient per endpoint.
@@ -21,6 +22,7 @@
 #include "ai/ollama/ollama_client.hpp"
 #include "ai/ollama/ollama_config.hpp"
 #include "ai/ollama/ollama_types.hpp"
+#include "ai/serving/chat_service.hpp"
 
 class QTimer;
 
@@ -51,9 +53,9 @@ struct EndpointState {
     std::string last_error;
 };
 
-using PoolRequestId = std::uint64_t;
+using PoolRequestId = ChatId;
 
-class EndpointPool : public QObject {
+class EndpointPool : public QObject, public ChatService {
     Q_OBJECT
 public:
     explicit EndpointPool(PoolConfig config, QObject* parent = nullptr);
@@ -66,8 +68,21 @@ public:
                        std::function<void(const ollama::ChatResult&, int served_by)> done,
                        std::function<void(const std::string& chunk)> on_token = {},
                        std::function<void()> on_restart = {});
-    void cancel(PoolRequestId id);
+    void cancel(PoolRequestId id) override;
     void cancelAll();
+
+    // ChatService: the stage is not looked at.
+    ChatId chat(core::ModelStage stage, const ollama::ChatRequest& request, Done done,
+                std::function<void(const std::string& chunk)> on_token = {},
+                std::function<void()> on_restart = {}) override;
+    void checkModels(const std::vector<StageNeed>& needs, std::function<void(const ollama::ModelCheck&)> done) override;
+    void contextLength(core::ModelStage stage, const std::string& model, std::function<void(int)> done) override;
+    std::vector<QUrl> endpoints() const override;
+    // The check on every endpoint: ok when each has every model; a pool of several says
+    // which server lacks what.
+    void checkModels(const std::vector<ollama::ModelNeed>& needs, std::function<void(const ollama::ModelCheck&)> done);
+    // The call record's name for a result of endpoint `index` (-1: none).
+    ServedBy servedBy(int index, const std::string& model) const;
 
     int endpointCount() const { return static_cast<int>(endpoints_.size()); }
     EndpointState state(int index) const;

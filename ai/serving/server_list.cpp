@@ -1,5 +1,6 @@
 #include "ai/serving/server_list.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -30,13 +31,23 @@ bool validServerName(const std::string& name) {
 
 fs::path apiKeyFile(const fs::path& keys_dir, const std::string& name) { return keys_dir / (name + ".key"); }
 
+const ModelServer* ServerList::find(const std::string& name) const {
+    const auto it = std::find_if(servers.begin(), servers.end(), [&](const ModelServer& s) { return s.name == name; });
+    return it == servers.end() ? nullptr : &*it;
+}
+
+bool ServerList::serves(core::ModelStage stage, const std::string& name) const {
+    const auto named = stages.find(stage);
+    if (named == stages.end()) return find(name) != nullptr;
+    return std::find(named->second.begin(), named->second.end(), name) != named->second.end();
+}
+
 std::vector<ModelServer> ServerList::forStage(core::ModelStage stage) const {
     const auto named = stages.find(stage);
     if (named == stages.end()) return servers;
     std::vector<ModelServer> out;
     for (const auto& name : named->second)
-        for (const auto& s : servers)
-            if (s.name == name) out.push_back(s);
+        if (const ModelServer* s = find(name)) out.push_back(*s);
     return out;
 }
 

@@ -44,7 +44,11 @@ struct ServerList {
     std::vector<ModelServer> servers;
     std::map<core::ModelStage, std::vector<std::string>> stages;   // absent: every server
 
-    // The servers of one stage, in the file's order.
+    // The server called `name`; null when the list has none.
+    const ModelServer* find(const std::string& name) const;
+    // Whether `stage` may use the server called `name`.
+    bool serves(core::ModelStage stage, const std::string& name) const;
+    // The servers of one stage, in the stage's order.
     std::vector<ModelServer> forStage(core::ModelStage stage) const;
     nlohmann::json toJson() const;
     // The list, or what is wrong with it in words that say what to change.

@@ -15,7 +15,7 @@ add_library(sitewalk_ai_stages STATIC
   ollama_embedder.cpp
 )
 target_include_directories(sitewalk_ai_stages PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sitewalk_ai_stages PUBLIC sitewalk_ai_ollama sitewalk_ai_retrieval sitewalk_ai_video
+target_link_libraries(sitewalk_ai_stages PUBLIC sitewalk_ai_ollama sitewalk_ai_serving sitewalk_ai_retrieval sitewalk_ai_video
                       sitewalk_core_store sitewalk_core_types sitewalk_core_review sitewalk_core_slam
                       Qt6::Core nlohmann_json::nlohmann_json)
 set_target_properties(sitewalk_ai_stages PROPERTIES AUTOMOC ON)

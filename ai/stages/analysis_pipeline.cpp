@@ -49,42 +49,36 @@ std::vector<std::uint8_t> readFile(const std::filesystem::path& p) {
 std::string ruleLabel(const core::RuleRecord& r) { return stages::ruleLabel(r.kind, r.position); }
 }  // namespace
 
-AnalysisPipeline::AnalysisPipeline(core::InspectionStore& store, ollama::OllamaClient& client,
+AnalysisPipeline::AnalysisPipeline(core::InspectionStore& store, serving::ChatService& chat,
                                    ClauseRetriever& retriever, const PromptLibrary& prompts,
                                    StageSettings settings, QObject* parent)
-    : QObject(parent), store_(store), client_(client), retriever_(retriever), prompts_(prompts),
+    : QObject(parent), store_(store), chat_(chat), retriever_(retriever), prompts_(prompts),
       settings_(std::move(settings)) {
     settings_.max_frames_in_flight = std::max(1, settings_.max_frames_in_flight);
 }
 
 AnalysisPipeline::~AnalysisPipeline() {
-    for (auto id : std::set<ollama::RequestId>(requests_)) client_.cancel(id);
+    for (auto id : std::set<serving::ChatId>(requests_)) chat_.cancel(id);
 }
 
 void AnalysisPipeline::start() {
     if (preflight_ != Preflight::NotStarted) return;
     preflight_ = Preflight::Running;
-    if (const auto w = ollama::endpointWarning(client_.config().endpoint)) emit message(*w);
-    // Each model with what its stages need of it: installed, writes text, and sees the frames
-    // for B1 and B3. Refused here, before any frame is sent, rather than failing every frame.
-    std::vector<ollama::ModelNeed> needs;
-    const auto need = [&needs](const std::string& model, bool vision, const std::string& use) {
-        for (auto& n : needs) {
-            if (!ollama::modelNameMatches(n.model, model)) continue;
-            if (vision && std::find(n.capabilities.begin(), n.capabilities.end(), "vision") == n.capabilities.end())
-                n.capabilities.push_back("vision");
-            n.use += " and " + use;
-            return;
-        }
-        needs.push_back({model, vision ? std::vector<std::string>{"completion", "vision"} : std::vector<std::string>{"completion"}, use});
+    for (const QUrl& endpoint : chat_.endpoints())
+        if (const auto w = ollama::endpointWarning(endpoint)) emit message(*w);
+    // Each stage's model with what the stage needs of it: installed on every server the stage
+    // may use, writes text, and sees the frames for B1 and B3. Refused here, before any frame
+    // is sent, rather than failing every frame.
+    const auto need = [](core::ModelStage stage, const std::string& model, bool vision, const std::string& use) {
+        return serving::StageNeed{stage, {model, vision ? std::vector<std::string>{"completion", "vision"}
+                                                        : std::vector<std::string>{"completion"}, use}};
     };
-    need(settings_.models.caption, true, "captions (B1)");
-    need(settings_.models.rules, false, "rules (B2)");
-    need(settings_.models.assess, true, "assessment (B3)");
-    need(settings_.models.report, false, "the report (B4)");
-    std::vector<std::string> models;
-    for (const auto& n : needs) models.push_back(n.model);
-    client_.checkModels(needs, [this, models](const ollama::ModelCheck& check) {
+    const std::vector<serving::StageNeed> needs{
+        need(core::ModelStage::Caption, settings_.models.caption, true, "captions (B1)"),
+        need(core::ModelStage::Rules, settings_.models.rules, false, "rules (B2)"),
+        need(core::ModelStage::Assessment, settings_.models.assess, true, "assessment (B3)"),
+        need(core::ModelStage::Report, settings_.models.report, false, "the report (B4)")};
+    chat_.checkModels(needs, [this, needs](const ollama::ModelCheck& check) {
         if (!check.ok()) {
             preflight_ = Preflight::Failed;
             std::string text = check.message;
@@ -92,19 +86,27 @@ void AnalysisPipeline::start() {
             end(false, QString::fromStdString(text));
             return;
         }
-        measureContexts(models);
+        measureContexts(needs);
     });
 }
 
 // Each model's context length, for TokenBudget; a model whose /api/show does not say keeps
 // the configured num_ctx as its budget.
-void AnalysisPipeline::measureContexts(const std::vector<std::string>& models) {
-    auto left = std::make_shared<std::size_t>(models.size());
-    for (const auto& m : models) {
-        client_.show(m, [this, m, left](const ollama::ShowResult& r) {
-            if (r.status.ok() && r.context_length > 0) budget_.setModelContext(m, r.context_length);
-            else qCInfo(lcStages) << "no context length for" << m.c_str() << "from /api/show; the configured num_ctx is its budget";
+void AnalysisPipeline::measureContexts(const std::vector<serving::StageNeed>& needs) {
+    // A model two stages use may sit on different servers: its budget is the smallest context.
+    auto left = std::make_shared<std::size_t>(needs.size());
+    auto smallest = std::make_shared<std::map<std::string, int>>();
+    for (const auto& n : needs) {
+        const std::string m = n.need.model;
+        chat_.contextLength(n.stage, m, [this, m, left, smallest](int context) {
+            if (context <= 0)
+                qCInfo(lcStages) << "no context length for" << m.c_str() << "from its server; the configured num_ctx is its budget";
+            if (context > 0) {
+                auto [it, fresh] = smallest->emplace(m, context);
+                if (!fresh) it->second = std::min(it->second, context);
+            }
             if (--*left > 0 || ended_) return;
+            for (const auto& [model, ctx] : *smallest) budget_.setModelContext(model, ctx);
             preflight_ = Preflight::Ok;
             pump();
         });
@@ -131,7 +133,7 @@ void AnalysisPipeline::cancel() {
     if (ended_) return;
     cancelled_ = true;
     waiting_.clear();
-    for (auto id : std::set<ollama::RequestId>(requests_)) client_.cancel(id);
+    for (auto id : std::set<serving::ChatId>(requests_)) chat_.cancel(id);
     if (active_ == 0) end(false, QStringLiteral("Analysis cancelled."));
 }
 
@@ -392,17 +394,18 @@ void AnalysisPipeline::endJob(std::shared_ptr<FrameJob>) {
     pump();
 }
 
-core::Id AnalysisPipeline::record(const Call& c, const ollama::ChatResult& r) {
+core::Id AnalysisPipeline::record(const Call& c, const ollama::ChatResult& r, const serving::ServedBy& served) {
     core::ModelCallRecord m;
     m.frame_id = c.frame_id;
     m.stage = c.stage;
     m.model = c.request.model;
-    m.model_digest = client_.digestOf(c.request.model);
+    m.model_digest = served.model_digest;
     m.template_id = c.tpl->id;
     m.template_version = c.tpl->version;
     m.prompt_hash = c.hash;
     json options = json::parse(optionsJson(c.request));
     if (const std::string& of = c.repair_of.empty() ? c.retry_of : c.repair_of; !of.empty()) options["repair_of"] = of;
+    if (!served.endpoint.empty()) options["endpoint"] = served.endpoint;
     m.options_json = options.dump();
     m.started_at = c.started;
     m.duration_ms = r.total_duration_ns > 0 ? static_cast<double>(r.total_duration_ns) / 1e6 : r.status.total_ms;
@@ -470,8 +473,8 @@ void AnalysisPipeline::call(std::shared_ptr<Call> c) {
         c->fail(tooLong(c->request, need, context, budget_.config().margin_tokens), std::nullopt);
         return;
     }
-    auto id_holder = std::make_shared<ollama::RequestId>(0);
-    *id_holder = client_.chat(c->request, [this, c, id_holder](const ollama::ChatResult& r) {
+    auto id_holder = std::make_shared<serving::ChatId>(0);
+    *id_holder = chat_.chat(c->stage, c->request, [this, c, id_holder](const ollama::ChatResult& r, const serving::ServedBy& served) {
         OverheadScope scope(stats_.overhead_ns);
         requests_.erase(*id_holder);
         if (ended_) return;
@@ -480,7 +483,7 @@ void AnalysisPipeline::call(std::shared_ptr<Call> c) {
                 c->fail("cancelled", std::nullopt);
                 return;
             }
-            const core::Id call_id = record(*c, r);
+            const core::Id call_id = record(*c, r, served);
             if (c->stage == core::ModelStage::Report) noteB4(c->request, r.prompt_eval_count);
             budget_.observe(c->request, r);
             if (r.status.kind == ollama::ErrorKind::Connection || r.status.kind == ollama::ErrorKind::ModelMissing) {
@@ -490,7 +493,7 @@ void AnalysisPipeline::call(std::shared_ptr<Call> c) {
                 cancelled_ = true;
                 waiting_.clear();
                 c->fail(r.status.error, call_id);
-                for (auto id : std::set<ollama::RequestId>(requests_)) client_.cancel(id);
+                for (auto id : std::set<serving::ChatId>(requests_)) chat_.cancel(id);
                 return;
             }
             if (!r.status.ok()) {

@@ -2,11 +2,12 @@
 // The analysis queue: B1 caption -> B2 retrieval + rules -> B3 assessment per frame as
 // frames arrive, then B4 report over all of them when told the input is complete.
 //
-// Threads: a QObject living on the AI worker thread together with the OllamaClient and
-// the InspectionStore it is given (one store instance per thread). Other threads talk to
+// Threads: a QObject living on the AI worker thread together with the chat service (each
+// stage's pool of model servers, ai/serving) and the InspectionStore it is given (one store instance per thread). Other threads talk to
 // it with queued calls (QMetaObject::invokeMethod) and listen to its signals.
 //
-// Every model call is recorded in the store. A frame whose inputs, model and prompt are
+// Every model call is recorded in the store, naming the server that answered it
+// ("endpoint" in its options). A frame whose inputs, model and prompt are
 // unchanged since an earlier run reuses the stored artifacts (cache keyed by prompt hash).
 // An invalid reply gets one repair request; then the frame is marked "failed" (raw reply
 // kept in its model call) and the run goes on. No prompt is sent that would not fit its
@@ -24,7 +25,8 @@
 #include <memory>
 #include <set>
 
-#include "ai/ollama/ollama_client.hpp"
+#include "ai/ollama/ollama_types.hpp"
+#include "ai/serving/chat_service.hpp"
 #include "ai/stages/clause_retriever.hpp"
 #include "ai/stages/hazard_instances.hpp"
 #include "ai/stages/prompt_template.hpp"
@@ -54,7 +56,7 @@ struct PipelineStats {
 class AnalysisPipeline : public QObject {
     Q_OBJECT
 public:
-    AnalysisPipeline(core::InspectionStore& store, ollama::OllamaClient& client, ClauseRetriever& retriever,
+    AnalysisPipeline(core::InspectionStore& store, serving::ChatService& chat, ClauseRetriever& retriever,
                      const PromptLibrary& prompts, StageSettings settings, QObject* parent = nullptr);
     ~AnalysisPipeline() override;
 
@@ -63,7 +65,7 @@ public:
     const PipelineStats& stats() const { return stats_; }
 
 public slots:
-    // Checks that the server is reachable and every configured model installed; frames
+    // Checks that every server is reachable and has its stages' models; frames
     // queued meanwhile wait. Without start(), the check runs on the first frame.
     void start();
     void enqueueFrame(qint64 frame_id);
@@ -92,7 +94,7 @@ private:
     void failFrame(std::shared_ptr<FrameJob> job, const std::string& why, std::optional<core::Id> call_id);
     void endJob(std::shared_ptr<FrameJob> job);
     bool allFailed();
-    void measureContexts(const std::vector<std::string>& models);
+    void measureContexts(const std::vector<serving::StageNeed>& needs);
     void runReport();
     struct ReportRun;
     void nextFinding(std::shared_ptr<ReportRun> run);
@@ -101,12 +103,12 @@ private:
     void call(std::shared_ptr<Call> c);
     bool retryCut(const std::shared_ptr<Call>& c, const std::string& cut);
     void noteB4(const ollama::ChatRequest& request, int prompt_eval_count);
-    core::Id record(const Call& c, const ollama::ChatResult& r);
+    core::Id record(const Call& c, const ollama::ChatResult& r, const serving::ServedBy& served);
     std::optional<core::ModelCallRecord> reusable(const std::optional<core::Id>& call_id, const std::string& hash) const;
     void end(bool ok, const QString& text);
 
     core::InspectionStore& store_;
-    ollama::OllamaClient& client_;
+    serving::ChatService& chat_;
     ClauseRetriever& retriever_;
     const PromptLibrary& prompts_;
     StageSettings settings_;
@@ -117,7 +119,7 @@ private:
     std::set<core::Id> seen_;
     int active_ = 0;
     bool finishing_ = false, report_started_ = false, ended_ = false, cancelled_ = false;
-    std::set<ollama::RequestId> requests_;
+    std::set<serving::ChatId> requests_;
     QString stop_reason_;
     std::string last_failure_;
     PipelineStats stats_;

@@ -1,6 +1,8 @@
 #include "ai/stages/analysis_session.hpp"
 
 #include <QEventLoop>
+#include <algorithm>
+#include <stdexcept>
 
 #include "ai/retrieval/bm25_index.hpp"
 #include "ai/retrieval/corpus.hpp"
@@ -13,7 +15,24 @@
 namespace sitewalk::ai::stages {
 
 AnalysisSession::AnalysisSession(core::InspectionStore& store, SessionOptions options) {
-    client_ = std::make_unique<ollama::OllamaClient>(options.ollama);
+    if (!options.servers && !options.servers_file.empty() && std::filesystem::exists(options.servers_file)) {
+        auto read = serving::ServerList::fromFile(options.servers_file);
+        if (const auto* problem = std::get_if<QString>(&read)) throw std::runtime_error(problem->toStdString());
+        options.servers = std::get<serving::ServerList>(std::move(read));
+        int capacity = 0;
+        for (const auto& s : options.servers->servers) capacity += s.capacity;
+        options.settings.max_frames_in_flight = std::clamp(capacity, 1, serving::kMaxServerCapacity);
+    }
+    ollama::OllamaConfig embed = options.ollama;
+    if (options.servers) {
+        pools_ = std::make_unique<serving::StagePools>(*options.servers, options.ollama, options.keys_dir, options.patience);
+        const serving::PoolConfig embedders = serving::poolFor(*options.servers, core::ModelStage::Embed, options.ollama,
+                                                               options.keys_dir);
+        if (!embedders.endpoints.empty()) embed = embedders.endpoints.front().config;
+    } else {
+        pools_ = std::make_unique<serving::StagePools>(options.ollama);
+    }
+    client_ = std::make_unique<ollama::OllamaClient>(embed);
     corpus_ = std::make_unique<retrieval::Corpus>(options.regulations.empty()
                                                       ? retrieval::Corpus::loadDefault()
                                                       : retrieval::Corpus::loadDirectory(options.regulations));
@@ -53,7 +72,7 @@ AnalysisSession::AnalysisSession(core::InspectionStore& store, SessionOptions op
     adapter_ = std::make_unique<RegulationRetriever>(*retriever_);
     prompts_ = std::make_unique<PromptLibrary>(options.prompts.empty() ? PromptLibrary::loadDefault()
                                                                        : PromptLibrary::load(options.prompts));
-    pipeline_ = std::make_unique<AnalysisPipeline>(store, *client_, *adapter_, *prompts_, options.settings);
+    pipeline_ = std::make_unique<AnalysisPipeline>(store, *pools_, *adapter_, *prompts_, options.settings);
     if (options.settings.frame_selection) {
         filter_ = std::make_unique<SelectorFrameFilter>();
         pipeline_->setFrameFilter(filter_.get());
@@ -61,7 +80,7 @@ AnalysisSession::AnalysisSession(core::InspectionStore& store, SessionOptions op
 }
 
 AnalysisSession::~AnalysisSession() {
-    pipeline_.reset();  // cancels its requests while the client still exists
+    pipeline_.reset();  // cancels its requests while the pools still exist
     adapter_.reset();
     retriever_.reset();
     dense_.reset();

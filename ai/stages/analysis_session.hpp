@@ -1,5 +1,6 @@
 #pragma once
-// Everything one analysis run needs, wired together: the Ollama client, the regulation
+// Everything one analysis run needs, wired together: each stage's pool of model servers
+// (ai/serving StagePools: the servers file, or the one configured endpoint), the regulation
 // corpus with BM25 retrieval, the prompt library, frame selection and the pipeline.
 // Used by the CLI (analyze, mission) and the GUI's AI worker.
 //
@@ -10,8 +11,11 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "ai/ollama/ollama_client.hpp"
+#include "ai/serving/server_list.hpp"
+#include "ai/serving/stage_pools.hpp"
 #include "ai/stages/analysis_pipeline.hpp"
 #include "ai/stages/ollama_embedder.hpp"
 #include "ai/stages/stage_settings.hpp"
@@ -30,7 +34,16 @@ class SelectorFrameFilter;
 class OllamaEmbedder;
 
 struct SessionOptions {
+    // The one server of a run without a servers file; with one, the patience settings
+    // (time-outs, retries) every server gets.
     ollama::OllamaConfig ollama;
+    // Each stage's servers (see server_list.hpp); none: `ollama` serves every stage.
+    std::optional<serving::ServerList> servers;
+    // Without `servers`: a servers file read when the session starts, if it exists (the
+    // console's); its servers' slots then set how many frames are in flight.
+    std::filesystem::path servers_file;
+    std::filesystem::path keys_dir;      // where the servers' API keys are kept
+    serving::PoolConfig patience;        // probe and fail-over settings of the pools
     StageSettings settings;
     std::filesystem::path regulations;   // empty: the installed regulations/
     std::filesystem::path prompts;       // empty: the installed resources/prompts/
@@ -53,12 +66,15 @@ struct SessionOutcome {
 
 class AnalysisSession {
 public:
-    // Throws std::runtime_error (CorpusError, PromptError) with a message a user can act on.
+    // Throws std::runtime_error (CorpusError, PromptError, a bad servers file) with a message a
+    // user can act on.
     AnalysisSession(core::InspectionStore& store, SessionOptions options);
     ~AnalysisSession();
 
     AnalysisPipeline& pipeline() { return *pipeline_; }
+    // The embedding client (hybrid retrieval): the first server of the embed stage.
     ollama::OllamaClient& client() { return *client_; }
+    serving::StagePools& pools() { return *pools_; }
     // What the retrieval really uses.
     core::RetrievalMode retrievalMode() const;
     // Empty, or why hybrid retrieval fell back to keywords and what to do about it; also
@@ -79,6 +95,7 @@ public:
 
 private:
     std::unique_ptr<ollama::OllamaClient> client_;
+    std::unique_ptr<serving::StagePools> pools_;
     std::unique_ptr<retrieval::Corpus> corpus_;
     std::unique_ptr<retrieval::Bm25Index> bm25_;
     std::unique_ptr<OllamaEmbedder> embedder_;

@@ -161,7 +161,9 @@ TEST_F(OpenAiClientTest, lists_served_models_gives_their_context_and_embeds) {
     const ShowResult s = showAndWait(client(), "gemma3:12b");
     ASSERT_TRUE(s.status.ok()) << s.status.error;
     EXPECT_EQ(s.context_length, 131072);
+    EXPECT_EQ(server_->count("/v1/models"), 1) << "the list the check fetched is asked for again";
     EXPECT_EQ(showAndWait(client(), "nope").status.kind, ErrorKind::ModelMissing);
+    EXPECT_EQ(server_->count("/v1/models"), 2) << "a model not in the list is not looked for anew";
     // Named as the model check names it: "llama3.3" is the server's "llama3.3:latest".
     const ShowResult bare = showAndWait(client(), "llama3.3");
     ASSERT_TRUE(bare.status.ok()) << bare.status.error;

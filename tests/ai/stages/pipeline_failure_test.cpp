@@ -1,6 +1,7 @@
 // Invalid replies, repairs, prompt injection, invented citations, missing models, cancel.
 #include <algorithm>
 
+#include "ai/serving/stage_pools.hpp"
 #include "tests/ai/fake_ollama/qt_test_support.hpp"
 #include "tests/ai/stages/pipeline_fixture.hpp"
 
@@ -159,7 +160,8 @@ TEST_F(PipelineTest, cancel_stops_a_run_whose_model_stalls) {
     script.rules = {slow};
     server_->setScript(script);
     const ai::stages::StageSettings settings;
-    ai::stages::AnalysisPipeline pipeline(*store_, *client_, *adapter_, *prompts_, settings);
+    ai::serving::StagePools pools(client_->config());   // one server for every stage
+    ai::stages::AnalysisPipeline pipeline(*store_, pools, *adapter_, *prompts_, settings);
     bool done = false, ok = true;
     QObject::connect(&pipeline, &ai::stages::AnalysisPipeline::finished, [&](bool o, const QString&) { done = true; ok = o; });
     pipeline.enqueueAll();

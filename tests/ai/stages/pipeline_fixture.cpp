@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "ai/serving/stage_pools.hpp"
 #include "tests/ai/fake_ollama/qt_test_support.hpp"
 
 namespace sitewalk::test {
@@ -105,7 +106,8 @@ RunOutcome PipelineTest::run(const ai::stages::StageSettings& settings, ai::stag
 
 RunOutcome PipelineTest::runWith(const ai::stages::StageSettings& settings, ai::stages::FrameFilter* filter,
                                  bool enqueue) {
-    ai::stages::AnalysisPipeline pipeline(*store_, *client_, *adapter_, *prompts_, settings);
+    ai::serving::StagePools pools(client_->config());   // one server for every stage
+    ai::stages::AnalysisPipeline pipeline(*store_, pools, *adapter_, *prompts_, settings);
     pipeline.setFrameFilter(filter);
     RunOutcome out;
     bool done = false;
