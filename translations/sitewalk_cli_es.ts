@@ -27,16 +27,20 @@
         <translation>--server: el archivo de servidores %1 no tiene ningún servidor llamado &apos;%2&apos;.</translation>
     </message>
     <message>
-        <source>--server takes the address and API from the servers file: leave out --endpoint and --protocol.</source>
-        <translation>--server toma la dirección y la API del archivo de servidores: no indique --endpoint ni --protocol.</translation>
+        <source>--server and --servers take the addresses and APIs from the servers file: leave out --endpoint and --protocol.</source>
+        <translation>--server y --servers toman las direcciones y las API del archivo de servidores: no indique --endpoint ni --protocol.</translation>
+    </message>
+    <message>
+        <source>The servers file %1 lists no server; add one.</source>
+        <translation>El archivo de servidores %1 no contiene ningún servidor; añada uno.</translation>
     </message>
     <message>
         <source>--protocol takes ollama or openai.</source>
         <translation>--protocol admite ollama u openai.</translation>
     </message>
     <message>
-        <source>The servers file --server reads (default: %1).</source>
-        <translation>El archivo de servidores que lee --server (por defecto: %1).</translation>
+        <source>Use the servers of this file, each stage those it names (see &apos;sitewalk-cli servers&apos;); with --server, the file it reads (default: %1).</source>
+        <translation>Usar los servidores de este archivo, cada etapa los que nombra para ella (vea &apos;sitewalk-cli servers&apos;); con --server, el archivo que lee (por defecto: %1).</translation>
     </message>
     <message>
         <source>Use this server of the servers file instead of --endpoint: its address, API, capacity and kept API key (see &apos;sitewalk-cli servers&apos;).</source>

@@ -18,7 +18,8 @@ void addAnalysisOptions(QCommandLineParser& p) {
                                 "(vLLM, llama.cpp's llama-server, LM Studio, TGI)."), "API", "ollama"});
     p.addOption({"server", tr("Use this server of the servers file instead of --endpoint: its address, API, "
                               "capacity and kept API key (see 'sitewalk-cli servers')."), "NAME"});
-    p.addOption({"servers", tr("The servers file --server reads (default: %1).").arg(app::serversFile()), "FILE"});
+    p.addOption({"servers", tr("Use the servers of this file, each stage those it names (see 'sitewalk-cli "
+                               "servers'); with --server, the file it reads (default: %1).").arg(app::serversFile()), "FILE"});
     p.addOption({"models", tr("Models for B1,B2,B3,B4, comma-separated, or caption=..,rules=..,assess=..,report=.. "
                               "(default gemma3:12b,llama3.3,gemma3:12b,deepseek-r1)."), "LIST"});
     p.addOption({"format", tr("Report format: formal, checklist or log (default formal)."), "FORMAT", "formal"});
@@ -81,24 +82,36 @@ std::optional<QString> readAnalysisOptions(const QCommandLineParser& p, ai::stag
     if (!ok || in_flight < 1 || in_flight > 16) return tr("--in-flight takes a number from 1 to 16.");
     out.ollama.max_in_flight = in_flight;
     out.settings.max_frames_in_flight = in_flight;
-    if (p.isSet("server")) {
+    if (p.isSet("server") || p.isSet("servers")) {
         if (p.isSet("endpoint") || p.isSet("protocol"))
-            return tr("--server takes the address and API from the servers file: leave out --endpoint and --protocol.");
+            return tr("--server and --servers take the addresses and APIs from the servers file: leave out "
+                      "--endpoint and --protocol.");
         const QString file = p.isSet("servers") ? p.value("servers") : app::serversFile();
-        const auto list = ai::serving::ServerList::fromFile(file.toStdString());
-        if (const auto* problem = std::get_if<QString>(&list)) return *problem;
-        const std::string name = p.value("server").toStdString();
-        const auto& servers = std::get<ai::serving::ServerList>(list).servers;
-        const auto it = std::find_if(servers.begin(), servers.end(), [&](const auto& s) { return s.name == name; });
-        if (it == servers.end())
-            return tr("--server: the servers file %1 has no server named '%2'.").arg(file, p.value("server"));
-        out.ollama.endpoint = it->url;
-        out.ollama.protocol = it->protocol;
-        if (!p.isSet("in-flight")) out.ollama.max_in_flight = out.settings.max_frames_in_flight = std::min(16, it->capacity);
-        if (const auto key = core::readSecretFile(ai::serving::apiKeyFile(app::apiKeysDir().toStdString(), name)))
-            out.ollama.api_key = QByteArray::fromStdString(*key);
-    } else if (p.isSet("servers")) {
-        return tr("--servers names the file --server reads; give --server NAME too.");
+        const auto read = ai::serving::ServerList::fromFile(file.toStdString());
+        if (const auto* problem = std::get_if<QString>(&read)) return *problem;
+        const auto& list = std::get<ai::serving::ServerList>(read);
+        if (list.servers.empty()) return tr("The servers file %1 lists no server; add one.").arg(file);
+        out.keys_dir = app::apiKeysDir().toStdString();
+        if (p.isSet("server")) {
+            // One server of the file for every stage.
+            const std::string name = p.value("server").toStdString();
+            const ai::serving::ModelServer* server = list.find(name);
+            if (!server) return tr("--server: the servers file %1 has no server named '%2'.").arg(file, p.value("server"));
+            out.ollama.endpoint = server->url;
+            out.ollama.protocol = server->protocol;
+            if (!p.isSet("in-flight"))
+                out.ollama.max_in_flight = out.settings.max_frames_in_flight = std::min(16, server->capacity);
+            if (const auto key = core::readSecretFile(ai::serving::apiKeyFile(out.keys_dir, name)))
+                out.ollama.api_key = QByteArray::fromStdString(*key);
+        } else {
+            // Every stage its servers: enough frames in flight to keep every slot busy.
+            out.servers = list;
+            if (!p.isSet("in-flight")) {
+                int capacity = 0;
+                for (const auto& s : list.servers) capacity += s.capacity;
+                out.settings.max_frames_in_flight = std::clamp(capacity, 1, ai::serving::kMaxServerCapacity);
+            }
+        }
     }
     return std::nullopt;
 }

@@ -56,8 +56,7 @@ int runList(const QStringList& args) {
         nlohmann::json stages = nlohmann::json::array();
         for (const auto stage : {core::ModelStage::Caption, core::ModelStage::Rules, core::ModelStage::Assessment,
                                  core::ModelStage::Report, core::ModelStage::Embed}) {
-            const auto used = list.forStage(stage);
-            if (std::any_of(used.begin(), used.end(), [&](const auto& u) { return u.name == s.name; }))
+            if (list.serves(stage, s.name))
                 stages.push_back(ai::serving::stageKey(stage));
         }
         const fs::path key = keyFile(s.name);

@@ -6,7 +6,7 @@ sitewalk_add_gtest(sitewalk_ai_stages_tests
 
 sitewalk_add_gtest(sitewalk_ai_pipeline_tests
   SOURCES pipeline_fixture.cpp pipeline_test.cpp pipeline_failure_test.cpp pipeline_budget_test.cpp ollama_embedder_test.cpp
-          analysis_session_test.cpp
+          analysis_session_test.cpp pipeline_pool_test.cpp
   LIBS sitewalk_ai_stages sitewalk_test_fake_ollama opencv_core opencv_imgcodecs
   TIMEOUT 120)
 target_include_directories(sitewalk_ai_pipeline_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -19,3 +19,11 @@ sitewalk_add_gtest(sitewalk_ai_cli_tests
   TIMEOUT 900)
 target_include_directories(sitewalk_ai_cli_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(sitewalk_ai_cli_tests sitewalk-cli fake-ollama)
+
+# sitewalk-cli mission --servers FILE on a pool of both protocols, with an API key (issue #25).
+sitewalk_add_gtest(sitewalk_ai_cli_pool_tests
+  SOURCES cli_pool_test.cpp
+  LIBS sitewalk_core_store Qt6::Core nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 180)
+add_dependencies(sitewalk_ai_cli_pool_tests sitewalk-cli fake-ollama)
