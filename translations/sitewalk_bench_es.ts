@@ -52,6 +52,38 @@
         <translation>sitewalk-bench pipeline: no se encuentra fake-ollama; compílelo (objetivo fake-ollama), defina SITEWALK_FAKE_OLLAMA o indique --endpoint.</translation>
     </message>
     <message>
+        <source>Pools of this many fake servers to try, comma-separated (default 1,2,4,8; &quot;none&quot; skips them).</source>
+        <translation>Grupos de este número de servidores de prueba, separados por comas (por defecto 1,2,4,8; &quot;none&quot; los omite).</translation>
+    </message>
+    <message>
+        <source>Frames per pool run (default 24).</source>
+        <translation>Fotogramas por ejecución con un grupo de servidores (por defecto 24).</translation>
+    </message>
+    <message>
+        <source>Model time per call on each pooled fake server (default 500).</source>
+        <translation>Tiempo del modelo por llamada en cada servidor de prueba del grupo (por defecto 500).</translation>
+    </message>
+    <message>
+        <source>Servers of the run that kills one mid-way (default 4; 0 skips it).</source>
+        <translation>Servidores de la ejecución en la que se detiene uno a mitad (por defecto 4; 0 la omite).</translation>
+    </message>
+    <message>
+        <source>Pool of fake servers, one slot and %1 ms per call each (goal: 4 servers &gt;= 3.6x, 8 &gt;= 7x, overhead &lt;= 5 ms per frame):</source>
+        <translation>Grupo de servidores de prueba, cada uno con una plaza y %1 ms por llamada (objetivo: 4 servidores &gt;= 3,6x, 8 &gt;= 7x, coste propio &lt;= 5 ms por fotograma):</translation>
+    </message>
+    <message>
+        <source>  %1 server(s): %2 frames per minute, %3x, our own CPU time %4 ms per frame</source>
+        <translation>  %1 servidor(es): %2 fotogramas por minuto, %3x, tiempo de CPU propio %4 ms por fotograma</translation>
+    </message>
+    <message>
+        <source>One of %1 servers killed after %2 frames: %3 of %4 frames have their verdict (%5 lost).</source>
+        <translation>Uno de %1 servidores detenido tras %2 fotogramas: %3 de %4 fotogramas tienen su veredicto (%5 perdidos).</translation>
+    </message>
+    <message>
+        <source>frames lost when a server died: %1</source>
+        <translation>fotogramas perdidos al caer un servidor: %1</translation>
+    </message>
+    <message>
         <source>could not start %1</source>
         <translation>no se pudo arrancar %1</translation>
     </message>
