@@ -2,6 +2,7 @@
 
 #include <QElapsedTimer>
 #include <QLoggingCategory>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "ai/ollama/ollama_config.hpp"
@@ -197,6 +198,9 @@ bool AiWorker::ensureSession() {
             [](const QString& m) { qCInfo(lcAiWorker) << m; });
     connect(&p, &ai::stages::AnalysisPipeline::finished, session_context_.get(),
             [this](bool ok, const QString& message) { onFinished(ok, message); });
+    for (ai::serving::EndpointPool* pool : session_->pools().pools())
+        connect(pool, &ai::serving::EndpointPool::endpointChanged, session_context_.get(), [this] { emitServers(); });
+    emitServers();
     session_->start();
     return !session_ended_;
 }
@@ -298,6 +302,35 @@ void AiWorker::recordMap() {
     } catch (const std::exception& e) {
         emit problem(tr("The SLAM map could not be recorded with the inspection: %1").arg(QString::fromUtf8(e.what())));
     }
+}
+
+void AiWorker::emitServers() {
+    if (!session_) return;
+    // A server in several stages' pools is shown once, with its load summed.
+    struct Seen {
+        QString endpoint;
+        bool down = false;
+        int busy = 0, capacity = 0;
+    };
+    std::vector<Seen> seen;
+    for (const ai::serving::EndpointPool* pool : session_->pools().pools())
+        for (int i = 0; i < pool->endpointCount(); ++i) {
+            const ai::serving::EndpointState st = pool->state(i);
+            auto it = std::find_if(seen.begin(), seen.end(), [&](const Seen& s) { return s.endpoint == st.endpoint; });
+            if (it == seen.end()) it = seen.insert(seen.end(), Seen{st.endpoint});
+            it->down = it->down || st.health == ai::serving::EndpointHealth::Down;
+            it->busy += st.busy;
+            it->capacity += st.capacity;
+        }
+    if (seen.size() < 2) return;   // one server: the Ollama indicator says it all
+    QStringList parts;
+    bool all_up = true;
+    for (const Seen& s : seen) {
+        const QString host = QUrl(s.endpoint).authority().isEmpty() ? s.endpoint : QUrl(s.endpoint).authority();
+        all_up = all_up && !s.down;
+        parts << (s.down ? tr("%1 down").arg(host) : tr("%1 busy %2 of %3").arg(host).arg(s.busy).arg(s.capacity));
+    }
+    emit serversChanged(tr("Model servers: %1").arg(parts.join(QStringLiteral(" · "))), all_up);
 }
 
 void AiWorker::emitQueue() {

@@ -85,6 +85,9 @@ signals:
     void retrievalPrepared(bool hybrid, double seconds);
     // While the regulations are embedded: clauses done so far, and in all.
     void retrievalProgress(int done, int total);
+    // With several model servers (a servers file): each one's state and load, in one line;
+    // `all_up` false while one is down.
+    void serversChanged(const QString& text, bool all_up);
     // True while frames wait because the analysis stopped (Ollama down, models missing).
     void stalledChanged(bool stalled, int waiting);
 
@@ -100,6 +103,7 @@ private:
     void onFrameDone(qint64 frame_id, core::AssessmentStatus status);
     void onFinished(bool ok, const QString& message);
     void emitQueue();
+    void emitServers();
     int waiting() const;
 
     AiWorkerOptions options_;

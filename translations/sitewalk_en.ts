@@ -2266,6 +2266,18 @@ Ollama: %8</source>
 <context>
     <name>sitewalk::runtime::AiWorker</name>
     <message>
+        <source>%1 down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 busy %2 of %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model servers: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The SLAM map could not be recorded with the inspection: %1</source>
         <translation type="unfinished"></translation>
     </message>

@@ -2270,6 +2270,18 @@ Ollama: %8</translation>
 <context>
     <name>sitewalk::runtime::AiWorker</name>
     <message>
+        <source>%1 down</source>
+        <translation>%1 sin respuesta</translation>
+    </message>
+    <message>
+        <source>%1 busy %2 of %3</source>
+        <translation>%1 ocupado %2 de %3</translation>
+    </message>
+    <message>
+        <source>Model servers: %1</source>
+        <translation>Servidores de modelos: %1</translation>
+    </message>
+    <message>
         <source>The SLAM map could not be recorded with the inspection: %1</source>
         <translation>El mapa SLAM no pudo registrarse con la inspección: %1</translation>
     </message>

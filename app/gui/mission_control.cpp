@@ -46,6 +46,8 @@ MissionControl::MissionControl(MissionControlPanels panels, QObject* parent)
     });
     connect(ai_, &AiWorker::queueChanged, this, [this](int done, int total) { panels_.indicators->setQueue(done, total); });
     connect(ai_, &AiWorker::problem, this, [this](const QString& text) { panels_.say(text); });
+    connect(ai_, &AiWorker::serversChanged, this,
+            [this](const QString& text, bool all_up) { panels_.indicators->setServers(text, all_up); });
     connect(ai_, &AiWorker::retrievalPreparing, this, [this](const QString& model) {
         const QString details = tr("Preparing hybrid retrieval: the regulations are embedded with %1, once (later "
                                    "analyses reuse them); the frames wait meanwhile.").arg(model);
@@ -118,6 +120,9 @@ AiWorkerOptions analysisWorkerOptions(const AppSettings& settings, const StartCh
                                       const QString& inspections_dir) {
     AiWorkerOptions o;
     o.session.ollama.endpoint = QUrl(settings.ollama_endpoint);
+    // A servers file gives each stage its pool of servers, as `sitewalk-cli --servers` does.
+    o.session.servers_file = app::serversFile().toStdString();
+    o.session.keys_dir = app::apiKeysDir().toStdString();
     auto& models = o.session.settings.models;
     models.caption = settings.model_b1.toStdString();
     models.rules = settings.model_b2.toStdString();

@@ -24,6 +24,10 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
     localization_ = new QLabel(bar);
     ollama_ = new QLabel(bar);
     webhook_ = new QLabel(bar);
+    servers_ = new QLabel(bar);
+    servers_->setTextFormat(Qt::RichText);
+    servers_->setObjectName("statusServers");
+    servers_->hide();
     webhook_->setTextFormat(Qt::RichText);
     webhook_->setObjectName("statusWebhook");
     webhook_->hide();
@@ -41,7 +45,7 @@ StatusIndicators::StatusIndicators(QStatusBar* bar) : QObject(bar) {
     link_->setObjectName("statusLink");
     ollama_->setObjectName("statusOllama");
     queue_->setObjectName("statusQueue");
-    for (QWidget* w : std::initializer_list<QWidget*>{link_, battery_, localization_, ollama_, webhook_, queue_, job_})
+    for (QWidget* w : std::initializer_list<QWidget*>{link_, battery_, localization_, ollama_, servers_, webhook_, queue_, job_})
         bar->addPermanentWidget(w);
     retranslate();
 }
@@ -128,6 +132,12 @@ void StatusIndicators::setOllama(const QString& text, bool ok) {
     ollama_text_ = text;
     ollama_ok_ = ok;
     showOllama();
+}
+
+void StatusIndicators::setServers(const QString& text, bool all_up) {
+    servers_text_ = text;
+    servers_->setText(dot(all_up) + text.toHtmlEscaped());
+    servers_->setVisible(!text.isEmpty());
 }
 
 void StatusIndicators::setOllamaEndpoint(const QUrl& endpoint) {

@@ -25,6 +25,9 @@ public:
     // whole warning in the tooltip.
     void setOllamaEndpoint(const QUrl& endpoint);
     void setQueue(int done, int total);   // total 0 hides the bar
+    // Several model servers: each one's state and load (AiWorker::serversChanged); empty hides.
+    void setServers(const QString& text, bool all_up);
+    QString serversText() const { return servers_text_; }
     // Words on the analysis bar instead of its count while the analysis prepares (e.g. hybrid
     // retrieval embedding the regulations), the long form in its tooltip; empty: the count again.
     // Words on the analysis bar instead of the count (e.g. while the regulations are embedded);
@@ -51,7 +54,8 @@ private:
     void showOllama();
     void showJob();
     void showWebhook();
-    QLabel *link_, *battery_, *localization_, *ollama_, *webhook_;
+    QLabel *link_, *battery_, *localization_, *ollama_, *webhook_, *servers_;
+    QString servers_text_;
     runtime::WebhookStatus webhook_status_;
     QProgressBar *queue_, *job_;
     void showQueue();
