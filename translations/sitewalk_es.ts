@@ -2370,6 +2370,18 @@ Ollama: %8</translation>
         <translation>La grabación para Foxglove no pudo continuar: %1</translation>
     </message>
     <message>
+        <source>%1 down</source>
+        <translation>%1 sin respuesta</translation>
+    </message>
+    <message>
+        <source>%1 busy %2 of %3</source>
+        <translation>%1 ocupado %2 de %3</translation>
+    </message>
+    <message>
+        <source>Model servers: %1</source>
+        <translation>Servidores de modelos: %1</translation>
+    </message>
+    <message>
         <source>The SLAM map could not be recorded with the inspection: %1</source>
         <translation>El mapa SLAM no pudo registrarse con la inspección: %1</translation>
     </message>
