@@ -44,15 +44,28 @@ HeadlessMission::HeadlessMission(const std::filesystem::path& out, HeadlessMissi
         o.lidar_extrinsic = lidar;
         o.lidar = profile;
         o.start_pose = scene_from_map_;
+        if (!options_.site_map.empty() && o.localization == NavLocalization::Slam) {
+            // SLAM localizes on the site's map: its frame is the site's, where the site's first
+            // walk started in the scene, which only a simulated site knows.
+            if (o.slam_map)
+                throw std::runtime_error("A site visit plans on the scene's map: --slam-map plans on a map SLAM builds from "
+                                         "nothing as it walks. Run it with --slam, or with --new-map.");
+            if (!options_.truth_origin)
+                throw std::runtime_error("The site's map was not made on the simulator, so a simulated walk cannot plan in "
+                                         "its frame with --slam. Run it without --slam, or with --new-map.");
+            o.start_pose = *options_.truth_origin;
+        }
         o.mission = options_.navigation->mission;
         o.watch_collisions = true;  // the report says whether the true footprint touched the scene
         auto driver = std::make_unique<NavMotionDriver>(*scene_, o);
         nav_ = driver.get();
         mission_->setDriver(std::move(driver));
     }
-    if (!options_.site_map.empty() && nav_ && nav_->localization())
-        throw std::runtime_error("A site visit localizes on the site's map with the simulator's route follower or --nav "
-                                 "without --slam; run it without --slam, or with --new-map.");
+    if (!options_.site_map.empty() && nav_ && nav_->localization()) {
+        std::string error;
+        if (!nav_->loadMap(options_.site_map, &error))
+            throw std::runtime_error("The site's map cannot be read: " + error + " Run the mission with --new-map to map the site again.");
+    }
     scene_from_truth_ = options_.truth_origin.value_or(scene_from_map_);
     if (!nav_ || !nav_->localization()) {
         // SLAM runs whatever drives: every frame is stored with the pose the robot believed.

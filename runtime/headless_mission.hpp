@@ -37,7 +37,8 @@ struct HeadlessMissionOptions {
     std::optional<ai::stages::SessionOptions> analysis;  // empty: frames only
     std::filesystem::path snapshots;             // also write every JPEG here (empty: no)
     // A site's saved SLAM map to localize on from the start (runtime/site_visit.hpp), so every
-    // pose is in the site's frame. Not with --nav's SLAM (its own localization maps afresh).
+    // pose is in the site's frame. With --nav's SLAM, the navigation's SLAM localizes on it (a
+    // simulated site only: the planner needs the site's frame in the scene, truth_origin).
     std::filesystem::path site_map;
     // The simulator only: where the stored truth's map frame is in the scene. Default: where the
     // robot starts (its SLAM map's origin); a site visit passes the site's first visit's start.

@@ -64,6 +64,14 @@ NavMotionDriver::NavMotionDriver(const robot::sim::Scene& scene, NavDriverOption
 
 NavMotionDriver::~NavMotionDriver() = default;
 
+bool NavMotionDriver::loadMap(const std::filesystem::path& dir, std::string* error) {
+    if (!slam_) {
+        if (error) *error = "the navigation does not localize with SLAM";
+        return false;
+    }
+    return slam_->loadMap(dir, error);
+}
+
 void NavMotionDriver::onSweep(const robot::sim::LidarSweep& sweep) {
     ++stats_.sweeps;
     const core::Pose3& ext = options_.lidar_extrinsic;

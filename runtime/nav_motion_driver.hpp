@@ -32,7 +32,9 @@ struct NavDriverOptions {
     bool slam_map = false;                         // plan on SLAM's grid instead of the scene map
     core::Pose3 lidar_extrinsic = core::Pose3::Identity();  // base <- lidar
     core::slam::LidarProfile lidar = core::slam::LidarProfile::Spinning;
-    core::Pose3 start_pose = core::Pose3::Identity();       // scene <- base at the start
+    // scene <- the SLAM map frame: the base at the start, or with a site's map to localize on,
+    // where that map's frame lies in the scene (the site's first walk's start).
+    core::Pose3 start_pose = core::Pose3::Identity();
     std::optional<core::nav::Mission> mission;     // what to run; default: the scene's route
     bool watch_collisions = false;                 // count cycles the true footprint touches the scene
 };
@@ -72,6 +74,8 @@ public:
     NavDriverStats stats() const;
     // SLAM, when the driver localizes with it (the map and the pose the robot believed).
     const Localization* localization() const { return slam_.get(); }
+    // With SLAM: localize on a saved map (a site's) instead of mapping; false with a sentence.
+    bool loadMap(const std::filesystem::path& dir, std::string* error);
 
 private:
     NavDriverOptions options_;

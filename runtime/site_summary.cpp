@@ -2,6 +2,7 @@
 
 #include <QDateTime>
 #include <QLocale>
+#include <QStringList>
 
 namespace sitewalk::runtime {
 
@@ -34,6 +35,28 @@ QString stateWords(core::RegisterState s) {
         case core::RegisterState::NotCovered: return SiteText::tr("not covered by this visit");
     }
     return {};
+}
+
+QString patrolOutcomeWords(core::PatrolOutcome o) {
+    switch (o) {
+        case core::PatrolOutcome::Ran: return SiteText::tr("ran");
+        case core::PatrolOutcome::Failed: return SiteText::tr("ran but did not finish the route");
+        case core::PatrolOutcome::SkippedBusy: return SiteText::tr("skipped: the robot was busy");
+        case core::PatrolOutcome::SkippedLost: return SiteText::tr("skipped: the robot was lost (not localized on the site's map)");
+        case core::PatrolOutcome::SkippedBattery: return SiteText::tr("skipped: the battery was too low");
+    }
+    return {};
+}
+
+QString scheduleWords(const core::PatrolSchedule& s) {
+    QStringList windows;
+    for (const auto& w : s.windows) windows << QString::fromStdString(core::windowText(w));
+    const QString every = s.every_minutes % 60 == 0 ? SiteText::tr("every %1 h").arg(s.every_minutes / 60)
+                                                    : SiteText::tr("every %1 min").arg(s.every_minutes);
+    QString out = SiteText::tr("%1, %2").arg(every, windows.join(", "));
+    if (s.min_battery_percent > 0)
+        out = SiteText::tr("%1, when the battery is above %2 %").arg(out).arg(s.min_battery_percent);
+    return out;
 }
 
 SiteTrend siteTrend(const core::SiteStore& store, core::Id site_id) {

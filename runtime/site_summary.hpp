@@ -47,6 +47,11 @@ QString registerLine(const nlohmann::json& hazard);
 // The words of a register state ("seen again", "not seen where it was", ...).
 QString stateWords(core::RegisterState state);
 
+// A patrol's outcome in words ("ran", "skipped: the battery was low", ...).
+QString patrolOutcomeWords(core::PatrolOutcome outcome);
+// A schedule in words: "every 10 min, mon-fri 07:00-17:00, when the battery is above 30 %".
+QString scheduleWords(const core::PatrolSchedule& schedule);
+
 // The zone (by name) `xy` lies in, "" when none.
 std::string zoneOf(const std::vector<core::SiteZone>& zones, const Eigen::Vector2d& xy);
 

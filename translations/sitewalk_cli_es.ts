@@ -1179,10 +1179,6 @@ Ejecute &apos;sitewalk-cli webhook &lt;acción&gt; --help&apos; para ver las opc
         <translation>sitewalk-cli mission: --new-map necesita --site NOMBRE.</translation>
     </message>
     <message>
-        <source>sitewalk-cli mission: a visit of a known site localizes on the site&apos;s map: run it without --slam and --slam-map, or with --new-map.</source>
-        <translation>sitewalk-cli mission: una visita de una obra conocida se localiza en el mapa de la obra: ejecútela sin --slam ni --slam-map, o con --new-map.</translation>
-    </message>
-    <message>
         <source>sitewalk-cli mission: site &quot;%1&quot; has no saved map to localize on; run with --new-map to map it.</source>
         <translation>sitewalk-cli mission: la obra &quot;%1&quot; no tiene un mapa guardado en el que localizarse; ejecute con --new-map para cartografiarla.</translation>
     </message>
@@ -1215,36 +1211,12 @@ Ejecute &apos;sitewalk-cli webhook &lt;acción&gt; --help&apos; para ver las opc
         <translation>sitewalk-cli site: no hay ninguna obra llamada &quot;%1&quot;. Vea las obras con &apos;sitewalk-cli site list&apos;.</translation>
     </message>
     <message>
-        <source>Sites walked again and again. Actions:
-  list                        the sites
-  show NAME                   a site&apos;s map, zones, routes and visits
-  create NAME                 a new site (a first &apos;mission --site NAME&apos; creates it too)
-  zone NAME ZONE X,Y X,Y X,Y  name an area on the floor plan (site map frame, metres)
-  register NAME               the site&apos;s hazard register
-  decide NAME HAZARD resolved|false-alarm   the inspector&apos;s decision on a register hazard</source>
-        <translation>Obras recorridas una y otra vez. Acciones:
-  list                        las obras
-  show NOMBRE                 el mapa, las zonas, las rutas y las visitas de una obra
-  create NOMBRE               una obra nueva (también la crea una primera &apos;mission --site NOMBRE&apos;)
-  zone NOMBRE ZONA X,Y X,Y X,Y  nombra un área del plano (sistema del mapa de la obra, metros)
-  register NOMBRE             el registro de peligros de la obra
-  decide NOMBRE PELIGRO resolved|false-alarm   la decisión del inspector sobre un peligro del registro</translation>
-    </message>
-    <message>
         <source>With create: the site&apos;s policy file.</source>
         <translation>Con create: el archivo de política de la obra.</translation>
     </message>
     <message>
         <source>With decide: who decides (default: the user&apos;s login name).</source>
         <translation>Con decide: quién decide (por defecto: el nombre de usuario).</translation>
-    </message>
-    <message>
-        <source>list, show, create, zone, register or decide</source>
-        <translation>list, show, create, zone, register o decide</translation>
-    </message>
-    <message>
-        <source>sitewalk-cli site: say what to do: list, show, create, zone, register or decide. See --help.</source>
-        <translation>sitewalk-cli site: diga qué hacer: list, show, create, zone, register o decide. Vea --help.</translation>
     </message>
     <message>
         <source>No sites yet. Create one with &apos;sitewalk-cli site create NAME&apos; or &apos;sitewalk-cli mission --site NAME&apos;.</source>
@@ -1331,12 +1303,254 @@ Ejecute &apos;sitewalk-cli webhook &lt;acción&gt; --help&apos; para ver las opc
         <translation>El peligro %1 de &quot;%2&quot; queda como %3.</translation>
     </message>
     <message>
-        <source>sitewalk-cli site: unknown action &quot;%1&quot; (use list, show, create, zone, register or decide).</source>
-        <translation>sitewalk-cli site: acción desconocida &quot;%1&quot; (use list, show, create, zone, register o decide).</translation>
-    </message>
-    <message>
         <source>Sites walked again and again: list, show, create, the hazard register, decisions</source>
         <translation>Obras recorridas una y otra vez: list, show, create, el registro de peligros, decisiones</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli mission: a visit of a known site localizes on the site&apos;s map and plans on the scene&apos;s; --slam-map plans on a map built from nothing as it walks. Run it with --slam, or with --new-map.</source>
+        <translation>sitewalk-cli mission: una visita de una obra conocida se localiza en el mapa de la obra y planifica en el de la escena; --slam-map planifica en un mapa que se construye desde cero mientras camina. Ejecútela con --slam, o con --new-map.</translation>
+    </message>
+    <message>
+        <source>Run a site&apos;s patrol on the simulator with a simulated clock: each run that falls due walks the patrol&apos;s route (localized on the site&apos;s map) or is skipped and logged when the robot is busy, lost or low on battery.</source>
+        <translation>Ejecuta la ronda de una obra en el simulador con un reloj simulado: cada pasada que toca recorre la ruta de la ronda (localizada en el mapa de la obra) o se omite y se registra cuando el robot está ocupado, perdido o con poca batería.</translation>
+    </message>
+    <message>
+        <source>The site&apos;s name.</source>
+        <translation>El nombre de la obra.</translation>
+    </message>
+    <message>
+        <source>The patrol (needed when the site has several).</source>
+        <translation>La ronda (necesaria cuando la obra tiene varias).</translation>
+    </message>
+    <message>
+        <source>Folder for the runs&apos; inspections (one folder per run inside).</source>
+        <translation>Carpeta para las inspecciones de las pasadas (dentro, una carpeta por pasada).</translation>
+    </message>
+    <message>
+        <source>Where the simulated clock starts, local time (default: now).</source>
+        <translation>Dónde empieza el reloj simulado, hora local (por defecto: ahora).</translation>
+    </message>
+    <message>
+        <source>Where it stops, local time (default: a day after --from).</source>
+        <translation>Dónde se detiene, hora local (por defecto: un día después de --from).</translation>
+    </message>
+    <message>
+        <source>Stop after this many walks (skipped runs do not count).</source>
+        <translation>Parar tras este número de recorridos (las pasadas omitidas no cuentan).</translation>
+    </message>
+    <message>
+        <source>The simulated battery at the start, percent; each walk uses what the simulator says.</source>
+        <translation>La batería simulada al inicio, en porcentaje; cada recorrido gasta lo que dice el simulador.</translation>
+    </message>
+    <message>
+        <source>Percent the simulated battery charges per hour between walks.</source>
+        <translation>Porcentaje que la batería simulada se carga por hora entre recorridos.</translation>
+    </message>
+    <message>
+        <source>The robot is busy with something else until this local time: runs due before are skipped.</source>
+        <translation>El robot está ocupado con otra cosa hasta esta hora local: se omiten las pasadas que tocan antes.</translation>
+    </message>
+    <message>
+        <source>A later day of the scene (an overlay file) for every walk.</source>
+        <translation>Un día posterior de la escena (un archivo de superposición) para cada recorrido.</translation>
+    </message>
+    <message>
+        <source>Simulation seed of the first walk (the next ones add 1).</source>
+        <translation>Semilla de la simulación del primer recorrido (los siguientes suman 1).</translation>
+    </message>
+    <message>
+        <source>Stop a walk after this many simulated seconds.</source>
+        <translation>Detener un recorrido tras este número de segundos simulados.</translation>
+    </message>
+    <message>
+        <source>Print the runs as JSON.</source>
+        <translation>Mostrar las pasadas como JSON.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: give the site&apos;s name (and the patrol&apos;s). See --help.</source>
+        <translation>sitewalk-cli patrol: indique el nombre de la obra (y el de la ronda). Vea --help.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: give the folder for the runs&apos; inspections with --out DIR.</source>
+        <translation>sitewalk-cli patrol: indique la carpeta para las inspecciones de las pasadas con --out CARPETA.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: --from takes a local time as 2026-12-14 07:00 (one that exists on that day).</source>
+        <translation>sitewalk-cli patrol: --from admite una hora local como 2026-12-14 07:00 (que exista ese día).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: --until takes a local time after --from, as 2026-12-14 18:00.</source>
+        <translation>sitewalk-cli patrol: --until admite una hora local posterior a --from, como 2026-12-14 18:00.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: --busy-until takes a local time as 2026-12-14 07:05.</source>
+        <translation>sitewalk-cli patrol: --busy-until admite una hora local como 2026-12-14 07:05.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: --runs takes a whole number from 1 to 1000.</source>
+        <translation>sitewalk-cli patrol: --runs admite un número entero de 1 a 1000.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: --battery takes a percent from 0 to 100, --charge-per-hour a percent per hour from 0.</source>
+        <translation>sitewalk-cli patrol: --battery admite un porcentaje de 0 a 100, y --charge-per-hour un porcentaje por hora desde 0.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: --fps takes a rate above 0 and up to 30, --max-seconds a number above 0 up to 86400.</source>
+        <translation>sitewalk-cli patrol: --fps admite una frecuencia mayor que 0 y hasta 30, y --max-seconds un número mayor que 0 y hasta 86400.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: --seed takes a whole number from 0 up.</source>
+        <translation>sitewalk-cli patrol: --seed admite un número entero desde 0.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: there is no site named &quot;%1&quot;. See the sites with &apos;sitewalk-cli site list&apos;.</source>
+        <translation>sitewalk-cli patrol: no hay ninguna obra llamada &quot;%1&quot;. Vea las obras con &apos;sitewalk-cli site list&apos;.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: site &quot;%1&quot; has no patrol. Add one with &apos;sitewalk-cli site patrol&apos;.</source>
+        <translation>sitewalk-cli patrol: la obra &quot;%1&quot; no tiene ninguna ronda. Añada una con &apos;sitewalk-cli site patrol&apos;.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: name the patrol of site &quot;%1&quot; to run (see &apos;sitewalk-cli site show&apos;).</source>
+        <translation>sitewalk-cli patrol: indique qué ronda de la obra &quot;%1&quot; ejecutar (vea &apos;sitewalk-cli site show&apos;).</translation>
+    </message>
+    <message>
+        <source>%1  %2 (battery %3 %)</source>
+        <translation>%1  %2 (batería %3 %)</translation>
+    </message>
+    <message>
+        <source>%1  walking route %2 (battery %3 %) into %4</source>
+        <translation>%1  recorriendo la ruta %2 (batería %3 %) en %4</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli patrol: the first walk saved no map for the site (%1); the patrol stops.</source>
+        <translation>sitewalk-cli patrol: el primer recorrido no guardó ningún mapa para la obra (%1); la ronda se detiene.</translation>
+    </message>
+    <message>
+        <source>visit %1, %2: %3 new, %4 seen again, %5 not seen where they were, %6 not covered</source>
+        <translation>visita %1, %2: %3 nuevos, %4 vistos de nuevo, %5 no vistos donde estaban, %6 no cubiertos</translation>
+    </message>
+    <message>
+        <source>The walk could not localize on the site&apos;s map: the robot is lost, and the next runs are skipped. Start it where the site&apos;s first walk started.</source>
+        <translation>El recorrido no pudo localizarse en el mapa de la obra: el robot está perdido y se omiten las próximas pasadas. Colóquelo donde empezó el primer recorrido de la obra.</translation>
+    </message>
+    <message>
+        <source>%1 walks of patrol &quot;%2&quot; on the simulated clock; next run %3.</source>
+        <translation>%1 recorridos de la ronda &quot;%2&quot; con el reloj simulado; próxima pasada %3.</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguna</translation>
+    </message>
+    <message>
+        <source>No walk ran between %1 and %2.</source>
+        <translation>No se hizo ningún recorrido entre %1 y %2.</translation>
+    </message>
+    <message>
+        <source>Sites walked again and again. Actions:
+  list                        the sites
+  show NAME                   a site&apos;s map, zones, routes and visits
+  create NAME                 a new site (a first &apos;mission --site NAME&apos; creates it too)
+  zone NAME ZONE X,Y X,Y X,Y  name an area on the floor plan (site map frame, metres)
+  route NAME ROUTE --mission FILE   a route of the site (a mission file, see &apos;mission --save-mission&apos;)
+  patrol NAME PATROL --route ROUTE --every 10m --window &quot;mon-fri 07:00-17:00&quot; [--min-battery 30]
+                              run a route on a schedule (see &apos;sitewalk-cli patrol&apos;)
+  register NAME               the site&apos;s hazard register
+  decide NAME HAZARD resolved|false-alarm   the inspector&apos;s decision on a register hazard</source>
+        <translation>Obras que se recorren una y otra vez. Acciones:
+  list                        las obras
+  show NOMBRE                 el mapa, las zonas, las rutas y las visitas de una obra
+  create NOMBRE               una obra nueva (también la crea una primera &apos;mission --site NOMBRE&apos;)
+  zone NOMBRE ZONA X,Y X,Y X,Y  nombra un área del plano (marco del mapa de la obra, metros)
+  route NOMBRE RUTA --mission ARCHIVO   una ruta de la obra (un archivo de misión, vea &apos;mission --save-mission&apos;)
+  patrol NOMBRE RONDA --route RUTA --every 10m --window &quot;mon-fri 07:00-17:00&quot; [--min-battery 30]
+                              recorre una ruta según un horario (vea &apos;sitewalk-cli patrol&apos;)
+  register NOMBRE             el registro de peligros de la obra
+  decide NOMBRE PELIGRO resolved|false-alarm   la decisión del inspector sobre un peligro del registro</translation>
+    </message>
+    <message>
+        <source>With route: the route&apos;s mission file (JSON).</source>
+        <translation>Con route: el archivo de misión de la ruta (JSON).</translation>
+    </message>
+    <message>
+        <source>With patrol: the site&apos;s route the patrol walks.</source>
+        <translation>Con patrol: la ruta de la obra que recorre la ronda.</translation>
+    </message>
+    <message>
+        <source>With patrol: how often it runs inside its windows: minutes (10m) or hours (2h).</source>
+        <translation>Con patrol: cada cuánto se ejecuta dentro de sus franjas: minutos (10m) u horas (2h).</translation>
+    </message>
+    <message>
+        <source>With patrol: a daily window, e.g. &quot;mon-fri 07:00-17:00&quot; or &quot;daily 00:00-24:00&quot; (local time; give several for several).</source>
+        <translation>Con patrol: una franja diaria, p. ej. &quot;mon-fri 07:00-17:00&quot; o &quot;daily 00:00-24:00&quot; (hora local; indique varias para varias).</translation>
+    </message>
+    <message>
+        <source>With patrol: skip a run when the battery is at or below this percent (default 0).</source>
+        <translation>Con patrol: omitir una pasada cuando la batería esté en este porcentaje o por debajo (por defecto 0).</translation>
+    </message>
+    <message>
+        <source>list, show, create, zone, route, patrol, register or decide</source>
+        <translation>list, show, create, zone, route, patrol, register o decide</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site: say what to do: list, show, create, zone, route, patrol, register or decide. See --help.</source>
+        <translation>sitewalk-cli site: diga qué hacer: list, show, create, zone, route, patrol, register o decide. Vea --help.</translation>
+    </message>
+    <message>
+        <source>Patrol: %1, route %2, %3; %4 runs logged; next run %5</source>
+        <translation>Ronda: %1, ruta %2, %3; %4 pasadas registradas; próxima pasada %5</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site route: give the site, the route&apos;s name and --mission FILE.</source>
+        <translation>sitewalk-cli site route: indique la obra, el nombre de la ruta y --mission ARCHIVO.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site route: the mission file has no waypoints.</source>
+        <translation>sitewalk-cli site route: el archivo de misión no tiene puntos de paso.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site route: cannot read %1.</source>
+        <translation>sitewalk-cli site route: no se puede leer %1.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site route: site &quot;%1&quot; already has a route named &quot;%2&quot;.</source>
+        <translation>sitewalk-cli site route: la obra &quot;%1&quot; ya tiene una ruta llamada &quot;%2&quot;.</translation>
+    </message>
+    <message>
+        <source>Route &quot;%1&quot; added to site &quot;%2&quot;.</source>
+        <translation>Ruta &quot;%1&quot; añadida a la obra &quot;%2&quot;.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site patrol: give the site, the patrol&apos;s name, --route ROUTE, --every PERIOD and at least one --window &quot;DAYS HH:MM-HH:MM&quot;.</source>
+        <translation>sitewalk-cli site patrol: indique la obra, el nombre de la ronda, --route RUTA, --every PERIODO y al menos una --window &quot;DÍAS HH:MM-HH:MM&quot;.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site patrol: site &quot;%1&quot; has no route named &quot;%2&quot; (add one with &apos;sitewalk-cli site route&apos;).</source>
+        <translation>sitewalk-cli site patrol: la obra &quot;%1&quot; no tiene ninguna ruta llamada &quot;%2&quot; (añada una con &apos;sitewalk-cli site route&apos;).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site patrol: --every takes minutes (10m) or hours (2h), up to 24 hours.</source>
+        <translation>sitewalk-cli site patrol: --every admite minutos (10m) u horas (2h), hasta 24 horas.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site patrol: the window &quot;%1&quot; is not DAYS HH:MM-HH:MM (days: mon-fri, sat,sun, daily; the end later than the start).</source>
+        <translation>sitewalk-cli site patrol: la franja &quot;%1&quot; no es DÍAS HH:MM-HH:MM (días: mon-fri, sat,sun, daily; el final después del inicio).</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site patrol: --min-battery takes a percent from 0 to 99.</source>
+        <translation>sitewalk-cli site patrol: --min-battery admite un porcentaje de 0 a 99.</translation>
+    </message>
+    <message>
+        <source>Patrol &quot;%1&quot; of site &quot;%2&quot;: route %3, %4. Next run: %5. Run it on the simulator with &apos;sitewalk-cli patrol &quot;%2&quot;&apos;.</source>
+        <translation>Ronda &quot;%1&quot; de la obra &quot;%2&quot;: ruta %3, %4. Próxima pasada: %5. Ejecútela en el simulador con &apos;sitewalk-cli patrol &quot;%2&quot;&apos;.</translation>
+    </message>
+    <message>
+        <source>sitewalk-cli site: unknown action &quot;%1&quot; (use list, show, create, zone, route, patrol, register or decide).</source>
+        <translation>sitewalk-cli site: acción desconocida &quot;%1&quot; (use list, show, create, zone, route, patrol, register o decide).</translation>
+    </message>
+    <message>
+        <source>Run a site&apos;s patrol schedule on the simulator with a simulated clock</source>
+        <translation>Ejecutar el horario de la ronda de una obra en el simulador con un reloj simulado</translation>
     </message>
 </context>
 <context>
@@ -1384,6 +1598,42 @@ Ejecute &apos;sitewalk-cli webhook &lt;acción&gt; --help&apos; para ver las opc
     <message>
         <source> [false alarm]</source>
         <translation> [falsa alarma]</translation>
+    </message>
+    <message>
+        <source>ran</source>
+        <translation>hecha</translation>
+    </message>
+    <message>
+        <source>ran but did not finish the route</source>
+        <translation>hecha, pero sin terminar la ruta</translation>
+    </message>
+    <message>
+        <source>skipped: the robot was busy</source>
+        <translation>omitida: el robot estaba ocupado</translation>
+    </message>
+    <message>
+        <source>skipped: the robot was lost (not localized on the site&apos;s map)</source>
+        <translation>omitida: el robot estaba perdido (sin localizar en el mapa de la obra)</translation>
+    </message>
+    <message>
+        <source>skipped: the battery was too low</source>
+        <translation>omitida: la batería estaba demasiado baja</translation>
+    </message>
+    <message>
+        <source>every %1 h</source>
+        <translation>cada %1 h</translation>
+    </message>
+    <message>
+        <source>every %1 min</source>
+        <translation>cada %1 min</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>%1, when the battery is above %2 %</source>
+        <translation>%1, cuando la batería supera el %2 %</translation>
     </message>
 </context>
 <context>

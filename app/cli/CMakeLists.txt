@@ -19,6 +19,7 @@ add_executable(sitewalk-cli
   cmd_slam.cpp
   dataset_text.cpp
   cmd_site.cpp
+  cmd_patrol.cpp
 )
 target_link_libraries(sitewalk-cli PRIVATE sitewalk_runtime sitewalk_ai sitewalk_robot sitewalk_core sitewalk_app_version sitewalk_app_common
                       Qt6::Core Qt6::Network nlohmann_json::nlohmann_json)

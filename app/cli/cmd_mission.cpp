@@ -140,9 +140,10 @@ int runMission(const QStringList& args) {
             std::fprintf(stderr, "sitewalk-cli mission: %s\n", e.what());
             return 1;
         }
-        if (site_start->map_dir && (p.isSet("slam") || p.isSet("slam-map")))
-            return refuse(tr("sitewalk-cli mission: a visit of a known site localizes on the site's map: run it without "
-                             "--slam and --slam-map, or with --new-map."));
+        if (site_start->map_dir && p.isSet("slam-map"))
+            return refuse(tr("sitewalk-cli mission: a visit of a known site localizes on the site's map and plans on the "
+                             "scene's; --slam-map plans on a map built from nothing as it walks. Run it with --slam, or "
+                             "with --new-map."));
         if (site_start->site && !site_start->site->map_inspection_uuid.empty() && !site_start->map_dir && !p.isSet("new-map"))
             return refuse(tr("sitewalk-cli mission: site \"%1\" has no saved map to localize on; run with --new-map to map it.")
                               .arg(QString::fromStdString(site_name)));

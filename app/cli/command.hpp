@@ -26,6 +26,7 @@ int runAnalyze(const QStringList& args);
 int runMission(const QStringList& args);
 int runGo2(const QStringList& args);
 int runSite(const QStringList& args);
+int runPatrol(const QStringList& args);
 int runWebhook(const QStringList& args);
 int runServers(const QStringList& args);
 int runDataset(const QStringList& args);

@@ -16,6 +16,7 @@ std::span<const Command> commands() {
         {"mission", QT_TRANSLATE_NOOP("sitewalk::cli", "Run an inspection walk on the simulator and store its frames"), runMission},
         {"go2", QT_TRANSLATE_NOOP("sitewalk::cli", "Connect to a Unitree Go2 over DDS: state, LiDAR, camera, one command"), runGo2},
         {"site", QT_TRANSLATE_NOOP("sitewalk::cli", "Sites walked again and again: list, show, create, the hazard register, decisions"), runSite},
+        {"patrol", QT_TRANSLATE_NOOP("sitewalk::cli", "Run a site's patrol schedule on the simulator with a simulated clock"), runPatrol},
         {"webhook", QT_TRANSLATE_NOOP("sitewalk::cli", "Send an inspection's events, signed, to a URL: set, clear, status, send"), runWebhook},
         {"servers", QT_TRANSLATE_NOOP("sitewalk::cli", "The model servers the analysis uses, and their API keys: list, key"), runServers},
         {"dataset", QT_TRANSLATE_NOOP("sitewalk::cli", "Write a simulated walk as a SLAM sequence (KITTI-style, TUM poses)"), runDataset},

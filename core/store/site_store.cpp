@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "core/store/sqlite_util.hpp"
@@ -62,7 +63,25 @@ CREATE TABLE audit_log (
   at_ns INTEGER NOT NULL);
 )SQL";
 
-constexpr const char* const kSiteMigrations[] = {kSitesV1};
+// Version 2: patrols (a route run on a schedule) and the log of every run due, ran or skipped.
+// A schedule is data (minutes, weekday masks, a battery threshold); the words are the reader's.
+constexpr const char* kSitesV2 = R"SQL(
+CREATE TABLE site_patrols (
+  id INTEGER PRIMARY KEY AUTOINCREMENT, site_id INTEGER NOT NULL REFERENCES sites(id),
+  name TEXT NOT NULL, route_id INTEGER NOT NULL REFERENCES site_routes(id),
+  every_minutes INTEGER NOT NULL CHECK (every_minutes BETWEEN 1 AND 1440),
+  windows_json TEXT NOT NULL, min_battery_percent REAL NOT NULL DEFAULT 0,
+  enabled INTEGER NOT NULL DEFAULT 1, created_at_ns INTEGER NOT NULL, UNIQUE (site_id, name));
+CREATE TABLE patrol_runs (
+  id INTEGER PRIMARY KEY AUTOINCREMENT, patrol_id INTEGER NOT NULL REFERENCES site_patrols(id),
+  due_at_s INTEGER NOT NULL, clock TEXT NOT NULL CHECK (clock IN ('wall', 'simulated')),
+  outcome TEXT NOT NULL CHECK (outcome IN ('ran', 'failed', 'skipped_busy', 'skipped_lost', 'skipped_battery')),
+  visit_id INTEGER REFERENCES site_visits(id), battery_percent REAL, recorded_at_ns INTEGER NOT NULL);
+CREATE INDEX patrol_runs_by_patrol ON patrol_runs(patrol_id, due_at_s);
+)SQL";
+
+constexpr const char* const kSiteMigrations[] = {kSitesV1, kSitesV2};
+static_assert(std::size(kSiteMigrations) == SiteStore::kSchemaVersion);
 
 int pragmaInt(sqlite3* db, const char* pragma) {
     sql::Stmt q(db, std::string("PRAGMA ") + pragma);
@@ -143,6 +162,44 @@ const char* const kVisitColumns =
 
 SiteVisit readVisit(const sql::Stmt& q) {
     return SiteVisit{q.i64(0), q.i64(1), q.text(2), q.text(3), {q.i64(4)}, q.text(5) == "site", q.text(6), q.i64(7) != 0};
+}
+
+std::string windowsJson(const std::vector<PatrolWindow>& windows) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& w : windows) a.push_back({{"days", w.days}, {"from", w.from_minute}, {"to", w.to_minute}});
+    return a.dump();
+}
+
+std::vector<PatrolWindow> windowsFromJson(const std::string& text) {
+    const auto j = nlohmann::json::parse(text, nullptr, false);
+    if (!j.is_array()) throw StoreError(K::Corrupt, "A patrol of the site store has no readable windows.");
+    std::vector<PatrolWindow> out;
+    for (const auto& w : j) {
+        if (!w.is_object() || !w.value("days", nlohmann::json()).is_number_unsigned() || !w.value("from", nlohmann::json()).is_number_integer() ||
+            !w.value("to", nlohmann::json()).is_number_integer())
+            throw StoreError(K::Corrupt, "A patrol of the site store has a window it cannot read.");
+        out.push_back({w["days"].get<unsigned>(), w["from"].get<int>(), w["to"].get<int>()});
+    }
+    return out;
+}
+
+const char* const kPatrolColumns =
+    "p.id, p.site_id, p.name, p.route_id, r.name, p.every_minutes, p.windows_json, p.min_battery_percent, p.enabled, "
+    "p.created_at_ns FROM site_patrols p JOIN site_routes r ON r.id = p.route_id";
+
+SitePatrol readPatrol(const sql::Stmt& q) {
+    SitePatrol p;
+    p.id = q.i64(0);
+    p.site_id = q.i64(1);
+    p.name = q.text(2);
+    p.route_id = q.i64(3);
+    p.route_name = q.text(4);
+    p.schedule.every_minutes = static_cast<int>(q.i64(5));
+    p.schedule.windows = windowsFromJson(q.text(6));
+    p.schedule.min_battery_percent = q.f64(7);
+    p.enabled = q.i64(8) != 0;
+    p.created_at = {q.i64(9)};
+    return p;
 }
 
 }  // namespace
@@ -487,6 +544,72 @@ void SiteStore::applyRegister(Id visit_id, const std::vector<NewEntry>& created,
         }
         sql::Stmt(db_, "UPDATE site_visits SET registered = 1 WHERE id = ?").bind(1, visit_id).run();
     });
+}
+
+Id SiteStore::addPatrol(const SitePatrol& patrol) {
+    checkName(patrol.name, "patrol");
+    if (!siteById(patrol.site_id)) throw StoreError(K::Invalid, "There is no such site.");
+    {
+        sql::Stmt q(db_, "SELECT 1 FROM site_routes WHERE id = ? AND site_id = ?");
+        q.bind(1, patrol.route_id).bind(2, patrol.site_id);
+        if (!q.step()) throw StoreError(K::Invalid, "A patrol runs one of its own site's routes.");
+    }
+    if (const std::string problem = scheduleProblem(patrol.schedule); !problem.empty())
+        throw StoreError(K::Invalid, "The patrol's schedule cannot run: " + problem + ".");
+    if (this->patrol(patrol.site_id, patrol.name))
+        throw StoreError(K::Invalid, "The site already has a patrol named \"" + patrol.name + "\". Choose another name.");
+    sql::Stmt(db_, "INSERT INTO site_patrols (site_id, name, route_id, every_minutes, windows_json, min_battery_percent, "
+                   "enabled, created_at_ns) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+        .bind(1, patrol.site_id).bind(2, patrol.name).bind(3, patrol.route_id).bind(4, patrol.schedule.every_minutes)
+        .bind(5, windowsJson(patrol.schedule.windows)).bind(6, patrol.schedule.min_battery_percent)
+        .bind(7, patrol.enabled ? 1 : 0).bind(8, wallNow().ns).run();
+    return sqlite3_last_insert_rowid(db_);
+}
+
+std::vector<SitePatrol> SiteStore::patrols(Id site_id) const {
+    sql::Stmt q(db_, std::string("SELECT ") + kPatrolColumns + " WHERE p.site_id = ? ORDER BY p.name");
+    q.bind(1, site_id);
+    std::vector<SitePatrol> out;
+    while (q.step()) out.push_back(readPatrol(q));
+    return out;
+}
+
+std::optional<SitePatrol> SiteStore::patrol(Id site_id, const std::string& name) const {
+    sql::Stmt q(db_, std::string("SELECT ") + kPatrolColumns + " WHERE p.site_id = ? AND p.name = ?");
+    q.bind(1, site_id).bind(2, name);
+    if (!q.step()) return std::nullopt;
+    return readPatrol(q);
+}
+
+Id SiteStore::addPatrolRun(const PatrolRun& run) {
+    if (run.visit_id && !visit(*run.visit_id)) throw StoreError(K::Invalid, "A patrol run names a visit the site store does not have.");
+    sql::Stmt(db_, "INSERT INTO patrol_runs (patrol_id, due_at_s, clock, outcome, visit_id, battery_percent, recorded_at_ns) "
+                   "VALUES (?, ?, ?, ?, ?, ?, ?)")
+        .bind(1, run.patrol_id).bind(2, static_cast<std::int64_t>(run.due_at)).bind(3, run.simulated_clock ? "simulated" : "wall")
+        .bind(4, toString(run.outcome)).bind(5, run.visit_id).bind(6, run.battery_percent).bind(7, wallNow().ns).run();
+    return sqlite3_last_insert_rowid(db_);
+}
+
+std::vector<PatrolRun> SiteStore::patrolRuns(Id patrol_id) const {
+    sql::Stmt q(db_, "SELECT id, patrol_id, due_at_s, clock, outcome, visit_id, battery_percent, recorded_at_ns "
+                     "FROM patrol_runs WHERE patrol_id = ? ORDER BY id");
+    q.bind(1, patrol_id);
+    std::vector<PatrolRun> out;
+    while (q.step()) {
+        PatrolRun r;
+        r.id = q.i64(0);
+        r.patrol_id = q.i64(1);
+        r.due_at = q.i64(2);
+        r.simulated_clock = q.text(3) == "simulated";
+        const auto outcome = patrolOutcomeFromString(q.text(4));
+        if (!outcome) throw StoreError(K::Corrupt, "The site store holds a patrol run with an unknown outcome.");
+        r.outcome = *outcome;
+        r.visit_id = q.optI64(5);
+        if (!q.isNull(6)) r.battery_percent = q.f64(6);
+        r.recorded_at = {q.i64(7)};
+        out.push_back(r);
+    }
+    return out;
 }
 
 void SiteStore::decide(Id entry_id, RegisterDecision decision, const std::string& who) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/schedule/patrol_schedule.hpp"
 #include "core/store/records.hpp"
 #include "core/store/store_error.hpp"
 
@@ -54,6 +55,30 @@ struct SiteVisit {
     bool frame_is_site = false;     // its poses are in the site's frame (localized on its map)
     std::string note;               // why not, when not
     bool registered = false;        // its findings were matched to the register
+};
+
+// A route run on a schedule (core/schedule/patrol_schedule.hpp), in the computer's local time.
+struct SitePatrol {
+    Id id = 0;
+    Id site_id = 0;
+    std::string name;               // unique within the site
+    Id route_id = 0;                // one of the site's routes
+    std::string route_name;         // read back with it
+    PatrolSchedule schedule;
+    bool enabled = true;
+    Timestamp created_at;
+};
+
+// One run that fell due: it ran (a visit), failed, or was skipped, and why.
+struct PatrolRun {
+    Id id = 0;
+    Id patrol_id = 0;
+    EpochSeconds due_at = 0;
+    bool simulated_clock = false;   // due on the simulator's clock (sitewalk-cli patrol), not the wall's
+    PatrolOutcome outcome = PatrolOutcome::Ran;
+    std::optional<Id> visit_id;     // ran (and failed, when the walk was recorded)
+    std::optional<double> battery_percent;  // when it fell due, when known
+    Timestamp recorded_at;
 };
 
 // Where a register entry stands after a visit (hazard_register.hpp decides it).
@@ -103,7 +128,7 @@ struct SiteAuditEntry {
 
 class SiteStore {
 public:
-    static constexpr int kSchemaVersion = 1;
+    static constexpr int kSchemaVersion = 2;
     static constexpr const char* kDatabaseName = "sites.sqlite";
     // 'SWST': marks a SQLite file as SiteWalk's sites.
     static constexpr int kApplicationId = 0x53575354;
@@ -136,6 +161,13 @@ public:
     std::vector<SiteZone> zones(Id site_id) const;
     Id addRoute(Id site_id, const SiteRoute& route);
     std::vector<SiteRoute> routes(Id site_id) const;
+
+    // Patrols (names unique within a site) and their runs, oldest first.
+    Id addPatrol(const SitePatrol& patrol);
+    std::vector<SitePatrol> patrols(Id site_id) const;  // by name
+    std::optional<SitePatrol> patrol(Id site_id, const std::string& name) const;
+    Id addPatrolRun(const PatrolRun& run);
+    std::vector<PatrolRun> patrolRuns(Id patrol_id) const;
 
     // Visits, oldest first. An inspection is recorded once.
     Id addVisit(const SiteVisit& visit);

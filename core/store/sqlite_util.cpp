@@ -4,7 +4,17 @@
 
 namespace sitewalk::core::sql {
 
+namespace {
+// Which store a database is, for the messages: the helpers serve the inspections and the sites.
+bool isSiteStore(sqlite3* db) {
+    const char* file = db ? sqlite3_db_filename(db, "main") : nullptr;
+    return file && std::filesystem::path(file).filename() == "sites.sqlite";
+}
+}  // namespace
+
 void fail(sqlite3* db, int rc, const std::string& what) {
+    const bool sites = isSiteStore(db);
+    const std::string store = sites ? "The site store" : "The inspection";
     const int primary = rc & 0xff;
     const std::string detail = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
     using K = StoreError::Kind;
@@ -18,19 +28,20 @@ void fail(sqlite3* db, int rc, const std::string& what) {
                                               ". Free some space and continue: everything saved so far is kept.");
         case SQLITE_READONLY:
         case SQLITE_PERM:
-            throw StoreError(K::ReadOnly, "The inspection cannot be written while " + what +
-                                              " (read-only). Copy it to a writable folder or open it read-only.");
+            throw StoreError(K::ReadOnly, store + " cannot be written while " + what +
+                                              (sites ? " (read-only). Make the sites folder writable."
+                                                     : " (read-only). Copy it to a writable folder or open it read-only."));
         case SQLITE_CORRUPT:
         case SQLITE_NOTADB:
-            throw StoreError(K::Corrupt, "The inspection database is damaged (" + detail + ") while " +
+            throw StoreError(K::Corrupt, store + " database is damaged (" + detail + ") while " +
                                              what + ". Restore it from a backup or export what can be read.");
         case SQLITE_BUSY:
         case SQLITE_LOCKED:
-            throw StoreError(K::Busy, "The inspection is busy in another program while " + what +
+            throw StoreError(K::Busy, store + " is busy in another program while " + what +
                                           ". Close the other program and try again.");
         case SQLITE_IOERR:
         case SQLITE_CANTOPEN:
-            throw StoreError(K::Io, "Could not read or write the inspection while " + what + ": " + detail);
+            throw StoreError(K::Io, std::string(sites ? "Could not read or write the site store while " : "Could not read or write the inspection while ") + what + ": " + detail);
         case SQLITE_CONSTRAINT:
             throw StoreError(K::Invalid, "Refused to store inconsistent data while " + what + ": " + detail);
         default:

@@ -73,3 +73,14 @@ sitewalk_add_gtest(sitewalk_cli_site_tests
 target_compile_definitions(sitewalk_cli_site_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
                            SITEWALK_FAKE_OLLAMA="$<TARGET_FILE:fake-ollama>" SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sitewalk_cli_site_tests sitewalk-cli fake-ollama)
+
+# A patrol every 10 simulated minutes run three times from the CLI on the simulator, against the
+# fake-ollama program: three visits, the register after each, busy and battery skips logged.
+sitewalk_add_gtest(sitewalk_cli_patrol_tests
+  SOURCES cli_patrol_test.cpp
+  LIBS sitewalk_core_store Qt6::Core nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 600)
+target_compile_definitions(sitewalk_cli_patrol_tests PRIVATE SITEWALK_CLI="$<TARGET_FILE:sitewalk-cli>"
+                           SITEWALK_FAKE_OLLAMA="$<TARGET_FILE:fake-ollama>" SITEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sitewalk_cli_patrol_tests sitewalk-cli fake-ollama)

@@ -230,3 +230,110 @@ TEST(HazardRegister, a_place_is_covered_only_in_the_cameras_view_and_range) {
     frames.push_back(turned);
     EXPECT_TRUE(placeCovered({-4, 0, 0.3}, frames, cam));
 }
+
+TEST(SiteStore, patrols_and_their_runs_are_kept_as_data) {
+    TempDir tmp;
+    const auto root = tmp.path() / "sites";
+    Id patrol_id = 0, visit_id = 0;
+    {
+        auto s = SiteStore::open(root);
+        const SiteRecord a = s->createSite("Tower 3");
+        const SiteRecord b = s->createSite("Annex");
+        const Id route = s->addRoute(a.id, {0, "perimeter", R"({"waypoints": []})"});
+        const Id other_route = s->addRoute(b.id, {0, "gate", R"({"waypoints": []})"});
+        SitePatrol p;
+        p.site_id = a.id;
+        p.name = "day shift";
+        p.route_id = route;
+        p.schedule = {10, {*parseWindow("mon-fri 07:00-17:00"), *parseWindow("sat 09:00-12:00")}, 30};
+        patrol_id = s->addPatrol(p);
+        EXPECT_THROW(s->addPatrol(p), StoreError) << "names are unique within a site";
+        SitePatrol wrong = p;
+        wrong.name = "other site's route";
+        wrong.route_id = other_route;
+        EXPECT_THROW(s->addPatrol(wrong), StoreError);
+        wrong = p;
+        wrong.name = "no window";
+        wrong.schedule.windows.clear();
+        EXPECT_THROW(s->addPatrol(wrong), StoreError);
+        visit_id = s->addVisit(visitOf(a.id, "u1", 100));
+        s->addPatrolRun({0, patrol_id, 1000, true, PatrolOutcome::SkippedBusy, std::nullopt, 80.0, {}});
+        s->addPatrolRun({0, patrol_id, 1600, true, PatrolOutcome::Ran, visit_id, 79.5, {}});
+        s->addPatrolRun({0, patrol_id, 2200, false, PatrolOutcome::SkippedBattery, std::nullopt, std::nullopt, {}});
+        EXPECT_THROW(s->addPatrolRun({0, patrol_id, 2800, true, PatrolOutcome::Ran, 999, 70.0, {}}), StoreError);
+    }
+    auto s = SiteStore::open(root);
+    const auto a = s->site("Tower 3");
+    const auto patrols = s->patrols(a->id);
+    ASSERT_EQ(patrols.size(), 1u);
+    EXPECT_EQ(patrols[0].route_name, "perimeter");
+    EXPECT_EQ(patrols[0].schedule.every_minutes, 10);
+    EXPECT_EQ(patrols[0].schedule.min_battery_percent, 30);
+    ASSERT_EQ(patrols[0].schedule.windows.size(), 2u);
+    EXPECT_EQ(windowText(patrols[0].schedule.windows[1]), "sat 09:00-12:00");
+    const auto runs = s->patrolRuns(patrol_id);
+    ASSERT_EQ(runs.size(), 3u);
+    EXPECT_EQ(runs[0].outcome, PatrolOutcome::SkippedBusy);
+    EXPECT_TRUE(runs[0].simulated_clock);
+    EXPECT_EQ(runs[1].visit_id, visit_id);
+    EXPECT_EQ(runs[1].battery_percent, 79.5);
+    EXPECT_FALSE(runs[2].battery_percent);
+    EXPECT_FALSE(runs[2].simulated_clock);
+    EXPECT_EQ(s->integrityCheck(), "ok");
+}
+
+TEST(SiteStore, a_version_1_store_is_backed_up_then_upgraded_with_its_data) {
+    TempDir tmp;
+    const auto root = tmp.path() / "sites";
+    {
+        // A version 1 store: the tables version 2 adds taken away again, the version set back.
+        auto s = SiteStore::open(root);
+        const SiteRecord a = s->createSite("Tower 3");
+        s->addRoute(a.id, {0, "perimeter", R"({"waypoints": []})"});
+        s->addVisit(visitOf(a.id, "u1", 100));
+        ASSERT_EQ(sqlite3_exec(s->handle(), "DROP TABLE patrol_runs; DROP TABLE site_patrols; PRAGMA user_version = 1;",
+                               nullptr, nullptr, nullptr),
+                  SQLITE_OK);
+    }
+    auto s = SiteStore::open(root);
+    EXPECT_EQ(s->schemaVersion(), 2);
+    const auto backup = root / "sites.sqlite.v1.bak";
+    ASSERT_TRUE(std::filesystem::exists(backup));
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open_v2(backup.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+        sqlite3_stmt* q = nullptr;
+        ASSERT_EQ(sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &q, nullptr), SQLITE_OK);
+        ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+        EXPECT_EQ(sqlite3_column_int(q, 0), 1) << "the backup is the store as it was";
+        sqlite3_finalize(q);
+        sqlite3_close(db);
+    }
+    const auto a = s->site("Tower 3");
+    ASSERT_TRUE(a);
+    EXPECT_EQ(s->visits(a->id).size(), 1u);
+    SitePatrol p;
+    p.site_id = a->id;
+    p.name = "night";
+    p.route_id = s->routes(a->id).at(0).id;
+    p.schedule = {60, {*parseWindow("daily 20:00-23:00")}, 0};
+    EXPECT_GT(s->addPatrol(p), 0);
+    EXPECT_EQ(s->integrityCheck(), "ok");
+}
+
+TEST(SiteStore, a_busy_site_store_says_it_is_the_site_store) {
+    TempDir tmp;
+    const auto root = tmp.path() / "sites";
+    auto s = SiteStore::open(root);
+    auto other = SiteStore::open(root);
+    sqlite3_busy_timeout(s->handle(), 0);  // no wait: the other program holds the lock
+    ASSERT_EQ(sqlite3_exec(other->handle(), "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+    try {
+        s->createSite("Tower 3");
+        FAIL() << "the write went through a held lock";
+    } catch (const StoreError& e) {
+        EXPECT_EQ(e.kind(), StoreError::Kind::Busy);
+        EXPECT_NE(std::string(e.what()).find("The site store is busy"), std::string::npos) << e.what();
+    }
+    sqlite3_exec(other->handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+}

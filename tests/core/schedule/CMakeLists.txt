@@ -1,0 +1,1 @@
+sitewalk_add_gtest(sitewalk_core_schedule_tests SOURCES patrol_schedule_test.cpp LIBS sitewalk_core_schedule)
