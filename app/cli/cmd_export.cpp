@@ -11,6 +11,10 @@
 #include "core/review/exporter.hpp"
 #include "core/review/json_import.hpp"
 #include "core/review/map_export.hpp"
+#include "app/common/user_paths.hpp"
+#include "core/review/site_standing.hpp"
+#include "core/store/inspection_store.hpp"
+#include "core/store/site_store.hpp"
 
 namespace sitewalk::cli {
 namespace {
@@ -55,6 +59,26 @@ QString readImportFile(const std::string& file, std::string& text) {
     if (in.bad()) return tr("sitewalk-cli import: cannot read %1.").arg(name);
     text.resize(static_cast<std::size_t>(in.gcount()));
     return {};
+}
+
+}  // namespace
+
+namespace {
+
+// A site's visit: where it stands in the site's register, for the report's summary. Nothing
+// when the inspection is no site's visit or the user's site store is not there.
+std::optional<core::review::SiteStanding> siteStandingOf(const std::filesystem::path& dir) {
+    try {
+        const auto inspection = core::InspectionStore::open(dir, core::InspectionStore::Mode::ReadOnly);
+        const auto visit = inspection->siteVisit();
+        const std::filesystem::path sites_dir = app::defaultSitesDir().toStdString();
+        std::error_code ec;
+        if (!visit || !std::filesystem::exists(sites_dir / core::SiteStore::kDatabaseName, ec)) return std::nullopt;
+        const auto sites = core::SiteStore::open(sites_dir);
+        return core::review::siteStanding(*sites, inspection->info().uuid);
+    } catch (const core::StoreError&) {
+        return std::nullopt;  // the export says what is wrong with the inspection itself
+    }
 }
 
 }  // namespace
@@ -112,7 +136,8 @@ int runExport(const QStringList& args) {
         options.embed_images = !p.isSet("no-images");
         options.frame_table = p.isSet("frame-table");
         core::review::exportInspection(p.positionalArguments()[0].toStdString(), *format, out,
-                                       progressPrinter(tr("Exporting"), p.isSet("quiet")), options);
+                                       progressPrinter(tr("Exporting"), p.isSet("quiet")), options,
+                                       siteStandingOf(p.positionalArguments()[0].toStdString()));
         wrote(out);
         return 0;
     } catch (const std::exception& e) {

@@ -6,7 +6,7 @@ add_library(sitewalk_core_review STATIC
   html_report.cpp markdown_report.cpp csv_checklist.cpp pdf_report.cpp exporter.cpp
   review_commands.cpp review_session.cpp regeneration.cpp
   name_uuid.cpp xml_writer.cpp zip_writer.cpp bcf_export.cpp
-  mcap_writer.cpp foxglove_schemas.cpp mcap_export.cpp map_export.cpp)
+  mcap_writer.cpp foxglove_schemas.cpp mcap_export.cpp map_export.cpp site_standing.cpp)
 target_link_libraries(sitewalk_core_review PUBLIC sitewalk_core_store sitewalk_core_types
                       nlohmann_json::nlohmann_json)
 # The map exports read and write map files through core/slam (PCL's I/O, the LAS writer).

@@ -79,7 +79,7 @@ std::string renderExport(const InspectionSnapshot& s, ExportFormat format, const
 }
 
 void exportInspection(const std::filesystem::path& dir, ExportFormat format, const std::filesystem::path& out,
-                      const ProgressFn& progress, const ExportOptions& options) {
+                      const ProgressFn& progress, const ExportOptions& options, const std::optional<SiteStanding>& site) {
     bool cancelled = false;
     ProgressFn p;
     if (progress) {
@@ -90,7 +90,8 @@ void exportInspection(const std::filesystem::path& dir, ExportFormat format, con
     }
     auto store = InspectionStore::open(dir, InspectionStore::Mode::ReadOnly);
     if (p && !p(0, 100)) throw ExportCancelled();
-    const auto snapshot = loadSnapshot(*store, slice(p, 0, 30));
+    auto snapshot = loadSnapshot(*store, slice(p, 0, 30));
+    snapshot.site = site;
     store.reset();
     if (cancelled) throw ExportCancelled();
     const std::string bytes = renderExport(snapshot, format, p, options);

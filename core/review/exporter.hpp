@@ -47,9 +47,10 @@ std::string renderExport(const InspectionSnapshot& s, ExportFormat format, const
 
 // Reads the inspection in `inspection_dir` and writes `out` whole or not at all
 // (a temporary file renamed into place). Throws StoreError or ExportError.
+// `site`: a site's visit, where it stands in the register (site_standing.hpp), for the summary.
 void exportInspection(const std::filesystem::path& inspection_dir, ExportFormat format,
                       const std::filesystem::path& out, const ProgressFn& progress = {},
-                      const ExportOptions& options = {});
+                      const ExportOptions& options = {}, const std::optional<SiteStanding>& site = std::nullopt);
 
 // Writes `bytes` to `out` whole or not at all (a temporary file beside it, renamed into
 // place). Throws ExportError saying what to do.

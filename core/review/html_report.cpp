@@ -231,6 +231,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
     const std::string model_summary = s.report ? reportSummary(*s.report) : std::string();
     h += "<p class=\"caption\">" +
          htmlEscape(model_summary.empty() ? "The report stage wrote no summary for this inspection." : model_summary) + "</p>\n";
+    if (s.site) h += "<p class=\"site-register\">" + htmlEscape(siteStandingLine(*s.site)) + "</p>\n";
     h += "<h3>Findings by category and severity</h3>\n<table><tr><th>Category</th>";
     for (int sev = 5; sev >= 1; --sev) h += "<th>" + std::to_string(sev) + " " + severityWord(sev) + "</th>";
     h += "<th>Total</th></tr>\n";

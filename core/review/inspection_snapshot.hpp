@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/review/site_standing.hpp"
 #include "core/store/inspection_store.hpp"
 
 namespace sitewalk::core::review {
@@ -29,6 +30,7 @@ struct InspectionSnapshot {
     std::vector<AuditEntry> audit;                  // log order
     std::vector<MapFileRecord> map_files;
     std::vector<FrameTruth> truths;                 // frame order; only the JSON export writes it out
+    std::optional<SiteStanding> site;               // a site's visit: the register (set by the exporter's caller)
 
     const FrameTrace* frameById(Id id) const;
     // Reads a frame's image file; empty when it is missing.

@@ -70,6 +70,14 @@ std::string exportJson(const InspectionSnapshot& s, const JsonExportOptions& opt
     root["frame_truth"] = std::move(truths);
 
     root["report"] = s.report ? toJson(*s.report, refs) : Json(nullptr);
+    if (s.site)
+        root["site_register"] = {{"site", s.site->site}, {"visit_number", s.site->visit_number}, {"visits", s.site->visits},
+                                 {"registered", s.site->registered}, {"new", s.site->created},
+                                 {"still_open", s.site->still_open}, {"not_seen", s.site->not_seen},
+                                 {"not_covered", s.site->not_covered}, {"suppressed", s.site->suppressed},
+                                 {"resolved_since", s.site->resolved_since},
+                                 {"since", s.site->since ? Json(isoTime(*s.site->since)) : Json(nullptr)},
+                                 {"summary", siteStandingLine(*s.site)}};
 
     Json findings = Json::array();
     for (const auto& f : s.findings) findings.push_back(toJson(f, refs));

@@ -22,6 +22,7 @@ std::string exportMarkdown(const InspectionSnapshot& s) {
     const std::string model_summary = s.report ? reportSummary(*s.report) : std::string();
     m += "## Summary\n\n" + esc(model_summary.empty() ? "The report stage wrote no summary for this inspection." : model_summary) +
          "\n\n";
+    if (s.site) m += esc(siteStandingLine(*s.site)) + "\n\n";
     m += "## Summary by category and severity\n\n| Category | 1 | 2 | 3 | 4 | 5 | Total |\n|---|---|---|---|---|---|---|\n";
     for (const auto& [cat, counts] : summary.by_category) {
         int total = counts[0];

@@ -334,6 +334,10 @@ void executiveSummary(Structure& st, const InspectionSnapshot& s, const std::vec
     const std::string summary = s.report ? reportSummary(*s.report) : std::string();
     L.paragraph(summary.empty() ? "The report stage wrote no summary for this inspection." : summary,
                 PdfFont::Helvetica, 10);
+    if (s.site) {
+        L.gap(4);
+        L.paragraph(siteStandingLine(*s.site), PdfFont::Helvetica, 10);
+    }
     L.gap(6);
 
     L.paragraph("Findings by category and severity", PdfFont::HelveticaBold, 10.5);
