@@ -370,7 +370,6 @@ bool AnalysisPipeline::allFailed() {
     content.failure = "All " + std::to_string(failed) + " frame(s) sent to the models failed. The last error: " +
                       last_failure_;
     content.summary = "The analysis failed: no frame could be assessed, so nothing is known about the site's safety.";
-    for (const auto& f : store_.frames()) content.frame_index[f.id] = f.index;
     const core::Id report_id =
         store_.addReport({0, settings_.report_format, renderReport(content), std::nullopt, core::wallNow()});
     emit reportReady(report_id);

@@ -130,11 +130,32 @@ static ojson findingSchema(const HazardInstance& hz) {
 // <think> preamble on older servers. The prompt states the format; the parser checks it.
 static bool schemaFor(const std::string& model) { return model.find("deepseek-r1") == std::string::npos; }
 
+// The request with as many of its items as fit: `build(k)` makes it with k items (lo <= k <=
+// hi), and fewer items never fit worse. All of them when they fit; else the largest k that
+// fits, found by halving; else the one with lo items, which does not fit either.
+template <class Request, class Build>
+static Request largestThatFits(std::size_t lo, std::size_t hi, const Build& build) {
+    Request all = build(hi);
+    if (all.fits || hi <= lo) return all;
+    Request best = build(lo);
+    if (!best.fits) return best;
+    while (hi - lo > 1) {   // lo fits, hi does not
+        const std::size_t mid = lo + (hi - lo) / 2;
+        Request m = build(mid);
+        if (m.fits) {
+            lo = mid;
+            best = std::move(m);
+        } else {
+            hi = mid;
+        }
+    }
+    return best;
+}
+
 FindingRequest findingRequest(const PromptTemplate& tpl, const core::InspectionInfo& info,
                               const HazardInstance& hazard, const std::vector<ReportRow>& rows,
                               const StageSettings& s, const PromptFits& fits, int max_rows) {
-    FindingRequest out;
-    out.rows_total = static_cast<int>(rows.size());
+    const int rows_total = static_cast<int>(rows.size());
     std::size_t worst = 0;
     for (std::size_t i = 0; i < rows.size(); ++i)
         if (rows[i].severity > rows[worst].severity) worst = i;
@@ -149,7 +170,7 @@ FindingRequest findingRequest(const PromptTemplate& tpl, const core::InspectionI
     // All rows when they fit; else the largest sample that does (a binary search on its size).
     const auto build = [&](std::size_t k) {
         FindingRequest b;
-        b.rows_total = out.rows_total;
+        b.rows_total = rows_total;
         ojson a = ojson::array();
         const auto picked = evenSample(rows.size(), k, worst);
         for (const std::size_t i : picked) {
@@ -175,28 +196,11 @@ FindingRequest findingRequest(const PromptTemplate& tpl, const core::InspectionI
     };
     std::size_t hi = std::max<std::size_t>(1, rows.size());
     if (max_rows > 0) hi = std::min<std::size_t>(hi, static_cast<std::size_t>(max_rows));
-    out = build(hi);
-    if (out.fits || hi == 1) return out;
-    FindingRequest best = build(1);
-    if (!best.fits) return best;
-    std::size_t lo = 1;   // fits; hi does not
-    while (hi - lo > 1) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        FindingRequest m = build(mid);
-        if (m.fits) {
-            lo = mid;
-            best = std::move(m);
-        } else {
-            hi = mid;
-        }
-    }
-    return best;
+    return largestThatFits<FindingRequest>(1, hi, build);
 }
 
 SummaryRequest summaryRequest(const PromptTemplate& tpl, const core::InspectionInfo& info, const WalkFigures& walk,
                               const std::vector<SummaryItem>& items, const StageSettings& s, const PromptFits& fits) {
-    SummaryRequest out;
-    out.findings_total = static_cast<int>(items.size());
     // The most severe first when not all fit; shown in hazard order.
     std::vector<std::size_t> order(items.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -231,23 +235,7 @@ SummaryRequest summaryRequest(const PromptTemplate& tpl, const core::InspectionI
         b.fits = !fits || fits(b.request);
         return b;
     };
-    std::size_t hi = items.size();
-    out = build(hi);
-    if (out.fits || hi == 0) return out;
-    SummaryRequest best = build(0);
-    if (!best.fits) return best;
-    std::size_t lo = 0;   // fits; hi does not
-    while (hi - lo > 1) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        SummaryRequest m = build(mid);
-        if (m.fits) {
-            lo = mid;
-            best = std::move(m);
-        } else {
-            hi = mid;
-        }
-    }
-    return best;
+    return largestThatFits<SummaryRequest>(0, items.size(), build);
 }
 
 ollama::ChatRequest repairRequest(const ollama::ChatRequest& original, const std::string& bad_reply,

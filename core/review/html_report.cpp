@@ -269,7 +269,7 @@ std::string exportHtml(const InspectionSnapshot& s, const ProgressFn& progress) 
          "\n<p class=\"legend\">" + htmlEscape(floorPlanLegend(fp)) + "</p>\n";
 
     h += "<h2 id=\"findings\">4. Findings</h2>\n";
-    if (views.empty()) h += "<p>" + htmlEscape(analysisCounts(s).failedEntirely() ? emptyFindingsText(s) : "No findings.") + "</p>\n";
+    if (views.empty()) h += "<p>" + htmlEscape(emptyFindingsText(s, "No findings.")) + "</p>\n";
     int done = 0;
     for (const auto& v : views) {
         const auto& f = *v.finding;

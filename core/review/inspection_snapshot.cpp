@@ -79,9 +79,9 @@ AnalysisCounts analysisCounts(const InspectionSnapshot& s) {
     return c;
 }
 
-std::string emptyFindingsText(const InspectionSnapshot& s) {
+std::string emptyFindingsText(const InspectionSnapshot& s, const std::string& otherwise) {
     const AnalysisCounts c = analysisCounts(s);
-    if (!c.failedEntirely()) return "No finding needs action.";
+    if (!c.failedEntirely()) return otherwise;
     return "The analysis failed: none of the " + std::to_string(c.failed) +
            " frames sent to the models could be assessed, so this report says nothing about the site's safety. "
            "Run the analysis again once the model server works.";

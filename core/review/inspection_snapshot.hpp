@@ -53,9 +53,9 @@ struct AnalysisCounts {
     bool failedEntirely() const { return failed > 0 && assessed == 0; }
 };
 AnalysisCounts analysisCounts(const InspectionSnapshot& s);
-// What the reports say where a list of findings needing action is empty: "No finding needs
-// action.", or, when the analysis failed on every frame, that nothing is known.
-std::string emptyFindingsText(const InspectionSnapshot& s);
+// What the reports say where a list of findings is empty: `otherwise`, or, when the analysis
+// failed on every frame, that nothing is known.
+std::string emptyFindingsText(const InspectionSnapshot& s, const std::string& otherwise = "No finding needs action.");
 // Seconds from the first frame's capture to this one's.
 double frameOffset(const InspectionSnapshot& s, const FrameRecord& f);
 // Trace labels as in the paper (section 7.1) and the trace panel: "B16-1" caption,

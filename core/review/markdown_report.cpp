@@ -35,7 +35,7 @@ std::string exportMarkdown(const InspectionSnapshot& s) {
     }
     m += "\n" + std::to_string(summary.total) + " findings; " + std::to_string(summary.false_alarms) +
          " marked false alarm (not counted above).\n\n## Findings\n\n";
-    if (views.empty()) m += (analysisCounts(s).failedEntirely() ? esc(emptyFindingsText(s)) : std::string("No findings.")) + "\n\n";
+    if (views.empty()) m += esc(emptyFindingsText(s, "No findings.")) + "\n\n";
     for (const auto& v : views) {
         const auto& f = *v.finding;
         m += "### " + findingLabel(v.number) + " " + esc(f.title) + "\n\n";

@@ -372,7 +372,7 @@ void executiveSummary(Structure& st, const InspectionSnapshot& s, const std::vec
 
     L.paragraph("Highest risks", PdfFont::HelveticaBold, 10.5);
     const auto ranked = riskRanked(views);
-    if (ranked.empty()) L.paragraph(analysisCounts(s).failedEntirely() ? emptyFindingsText(s) : "None: no finding needs action.");
+    if (ranked.empty()) L.paragraph(emptyFindingsText(s, "None: no finding needs action."));
     for (std::size_t i = 0; i < ranked.size() && i < 3; ++i) {
         const auto& v = *ranked[i];
         const auto& f = *v.finding;
@@ -580,7 +580,7 @@ std::string exportPdf(const InspectionSnapshot& s, const ProgressFn& progress, b
     L.newPage();
     st.section("4. Findings");
     st.findings_outline = st.last_section;
-    L.paragraph(views.empty() ? (analysisCounts(s).failedEntirely() ? emptyFindingsText(s) : "No findings.")
+    L.paragraph(views.empty() ? emptyFindingsText(s, "No findings.")
                               : "One section per finding, in the order the report stage wrote them; section 2 ranks "
                                 "them by risk. Photos show the hazard's box where the assessment drew one.");
     for (const auto& v : views) {
